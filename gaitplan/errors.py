@@ -1,0 +1,36 @@
+"""Exception hierarchy: one root, a few children; messages name the file/key and what was expected."""
+
+from __future__ import annotations
+
+__all__ = [
+    "GaitplanError",
+    "InputError",
+    "LibraryFormatError",
+    "PlannerError",
+    "ScenarioError",
+    "SimulationError",
+]
+
+
+class GaitplanError(Exception):
+    """Root of every error gaitplan raises on purpose; the CLI prints it as one line, exit 1."""
+
+
+class InputError(GaitplanError):
+    """A bad argument, parameter name or value given by the user."""
+
+
+class ScenarioError(GaitplanError):
+    """A scenario file that is missing, malformed or describes an impossible problem."""
+
+
+class LibraryFormatError(GaitplanError):
+    """A gait-library file that is malformed, of another schema version or another robot model."""
+
+
+class SimulationError(GaitplanError):
+    """MuJoCo could not be set up (divergence during a rollout is an outcome, not this error)."""
+
+
+class PlannerError(GaitplanError):
+    """A planner was misconfigured (failing to find a path is a status, not this error)."""

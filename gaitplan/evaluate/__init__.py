@@ -1,0 +1,17 @@
+"""Gait evaluation: simulate a CPG gait in MuJoCo and measure its steady-state motion."""
+
+from __future__ import annotations
+
+from gaitplan.evaluate.evaluator import Evaluator
+from gaitplan.evaluate.outcome import GaitOutcome, Transition
+from gaitplan.evaluate.simulator import STATE_SPEC, RobotSimulator, RolloutResult, Trace
+
+__all__ = [
+    "STATE_SPEC",
+    "Evaluator",
+    "GaitOutcome",
+    "RobotSimulator",
+    "RolloutResult",
+    "Trace",
+    "Transition",
+]

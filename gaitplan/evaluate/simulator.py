@@ -1,0 +1,152 @@
+"""Physics rollouts of a robot driven by its CPG: the one place gaitplan steps MuJoCo.
+
+The CPG is open-loop, so its setpoints for the whole horizon are computed first and the physics
+runs in one `mujoco.rollout` call (threads over the batch). A rollout starts from any full
+simulator state plus CPG state, which is what lets the planner chain gaits exactly.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import cached_property
+
+import mujoco
+import mujoco.rollout
+import numpy as np
+
+from gaitplan.cpg import make_cpg
+from gaitplan.robots.spec import RobotSpec
+
+STATE_SPEC = mujoco.mjtState.mjSTATE_FULLPHYSICS
+MAX_SPEED = 1000.0  # any generalised velocity above this (m/s or rad/s) counts as divergence
+
+
+@dataclass(frozen=True)
+class Trace:
+    """What a rollout measured, sampled every `sample_dt_s` from the rollout's start.
+
+    reference_xy_m ``(B, n, 2)``, heading_rad ``(B, n)`` (unwrapped), up_z ``(B, n)`` (z component
+    of the reference body's up axis), diverged ``(B,)``. Sample k is the state after k·stride steps.
+    """
+
+    sample_dt_s: float
+    reference_xy_m: np.ndarray
+    heading_rad: np.ndarray
+    up_z: np.ndarray
+    diverged: np.ndarray
+
+    @property
+    def n_samples(self) -> int:
+        return self.heading_rad.shape[1]
+
+
+@dataclass(frozen=True)
+class RolloutResult:
+    trace: Trace
+    physics_state: np.ndarray  # (B, nstate) after the last step
+    cpg_state: np.ndarray  # (B, ncpg) after the last step
+    setpoints: np.ndarray  # (B, n_steps, n_actuators)
+
+
+class RobotSimulator:
+    """MuJoCo model + CPG of one robot, with `n_threads` MjData for batched rollouts."""
+
+    def __init__(self, spec: RobotSpec, model: mujoco.MjModel | None = None, n_threads: int = 1):
+        self.spec = spec
+        self.model = model if model is not None else spec.load_model()
+        self.cpg = make_cpg(spec.cpg)
+        self.n_threads = n_threads
+        self._datas = [mujoco.MjData(self.model) for _ in range(n_threads)]
+        self.dt_s = float(self.model.opt.timestep)
+        m = self.model
+        self._actuator_ids = np.array([m.actuator(name).id for name in spec.actuators])
+        self._ref_adr = [self._sensor_slice(f"com_{b}") for b in spec.reference_bodies]
+        self._heading_adr = [self._sensor_slice(f"xaxis_{b}") for b in spec.reference_bodies]
+        self._up_adr = self._sensor_slice(f"up_{spec.reference_bodies[0]}")
+        self._ref_mass = np.array([m.body(b).mass[0] for b in spec.reference_bodies])
+        self.state_size = mujoco.mj_stateSize(m, STATE_SPEC)
+        self._qvel_slice = slice(1 + m.nq, 1 + m.nq + m.nv)
+
+    def _sensor_slice(self, name: str) -> slice:
+        sensor = self.model.sensor(name)
+        return slice(int(sensor.adr[0]), int(sensor.adr[0] + sensor.dim[0]))
+
+    def steps(self, duration_s: float) -> int:
+        return int(round(duration_s / self.dt_s))
+
+    @cached_property
+    def rest_state(self) -> np.ndarray:
+        """Full physics state after the robot has settled on the floor with zero setpoints."""
+        data = mujoco.MjData(self.model)
+        mujoco.mj_resetData(self.model, data)
+        data.ctrl[:] = 0.0
+        for _ in range(self.steps(self.spec.extra.get("rest_settle_s", 1.0))):
+            mujoco.mj_step(self.model, data)
+        data.time = 0.0
+        state = np.empty(self.state_size)
+        mujoco.mj_getState(self.model, data, state, STATE_SPEC)
+        return state
+
+    def rollout(
+        self,
+        physics_state: np.ndarray,
+        cpg_state: np.ndarray,
+        params: np.ndarray,
+        n_steps: int,
+        sample_stride: int = 4,
+    ) -> RolloutResult:
+        """Drive each batch row with its parameters for `n_steps` physics steps.
+
+        physics_state ``(B, nstate)``, cpg_state ``(B, ncpg)``, params ``(B, n_params)``.
+        """
+        params = np.atleast_2d(np.asarray(params, dtype=float))
+        physics_state = np.atleast_2d(physics_state)
+        cpg_state = np.atleast_2d(cpg_state)
+        batch = params.shape[0]
+        physics_state = np.broadcast_to(physics_state, (batch, self.state_size))
+        cpg_state = np.broadcast_to(cpg_state, (batch, cpg_state.shape[1]))
+        setpoints, cpg_final = self.cpg.run(cpg_state, params, n_steps, self.dt_s)
+        control = np.zeros((batch, n_steps, self.model.nu))
+        control[:, :, self._actuator_ids] = setpoints
+        state, sensordata = mujoco.rollout.rollout(
+            self.model,
+            self._datas,
+            np.ascontiguousarray(physics_state),
+            control,
+            chunk_size=max(1, batch // max(1, 2 * self.n_threads)),
+        )
+        trace = self._trace(physics_state, state, sensordata, sample_stride)
+        return RolloutResult(trace, state[:, -1, :].copy(), cpg_final, setpoints)
+
+    def _trace(self, state0, state, sensordata, stride) -> Trace:
+        batch, n_steps, _ = state.shape
+        expected_time = state0[:, :1] + self.dt_s * np.arange(1, n_steps + 1)[None, :]
+        diverged = (
+            ~np.isfinite(state).all(axis=(1, 2))
+            | ~np.isfinite(sensordata).all(axis=(1, 2))
+            | (np.abs(state[:, :, 0] - expected_time) > 0.5 * self.dt_s).any(axis=1)
+            | (np.abs(np.nan_to_num(state[:, :, self._qvel_slice], nan=np.inf)) > MAX_SPEED).any(
+                axis=(1, 2)
+            )
+        )
+        # sample 0 is the initial state; rollout outputs start after the first step
+        sensors0 = self._initial_sensors(state0)
+        sampled = np.concatenate(
+            [sensors0[:, None, :], sensordata[:, stride - 1 :: stride, :]], axis=1
+        )
+        sampled = np.nan_to_num(sampled)
+        weights = self._ref_mass / self._ref_mass.sum()
+        ref = sum(w * sampled[:, :, s][:, :, :2] for w, s in zip(weights, self._ref_adr))
+        axes = sum(sampled[:, :, s][:, :, :2] for s in self._heading_adr)
+        heading = np.unwrap(np.arctan2(axes[:, :, 1], axes[:, :, 0]), axis=1)
+        up_z = sampled[:, :, self._up_adr][:, :, 2]
+        return Trace(self.dt_s * stride, ref, heading, up_z, diverged)
+
+    def _initial_sensors(self, state0: np.ndarray) -> np.ndarray:
+        data = self._datas[0]
+        out = np.empty((state0.shape[0], self.model.nsensordata))
+        for i, s in enumerate(state0):
+            mujoco.mj_setState(self.model, data, s, STATE_SPEC)
+            mujoco.mj_forward(self.model, data)
+            out[i] = data.sensordata
+        return out

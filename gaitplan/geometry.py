@@ -1,0 +1,66 @@
+"""SE(2) poses: an immutable value type plus vectorised helpers; angles are wrapped only here."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+
+def wrap_angle(theta):
+    """Wrap radians into [-π, π); works on floats and arrays."""
+    return (
+        (np.asarray(theta) + np.pi) % (2.0 * np.pi) - np.pi
+        if isinstance(theta, np.ndarray)
+        else ((theta + math.pi) % (2.0 * math.pi) - math.pi)
+    )
+
+
+@dataclass(frozen=True)
+class SE2:
+    """A planar pose: position (m) and heading (rad, wrapped to [-π, π))."""
+
+    x: float
+    y: float
+    theta: float
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "theta", float(wrap_angle(float(self.theta))))
+
+    def compose(self, delta: SE2) -> SE2:
+        """This pose followed by `delta` expressed in this pose's frame."""
+        c, s = math.cos(self.theta), math.sin(self.theta)
+        return SE2(
+            self.x + c * delta.x - s * delta.y,
+            self.y + s * delta.x + c * delta.y,
+            self.theta + delta.theta,
+        )
+
+    def inverse(self) -> SE2:
+        c, s = math.cos(self.theta), math.sin(self.theta)
+        return SE2(-c * self.x - s * self.y, s * self.x - c * self.y, -self.theta)
+
+    def relative(self, other: SE2) -> SE2:
+        """`other` expressed in this pose's frame: self.compose(self.relative(other)) == other."""
+        return self.inverse().compose(other)
+
+    def distance_to(self, x: float, y: float) -> float:
+        return math.hypot(x - self.x, y - self.y)
+
+    def as_array(self) -> np.ndarray:
+        return np.array([self.x, self.y, self.theta])
+
+    @classmethod
+    def from_array(cls, a) -> SE2:
+        return cls(float(a[0]), float(a[1]), float(a[2]))
+
+
+def relative_pose(start: np.ndarray, end: np.ndarray, wrap: bool = True) -> np.ndarray:
+    """Poses `end` ``(n, 3)`` in the frames of `start` ``(n, 3)``; dθ unwrapped if wrap=False."""
+    d = end[:, :2] - start[:, :2]
+    c, s = np.cos(start[:, 2]), np.sin(start[:, 2])
+    dtheta = end[:, 2] - start[:, 2]
+    if wrap:
+        dtheta = wrap_angle(dtheta)
+    return np.column_stack([c * d[:, 0] + s * d[:, 1], -s * d[:, 0] + c * d[:, 1], dtheta])

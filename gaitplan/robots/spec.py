@@ -1,0 +1,180 @@
+"""Robot specification records: what a robot is, besides its MJCF."""
+
+from __future__ import annotations
+
+import hashlib
+import math
+from dataclasses import dataclass, field
+from importlib import resources
+
+import mujoco
+import numpy as np
+
+from gaitplan.errors import InputError
+
+
+@dataclass(frozen=True)
+class ParamSpec:
+    """One free CPG parameter: name, unit, box bounds, default and what it does."""
+
+    name: str
+    unit: str
+    low: float
+    high: float
+    default: float
+    doc: str
+
+
+@dataclass(frozen=True)
+class StabilitySpec:
+    """When a measured gait counts as stable (thesis §4.3)."""
+
+    min_forward_velocity_m_s: float
+    max_yaw_rate_deviation_deg_s: float
+    min_up_z: float  # cosine of the largest tilt of the reference body before it counts as tipped
+
+
+@dataclass(frozen=True)
+class RobotSpec:
+    """A registered robot: its MJCF (package data), CPG kind, parameters, bins and thresholds.
+
+    `yaw_rate_bin_edges_deg_s` has n_bins + 1 increasing edges; bin k holds stable gaits with
+    edges[k] <= yaw rate < edges[k+1].
+    """
+
+    name: str
+    description: str
+    mjcf_file: str
+    cpg: str
+    actuators: tuple[str, ...]
+    reference_bodies: tuple[str, ...]
+    reference_point: str
+    heading: str
+    params: tuple[ParamSpec, ...]
+    yaw_rate_bin_edges_deg_s: tuple[float, ...]
+    stability: StabilitySpec
+    settle_duration_s: float
+    measure_duration_s: float
+    primitive_duration_s: float
+    footprint_radius_m: float
+    extra: dict = field(default_factory=dict)
+
+    @property
+    def param_names(self) -> tuple[str, ...]:
+        return tuple(p.name for p in self.params)
+
+    @property
+    def n_params(self) -> int:
+        return len(self.params)
+
+    @property
+    def n_bins(self) -> int:
+        return len(self.yaw_rate_bin_edges_deg_s) - 1
+
+    @property
+    def lower_bounds(self) -> np.ndarray:
+        return np.array([p.low for p in self.params])
+
+    @property
+    def upper_bounds(self) -> np.ndarray:
+        return np.array([p.high for p in self.params])
+
+    @property
+    def default_params(self) -> np.ndarray:
+        return np.array([p.default for p in self.params])
+
+    def mjcf_text(self) -> str:
+        return resources.files("gaitplan.robots").joinpath(self.mjcf_file).read_text()
+
+    def load_model(self) -> mujoco.MjModel:
+        return mujoco.MjModel.from_xml_string(self.mjcf_text())
+
+    def model_hash(self) -> str:
+        """sha256 over the MJCF text and everything in the spec that changes an outcome."""
+        h = hashlib.sha256(self.mjcf_text().encode())
+        h.update(repr(self._outcome_fields()).encode())
+        return h.hexdigest()[:16]
+
+    def _outcome_fields(self) -> tuple:
+        return (
+            self.name,
+            self.cpg,
+            self.params,
+            self.yaw_rate_bin_edges_deg_s,
+            self.stability,
+            self.settle_duration_s,
+            self.measure_duration_s,
+            self.primitive_duration_s,
+            sorted(self.extra.items()),
+        )
+
+    def bin_of(self, yaw_rate_deg_s: float) -> int | None:
+        """Index of the yaw-rate bin holding this rate, or None outside all bins."""
+        edges = self.yaw_rate_bin_edges_deg_s
+        if not math.isfinite(yaw_rate_deg_s) or not edges[0] <= yaw_rate_deg_s < edges[-1]:
+            return None
+        return int(np.searchsorted(edges, yaw_rate_deg_s, side="right") - 1)
+
+    def params_from_mapping(self, values: dict[str, float], source: str = "--params") -> np.ndarray:
+        """Full parameter vector from name -> value overrides; unnamed ones take the defaults."""
+        vector = self.default_params
+        index = {name: i for i, name in enumerate(self.param_names)}
+        for name, value in values.items():
+            if name not in index:
+                raise InputError(
+                    f"{source}: unknown parameter {name!r} for robot {self.name}; "
+                    f"expected one of {', '.join(self.param_names)}"
+                )
+            vector[index[name]] = value
+        self.check_params(vector, source)
+        return vector
+
+    def check_params(self, vector: np.ndarray, source: str = "params") -> None:
+        """Raise InputError unless `vector` is finite, of the right length and inside the bounds."""
+        vector = np.asarray(vector, dtype=float)
+        if vector.shape != (self.n_params,):
+            raise InputError(
+                f"{source}: expected {self.n_params} parameters for {self.name}, got shape {vector.shape}"
+            )
+        for p, v in zip(self.params, vector):
+            if not math.isfinite(v):
+                raise InputError(f"{source}: parameter {p.name} must be a finite number, got {v}")
+            if not p.low <= v <= p.high:
+                raise InputError(
+                    f"{source}: parameter {p.name} = {v:g} is outside its bounds "
+                    f"[{p.low:g}, {p.high:g}] {p.unit}"
+                )
+
+    def to_dict(self) -> dict:
+        """Everything a user needs to know about the robot, JSON-ready."""
+        return {
+            "name": self.name,
+            "description": self.description,
+            "cpg": self.cpg,
+            "actuators": list(self.actuators),
+            "reference_point": self.reference_point,
+            "heading": self.heading,
+            "params": [
+                {
+                    "name": p.name,
+                    "unit": p.unit,
+                    "low": p.low,
+                    "high": p.high,
+                    "default": p.default,
+                    "doc": p.doc,
+                }
+                for p in self.params
+            ],
+            "yaw_rate_bin_edges_deg_s": list(self.yaw_rate_bin_edges_deg_s),
+            "n_bins": self.n_bins,
+            "stability": {
+                "min_forward_velocity_m_s": self.stability.min_forward_velocity_m_s,
+                "max_yaw_rate_deviation_deg_s": self.stability.max_yaw_rate_deviation_deg_s,
+                "min_up_z": self.stability.min_up_z,
+            },
+            "settle_duration_s": self.settle_duration_s,
+            "measure_duration_s": self.measure_duration_s,
+            "primitive_duration_s": self.primitive_duration_s,
+            "footprint_radius_m": self.footprint_radius_m,
+            "model_hash": self.model_hash(),
+        }

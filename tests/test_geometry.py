@@ -1,0 +1,37 @@
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from gaitplan.geometry import SE2, relative_pose, wrap_angle
+
+
+def test_wrap_angle_range():
+    for a in (-10.0, -math.pi, 0.0, math.pi, 7.0):
+        w = wrap_angle(a)
+        assert -math.pi <= w < math.pi
+        assert math.isclose(math.cos(w), math.cos(a), abs_tol=1e-12)
+
+
+def test_compose_inverse_relative_roundtrip():
+    a = SE2(1.0, -2.0, 0.7)
+    b = SE2(-0.5, 3.0, -2.9)
+    rel = a.relative(b)
+    back = a.compose(rel)
+    assert np.allclose(back.as_array(), b.as_array())
+    ident = a.compose(a.inverse())
+    assert np.allclose(ident.as_array(), [0, 0, 0], atol=1e-12)
+
+
+def test_compose_moves_along_heading():
+    p = SE2(0.0, 0.0, math.pi / 2).compose(SE2(1.0, 0.0, 0.0))
+    assert np.allclose(p.as_array(), [0.0, 1.0, math.pi / 2])
+
+
+def test_relative_pose_matches_value_type():
+    start = np.array([[1.0, 2.0, 0.3], [0.0, 0.0, -1.0]])
+    end = np.array([[2.0, 2.5, 1.0], [-1.0, 1.0, 2.5]])
+    rel = relative_pose(start, end)
+    for s, e, r in zip(start, end, rel):
+        assert np.allclose(SE2.from_array(s).relative(SE2.from_array(e)).as_array(), r)
