@@ -4,9 +4,10 @@ from __future__ import annotations
 
 from gaitplan.cpg.oscillators import OscillatorDrive, OscillatorNetwork, oscillator_output
 from gaitplan.cpg.snake import SnakeCPG
+from gaitplan.cpg.superball import SuperballCPG
 from gaitplan.errors import InputError
 
-_CPGS = {"snake-double-chain": SnakeCPG}
+_CPGS = {"snake-double-chain": SnakeCPG, "superball-ring-and-sides": SuperballCPG}
 
 
 def make_cpg(kind: str):
@@ -17,4 +18,11 @@ def make_cpg(kind: str):
         raise InputError(f"unknown CPG kind {kind!r}; expected one of {', '.join(_CPGS)}") from None
 
 
-__all__ = ["OscillatorDrive", "OscillatorNetwork", "SnakeCPG", "make_cpg", "oscillator_output"]
+__all__ = [
+    "OscillatorDrive",
+    "OscillatorNetwork",
+    "SnakeCPG",
+    "SuperballCPG",
+    "make_cpg",
+    "oscillator_output",
+]

@@ -45,6 +45,10 @@ class SnakeCPG:
     def state_size(self) -> int:
         return self.network.state_size
 
+    def rest_setpoints(self) -> np.ndarray:
+        """Setpoints ``(6,)`` rad that hold the snake straight."""
+        return np.zeros(N_JOINTS)
+
     def initial_state(self, rng: np.random.Generator | None = None) -> np.ndarray:
         """Zero amplitudes, left phases 0 and right phases π (plus N(0, 0.1) rad noise if rng)."""
         n = self.network.n_oscillators

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from gaitplan.evaluate.evaluator import Evaluator
+from gaitplan.evaluate.evaluator import Evaluator, StartMeasure, combine_starts
 from gaitplan.evaluate.outcome import GaitOutcome, Transition
 from gaitplan.evaluate.simulator import STATE_SPEC, RobotSimulator, RolloutResult, Trace
 
@@ -12,6 +12,8 @@ __all__ = [
     "GaitOutcome",
     "RobotSimulator",
     "RolloutResult",
+    "StartMeasure",
     "Trace",
     "Transition",
+    "combine_starts",
 ]

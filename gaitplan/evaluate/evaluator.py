@@ -1,17 +1,29 @@
 """Gait evaluator: parameter vector (+ seed) -> measured steady-state motion (thesis §4.2–4.3).
 
-Protocol: from the robot's settled rest state, run the CPG for `settle_duration_s` (oscillators
-lock, the body reaches its limit cycle), then measure for `measure_duration_s`. The seed perturbs
-the CPG's initial phases, so different seeds are different (equally valid) starts.
+Protocol: from the robot's settled rest state (cached by the simulator), run the CPG for
+`settle_duration_s` (oscillators lock, the body reaches its limit cycle), then measure for
+`measure_duration_s`. The seed perturbs the CPG's initial phases, so different seeds are
+different (equally valid) starts.
+
+Robust scoring: a robot whose motion is sensitive to its start (a flopping tensegrity) sets
+`extra["n_starts"]` = K > 1. Each evaluation then simulates K starts drawn from one seed's
+generator and scores the gait by all of them: velocity and yaw rate are the medians over the
+starts; the yaw-rate spread is the largest departure of any window of any start from that
+median (so a gait whose turn depends on the start is not stable); it is stable only if every
+start is fast enough; the expected transition pools the windows of all starts (its covariance
+carries the spread between starts). K = 1 (the default) is the plain single-start evaluation.
 """
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 
 from gaitplan.evaluate.measure import (
-    expected_transition,
     forward_velocity_m_s,
+    transition_from_windows,
+    window_relative_poses,
     window_yaw_rates_deg_s,
     yaw_rate_deg_s,
 )
@@ -34,6 +46,7 @@ class Evaluator:
         )
         self.n_settle_steps = self.simulator.steps(spec.settle_duration_s)
         self.n_measure_steps = self.simulator.steps(spec.measure_duration_s)
+        self.n_starts = int(spec.extra.get("n_starts", 1))
 
     @property
     def horizon_steps(self) -> int:
@@ -45,56 +58,108 @@ class Evaluator:
     def evaluate_batch(self, params: np.ndarray, seeds) -> list[GaitOutcome]:
         """Outcomes for params ``(B, n_params)`` with one integer seed per row."""
         params = np.atleast_2d(np.asarray(params, dtype=float))
+        per_start = self.evaluate_starts(params, seeds)
+        return [
+            combine_starts(self.spec, starts, params[i], int(seed))
+            for i, (starts, seed) in enumerate(zip(per_start, seeds))
+        ]
+
+    def evaluate_starts(self, params: np.ndarray, seeds) -> list[list[StartMeasure]]:
+        """The `n_starts` single-start measurements behind each row's outcome."""
+        params = np.atleast_2d(np.asarray(params, dtype=float))
         seeds = [int(s) for s in seeds]
         if len(seeds) != len(params):
             raise ValueError("one seed per parameter row")
-        cpg_states = np.stack(
-            [self.simulator.cpg.initial_state(np.random.default_rng(s)) for s in seeds]
-        )
+        k = self.n_starts
+        cpg_states = []
+        for s in seeds:
+            rng = np.random.default_rng(s)
+            cpg_states += [self.simulator.cpg.initial_state(rng) for _ in range(k)]
         result = self.simulator.rollout(
-            self.simulator.rest_state, cpg_states, params, self.horizon_steps
+            self.simulator.rest_state,
+            np.stack(cpg_states),
+            np.repeat(params, k, axis=0),
+            self.horizon_steps,
         )
-        return [self._outcome(result.trace, i, params[i], seeds[i]) for i in range(len(params))]
+        measures = [self._measure(result.trace, j) for j in range(len(cpg_states))]
+        return [measures[i * k : (i + 1) * k] for i in range(len(seeds))]
 
-    def _outcome(self, trace: Trace, i: int, params: np.ndarray, seed: int) -> GaitOutcome:
+    def _measure(self, trace: Trace, i: int) -> StartMeasure:
         spec = self.spec
         first = int(round(spec.settle_duration_s / trace.sample_dt_s))
         xy = trace.reference_xy_m[i, first:]
         heading = trace.heading_rad[i, first:]
         dt = trace.sample_dt_s
-        diverged = bool(trace.diverged[i])
         tipped = bool((trace.up_z[i] < spec.stability.min_up_z).any())
-        if diverged:
-            return GaitOutcome(
-                tuple(float(v) for v in params),
-                seed,
-                0.0,
-                0.0,
-                0.0,
-                False,
-                None,
-                True,
-                tipped,
-                Transition.zero(spec.primitive_duration_s),
-            )
-        velocity = forward_velocity_m_s(xy, heading, dt)
-        yaw = yaw_rate_deg_s(heading, dt)
-        windows = window_yaw_rates_deg_s(heading, dt, N_STABILITY_WINDOWS)
-        spread = float(np.abs(windows - yaw).max())
-        stable = (
-            not tipped
-            and velocity >= spec.stability.min_forward_velocity_m_s
-            and spread <= spec.stability.max_yaw_rate_deviation_deg_s
+        if trace.diverged[i]:
+            return StartMeasure(0.0, 0.0, np.zeros(N_STABILITY_WINDOWS), True, tipped, None)
+        return StartMeasure(
+            forward_velocity_m_s(xy, heading, dt),
+            yaw_rate_deg_s(heading, dt),
+            window_yaw_rates_deg_s(heading, dt, N_STABILITY_WINDOWS),
+            False,
+            tipped,
+            window_relative_poses(xy, heading, dt, spec.primitive_duration_s),
         )
+
+
+@dataclass(frozen=True)
+class StartMeasure:
+    """What one start of one gait measured.
+
+    window_yaw_deg_s ``(3,)``: yaw rate per stability window; windows ``(n, 3)``: relative
+    poses over every primitive-long window (None if the start diverged).
+    """
+
+    velocity_m_s: float
+    yaw_rate_deg_s: float
+    window_yaw_deg_s: np.ndarray
+    diverged: bool
+    tipped: bool
+    windows: np.ndarray | None
+
+
+def combine_starts(
+    spec: RobotSpec, starts: list[StartMeasure], params: np.ndarray, seed: int
+) -> GaitOutcome:
+    """One outcome from the starts of a gait (see the module docstring)."""
+    named = tuple(float(v) for v in params)
+    tipped = any(s.tipped for s in starts)
+    if any(s.diverged for s in starts):
         return GaitOutcome(
-            params=tuple(float(v) for v in params),
-            seed=seed,
-            forward_velocity_m_s=velocity,
-            yaw_rate_deg_s=yaw,
-            yaw_rate_spread_deg_s=spread,
-            stable=stable,
-            bin=spec.bin_of(yaw) if stable else None,
-            diverged=False,
-            tipped=tipped,
-            transition=expected_transition(xy, heading, dt, spec.primitive_duration_s),
+            named,
+            seed,
+            0.0,
+            0.0,
+            0.0,
+            False,
+            None,
+            True,
+            tipped,
+            Transition.zero(spec.primitive_duration_s),
         )
+    velocity = float(np.median([s.velocity_m_s for s in starts]))
+    yaw = float(np.median([s.yaw_rate_deg_s for s in starts]))
+    spread = max(
+        max(float(np.abs(s.window_yaw_deg_s - s.yaw_rate_deg_s).max()), abs(s.yaw_rate_deg_s - yaw))
+        for s in starts
+    )
+    stable = (
+        not tipped
+        and min(s.velocity_m_s for s in starts) >= spec.stability.min_forward_velocity_m_s
+        and spread <= spec.stability.max_yaw_rate_deviation_deg_s
+    )
+    return GaitOutcome(
+        params=named,
+        seed=seed,
+        forward_velocity_m_s=velocity,
+        yaw_rate_deg_s=yaw,
+        yaw_rate_spread_deg_s=spread,
+        stable=stable,
+        bin=spec.bin_of(yaw) if stable else None,
+        diverged=False,
+        tipped=tipped,
+        transition=transition_from_windows(
+            np.concatenate([s.windows for s in starts]), spec.primitive_duration_s
+        ),
+    )

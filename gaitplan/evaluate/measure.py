@@ -29,18 +29,22 @@ def window_yaw_rates_deg_s(heading: np.ndarray, dt_s: float, n_windows: int) -> 
     return np.array([yaw_rate_deg_s(c, dt_s) for c in chunks])
 
 
-def expected_transition(
+def window_relative_poses(
     xy: np.ndarray, heading: np.ndarray, dt_s: float, duration_s: float, stride_s: float = 0.25
-) -> Transition:
-    """Mean and covariance of the relative pose over every window of `duration_s` (stride 0.25 s)."""
+) -> np.ndarray:
+    """Relative pose ``(n_windows, 3)`` over every window of `duration_s` (stride 0.25 s)."""
     span = int(round(duration_s / dt_s))
     stride = max(1, int(round(stride_s / dt_s)))
     starts = np.arange(0, len(heading) - span, stride)
-    if len(starts) < 2:
-        return Transition.zero(duration_s)
     start_pose = np.column_stack([xy[starts], heading[starts]])
     end_pose = np.column_stack([xy[starts + span], heading[starts + span]])
-    rel = relative_pose(start_pose, end_pose, wrap=False)
+    return relative_pose(start_pose, end_pose, wrap=False)
+
+
+def transition_from_windows(rel: np.ndarray, duration_s: float) -> Transition:
+    """Mean and covariance of window relative poses ``(n, 3)``; zero with fewer than 2."""
+    if len(rel) < 2:
+        return Transition.zero(duration_s)
     mean = rel.mean(axis=0)
     cov = np.cov(rel, rowvar=False)
     return Transition(
@@ -50,3 +54,11 @@ def expected_transition(
         float(duration_s),
         tuple(tuple(float(v) for v in row) for row in cov),
     )
+
+
+def expected_transition(
+    xy: np.ndarray, heading: np.ndarray, dt_s: float, duration_s: float, stride_s: float = 0.25
+) -> Transition:
+    """Mean and covariance of the relative pose over every window of `duration_s` (stride 0.25 s)."""
+    rel = window_relative_poses(xy, heading, dt_s, duration_s, stride_s)
+    return transition_from_windows(rel, duration_s)

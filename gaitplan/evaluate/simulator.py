@@ -15,10 +15,16 @@ import mujoco.rollout
 import numpy as np
 
 from gaitplan.cpg import make_cpg
+from gaitplan.errors import SimulationError
 from gaitplan.robots.spec import RobotSpec
 
 STATE_SPEC = mujoco.mjtState.mjSTATE_FULLPHYSICS
 MAX_SPEED = 1000.0  # any generalised velocity above this (m/s or rad/s) counts as divergence
+# How `Trace.heading_rad` is defined (`RobotSpec.extra["heading_kind"]`, default "body-axes"):
+# - "body-axes": direction of the summed x axes of the reference bodies (a snake's body line);
+# - "travel-direction": direction of the reference point's displacement over a centred window
+#   of `extra["heading_window_s"]` (a rolling robot has no body axis that stays forward).
+HEADING_KINDS = ("body-axes", "travel-direction")
 
 
 @dataclass(frozen=True)
@@ -61,7 +67,17 @@ class RobotSimulator:
         m = self.model
         self._actuator_ids = np.array([m.actuator(name).id for name in spec.actuators])
         self._ref_adr = [self._sensor_slice(f"com_{b}") for b in spec.reference_bodies]
-        self._heading_adr = [self._sensor_slice(f"xaxis_{b}") for b in spec.reference_bodies]
+        self.heading_kind = spec.extra.get("heading_kind", "body-axes")
+        if self.heading_kind not in HEADING_KINDS:
+            raise SimulationError(
+                f"robot {spec.name}: extra.heading_kind must be one of "
+                f"{', '.join(HEADING_KINDS)}, got {self.heading_kind!r}"
+            )
+        self._heading_adr = (
+            [self._sensor_slice(f"xaxis_{b}") for b in spec.reference_bodies]
+            if self.heading_kind == "body-axes"
+            else []
+        )
         self._up_adr = self._sensor_slice(f"up_{spec.reference_bodies[0]}")
         self._ref_mass = np.array([m.body(b).mass[0] for b in spec.reference_bodies])
         self.state_size = mujoco.mj_stateSize(m, STATE_SPEC)
@@ -76,10 +92,11 @@ class RobotSimulator:
 
     @cached_property
     def rest_state(self) -> np.ndarray:
-        """Full physics state after the robot has settled on the floor with zero setpoints."""
+        """Full physics state after the robot has settled on the floor at its rest setpoints."""
         data = mujoco.MjData(self.model)
         mujoco.mj_resetData(self.model, data)
         data.ctrl[:] = 0.0
+        data.ctrl[self._actuator_ids] = self.cpg.rest_setpoints()
         for _ in range(self.steps(self.spec.extra.get("rest_settle_s", 1.0))):
             mujoco.mj_step(self.model, data)
         data.time = 0.0
@@ -137,10 +154,21 @@ class RobotSimulator:
         sampled = np.nan_to_num(sampled)
         weights = self._ref_mass / self._ref_mass.sum()
         ref = sum(w * sampled[:, :, s][:, :, :2] for w, s in zip(weights, self._ref_adr))
-        axes = sum(sampled[:, :, s][:, :, :2] for s in self._heading_adr)
+        if self.heading_kind == "body-axes":
+            axes = sum(sampled[:, :, s][:, :, :2] for s in self._heading_adr)
+        else:
+            axes = self._travel_direction(ref, self.dt_s * stride)
         heading = np.unwrap(np.arctan2(axes[:, :, 1], axes[:, :, 0]), axis=1)
         up_z = sampled[:, :, self._up_adr][:, :, 2]
         return Trace(self.dt_s * stride, ref, heading, up_z, diverged)
+
+    def _travel_direction(self, xy: np.ndarray, sample_dt_s: float) -> np.ndarray:
+        """Displacement ``(B, n, 2)`` over a centred window (shortened at the ends of the trace)."""
+        half = max(1, int(round(0.5 * self.spec.extra["heading_window_s"] / sample_dt_s)))
+        k = np.arange(xy.shape[1])
+        ahead = np.minimum(k + half, len(k) - 1)
+        behind = np.maximum(k - half, 0)
+        return xy[:, ahead] - xy[:, behind]
 
     def _initial_sensors(self, state0: np.ndarray) -> np.ndarray:
         data = self._datas[0]

@@ -5,8 +5,9 @@ from __future__ import annotations
 from gaitplan.errors import InputError
 from gaitplan.robots.snake7 import SNAKE7
 from gaitplan.robots.spec import ParamSpec, RobotSpec, StabilitySpec
+from gaitplan.robots.superball import SUPERBALL
 
-ROBOTS: dict[str, RobotSpec] = {SNAKE7.name: SNAKE7}
+ROBOTS: dict[str, RobotSpec] = {SNAKE7.name: SNAKE7, SUPERBALL.name: SUPERBALL}
 
 
 def get_robot(name: str) -> RobotSpec:

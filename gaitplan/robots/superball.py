@@ -1,0 +1,101 @@
+"""superball: the thesis' 6-bar spherical tensegrity (§3.2) with its 5-parameter CPG.
+
+The MJCF (superball.xml) is generated from the design numbers below by
+tools/make_superball_mjcf.py, which also documents the geometry and the cable pattern.
+
+Thresholds (thesis §4.3). Stable: after the settle, the direction of travel turns at a rate that
+no 4 s window (nor any of the 3 starts) departs from by more than 5 °/s, and every start's CoM
+speed is at least 0.1 m/s. The thesis' speed threshold is 1.0 in NTRT's units, which are
+decimetres: 0.1 m/s. NTRT's SUPERball (1.5 m rods) is the size of ours (1.6 m), so the same
+threshold means the same thing: about one rod length every 16 s, a robot that really travels
+rather than rocking in place on its face (zero amplitudes measure ~0.00 m/s, slow rocking gaits
+0.02–0.08 m/s). A ball cannot tip over, so `min_up_z` is −1 (never "tipped").
+"""
+
+from __future__ import annotations
+
+import math
+
+from gaitplan.robots.spec import ParamSpec, RobotSpec, StabilitySpec
+
+ROD_LENGTH_M = 1.6
+ROD_MASS_KG = 3.5
+ROD_RADIUS_M = 0.025
+ROD_AXIAL_RADIUS_M = 0.075
+CABLE_STIFFNESS_N_M = 2000.0
+CABLE_DAMPING_N_S_M = 30.0
+CABLE_REST_LENGTH_M = 0.9
+CABLE_MAX_TENSION_N = 1500.0
+MIN_REST_LENGTH_M = 0.4
+
+RODS = tuple(f"rod{k}" for k in range(6))
+ACTUATED = (
+    *(f"ring{k}" for k in range(6)),
+    *(f"left{k}" for k in range(3)),
+    *(f"right{k}" for k in range(3)),
+)
+
+PARAMS = (
+    ParamSpec("nu", "Hz", 0.1, 1.0, 0.5, "ring frequency; the side triangles run at 3·nu"),
+    ParamSpec(
+        "dphi",
+        "rad",
+        -math.pi,
+        math.pi,
+        math.pi / 3,
+        "phase lag between neighbouring ring cables (ring0 → ring5); ±π/3 is one travelling wave",
+    ),
+    ParamSpec(
+        "A_L",
+        "m",
+        0.0,
+        0.25,
+        0.0,
+        "left triangle (+y at rest) contraction amplitude: shortens by up to 2·A_L at 3·nu",
+    ),
+    ParamSpec(
+        "A_C",
+        "m",
+        0.0,
+        0.25,
+        0.25,
+        "ring contraction amplitude: each ring cable shortens by up to 2·A_C",
+    ),
+    ParamSpec(
+        "A_R",
+        "m",
+        0.0,
+        0.25,
+        0.0,
+        "right triangle (−y at rest) contraction amplitude, anti-phase to the left one",
+    ),
+)
+
+SUPERBALL = RobotSpec(
+    name="superball",
+    description=(
+        f"6-bar tensegrity: {ROD_LENGTH_M} m {ROD_MASS_KG} kg rods, 24 tension-only cables "
+        f"(k = {CABLE_STIFFNESS_N_M:g} N/m), 12 actuated: a ring of 6 and two triangles"
+    ),
+    mjcf_file="superball.xml",
+    cpg="superball-ring-and-sides",
+    actuators=ACTUATED,
+    reference_bodies=RODS,
+    reference_point="centre of mass of the 6 rods",
+    heading="direction of travel: of the CoM's displacement over a centred 4 s window",
+    params=PARAMS,
+    yaw_rate_bin_edges_deg_s=(-10.0, -5.0, -3.0, -1.5, -0.5, 0.5, 1.5, 3.0, 5.0, 10.0),
+    stability=StabilitySpec(
+        min_forward_velocity_m_s=0.1, max_yaw_rate_deviation_deg_s=5.0, min_up_z=-1.0
+    ),
+    settle_duration_s=4.0,
+    measure_duration_s=12.0,
+    primitive_duration_s=2.0,
+    footprint_radius_m=0.9,
+    extra={
+        "rest_settle_s": 10.0,
+        "heading_kind": "travel-direction",
+        "heading_window_s": 4.0,
+        "n_starts": 3,
+    },
+)
