@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from gaitplan.evaluate.evaluator import Evaluator, StartMeasure, combine_starts
+from gaitplan.evaluate.evaluator import Evaluator, StartMeasure, combine_starts, start_is_stable
 from gaitplan.evaluate.outcome import GaitOutcome, Transition
 from gaitplan.evaluate.simulator import STATE_SPEC, RobotSimulator, RolloutResult, Trace
 
@@ -16,4 +16,5 @@ __all__ = [
     "Trace",
     "Transition",
     "combine_starts",
+    "start_is_stable",
 ]

@@ -119,6 +119,17 @@ class StartMeasure:
     windows: np.ndarray | None
 
 
+def start_is_stable(spec: RobotSpec, start: StartMeasure) -> bool:
+    """The thesis' single-run stability test applied to one start alone."""
+    if start.diverged or start.tipped:
+        return False
+    spread = float(np.abs(start.window_yaw_deg_s - start.yaw_rate_deg_s).max())
+    return (
+        start.velocity_m_s >= spec.stability.min_forward_velocity_m_s
+        and spread <= spec.stability.max_yaw_rate_deviation_deg_s
+    )
+
+
 def combine_starts(
     spec: RobotSpec, starts: list[StartMeasure], params: np.ndarray, seed: int
 ) -> GaitOutcome:

@@ -17,7 +17,7 @@ from pathlib import Path
 import numpy as np
 
 from gaitplan.errors import InputError
-from gaitplan.evaluate.evaluator import Evaluator, combine_starts
+from gaitplan.evaluate.evaluator import Evaluator, combine_starts, start_is_stable
 from gaitplan.robots import RobotSpec, get_robot
 
 OUTCOME_COLUMNS = (
@@ -32,6 +32,10 @@ OUTCOME_COLUMNS = (
     "start_velocity_max_m_s",
     "start_yaw_rate_min_deg_s",
     "start_yaw_rate_max_deg_s",
+    "stable_starts",
+    "start0_velocity_m_s",
+    "start0_yaw_rate_deg_s",
+    "start0_stable",
 )
 
 _worker_evaluator: Evaluator | None = None
@@ -53,20 +57,28 @@ def _init_worker(robot: str) -> None:
 
 def _evaluate_chunk(indices: np.ndarray, params: np.ndarray, seeds: np.ndarray) -> list[list]:
     evaluator = _worker_evaluator
+    spec = evaluator.spec
     starts = evaluator.evaluate_starts(params, seeds)
     rows = []
     for i, p, s, st in zip(indices, params, seeds, starts):
-        o = combine_starts(evaluator.spec, st, p, int(s))
+        o = combine_starts(spec, st, p, int(s))
         v = [m.velocity_m_s for m in st]
         y = [m.yaw_rate_deg_s for m in st]
+        alone = [start_is_stable(spec, m) for m in st]
         rows.append(
-            [int(i), int(s), *(repr(float(x)) for x in p)]
-            + [repr(o.forward_velocity_m_s), repr(o.yaw_rate_deg_s)]
-            + [repr(o.yaw_rate_spread_deg_s), int(o.stable), "" if o.bin is None else o.bin]
+            [int(i), int(s), *(_num(x) for x in p)]
+            + [_num(o.forward_velocity_m_s), _num(o.yaw_rate_deg_s)]
+            + [_num(o.yaw_rate_spread_deg_s), int(o.stable), "" if o.bin is None else o.bin]
             + [int(o.diverged), int(o.tipped)]
-            + [repr(min(v)), repr(max(v)), repr(min(y)), repr(max(y))]
+            + [_num(min(v)), _num(max(v)), _num(min(y)), _num(max(y))]
+            + [sum(alone), _num(v[0]), _num(y[0]), int(alone[0])]
         )
     return rows
+
+
+def _num(x: float) -> str:
+    """7 significant digits: far below the measurement's own spread, keeps the CSV small."""
+    return f"{float(x):.7g}"
 
 
 def _check_run_file(out: Path, run: dict) -> None:
@@ -132,22 +144,28 @@ def run_sampling(
     return csv_path
 
 
-def summarise(spec: RobotSpec, rows: list[dict]) -> dict:
-    """Unstable fraction, count/fraction and velocity spread per bin, across-start spread."""
-    n = len(rows)
-    stable = np.array([r["stable"] == "1" for r in rows])
-    bins = np.array([int(r["bin"]) if r["bin"] != "" else -1 for r in rows])
-    velocity = np.array([float(r["forward_velocity_m_s"]) for r in rows])
-    v_range = np.array(
-        [float(r["start_velocity_max_m_s"]) - float(r["start_velocity_min_m_s"]) for r in rows]
-    )
-    y_range = np.array(
-        [float(r["start_yaw_rate_max_deg_s"]) - float(r["start_yaw_rate_min_deg_s"]) for r in rows]
-    )
+def _columns(rows: list[dict], spec: RobotSpec, single_start: bool) -> dict[str, np.ndarray]:
+    """stable, bin, yaw, velocity arrays: robust (all starts) or start 0 alone."""
+    if single_start:
+        yaw = np.array([float(r["start0_yaw_rate_deg_s"]) for r in rows])
+        velocity = np.array([float(r["start0_velocity_m_s"]) for r in rows])
+        stable = np.array([r["start0_stable"] == "1" for r in rows])
+        bins = np.array([spec.bin_of(y) if st else None for y, st in zip(yaw, stable)])
+        bins = np.array([-1 if b is None else b for b in bins])
+    else:
+        yaw = np.array([float(r["yaw_rate_deg_s"]) for r in rows])
+        velocity = np.array([float(r["forward_velocity_m_s"]) for r in rows])
+        stable = np.array([r["stable"] == "1" for r in rows])
+        bins = np.array([int(r["bin"]) if r["bin"] != "" else -1 for r in rows])
+    return {"stable": stable, "bin": bins, "yaw": yaw, "velocity": velocity}
+
+
+def _bin_table(spec: RobotSpec, c: dict[str, np.ndarray]) -> dict:
+    n = len(c["stable"])
     edges = spec.yaw_rate_bin_edges_deg_s
     per_bin = []
     for k in range(spec.n_bins):
-        v = velocity[bins == k]
+        v = c["velocity"][c["bin"] == k]
         per_bin.append(
             {
                 "bin": k,
@@ -160,40 +178,45 @@ def summarise(spec: RobotSpec, rows: list[dict]) -> dict:
             }
         )
     return {
-        "robot": spec.name,
-        "model_hash": spec.model_hash(),
-        "n_samples": n,
-        "n_starts_per_sample": int(spec.extra.get("n_starts", 1)),
-        "unstable_count": int((~stable).sum()),
-        "unstable_fraction": float((~stable).mean()),
-        "stable_outside_bins_count": int((stable & (bins < 0)).sum()),
-        "diverged_count": int(sum(r["diverged"] == "1" for r in rows)),
+        "unstable_count": int((~c["stable"]).sum()),
+        "unstable_fraction": float((~c["stable"]).mean()),
+        "stable_outside_bins_count": int((c["stable"] & (c["bin"] < 0)).sum()),
         "per_bin": per_bin,
-        "median_velocity_all_m_s": float(np.median(velocity)),
-        "median_start_velocity_range_m_s": float(np.median(v_range)),
-        "median_start_yaw_rate_range_deg_s": float(np.median(y_range)),
-        "median_start_yaw_rate_range_stable_deg_s": (
-            float(np.median(y_range[stable])) if stable.any() else None
-        ),
     }
 
 
-def summary_markdown(summary: dict) -> str:
+def summarise(spec: RobotSpec, rows: list[dict]) -> dict:
+    """Unstable fraction and count/velocity spread per bin, robust and single-start."""
+    robust = _columns(rows, spec, single_start=False)
+    v_range = np.array(
+        [float(r["start_velocity_max_m_s"]) - float(r["start_velocity_min_m_s"]) for r in rows]
+    )
+    y_range = np.array(
+        [float(r["start_yaw_rate_max_deg_s"]) - float(r["start_yaw_rate_min_deg_s"]) for r in rows]
+    )
+    n_stable_starts = np.array([int(r["stable_starts"]) for r in rows])
+    k = int(spec.extra.get("n_starts", 1))
+    return {
+        "robot": spec.name,
+        "model_hash": spec.model_hash(),
+        "n_samples": len(rows),
+        "n_starts_per_sample": k,
+        **_bin_table(spec, robust),
+        "diverged_count": int(sum(r["diverged"] == "1" for r in rows)),
+        "single_start": _bin_table(spec, _columns(rows, spec, single_start=True)),
+        "stable_starts_histogram": [int((n_stable_starts == j).sum()) for j in range(k + 1)],
+        "median_velocity_all_m_s": float(np.median(robust["velocity"])),
+        "median_start_velocity_range_m_s": float(np.median(v_range)),
+        "median_start_yaw_rate_range_deg_s": float(np.median(y_range)),
+    }
+
+
+def _table_lines(table: dict) -> list[str]:
     lines = [
-        f"# Sparsity study: {summary['robot']} (model {summary['model_hash']})",
-        "",
-        f"- samples: {summary['n_samples']}, each scored over "
-        f"{summary['n_starts_per_sample']} starts",
-        f"- unstable: {summary['unstable_count']} "
-        f"({100 * summary['unstable_fraction']:.1f} %); diverged: {summary['diverged_count']}",
-        f"- stable but outside all bins: {summary['stable_outside_bins_count']}",
-        f"- median across-start range: velocity {summary['median_start_velocity_range_m_s']:.3f}"
-        f" m/s, yaw rate {summary['median_start_yaw_rate_range_deg_s']:.2f} deg/s (all samples)",
-        "",
         "| bin | yaw rate deg/s | count | % of samples | velocity min / median / max m/s |",
         "|---|---|---|---|---|",
     ]
-    for b in summary["per_bin"]:
+    for b in table["per_bin"]:
         lo, hi = b["yaw_rate_range_deg_s"]
         v = (
             f"{b['velocity_min_m_s']:.3f} / {b['velocity_median_m_s']:.3f} / "
@@ -204,58 +227,116 @@ def summary_markdown(summary: dict) -> str:
         lines.append(
             f"| {b['bin']} | [{lo:g}, {hi:g}) | {b['count']} | {100 * b['fraction']:.2f} | {v} |"
         )
+    return lines
+
+
+def summary_markdown(summary: dict) -> str:
+    k = summary["n_starts_per_sample"]
+    single = summary["single_start"]
+    hist = ", ".join(f"{j}: {c}" for j, c in enumerate(summary["stable_starts_histogram"]))
+    lines = [
+        f"# Sparsity study: {summary['robot']} (model {summary['model_hash']})",
+        "",
+        f"{summary['n_samples']} uniform random parameter vectors, each scored over {k} starts.",
+        "",
+        f"- **robust score ({k} starts)**: unstable {summary['unstable_count']} "
+        f"({100 * summary['unstable_fraction']:.1f} %); stable outside the bins "
+        f"{summary['stable_outside_bins_count']}; diverged {summary['diverged_count']}",
+        f"- **single start (start 0 alone, the thesis' protocol)**: unstable "
+        f"{single['unstable_count']} ({100 * single['unstable_fraction']:.1f} %); stable outside "
+        f"the bins {single['stable_outside_bins_count']}",
+        f"- samples by number of starts stable on their own: {hist}",
+        f"- median across-start range: velocity {summary['median_start_velocity_range_m_s']:.3f}"
+        f" m/s, yaw rate {summary['median_start_yaw_rate_range_deg_s']:.2f} deg/s",
+        "",
+        f"## Robust score ({k} starts)",
+        "",
+        *_table_lines(summary),
+        "",
+        "## Single start",
+        "",
+        *_table_lines(single),
+    ]
     return "\n".join(lines) + "\n"
 
 
-def plot_scatter(spec: RobotSpec, rows: list[dict], summary: dict, path: Path) -> None:
-    """Fig. 4.1 (right): forward velocity against yaw rate, bins shaded, unstable share marked."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
+def _panel(ax, spec: RobotSpec, c: dict[str, np.ndarray], table: dict, title: str) -> None:
     edges = spec.yaw_rate_bin_edges_deg_s
-    stable = np.array([r["stable"] == "1" for r in rows])
-    yaw = np.array([float(r["yaw_rate_deg_s"]) for r in rows])
-    velocity = np.array([float(r["forward_velocity_m_s"]) for r in rows])
-    bins = np.array([int(r["bin"]) if r["bin"] != "" else -1 for r in rows])
+    stable, bins, yaw, velocity = c["stable"], c["bin"], c["yaw"], c["velocity"]
     margin = 0.25 * (edges[-1] - edges[0])
     lo, hi = edges[0] - margin, edges[-1] + margin
-    fig, ax = plt.subplots(figsize=(11, 6))
     for k in range(spec.n_bins):
-        ax.axvspan(edges[k], edges[k + 1], color="0.85" if k % 2 == 0 else "0.93", zorder=0)
+        ax.axvspan(edges[k], edges[k + 1], color="0.82" if k % 2 == 0 else "0.92", zorder=0)
     shown = ~stable & (yaw >= lo) & (yaw <= hi)
     ax.scatter(yaw[shown], velocity[shown], s=3, c="tab:red", alpha=0.25, lw=0, zorder=1)
     in_bin = bins >= 0
-    ax.scatter(yaw[in_bin], velocity[in_bin], s=8, c=bins[in_bin], cmap="viridis", zorder=2)
-    outside = stable & ~in_bin
-    ax.scatter(yaw[outside], velocity[outside], s=8, c="0.3", marker="x", lw=0.6, zorder=2)
-    top = max(float(velocity.max()), 0.1) * 1.12
-    for b in summary["per_bin"]:
+    ax.scatter(
+        yaw[in_bin],
+        velocity[in_bin],
+        s=9,
+        c=bins[in_bin],
+        cmap="viridis",
+        vmin=0,
+        vmax=spec.n_bins - 1,
+        zorder=2,
+    )
+    outside = stable & ~in_bin & (yaw >= lo) & (yaw <= hi)
+    ax.scatter(yaw[outside], velocity[outside], s=9, c="0.3", marker="x", lw=0.6, zorder=2)
+    top = max(float(velocity.max()), 0.1) * 1.18
+    for b in table["per_bin"]:
         k = b["bin"]
         ax.text(
             0.5 * (edges[k] + edges[k + 1]),
-            top * 0.985,
+            top * 0.99,
             f"{k}\n{b['count']}\n{100 * b['fraction']:.1f}%",
             ha="center",
             va="top",
-            fontsize=7,
+            fontsize=6.5,
         )
     ax.axhline(spec.stability.min_forward_velocity_m_s, color="k", lw=0.7, ls="--")
     ax.set_xlim(lo, hi)
     ax.set_ylim(min(float(velocity.min()), 0.0) - 0.02, top)
     ax.set_xlabel("yaw rate of the direction of travel (deg/s)")
     ax.set_ylabel("forward velocity of the CoM (m/s)")
-    n_out = int((~stable & ~shown).sum())
+    n_off = int((~stable & ~shown).sum())
     ax.set_title(
-        f"{spec.name}: {summary['n_samples']} uniform samples; red = unstable "
-        f"{100 * summary['unstable_fraction']:.1f} % ({summary['unstable_count']}, "
-        f"{n_out} of them off the axis); coloured = stable, by bin (count, %); "
-        f"x = stable outside the bins; dashed = speed threshold",
-        fontsize=8,
+        f"{title}\nred = unstable: {100 * table['unstable_fraction']:.1f} % "
+        f"({table['unstable_count']}; {n_off} off the x range)",
+        fontsize=9,
+    )
+
+
+def plot_scatter(spec: RobotSpec, rows: list[dict], summary: dict, path: Path) -> None:
+    """Fig. 4.1 (right), robust and single-start: velocity against yaw rate, bins shaded."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    k = summary["n_starts_per_sample"]
+    fig, axes = plt.subplots(1, 2, figsize=(15, 6), sharey=True)
+    _panel(
+        axes[0],
+        spec,
+        _columns(rows, spec, False),
+        summary,
+        f"robust score: median of {k} starts, stable only if every start is",
+    )
+    _panel(
+        axes[1],
+        spec,
+        _columns(rows, spec, True),
+        summary["single_start"],
+        "single start (start 0 alone, as in the thesis)",
+    )
+    fig.suptitle(
+        f"{spec.name}: {summary['n_samples']} uniform random CPG parameter vectors. Shaded "
+        "columns = the 9 yaw-rate bins (index, count, % of samples); coloured = stable, by bin; "
+        "x = stable outside the bins; dashed = speed threshold",
+        fontsize=9,
     )
     fig.tight_layout()
-    fig.savefig(path, dpi=130)
+    fig.savefig(path, dpi=120)
     plt.close(fig)
 
 
