@@ -126,3 +126,99 @@ def evaluate(robot_name: str, params_text: str | None, seed: int, as_json: bool)
 
 if __name__ == "__main__":
     main()
+
+
+# ---------------------------------------------------------------- planning
+
+
+@main.command()
+@click.argument("scenario_path", metavar="SCENARIO", type=click.Path(dir_okay=False))
+@click.option("--planner", default=None, help="astar (default) or astar-plain.")
+@click.option(
+    "--library",
+    "library_path",
+    default=None,
+    type=click.Path(dir_okay=False),
+    help="Gait library (overrides the scenario's).",
+)
+@click.option(
+    "--time-limit",
+    "time_limit_s",
+    default=None,
+    type=click.FloatRange(min=0, min_open=True),
+    help="Planning time limit in seconds.",
+)
+@click.option(
+    "--seed", default=None, type=click.IntRange(min=0), help="Overrides the scenario's seed."
+)
+@click.option(
+    "--rrd",
+    "rrd_path",
+    default=None,
+    type=click.Path(dir_okay=False),
+    help="Recording path (default runs/<scenario>/<planner>.rrd).",
+)
+@click.option("--spawn", is_flag=True, help="Open the Rerun viewer on the recording.")
+@click.option(
+    "--out",
+    "out_path",
+    default=None,
+    type=click.Path(dir_okay=False),
+    help="Write the result JSON here.",
+)
+@_friendly_errors
+def solve(
+    scenario_path, planner, library_path, time_limit_s, seed, rrd_path, spawn, out_path
+) -> None:
+    """Plan a gait sequence to the scenario's goal, execute it in MuJoCo, record it to Rerun.
+
+    Exit code 0 if the executed plan reached the goal, 2 if no plan or it missed, 1 on bad input.
+    """
+    from pathlib import Path
+
+    from rich.console import Console
+
+    from gaitplan.library import write_json_atomic
+    from gaitplan.plan import library_controls, load_scenario
+    from gaitplan.plan import solve as solve_scenario
+    from gaitplan.viz import write_recording
+
+    scenario = load_scenario(scenario_path)
+    planner = planner or scenario.planner_name or "astar"
+    controls = library_controls(scenario, library_path)
+    console = Console(stderr=True)
+    with console.status("planning") as status:
+
+        def progress(expanded: int, best_m: float) -> None:
+            status.update(
+                f"{planner}: {expanded} nodes expanded, best distance to goal {best_m:.2f} m"
+            )
+
+        solution = solve_scenario(scenario, controls, planner, time_limit_s, seed, progress)
+    result = solution.result
+    rrd = Path(rrd_path) if rrd_path else Path("runs") / scenario.name / f"{planner}.rrd"
+    write_recording(solution, rrd, spawn=spawn)
+    if out_path:
+        write_json_atomic(out_path, result.to_dict())
+    ex = result.executed
+    click.echo(
+        f"{scenario.name}: {planner} {result.status} | {result.nodes_expanded} nodes expanded, "
+        f"{result.physics_propagations} physics propagations, {result.wall_time_s:.1f} s wall"
+    )
+    if ex is not None:
+        click.echo(
+            f"  plan: {len(result.plan)} gaits, {sum(d for _, d in result.plan):.1f} s | executed: "
+            f"reached_goal={ex.reached_goal} collided={ex.collided} "
+            f"final distance {ex.final_distance_m:.2f} m"
+        )
+    click.echo(f"  recording: {rrd}" + (f" | result: {out_path}" if out_path else ""))
+    sys.exit(0 if result.reached_goal else 2)
+
+
+@main.command()
+@click.argument("rrd_path", metavar="FILE.rrd", type=click.Path(exists=True, dir_okay=False))
+def view(rrd_path) -> None:
+    """Open a saved recording in the Rerun viewer shipped with rerun-sdk."""
+    from gaitplan.viz import view as open_viewer
+
+    open_viewer(rrd_path)

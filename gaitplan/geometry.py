@@ -64,3 +64,34 @@ def relative_pose(start: np.ndarray, end: np.ndarray, wrap: bool = True) -> np.n
     if wrap:
         dtheta = wrap_angle(dtheta)
     return np.column_stack([c * d[:, 0] + s * d[:, 1], -s * d[:, 0] + c * d[:, 1], dtheta])
+
+
+def se2_log(delta: SE2) -> np.ndarray:
+    """Constant body twist (vx, vy, ω)·1 whose unit-time flow reaches `delta` from the identity."""
+    th = delta.theta
+    if abs(th) < 1e-9:
+        return np.array([delta.x, delta.y, th])
+    a = math.sin(th) / th
+    b = (1.0 - math.cos(th)) / th
+    det = a * a + b * b
+    vx = (a * delta.x + b * delta.y) / det
+    vy = (-b * delta.x + a * delta.y) / det
+    return np.array([vx, vy, th])
+
+
+def se2_exp(twist: np.ndarray) -> SE2:
+    """Pose reached by flowing the body twist (vx, vy, ω) for unit time from the identity."""
+    vx, vy, th = (float(v) for v in twist)
+    if abs(th) < 1e-9:
+        return SE2(vx, vy, th)
+    a = math.sin(th) / th
+    b = (1.0 - math.cos(th)) / th
+    return SE2(a * vx - b * vy, b * vx + a * vy, th)
+
+
+def arc_points(start: SE2, delta: SE2, n: int = 8) -> np.ndarray:
+    """``(n, 2)`` positions along the constant-curvature arc from `start` by `delta`."""
+    twist = se2_log(delta)
+    return np.array(
+        [start.compose(se2_exp(s * twist)).as_array()[:2] for s in np.linspace(0, 1, n)]
+    )

@@ -35,3 +35,14 @@ def test_relative_pose_matches_value_type():
     rel = relative_pose(start, end)
     for s, e, r in zip(start, end, rel):
         assert np.allclose(SE2.from_array(s).relative(SE2.from_array(e)).as_array(), r)
+
+
+def test_exp_log_roundtrip_and_arc_ends():
+    from gaitplan.geometry import arc_points, se2_exp, se2_log
+
+    for d in (SE2(0.6, 0.1, 0.4), SE2(0.5, 0.0, 0.0), SE2(0.1, -0.3, -2.5)):
+        assert np.allclose(se2_exp(se2_log(d)).as_array(), d.as_array())
+        start = SE2(1.0, 2.0, 0.5)
+        pts = arc_points(start, d)
+        assert np.allclose(pts[0], [1.0, 2.0])
+        assert np.allclose(pts[-1], start.compose(d).as_array()[:2])

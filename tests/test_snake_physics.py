@@ -72,8 +72,9 @@ def test_same_seed_is_bit_identical_and_seed_matters(snake7, snake_evaluator):
     assert a.to_dict() != c.to_dict()
 
 
-def test_blow_up_is_an_outcome_not_an_exception(snake7):
+def test_blow_up_is_an_outcome_not_an_exception(snake7, tmp_path, monkeypatch):
     """Gains 10^4 times too stiff with explicit Euler: MuJoCo diverges; we report it."""
+    monkeypatch.chdir(tmp_path)  # MuJoCo writes MUJOCO_LOG.TXT into the working directory
     model = snake7.load_model()
     model.actuator_gainprm[:, 0] *= 1e4
     model.actuator_biasprm[:, 1] *= 1e4

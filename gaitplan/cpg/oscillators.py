@@ -9,7 +9,7 @@ The model of Ijspeert & Crespi (2007) / Crespi & Ijspeert (2008), for oscillator
 C is a fixed 0/1 coupling matrix, Φ the (parameter dependent) phase biases, R the target
 amplitudes. The coupling does not scale with r_j, so chains lock in phase at every amplitude,
 zero included. With consistent biases the limit cycle has dθ_i/dt = 2πν and r_i = R_i exactly;
-once every oscillator in a batch is there (to `lock_tolerance`), the rest of the horizon is
+once every oscillator in a batch is there (to `lock_tolerance`, checked every 5 steps), the rest of the horizon is
 filled analytically, which makes a 20 s control sequence cost about a millisecond.
 
 State layout per batch row: [θ (N), r (N), dr/dt (N)], shape ``(3N,)``.
@@ -39,8 +39,8 @@ class OscillatorNetwork:
         coupling: np.ndarray,
         coupling_weight_per_s: float = 10.0,
         amplitude_rate_per_s: float = 20.0,
-        internal_step_s: float = 0.02,
-        lock_tolerance: float = 1e-7,
+        internal_step_s: float = 0.04,
+        lock_tolerance: float = 1e-6,
     ) -> None:
         self.coupling = np.asarray(coupling, dtype=float)
         self.n_oscillators = self.coupling.shape[0]
@@ -91,9 +91,9 @@ class OscillatorNetwork:
         times = [0.0]
         states = [state]
         t = 0.0
-        locked_at = None
-        check_every = 10
-        while t < horizon_s - 1e-12:
+        locked_at = 0.0 if self._locked(state, drive) else None
+        check_every = 5
+        while locked_at is None and t < horizon_s - 1e-12:
             h = min(self.internal_step_s, horizon_s - t)
             state = self._rk4(state, drive, h)
             t += h
@@ -108,16 +108,17 @@ class OscillatorNetwork:
         fine_t = np.arange(n_steps) * dt_s
         theta = np.empty((state.shape[0], n_steps, n))
         r = np.empty_like(theta)
-        integrated = fine_t <= coarse_t[-1] + 1e-12
-        idx = np.clip(
-            np.searchsorted(coarse_t, fine_t[integrated], side="right") - 1, 0, len(coarse_t) - 2
-        )
-        span = coarse_t[idx + 1] - coarse_t[idx]
-        frac = ((fine_t[integrated] - coarse_t[idx]) / span)[None, :, None]
-        lo, hi = coarse[:, idx, :], coarse[:, idx + 1, :]
-        blend = lo + (hi - lo) * frac
-        theta[:, integrated] = blend[:, :, :n]
-        r[:, integrated] = blend[:, :, n : 2 * n]
+        end_t = coarse_t[-1] if locked_at is None else locked_at
+        integrated = fine_t < end_t - 1e-12 if locked_at is not None else fine_t <= end_t + 1e-12
+        if integrated.any():
+            idx = np.searchsorted(coarse_t, fine_t[integrated], side="right") - 1
+            idx = np.clip(idx, 0, len(coarse_t) - 2)
+            span = coarse_t[idx + 1] - coarse_t[idx]
+            frac = ((fine_t[integrated] - coarse_t[idx]) / span)[None, :, None]
+            lo, hi = coarse[:, idx, :], coarse[:, idx + 1, :]
+            blend = lo + (hi - lo) * frac
+            theta[:, integrated] = blend[:, :, :n]
+            r[:, integrated] = blend[:, :, n : 2 * n]
 
         final = state
         if locked_at is not None:

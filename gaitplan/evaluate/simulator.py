@@ -7,6 +7,7 @@ simulator state plus CPG state, which is what lets the planner chain gaits exact
 
 from __future__ import annotations
 
+import time
 from dataclasses import dataclass
 from functools import cached_property
 
@@ -18,6 +19,7 @@ from gaitplan.cpg import make_cpg
 from gaitplan.robots.spec import RobotSpec
 
 STATE_SPEC = mujoco.mjtState.mjSTATE_FULLPHYSICS
+TOUCH_SENSOR = "touch_obstacles"  # optional contact sensor: robot subtree vs the obstacles body
 MAX_SPEED = 1000.0  # any generalised velocity above this (m/s or rad/s) counts as divergence
 
 
@@ -34,6 +36,7 @@ class Trace:
     heading_rad: np.ndarray
     up_z: np.ndarray
     diverged: np.ndarray
+    touched: np.ndarray | None = None  # (B,) any obstacle contact, if the model has a touch sensor
 
     @property
     def n_samples(self) -> int:
@@ -63,9 +66,15 @@ class RobotSimulator:
         self._ref_adr = [self._sensor_slice(f"com_{b}") for b in spec.reference_bodies]
         self._heading_adr = [self._sensor_slice(f"xaxis_{b}") for b in spec.reference_bodies]
         self._up_adr = self._sensor_slice(f"up_{spec.reference_bodies[0]}")
+        self._touch_adr = (
+            self._sensor_slice(TOUCH_SENSOR)
+            if mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_SENSOR, TOUCH_SENSOR) >= 0
+            else None
+        )
         self._ref_mass = np.array([m.body(b).mass[0] for b in spec.reference_bodies])
         self.state_size = mujoco.mj_stateSize(m, STATE_SPEC)
         self._qvel_slice = slice(1 + m.nq, 1 + m.nq + m.nv)
+        self.physics_wall_s = 0.0  # wall time spent inside mujoco.rollout, for benchmarks
 
     def _sensor_slice(self, name: str) -> slice:
         sensor = self.model.sensor(name)
@@ -108,13 +117,16 @@ class RobotSimulator:
         setpoints, cpg_final = self.cpg.run(cpg_state, params, n_steps, self.dt_s)
         control = np.zeros((batch, n_steps, self.model.nu))
         control[:, :, self._actuator_ids] = setpoints
+        t0 = time.perf_counter()
         state, sensordata = mujoco.rollout.rollout(
             self.model,
             self._datas,
             np.ascontiguousarray(physics_state),
             control,
+            initial_warmstart=np.zeros((batch, self.model.nv)),
             chunk_size=max(1, batch // max(1, 2 * self.n_threads)),
         )
+        self.physics_wall_s += time.perf_counter() - t0
         trace = self._trace(physics_state, state, sensordata, sample_stride)
         return RolloutResult(trace, state[:, -1, :].copy(), cpg_final, setpoints)
 
@@ -134,13 +146,24 @@ class RobotSimulator:
         sampled = np.concatenate(
             [sensors0[:, None, :], sensordata[:, stride - 1 :: stride, :]], axis=1
         )
-        sampled = np.nan_to_num(sampled)
+        touched = None
+        if self._touch_adr is not None:
+            touched = (np.nan_to_num(sensordata[:, :, self._touch_adr][:, :, 0]) > 0).any(axis=1)
+        return self._measure(np.nan_to_num(sampled), diverged, touched, self.dt_s * stride)
+
+    def _measure(self, sampled, diverged, touched, sample_dt_s) -> Trace:
         weights = self._ref_mass / self._ref_mass.sum()
         ref = sum(w * sampled[:, :, s][:, :, :2] for w, s in zip(weights, self._ref_adr))
         axes = sum(sampled[:, :, s][:, :, :2] for s in self._heading_adr)
         heading = np.unwrap(np.arctan2(axes[:, :, 1], axes[:, :, 0]), axis=1)
         up_z = sampled[:, :, self._up_adr][:, :, 2]
-        return Trace(self.dt_s * stride, ref, heading, up_z, diverged)
+        return Trace(sample_dt_s, ref, heading, up_z, diverged, touched)
+
+    def trace_of_state(self, physics_state: np.ndarray) -> Trace:
+        """A one-sample trace of a state (pose, up axis) without stepping."""
+        state = np.atleast_2d(physics_state)
+        sensors = self._initial_sensors(state)[:, None, :]
+        return self._measure(sensors, np.zeros(len(state), dtype=bool), None, 0.0)
 
     def _initial_sensors(self, state0: np.ndarray) -> np.ndarray:
         data = self._datas[0]

@@ -1,0 +1,47 @@
+"""Planning with gait libraries: scenarios, physics edges, A*, open-loop execution."""
+
+from __future__ import annotations
+
+from gaitplan.plan.astar import GridSpec, SearchOutcome, run_astar
+from gaitplan.plan.controls import Control, ControlSet, controls_from_library
+from gaitplan.plan.execute import Execution, execute_plan
+from gaitplan.plan.result import PlanResult
+from gaitplan.plan.scenario import (
+    Bounds,
+    Cylinder,
+    Goal,
+    Scenario,
+    load_scenario,
+    scenario_from_dict,
+)
+from gaitplan.plan.solve import PLANNERS, Solution, library_controls, solve
+from gaitplan.plan.tree import Node, SearchTree
+from gaitplan.plan.world import Edge, PlanningWorld, SimState, world_mjcf
+
+__all__ = [
+    "PLANNERS",
+    "Bounds",
+    "Control",
+    "ControlSet",
+    "Cylinder",
+    "Edge",
+    "Execution",
+    "Goal",
+    "GridSpec",
+    "Node",
+    "PlanResult",
+    "PlanningWorld",
+    "Scenario",
+    "SearchOutcome",
+    "SearchTree",
+    "SimState",
+    "Solution",
+    "controls_from_library",
+    "execute_plan",
+    "library_controls",
+    "load_scenario",
+    "run_astar",
+    "scenario_from_dict",
+    "solve",
+    "world_mjcf",
+]

@@ -1,0 +1,143 @@
+"""A* over gait sequences with physics in the loop (thesis §5.2).
+
+`astar` (informed): children get the control set's expected SE(2) transition and are ranked by
+f = g + h (g elapsed seconds, h = distance to the goal disc / top expected speed). An edge is
+simulated only when its node is popped; the simulated pose replaces the expected one and the node
+goes back into the queue if its f grew. `astar-plain` simulates every child when generated — the
+only option for control sets without expectations. Duplicates are pruned on an SE(2) grid.
+"""
+
+from __future__ import annotations
+
+import heapq
+import itertools
+import math
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+
+from gaitplan.errors import PlannerError
+from gaitplan.geometry import SE2
+from gaitplan.plan.controls import ControlSet
+from gaitplan.plan.tree import Node, SearchTree
+from gaitplan.plan.world import PlanningWorld
+
+Progress = Callable[[int, float], None]
+
+
+@dataclass(frozen=True)
+class GridSpec:
+    """Duplicate-pruning resolution: cell size in metres and heading bins."""
+
+    cell_m: float = 0.2
+    heading_bins: int = 12
+
+    def key(self, pose: SE2) -> tuple[int, int, int]:
+        b = (
+            int(math.floor((pose.theta + math.pi) / (2 * math.pi) * self.heading_bins))
+            % self.heading_bins
+        )
+        return (math.floor(pose.x / self.cell_m), math.floor(pose.y / self.cell_m), b)
+
+
+@dataclass
+class SearchOutcome:
+    status: str  # solved | failed | timeout
+    tree: SearchTree
+    goal_node: Node | None
+    nodes_expanded: int
+    wall_time_s: float
+
+
+def run_astar(
+    world: PlanningWorld,
+    controls: ControlSet,
+    *,
+    informed: bool = True,
+    time_limit_s: float = 300.0,
+    max_expansions: int | None = None,
+    grid: GridSpec = GridSpec(),
+    progress: Progress | None = None,
+) -> SearchOutcome:
+    if informed and not controls.has_expectations:
+        raise PlannerError(
+            f"planner astar needs expected transitions; control set {controls.name!r} has none "
+            f"(use astar-plain)"
+        )
+    goal = world.scenario.goal
+    speed = controls.top_speed_m_s
+
+    def h(pose: SE2) -> float:
+        return goal.distance_m(pose.x, pose.y) / speed
+
+    t0 = time.perf_counter()
+    tree = SearchTree()
+    root = tree.add(
+        parent=None, control=None, g_s=0.0, pose=world.start_pose, state=world.start_state
+    )
+    root.f_s = h(root.pose)
+    if goal.contains(root.pose.x, root.pose.y):
+        root.reached_goal = True
+        return SearchOutcome("solved", tree, root, 0, time.perf_counter() - t0)
+    counter = itertools.count()
+    heap: list[tuple[float, int, int]] = [(root.f_s, next(counter), root.id)]
+    closed: set[tuple[int, int, int]] = set()
+    expanded = 0
+    best = goal.distance_m(root.pose.x, root.pose.y)
+
+    def validate(node: Node) -> bool:
+        parent = tree.nodes[node.parent]
+        edge = world.simulate(
+            parent.state, controls.controls[node.control].params, controls.duration_s
+        )
+        node.path_xy_m = edge.path_xy_m
+        if not edge.valid:
+            node.invalid_reason = edge.reason
+            return False
+        node.state, node.pose, node.reached_goal = edge.end_state, edge.end_pose, edge.reached_goal
+        node.f_s = node.g_s + h(node.pose)
+        return True
+
+    while heap:
+        if time.perf_counter() - t0 > time_limit_s or (
+            max_expansions is not None and expanded >= max_expansions
+        ):
+            return SearchOutcome("timeout", tree, None, expanded, time.perf_counter() - t0)
+        f, _, node_id = heapq.heappop(heap)
+        node = tree.nodes[node_id]
+        if not node.validated:
+            if not validate(node):
+                continue
+            if node.reached_goal:
+                return SearchOutcome("solved", tree, node, expanded, time.perf_counter() - t0)
+            if node.f_s > f + 1e-9:
+                heapq.heappush(heap, (node.f_s, next(counter), node.id))
+                continue
+        cell = grid.key(node.pose)
+        if cell in closed:
+            continue
+        closed.add(cell)
+        node.expansion_index = expanded
+        expanded += 1
+        best = min(best, goal.distance_m(node.pose.x, node.pose.y))
+        if progress is not None:
+            progress(expanded, best)
+        for control in controls.controls:
+            g = node.g_s + controls.duration_s
+            if informed:
+                delta = control.expected_delta
+                pose = node.pose.compose(delta)
+                if not world.scenario.bounds.contains(pose.x, pose.y) or grid.key(pose) in closed:
+                    continue
+                child = tree.add(parent=node.id, control=control.index, g_s=g, pose=pose)
+                child.f_s = g + h(pose)
+            else:
+                child = tree.add(parent=node.id, control=control.index, g_s=g, pose=node.pose)
+                if not validate(child):
+                    continue
+                if child.reached_goal:
+                    return SearchOutcome("solved", tree, child, expanded, time.perf_counter() - t0)
+                if grid.key(child.pose) in closed:
+                    continue
+            heapq.heappush(heap, (child.f_s, next(counter), child.id))
+    return SearchOutcome("failed", tree, None, expanded, time.perf_counter() - t0)

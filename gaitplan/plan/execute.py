@@ -1,0 +1,142 @@
+"""Ground truth: run a plan open-loop in MuJoCo from the start state and see what happens.
+
+Independent of how the planner predicted the edges: a plain `mj_step` loop over the CPG's
+setpoints with MuJoCo's own contact list deciding collisions, so an expected-propagation planner
+cannot grade its own homework.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import mujoco
+import numpy as np
+
+from gaitplan.evaluate.simulator import STATE_SPEC
+from gaitplan.plan.controls import ControlSet
+from gaitplan.plan.world import PlanningWorld
+
+SAMPLE_EVERY_STEPS = 4
+
+
+@dataclass(frozen=True)
+class Execution:
+    reached_goal: bool
+    collided: bool
+    tipped: bool
+    final_distance_m: float
+    min_distance_m: float
+    time_s: np.ndarray  # (n,)
+    trajectory: np.ndarray  # (n, 3) reference x, y, heading
+    body_names: tuple[str, ...]
+    body_pos: np.ndarray  # (n, n_bodies, 3)
+    body_quat: np.ndarray  # (n, n_bodies, 4) wxyz
+
+    def to_dict(self) -> dict:
+        return {
+            "reached_goal": self.reached_goal,
+            "collided": self.collided,
+            "tipped": self.tipped,
+            "final_distance_m": self.final_distance_m,
+            "min_distance_m": self.min_distance_m,
+            "trajectory": [[round(float(v), 5) for v in row] for row in self.trajectory],
+        }
+
+
+def execute_plan(
+    world: PlanningWorld, controls: ControlSet, plan: list[tuple[int, float]]
+) -> Execution:
+    """Apply (control index, duration_s) segments in order from the scenario's start."""
+    model, sim, spec = world.model, world.simulator, world.spec
+    data = mujoco.MjData(model)
+    mujoco.mj_setState(model, data, world.start_state.physics, STATE_SPEC)
+    data.qacc_warmstart[:] = 0.0
+    mujoco.mj_forward(model, data)
+    cpg_state = world.start_state.cpg.copy()
+    bodies = tuple(spec.reference_bodies)
+    body_ids = [model.body(b).id for b in bodies]
+    robot_bodies = _robot_body_ids(model, body_ids[0])
+    obstacle_geoms = _obstacle_geom_ids(model)
+    actuators = [model.actuator(a).id for a in spec.actuators]
+    goal = world.scenario.goal
+
+    times, poses, pos, quat = [], [], [], []
+    collided = tipped = False
+
+    def sample() -> None:
+        trace = sim.trace_of_state(_state(model, data))
+        times.append(data.time)
+        poses.append(
+            [trace.reference_xy_m[0, 0, 0], trace.reference_xy_m[0, 0, 1], trace.heading_rad[0, 0]]
+        )
+        pos.append(data.xpos[body_ids].copy())
+        quat.append(data.xquat[body_ids].copy())
+
+    sample()
+    step = 0
+    for control_index, duration_s in plan:
+        n = sim.steps(duration_s)
+        setpoints, cpg_state = sim.cpg.run(
+            cpg_state, controls.controls[control_index].params, n, sim.dt_s
+        )
+        cpg_state = cpg_state[0]
+        for k in range(n):
+            data.ctrl[actuators] = setpoints[0, k]
+            mujoco.mj_step(model, data)
+            step += 1
+            collided |= _touches(data, robot_bodies, obstacle_geoms, model)
+            if step % SAMPLE_EVERY_STEPS == 0:
+                sample()
+        tipped |= bool(data.xmat[body_ids[0]][8] < spec.stability.min_up_z)
+    trajectory = np.array(poses)
+    distances = np.array([goal.distance_m(x, y) for x, y, _ in trajectory])
+    return Execution(
+        reached_goal=bool((distances <= 0.0).any()) and not collided,
+        collided=collided,
+        tipped=tipped,
+        final_distance_m=float(distances[-1]),
+        min_distance_m=float(distances.min()),
+        time_s=np.array(times) - times[0],
+        trajectory=trajectory,
+        body_names=bodies,
+        body_pos=np.array(pos),
+        body_quat=np.array(quat),
+    )
+
+
+def _state(model, data) -> np.ndarray:
+    out = np.empty(mujoco.mj_stateSize(model, STATE_SPEC))
+    mujoco.mj_getState(model, data, out, STATE_SPEC)
+    return out
+
+
+def _robot_body_ids(model, root_id: int) -> set[int]:
+    ids = {root_id}
+    for b in range(model.nbody):
+        p = b
+        while p not in (0, root_id):
+            p = model.body_parentid[p]
+        if p == root_id:
+            ids.add(b)
+    return ids
+
+
+def _obstacle_geom_ids(model) -> set[int]:
+    try:
+        body = model.body("obstacles").id
+    except KeyError:
+        return set()
+    return {g for g in range(model.ngeom) if model.geom_bodyid[g] == body}
+
+
+def _touches(data, robot_bodies, obstacle_geoms, model) -> bool:
+    if not obstacle_geoms:
+        return False
+    for i in range(data.ncon):
+        c = data.contact[i]
+        g1, g2 = c.geom1, c.geom2
+        if (g1 in obstacle_geoms and model.geom_bodyid[g2] in robot_bodies) or (
+            g2 in obstacle_geoms and model.geom_bodyid[g1] in robot_bodies
+        ):
+            return True
+    return False

@@ -1,0 +1,51 @@
+"""What `gaitplan solve` reports: planner status and numbers next to the executed ground truth."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from gaitplan.plan.execute import Execution
+
+
+@dataclass(frozen=True)
+class PlanResult:
+    scenario: str
+    status: str  # solved | failed | timeout
+    planner: str
+    control_set: str
+    nodes_expanded: int
+    physics_propagations: int
+    sim_time_s: float
+    wall_time_s: float
+    plan: tuple[tuple[int, float], ...]  # (gait index, duration_s)
+    waypoints: tuple[tuple[float, float, float], ...]
+    executed: Execution | None
+
+    @property
+    def reached_goal(self) -> bool:
+        return self.executed is not None and self.executed.reached_goal
+
+    def to_dict(self) -> dict:
+        executed = (
+            self.executed.to_dict()
+            if self.executed is not None
+            else {
+                "reached_goal": False,
+                "collided": False,
+                "final_distance_m": None,
+                "trajectory": [],
+            }
+        )
+        return {
+            "scenario": self.scenario,
+            "status": self.status,
+            "planner": self.planner,
+            "control_set": self.control_set,
+            "nodes_expanded": self.nodes_expanded,
+            "physics_propagations": self.physics_propagations,
+            "sim_time_s": self.sim_time_s,
+            "wall_time_s": self.wall_time_s,
+            "plan": [{"gait": g, "duration_s": d} for g, d in self.plan],
+            "waypoints": [list(w) for w in self.waypoints],
+            "executed": executed,
+        }

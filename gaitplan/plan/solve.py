@@ -1,0 +1,95 @@
+"""One planning problem end to end: scenario -> world -> planner -> execution -> result."""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+from gaitplan.errors import GaitplanError, PlannerError, ScenarioError
+from gaitplan.library import load_library
+from gaitplan.plan.astar import Progress, run_astar
+from gaitplan.plan.controls import ControlSet, controls_from_library
+from gaitplan.plan.execute import execute_plan
+from gaitplan.plan.result import PlanResult
+from gaitplan.plan.scenario import Scenario
+from gaitplan.plan.tree import SearchTree
+from gaitplan.plan.world import PlanningWorld
+from gaitplan.robots import get_robot
+
+PLANNERS = ("astar", "astar-plain")
+DEFAULT_TIME_LIMIT_S = 300.0
+
+
+@dataclass
+class Solution:
+    """A result plus what the recording needs (tree, world, controls)."""
+
+    result: PlanResult
+    tree: SearchTree
+    world: PlanningWorld
+    controls: ControlSet
+
+
+def library_controls(scenario: Scenario, library_path: str | Path | None) -> ControlSet:
+    path = Path(library_path) if library_path is not None else scenario.library_path
+    if path is None:
+        raise ScenarioError(
+            f"{scenario.source}: library is missing (give it in the file or --library)"
+        )
+    spec = get_robot(scenario.robot)
+    try:
+        library = load_library(path, spec)
+    except GaitplanError as exc:
+        raise ScenarioError(f"{scenario.source}: library: {exc}") from None
+    if not library.gaits:
+        raise ScenarioError(f"{scenario.source}: library {path} holds no gaits")
+    return controls_from_library(library, name=path.stem)
+
+
+def solve(
+    scenario: Scenario,
+    controls: ControlSet,
+    planner: str = "astar",
+    time_limit_s: float | None = None,
+    seed: int | None = None,
+    progress: Progress | None = None,
+    max_expansions: int | None = None,
+) -> Solution:
+    if planner not in PLANNERS:
+        raise PlannerError(
+            f"--planner: unknown planner {planner!r}; expected one of {', '.join(PLANNERS)}"
+        )
+    limit = time_limit_s or scenario.time_limit_s or DEFAULT_TIME_LIMIT_S
+    spec = get_robot(scenario.robot)
+    world = PlanningWorld(spec, scenario, seed=seed)
+    t0 = time.perf_counter()
+    outcome = run_astar(
+        world,
+        controls,
+        informed=planner == "astar",
+        time_limit_s=limit,
+        progress=progress,
+        max_expansions=max_expansions,
+    )
+    wall = time.perf_counter() - t0
+    plan, waypoints, executed = (), (), None
+    if outcome.goal_node is not None:
+        chain = outcome.tree.lineage(outcome.goal_node)
+        plan = tuple((n.control, controls.duration_s) for n in chain[1:])
+        waypoints = tuple(tuple(float(v) for v in n.pose.as_array()) for n in chain)
+        executed = execute_plan(world, controls, list(plan))
+    result = PlanResult(
+        scenario=scenario.name,
+        status=outcome.status,
+        planner=planner,
+        control_set=controls.name,
+        nodes_expanded=outcome.nodes_expanded,
+        physics_propagations=world.physics_propagations,
+        sim_time_s=world.sim_time_s,
+        wall_time_s=wall,
+        plan=plan,
+        waypoints=waypoints,
+        executed=executed,
+    )
+    return Solution(result, outcome.tree, world, controls)

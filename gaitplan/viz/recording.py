@@ -1,0 +1,230 @@
+"""Rerun recording of a solve: the world, the search tree as it grew, the plan and the execution.
+
+Entities (all under `world/`): `obstacles` (cylinders), `bounds`, `start`, `goal`, `tree/nodes`
+(one expanded node per step of the `expansion` timeline, coloured by f), `tree/edges`
+(simulated reference-point path of each expanded node's edge), `tree/expected` (expected arcs of
+the children generated at that expansion and never simulated), `tree/rejected` (simulated edges
+that collided, tipped or left the bounds, at their parent's expansion), `path` (the plan's simulated path), `executed` (the
+ground-truth run) and `robot/<body>` (each link's pose on the `sim_time` timeline).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import matplotlib
+import mujoco
+import numpy as np
+import rerun as rr
+import rerun.blueprint as rrb
+
+from gaitplan.plan.execute import Execution
+from gaitplan.plan.solve import Solution
+
+Z = 0.02  # draw planar things slightly above the floor
+
+
+def _xyz(xy: np.ndarray, z: float = Z) -> np.ndarray:
+    xy = np.asarray(xy, dtype=float).reshape(-1, 2)
+    return np.column_stack([xy, np.full(len(xy), z)])
+
+
+def blueprint() -> rrb.Blueprint:
+    growing = rrb.VisibleTimeRange(
+        "expansion",
+        start=rrb.TimeRangeBoundary.infinite(),
+        end=rrb.TimeRangeBoundary.cursor_relative(),
+    )
+    return rrb.Blueprint(
+        rrb.Horizontal(
+            rrb.Spatial3DView(name="search tree", origin="world", time_ranges=[growing]),
+            rrb.Spatial3DView(name="execution", origin="world", contents=["-/world/tree/**"]),
+        ),
+        rrb.TimePanel(expanded=True),
+    )
+
+
+def write_recording(solution: Solution, path: str | Path, spawn: bool = False) -> Path:
+    """Save the solve as an .rrd file (and open the viewer if `spawn`)."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    rec = rr.RecordingStream(f"gaitplan-{solution.result.scenario}-{solution.result.planner}")
+    if spawn:
+        rec.spawn(default_blueprint=blueprint())
+    rec.save(path, default_blueprint=blueprint())
+    _log_world(rec, solution)
+    _log_tree(rec, solution)
+    _log_plan(rec, solution)
+    if solution.result.executed is not None:
+        _log_execution(rec, solution, solution.result.executed)
+    rec.flush()
+    rec.disconnect()
+    return path
+
+
+def _log_world(rec: rr.RecordingStream, sol: Solution) -> None:
+    sc = sol.world.scenario
+    rec.log("world", rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)
+    if sc.obstacles:
+        rec.log(
+            "world/obstacles",
+            rr.Cylinders3D(
+                centers=[[c.x, c.y, c.height_m / 2] for c in sc.obstacles],
+                radii=[c.radius_m for c in sc.obstacles],
+                lengths=[c.height_m for c in sc.obstacles],
+                colors=[[64, 115, 204]],
+            ),
+            static=True,
+        )
+    b = sc.bounds
+    corners = [
+        [b.xmin, b.ymin],
+        [b.xmax, b.ymin],
+        [b.xmax, b.ymax],
+        [b.xmin, b.ymax],
+        [b.xmin, b.ymin],
+    ]
+    rec.log("world/bounds", rr.LineStrips3D([_xyz(corners)], colors=[[120, 120, 120]]), static=True)
+    s = sc.start
+    rec.log(
+        "world/start",
+        rr.Arrows3D(
+            origins=[[s.x, s.y, Z]],
+            vectors=[[0.4 * np.cos(s.theta), 0.4 * np.sin(s.theta), 0]],
+            colors=[[230, 230, 40]],
+        ),
+        static=True,
+    )
+    g = sc.goal
+    circle = [
+        [g.x + g.radius_m * np.cos(a), g.y + g.radius_m * np.sin(a)]
+        for a in np.linspace(0, 2 * np.pi, 49)
+    ]
+    rec.log(
+        "world/goal",
+        rr.LineStrips3D([_xyz(circle)], colors=[[40, 200, 60]], radii=0.015),
+        static=True,
+    )
+
+
+def _log_tree(rec: rr.RecordingStream, sol: Solution) -> None:
+    tree = sol.tree
+    expanded = tree.expanded()
+    if not expanded:
+        return
+    f = np.array([n.f_s for n in expanded])
+    span = max(f.max() - f.min(), 1e-9)
+    colors = (matplotlib.colormaps["viridis"]((f - f.min()) / span)[:, :3] * 255).astype(np.uint8)
+    index = np.array([n.expansion_index for n in expanded])
+    positions = np.array([[n.pose.x, n.pose.y, Z] for n in expanded])
+    rr.send_columns(
+        "world/tree/nodes",
+        indexes=[rr.TimeColumn("expansion", sequence=index)],
+        columns=rr.Points3D.columns(
+            positions=positions, colors=colors, radii=np.full(len(index), 0.03)
+        ).partition(np.ones(len(index), dtype=int)),
+        recording=rec,
+    )
+    children_of: dict[int, list] = {}
+    for n in tree.nodes:
+        if n.parent is not None:
+            children_of.setdefault(n.parent, []).append(n)
+    for node in expanded:
+        rec.set_time("expansion", sequence=node.expansion_index)
+        if node.path_xy_m is not None:
+            rec.log(
+                "world/tree/edges",
+                rr.LineStrips3D([_xyz(node.path_xy_m)], colors=[[230, 120, 30]], radii=0.008),
+            )
+        children = [
+            c for c in tree.nodes if c.parent == node.id and c.expected_path_xy_m is not None
+        ]
+        if children:
+            rec.log(
+                "world/tree/expected",
+                rr.LineStrips3D(
+                    [_xyz(c.expected_path_xy_m) for c in children],
+                    colors=[[150, 150, 210]],
+                    radii=0.004,
+                ),
+            )
+    rec.reset_time()
+
+
+def _log_plan(rec: rr.RecordingStream, sol: Solution) -> None:
+    if not sol.result.waypoints:
+        return
+    goal_node = next(n for n in sol.tree.nodes if n.reached_goal and n.validated)
+    pieces = [n.path_xy_m for n in sol.tree.lineage(goal_node)[1:] if n.path_xy_m is not None]
+    if pieces:
+        rec.log(
+            "world/path",
+            rr.LineStrips3D(
+                [_xyz(np.concatenate(pieces), 0.03)], colors=[[220, 30, 30]], radii=0.015
+            ),
+            static=True,
+        )
+    rec.log(
+        "world/path/waypoints",
+        rr.Points3D(
+            _xyz([w[:2] for w in sol.result.waypoints], 0.03), radii=0.035, colors=[[220, 30, 30]]
+        ),
+        static=True,
+    )
+
+
+def _log_execution(rec: rr.RecordingStream, sol: Solution, ex: Execution) -> None:
+    rec.log(
+        "world/executed",
+        rr.LineStrips3D([_xyz(ex.trajectory[:, :2], 0.04)], colors=[[240, 240, 240]], radii=0.01),
+        static=True,
+    )
+    model = sol.world.model
+    times = rr.TimeColumn("sim_time", duration=ex.time_s)
+    for j, name in enumerate(ex.body_names):
+        entity = f"world/robot/{name}"
+        _log_body_shape(rec, model, name, entity)
+        wxyz = ex.body_quat[:, j]
+        rr.send_columns(
+            entity,
+            indexes=[times],
+            columns=rr.Transform3D.columns(
+                translation=ex.body_pos[:, j], quaternion=wxyz[:, [1, 2, 3, 0]]
+            ),
+            recording=rec,
+        )
+
+
+def _log_body_shape(rec: rr.RecordingStream, model: mujoco.MjModel, body: str, entity: str) -> None:
+    body_id = model.body(body).id
+    for g in range(model.ngeom):
+        if model.geom_bodyid[g] != body_id:
+            continue
+        size, kind = model.geom_size[g], model.geom_type[g]
+        color = (np.array(model.geom_rgba[g][:3]) * 255).astype(np.uint8)
+        if kind == mujoco.mjtGeom.mjGEOM_BOX:
+            rec.log(
+                f"{entity}/shape",
+                rr.Boxes3D(half_sizes=[size], colors=[color], fill_mode="solid"),
+                static=True,
+            )
+        elif kind in (mujoco.mjtGeom.mjGEOM_CAPSULE, mujoco.mjtGeom.mjGEOM_CYLINDER):
+            rec.log(
+                f"{entity}/shape",
+                rr.Capsules3D(
+                    lengths=[2 * size[1]],
+                    radii=[size[0]],
+                    translations=[[0, 0, -size[1]]],
+                    colors=[color],
+                ),
+                static=True,
+            )
+        return
+
+
+def view(path: str | Path) -> None:
+    """Open a saved recording in the viewer that ships with rerun-sdk."""
+    import subprocess
+    import sys
+
+    subprocess.run([sys.executable, "-m", "rerun", str(path)], check=False)
