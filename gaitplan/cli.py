@@ -124,43 +124,6 @@ def evaluate(robot_name: str, params_text: str | None, seed: int, as_json: bool)
     )
 
 
-@main.command()
-@click.option("--robot", "robot_name", required=True, help="Registered robot.")
-@click.option("-n", "n_samples", default=20000, show_default=True, type=int, help="Samples.")
-@click.option("--seed", default=0, show_default=True, type=int, help="Seed of the sample set.")
-@click.option("--out", "out_dir", required=True, type=click.Path(file_okay=False), help="Folder.")
-@click.option("--workers", default=2, show_default=True, type=int, help="Worker processes.")
-@_friendly_errors
-def sample(robot_name: str, n_samples: int, seed: int, out_dir: str, workers: int) -> None:
-    """Evaluate N uniform random gaits (resumable); write CSV, summary and scatter plot."""
-    from pathlib import Path
-
-    from rich.progress import Progress
-
-    from gaitplan.evaluate.sampling import run_sampling, write_report
-    from gaitplan.robots import get_robot
-
-    spec = get_robot(robot_name)
-    if workers < 1:
-        raise InputError(f"--workers: need at least 1, got {workers}")
-    out = Path(out_dir)
-    with Progress() as bar:
-        task = bar.add_task(f"{spec.name} samples", total=n_samples)
-        run_sampling(
-            spec, n_samples, seed, out, workers, progress=lambda d, t: bar.update(task, completed=d)
-        )
-    summary = write_report(spec, out)
-    click.echo(
-        f"{summary['n_samples']} samples: {100 * summary['unstable_fraction']:.1f} % unstable; "
-        "per bin: " + ", ".join(str(b["count"]) for b in summary["per_bin"])
-    )
-    click.echo(f"wrote {out / 'samples.csv'}, summary.json, summary.md, scatter.png")
-
-
-if __name__ == "__main__":
-    main()
-
-
 # ---------------------------------------------------------------- planning
 
 
@@ -255,3 +218,43 @@ def view(rrd_path) -> None:
     from gaitplan.viz import view as open_viewer
 
     open_viewer(rrd_path)
+
+
+# ---------------------------------------------------------------- sparsity study
+
+
+@main.command()
+@click.option("--robot", "robot_name", required=True, help="Registered robot.")
+@click.option("-n", "n_samples", default=20000, show_default=True, type=int, help="Samples.")
+@click.option("--seed", default=0, show_default=True, type=int, help="Seed of the sample set.")
+@click.option("--out", "out_dir", required=True, type=click.Path(file_okay=False), help="Folder.")
+@click.option("--workers", default=2, show_default=True, type=int, help="Worker processes.")
+@_friendly_errors
+def sample(robot_name: str, n_samples: int, seed: int, out_dir: str, workers: int) -> None:
+    """Evaluate N uniform random gaits (resumable); write CSV, summary and scatter plot."""
+    from pathlib import Path
+
+    from rich.progress import Progress
+
+    from gaitplan.evaluate.sampling import run_sampling, write_report
+    from gaitplan.robots import get_robot
+
+    spec = get_robot(robot_name)
+    if workers < 1:
+        raise InputError(f"--workers: need at least 1, got {workers}")
+    out = Path(out_dir)
+    with Progress() as bar:
+        task = bar.add_task(f"{spec.name} samples", total=n_samples)
+        run_sampling(
+            spec, n_samples, seed, out, workers, progress=lambda d, t: bar.update(task, completed=d)
+        )
+    summary = write_report(spec, out)
+    click.echo(
+        f"{summary['n_samples']} samples: {100 * summary['unstable_fraction']:.1f} % unstable; "
+        "per bin: " + ", ".join(str(b["count"]) for b in summary["per_bin"])
+    )
+    click.echo(f"wrote {out / 'samples.csv'}, summary.json, summary.md, scatter.png")
+
+
+if __name__ == "__main__":
+    main()

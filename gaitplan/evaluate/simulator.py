@@ -174,7 +174,7 @@ class RobotSimulator:
         if self.heading_kind == "body-axes":
             axes = sum(sampled[:, :, s][:, :, :2] for s in self._heading_adr)
         else:
-            axes = self._travel_direction(ref, self.dt_s * stride)
+            axes = self._travel_direction(ref, sample_dt_s)
         heading = np.unwrap(np.arctan2(axes[:, :, 1], axes[:, :, 0]), axis=1)
         up_z = sampled[:, :, self._up_adr][:, :, 2]
         return Trace(sample_dt_s, ref, heading, up_z, diverged, touched)
@@ -186,7 +186,12 @@ class RobotSimulator:
         return self._measure(sensors, np.zeros(len(state), dtype=bool), None, 0.0)
 
     def _travel_direction(self, xy: np.ndarray, sample_dt_s: float) -> np.ndarray:
-        """Displacement ``(B, n, 2)`` over a centred window (shortened at the ends of the trace)."""
+        """Displacement ``(B, n, 2)`` over a centred window (shortened at the ends of the trace).
+
+        A single sample has no direction of travel: it gets (0, 0), i.e. heading 0.
+        """
+        if xy.shape[1] < 2:
+            return np.zeros_like(xy)
         half = max(1, int(round(0.5 * self.spec.extra["heading_window_s"] / sample_dt_s)))
         k = np.arange(xy.shape[1])
         ahead = np.minimum(k + half, len(k) - 1)
