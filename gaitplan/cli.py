@@ -236,10 +236,11 @@ def sample(robot_name: str, n_samples: int, seed: int, out_dir: str, workers: in
 
     from rich.progress import Progress
 
-    from gaitplan.evaluate.sampling import run_sampling, write_report
+    from gaitplan.evaluate.sampling import check_n_samples, run_sampling, write_report
     from gaitplan.robots import get_robot
 
     spec = get_robot(robot_name)
+    check_n_samples(n_samples)
     if workers < 1:
         raise InputError(f"--workers: need at least 1, got {workers}")
     out = Path(out_dir)

@@ -41,10 +41,14 @@ OUTCOME_COLUMNS = (
 _worker_evaluator: Evaluator | None = None
 
 
-def sample_plan(spec: RobotSpec, n: int, seed: int) -> tuple[np.ndarray, np.ndarray]:
-    """The study's inputs: params ``(n, n_params)`` uniform in the box, one eval seed each."""
+def check_n_samples(n: int) -> None:
     if n < 1:
         raise InputError(f"-n: need at least 1 sample, got {n}")
+
+
+def sample_plan(spec: RobotSpec, n: int, seed: int) -> tuple[np.ndarray, np.ndarray]:
+    """The study's inputs: params ``(n, n_params)`` uniform in the box, one eval seed each."""
+    check_n_samples(n)
     rng = np.random.default_rng(seed)
     params = rng.uniform(spec.lower_bounds, spec.upper_bounds, (n, spec.n_params))
     return params, rng.integers(0, 2**31 - 1, n)
@@ -135,6 +139,8 @@ def run_sampling(
         writer = csv.writer(f)
         futures = [pool.submit(_evaluate_chunk, c, params[c], seeds[c]) for c in chunks]
         for future in as_completed(futures):
+            if future.exception() is not None:
+                pool.shutdown(cancel_futures=True)
             rows = future.result()
             writer.writerows(rows)
             f.flush()
@@ -354,6 +360,7 @@ def write_report(spec: RobotSpec, out: Path) -> dict:
 
 __all__ = [
     "OUTCOME_COLUMNS",
+    "check_n_samples",
     "read_samples",
     "run_sampling",
     "sample_plan",
