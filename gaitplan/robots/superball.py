@@ -99,3 +99,17 @@ SUPERBALL = RobotSpec(
         "n_starts": 3,
     },
 )
+
+# Documented gaits (nu, dphi, A_L, A_C, A_R); used by the tests and tools/timestep_study.py.
+# - "roll": the spec default, one travelling contraction wave round the ring. It shuffles and
+#   rocks over the ring cable on the ground at ~0.25 m/s, curving ~10 °/s to a side that
+#   depends on the start, so robust scoring calls it unstable.
+# - "crawl": ring nearly still, the left triangle (and a little of the right) pumping at 3·nu:
+#   the body vibrates forward while curving left, the same from every start. Found by the
+#   20,000-sample study (sample 1385 of seed 0, rounded to 3 decimals).
+# - "crawl-fast": the same mechanism, faster and curving harder (sample 905, rounded).
+DOCUMENTED_GAITS = {
+    "roll": tuple(p.default for p in PARAMS),
+    "crawl": (0.782, 2.429, 0.113, 0.012, 0.009),
+    "crawl-fast": (0.716, -0.912, 0.198, 0.002, 0.041),
+}
