@@ -3,7 +3,8 @@
     python tools/bench_eval.py [--robot snake7] [--batch 32] [--repeats 3]
 
 Times, for the same model, horizon and batch: the full evaluator (CPG + physics + measurement)
-and a bare `mujoco.rollout` of controls computed beforehand, each with 1 and 2 threads. Prints
+and a bare `mujoco.rollout` of controls computed beforehand, each with 1 and 2 threads. A robot
+scored over several starts (`extra["n_starts"]`) is one rollout per start in both. Prints
 ratios; the last line is `eval/limit ratio: X.XX` at 1 worker (1.00 = no overhead at all).
 """
 
@@ -39,11 +40,15 @@ def bench(robot: str, batch: int, repeats: int) -> float:
         sim = RobotSimulator(spec, n_threads=threads)
         evaluator = Evaluator(spec, simulator=sim)
         n = evaluator.horizon_steps
-        cpg_states = np.stack([sim.cpg.initial_state(np.random.default_rng(s)) for s in seeds])
-        setpoints, _ = sim.cpg.run(cpg_states, params, n, sim.dt_s)
-        control = np.zeros((batch, n, sim.model.nu))
+        # the same physics the evaluator does: n_starts rollouts per gait (1 for snake7)
+        k = evaluator.n_starts
+        cpg_states = np.stack(
+            [sim.cpg.initial_state(np.random.default_rng(s)) for s in seeds for _ in range(k)]
+        )
+        setpoints, _ = sim.cpg.run(cpg_states, np.repeat(params, k, axis=0), n, sim.dt_s)
+        control = np.zeros((batch * k, n, sim.model.nu))
         control[:, :, [sim.model.actuator(a).id for a in spec.actuators]] = setpoints
-        initial = np.tile(sim.rest_state, (batch, 1))
+        initial = np.tile(sim.rest_state, (batch * k, 1))
         datas = [mujoco.MjData(sim.model) for _ in range(threads)]
         evaluator.evaluate_batch(params[:2], seeds[:2])  # warm-up
 
@@ -56,7 +61,7 @@ def bench(robot: str, batch: int, repeats: int) -> float:
         results[threads] = (best_time(limit, repeats), best_time(full, repeats))
         t_limit, t_eval = results[threads]
         print(
-            f"{robot} {threads} worker(s): batch {batch} x {n * sim.dt_s:g} s simulated | "
+            f"{robot} {threads} worker(s): batch {batch} x {k} start(s) x {n * sim.dt_s:g} s | "
             f"limit {t_limit:.2f} s ({t_limit / batch * 1e3:.0f} ms/gait) | "
             f"evaluator {t_eval:.2f} s ({t_eval / batch * 1e3:.0f} ms/gait) | "
             f"eval/limit {t_limit / t_eval:.2f}"
