@@ -40,6 +40,11 @@ class RobotSpec:
 
     `yaw_rate_bin_edges_deg_s` has n_bins + 1 increasing edges; bin k holds stable gaits with
     edges[k] <= yaw rate < edges[k+1].
+
+    `extra` keys the evaluation reads (all optional): `rest_settle_s` (how long the cached rest
+    state settles, default 1 s), `heading_kind` ("body-axes", the default, or
+    "travel-direction"), `heading_window_s` (window of the travel direction) and `n_starts`
+    (starts per evaluation for robust scoring, default 1).
     """
 
     name: str
