@@ -64,3 +64,13 @@ def test_zero_amplitudes_hold_the_rest_shape():
     cpg = SuperballCPG()
     lengths, _ = cpg.run(cpg.initial_state(), np.array([0.5, 1.0, 0.0, 0.0, 0.0]), 500, DT)
     assert np.array_equal(lengths[0], np.broadcast_to(cpg.rest_setpoints(), (500, 12)))
+
+
+def test_a_row_does_not_depend_on_its_batch():
+    cpg = SuperballCPG()
+    rng = np.random.default_rng(3)
+    p = np.array([[0.5, 1.0, 0.1, 0.2, 0.0], [0.9, -2.0, 0.0, 0.05, 0.2]])
+    state = np.stack([cpg.initial_state(rng) for _ in range(2)])
+    both, final = cpg.run(state, p, 800, DT)
+    alone, final0 = cpg.run(state[:1], p[:1], 800, DT)
+    assert np.array_equal(both[:1], alone) and np.array_equal(final[:1], final0)

@@ -179,3 +179,11 @@ def test_same_seed_is_bit_identical_and_seed_matters(superball, superball_evalua
     a, b, c = superball_evaluator.evaluate_batch(np.stack([p, p, p]), [3, 3, 4])
     assert a.to_dict() == b.to_dict()
     assert a.to_dict() != c.to_dict()
+
+
+def test_outcome_does_not_depend_on_the_batch(superball, superball_evaluator):
+    p = superball.params_from_mapping({"nu": 0.9, "dphi": -2.1, "A_C": 0.21, "A_R": 0.11})
+    other = superball.params_from_mapping({"nu": 0.3})
+    alone = superball_evaluator.evaluate(p, 5)
+    batched = superball_evaluator.evaluate_batch(np.stack([other, p]), [1, 5])[1]
+    assert alone.to_dict() == batched.to_dict()

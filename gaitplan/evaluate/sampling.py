@@ -288,13 +288,14 @@ def _panel(ax, spec: RobotSpec, c: dict[str, np.ndarray], table: dict, title: st
     )
     outside = stable & ~in_bin & (yaw >= lo) & (yaw <= hi)
     ax.scatter(yaw[outside], velocity[outside], s=9, c="0.3", marker="x", lw=0.6, zorder=2)
-    top = max(float(velocity.max()), 0.1) * 1.18
+    top = max(float(velocity.max()), 0.1) * 1.15
     for b in table["per_bin"]:
         k = b["bin"]
         ax.text(
             0.5 * (edges[k] + edges[k + 1]),
-            top * 0.99,
+            0.985,
             f"{k}\n{b['count']}\n{100 * b['fraction']:.1f}%",
+            transform=ax.get_xaxis_transform(),
             ha="center",
             va="top",
             fontsize=6.5,
