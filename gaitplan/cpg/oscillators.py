@@ -85,7 +85,6 @@ class OscillatorNetwork:
 
         Returns ``theta (B, n_steps, N)``, ``r (B, n_steps, N)``, ``final_state (B, 3N)``.
         """
-        n = self.n_oscillators
         state = np.array(state0, dtype=float, copy=True)
         horizon_s = n_steps * dt_s
         times = [0.0]
@@ -104,7 +103,12 @@ class OscillatorNetwork:
                 break
         coarse_t = np.array(times)
         coarse = np.stack(states, axis=1)  # (B, n_coarse, 3N)
+        return self._sample(coarse_t, coarse, state, locked_at, drive, n_steps, dt_s)
 
+    def _sample(self, coarse_t, coarse, state, locked_at, drive, n_steps, dt_s):
+        """Fine-grid phases and amplitudes from the coarse RK4 states, analytic after a lock."""
+        n = self.n_oscillators
+        horizon_s = n_steps * dt_s
         fine_t = np.arange(n_steps) * dt_s
         theta = np.empty((state.shape[0], n_steps, n))
         r = np.empty_like(theta)
@@ -131,6 +135,63 @@ class OscillatorNetwork:
             final[:, :n] = state[:, :n] + omega * (horizon_s - locked_at)
             final[:, 2 * n :] = 0.0
         return theta, r, final
+
+    def _rows_locked(self, state: np.ndarray, drive: OscillatorDrive) -> np.ndarray:
+        """`_locked` per batch row, ``(B,)`` bool."""
+        n = self.n_oscillators
+        deriv = self._derivatives(state, drive)
+        phase_error = np.abs(deriv[:, :n] - 2.0 * np.pi * drive.frequency_hz).max(axis=1)
+        amplitude_error = np.abs(state[:, n : 2 * n] - drive.amplitude).max(axis=1)
+        rate_error = np.abs(state[:, 2 * n :]).max(axis=1)
+        return (
+            np.maximum(np.maximum(phase_error, amplitude_error), rate_error) < self.lock_tolerance
+        )
+
+    def run_rows(
+        self, state0: np.ndarray, drive: OscillatorDrive, n_steps: int, dt_s: float
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """`run` applied to every batch row on its own, vectorised: each row switches to its
+        analytic limit cycle when *it* locks, so a row's result never depends on the others
+        (`run` switches when the whole batch has locked). Same returns as `run`."""
+        state = np.array(state0, dtype=float, copy=True)
+        batch = state.shape[0]
+        horizon_s = n_steps * dt_s
+        times = [0.0]
+        states = [state]
+        t = 0.0
+        locked_step = np.where(self._rows_locked(state, drive), 0, -1)
+        check_every = 5
+        while (locked_step < 0).any() and t < horizon_s - 1e-12:
+            h = min(self.internal_step_s, horizon_s - t)
+            state = self._rk4(state, drive, h)
+            t += h
+            times.append(t)
+            states.append(state)
+            if len(times) % check_every == 0:
+                locked_step[(locked_step < 0) & self._rows_locked(state, drive)] = len(times) - 1
+        coarse_t = np.array(times)
+        coarse = np.stack(states, axis=1)
+        out = []
+        for i in range(batch):
+            last = locked_step[i] if locked_step[i] >= 0 else len(times) - 1
+            row_drive = OscillatorDrive(
+                drive.frequency_hz[i : i + 1],
+                drive.amplitude[i : i + 1],
+                drive.phase_bias_rad[i : i + 1],
+            )
+            locked_at = coarse_t[last] if locked_step[i] >= 0 else None
+            out.append(
+                self._sample(
+                    coarse_t[: last + 1],
+                    coarse[i : i + 1, : last + 1],
+                    coarse[i : i + 1, last],
+                    locked_at,
+                    row_drive,
+                    n_steps,
+                    dt_s,
+                )
+            )
+        return tuple(np.concatenate([o[k] for o in out]) for k in range(3))
 
 
 def oscillator_output(theta: np.ndarray, r: np.ndarray) -> np.ndarray:

@@ -105,16 +105,9 @@ class SuperballCPG:
         """Rest lengths ``(B, n_steps, 12)`` m at t = k·dt and the final CPG state ``(B, 24)``."""
         params = np.atleast_2d(params)
         state0 = np.broadcast_to(np.atleast_2d(state0), (len(params), self.state_size))
-        # one network run per row: the network switches to its analytic limit cycle when the
-        # whole batch has locked, so a batched run would make a row depend on its neighbours,
-        # and the flopping robot amplifies that 1e-7 difference into a different outcome
-        rows = [
-            self.network.run(state0[i : i + 1], self.drive(params[i : i + 1]), n_steps, dt_s)
-            for i in range(len(params))
-        ]
-        theta = np.concatenate([row[0] for row in rows])
-        r = np.concatenate([row[1] for row in rows])
-        final = np.concatenate([row[2] for row in rows])
+        # each row locks on its own: with a batch-wide switch to the analytic limit cycle a row
+        # would depend on its neighbours, and the flopping robot amplifies that 1e-7 difference
+        theta, r, final = self.network.run_rows(state0, self.drive(params), n_steps, dt_s)
         x = oscillator_output(theta, r)
         contraction = np.concatenate(
             [
