@@ -141,11 +141,12 @@ class RobotSimulator:
                 axis=(1, 2)
             )
         )
-        # sample 0 is the initial state; rollout outputs start after the first step
-        sensors0 = self._initial_sensors(state0)
-        sampled = np.concatenate(
-            [sensors0[:, None, :], sensordata[:, stride - 1 :: stride, :]], axis=1
-        )
+        # MuJoCo computes sensors at the start of each step, so sensordata[:, j] describes the
+        # state after j steps (j = 0 is the initial state); the final state needs its own pass.
+        if n_steps % stride:
+            raise ValueError(f"rollout of {n_steps} steps is not a multiple of the stride {stride}")
+        final_sensors = self._initial_sensors(state[:, -1, :])
+        sampled = np.concatenate([sensordata[:, ::stride, :], final_sensors[:, None, :]], axis=1)
         touched = None
         if self._touch_adr is not None:
             touched = (np.nan_to_num(sensordata[:, :, self._touch_adr][:, :, 0]) > 0).any(axis=1)

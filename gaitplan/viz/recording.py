@@ -18,6 +18,7 @@ import numpy as np
 import rerun as rr
 import rerun.blueprint as rrb
 
+from gaitplan.geometry import arc_points
 from gaitplan.plan.execute import Execution
 from gaitplan.plan.solve import Solution
 
@@ -136,17 +137,21 @@ def _log_tree(rec: rr.RecordingStream, sol: Solution) -> None:
                 "world/tree/edges",
                 rr.LineStrips3D([_xyz(node.path_xy_m)], colors=[[230, 120, 30]], radii=0.008),
             )
-        children = [
-            c for c in tree.nodes if c.parent == node.id and c.expected_path_xy_m is not None
+        kids = children_of.get(node.id, [])
+        arcs = [
+            _xyz(arc_points(node.pose, sol.controls.controls[c.control].expected_delta))
+            for c in kids
+            if not c.validated and sol.controls.controls[c.control].expected_delta is not None
         ]
-        if children:
+        if arcs:
             rec.log(
-                "world/tree/expected",
-                rr.LineStrips3D(
-                    [_xyz(c.expected_path_xy_m) for c in children],
-                    colors=[[150, 150, 210]],
-                    radii=0.004,
-                ),
+                "world/tree/expected", rr.LineStrips3D(arcs, colors=[[150, 150, 210]], radii=0.004)
+            )
+        rejected = [_xyz(c.path_xy_m) for c in kids if c.invalid_reason and c.path_xy_m is not None]
+        if rejected:
+            rec.log(
+                "world/tree/rejected",
+                rr.LineStrips3D(rejected, colors=[[200, 30, 30]], radii=0.006),
             )
     rec.reset_time()
 

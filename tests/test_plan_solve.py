@@ -1,0 +1,177 @@
+"""Planning end to end on real scenarios: A* plans, MuJoCo executes, Rerun records."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+from click.testing import CliRunner
+
+from gaitplan.cli import main
+from gaitplan.geometry import SE2
+from gaitplan.plan import PlanningWorld, library_controls, load_scenario, scenario_from_dict, solve
+from gaitplan.viz.readback import read_recording
+
+
+@pytest.fixture(scope="module")
+def solved_goal(tmp_path_factory):
+    """`gaitplan solve` on an obstacle goal through the CLI, with its JSON and recording."""
+    out = tmp_path_factory.mktemp("solve")
+    result = CliRunner().invoke(
+        main,
+        [
+            "solve",
+            "scenarios/goal7.yaml",
+            "--rrd",
+            str(out / "g.rrd"),
+            "--out",
+            str(out / "g.json"),
+        ],
+    )
+    return result, json.loads((out / "g.json").read_text()), out / "g.rrd"
+
+
+def test_cli_solve_reaches_goal_without_collision(solved_goal):
+    result, data, _ = solved_goal
+    assert result.exit_code == 0, result.output
+    assert data["status"] == "solved" and data["planner"] == "astar"
+    assert data["executed"]["reached_goal"] and not data["executed"]["collided"]
+    assert data["executed"]["final_distance_m"] < 0.3
+    for key in (
+        "nodes_expanded",
+        "physics_propagations",
+        "sim_time_s",
+        "wall_time_s",
+        "plan",
+        "waypoints",
+    ):
+        assert key in data
+    assert data["physics_propagations"] >= len(data["plan"]) > 0
+    assert all(set(step) == {"gait", "duration_s"} for step in data["plan"])
+    assert len(data["waypoints"]) == len(data["plan"]) + 1
+    end = data["executed"]["trajectory"][-1]
+    assert np.hypot(end[0] - 0.0, end[1] + 3.0) < 0.6  # near goal7 (0, -3)
+
+
+def test_recording_holds_every_entity_and_one_node_per_expansion(solved_goal):
+    _, data, rrd = solved_goal
+    entities = read_recording(rrd)
+    for name in ("obstacles", "goal", "start", "tree/nodes", "tree/edges", "path", "executed"):
+        assert f"/world/{name}" in entities, name
+    nodes = entities["/world/tree/nodes"]
+    assert "expansion" in nodes.timelines
+    assert nodes.rows == data["nodes_expanded"]
+    assert sorted(nodes.index["expansion"]) == list(range(data["nodes_expanded"]))
+    links = [e for e in entities if e.startswith("/world/robot/link") and e.count("/") == 3]
+    assert len(links) == 7 and all("sim_time" in entities[e].timelines for e in links)
+
+
+def test_free_goal_solves_and_same_seed_gives_same_plan():
+    scenario = load_scenario("scenarios/free/goal3.yaml")
+    controls = library_controls(scenario, None)
+    a = solve(scenario, controls).result
+    b = solve(scenario, controls).result
+    assert a.reached_goal and not a.executed.collided
+    assert a.plan == b.plan and a.waypoints == b.waypoints and a.nodes_expanded == b.nodes_expanded
+
+
+def test_plain_astar_simulates_every_child(tmp_path):
+    scenario = load_scenario("scenarios/free/goal1.yaml")
+    controls = library_controls(scenario, None)
+    sol = solve(scenario, controls, planner="astar-plain")
+    r = sol.result
+    assert r.reached_goal
+    assert all(n.validated or n.invalid_reason for n in sol.tree.nodes)  # nothing left unsimulated
+    assert r.physics_propagations == len(sol.tree.nodes) - 1
+
+
+def boxed_in(tmp_path):
+    """A goal walled in by touching cylinders: unreachable."""
+    ring = [
+        {
+            "type": "cylinder",
+            "x": 2.5 + 0.6 * np.cos(a),
+            "y": 0.6 * np.sin(a),
+            "radius": 0.2,
+            "height": 0.5,
+        }
+        for a in np.linspace(0, 2 * np.pi, 13)[:-1]
+    ]
+    data = {
+        "name": "boxed",
+        "robot": "snake7",
+        "library": str(__import__("pathlib").Path("libraries/snake7_boknn.json").resolve()),
+        "start": {"x": 0.0, "y": 0.0, "theta": 0.0},
+        "goal": {"x": 2.5, "y": 0.0, "radius": 0.2},
+        "bounds": {"xmin": -1.0, "xmax": 4.0, "ymin": -1.5, "ymax": 1.5},
+        "obstacles": [{k: float(v) if k != "type" else v for k, v in c.items()} for c in ring],
+    }
+    import yaml
+
+    path = tmp_path / "boxed.yaml"
+    path.write_text(yaml.safe_dump(data))
+    return path
+
+
+def test_unreachable_goal_exits_2_and_still_records(tmp_path):
+    rrd = tmp_path / "boxed.rrd"
+    out = tmp_path / "boxed.json"
+    result = CliRunner().invoke(
+        main,
+        [
+            "solve",
+            str(boxed_in(tmp_path)),
+            "--time-limit",
+            "8",
+            "--rrd",
+            str(rrd),
+            "--out",
+            str(out),
+        ],
+    )
+    assert result.exit_code == 2, result.output
+    data = json.loads(out.read_text())
+    assert data["status"] in ("failed", "timeout") and data["plan"] == []
+    assert not data["executed"]["reached_goal"]
+    assert "/world/tree/nodes" in read_recording(rrd)
+
+
+def test_edges_continue_exactly_and_obstacles_are_physical(snake7):
+    """A child edge starts where its parent ended; a cylinder in the way invalidates the edge."""
+    base = {
+        "name": "wall",
+        "robot": "snake7",
+        "start": {"x": 0.0, "y": 0.0, "theta": 0.0},
+        "goal": {"x": 3.0, "y": 0.0, "radius": 0.3},
+        "bounds": {"xmin": -5.0, "xmax": 5.0, "ymin": -5.0, "ymax": 5.0},
+    }
+    free = PlanningWorld(snake7, scenario_from_dict(base))
+    params = snake7.default_params
+    first = free.simulate(free.start_state, params, 1.0)
+    second = free.simulate(first.end_state, params, 1.0)
+    assert first.valid and second.valid
+    assert np.allclose(second.path_xy_m[0], first.path_xy_m[-1])
+    assert second.end_pose.x > first.end_pose.x > 0.1  # it keeps slithering forward
+    blocked = dict(
+        base, obstacles=[{"type": "cylinder", "x": 0.75, "y": 0.0, "radius": 0.15, "height": 0.5}]
+    )
+    world = PlanningWorld(snake7, scenario_from_dict(blocked))
+    edge = world.simulate(world.start_state, params, 1.5)
+    assert not edge.valid and edge.reason == "collision"
+    assert world.start_pose.distance_to(0.0, 0.0) < 0.02 and isinstance(world.start_pose, SE2)
+
+
+def test_start_pose_is_placed_where_the_scenario_says(snake7):
+    base = {
+        "name": "placed",
+        "robot": "snake7",
+        "start": {"x": 1.0, "y": -2.0, "theta": 2.0},
+        "goal": {"x": 3.0, "y": 0.0, "radius": 0.3},
+        "bounds": {"xmin": -5.0, "xmax": 5.0, "ymin": -5.0, "ymax": 5.0},
+    }
+    world = PlanningWorld(snake7, scenario_from_dict(base))
+    assert np.allclose(world.start_pose.as_array(), [1.0, -2.0, 2.0], atol=1e-6)
+    edge = world.simulate(world.start_state, snake7.default_params, 2.0)
+    moved = world.start_pose.relative(edge.end_pose)
+    assert moved.x > 0.4 and abs(moved.y) < 0.2  # forward in its own (rotated) frame
