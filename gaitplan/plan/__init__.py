@@ -14,7 +14,7 @@ from gaitplan.plan.scenario import (
     load_scenario,
     scenario_from_dict,
 )
-from gaitplan.plan.solve import PLANNERS, Solution, library_controls, solve
+from gaitplan.plan.solve import PLANNERS, PlannerOptions, Solution, library_controls, solve
 from gaitplan.plan.tree import Node, SearchTree
 from gaitplan.plan.world import Edge, PlanningWorld, SimState, world_mjcf
 
@@ -30,6 +30,7 @@ __all__ = [
     "GridSpec",
     "Node",
     "PlanResult",
+    "PlannerOptions",
     "PlanningWorld",
     "Scenario",
     "SearchOutcome",

@@ -3,12 +3,13 @@
 from __future__ import annotations
 
 import time
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
 from gaitplan.errors import GaitplanError, PlannerError, ScenarioError
 from gaitplan.library import load_library
-from gaitplan.plan.astar import Progress, run_astar
+from gaitplan.plan.astar import Progress, SearchOutcome, run_astar
 from gaitplan.plan.controls import ControlSet, controls_from_library
 from gaitplan.plan.execute import execute_plan
 from gaitplan.plan.result import PlanResult
@@ -17,7 +18,6 @@ from gaitplan.plan.tree import SearchTree
 from gaitplan.plan.world import PlanningWorld
 from gaitplan.robots import get_robot
 
-PLANNERS = ("astar", "astar-plain")
 DEFAULT_TIME_LIMIT_S = 300.0
 
 
@@ -47,6 +47,36 @@ def library_controls(scenario: Scenario, library_path: str | Path | None) -> Con
     return controls_from_library(library, name=path.stem)
 
 
+@dataclass(frozen=True)
+class PlannerOptions:
+    """Knobs every planner receives; each uses the ones that apply to it."""
+
+    time_limit_s: float = DEFAULT_TIME_LIMIT_S
+    max_expansions: int | None = None
+    seed: int = 0
+    progress: Progress | None = None
+
+
+PlannerFn = Callable[[PlanningWorld, ControlSet, PlannerOptions], SearchOutcome]
+
+
+def _astar(informed: bool) -> PlannerFn:
+    def plan(world: PlanningWorld, controls: ControlSet, options: PlannerOptions) -> SearchOutcome:
+        return run_astar(
+            world,
+            controls,
+            informed=informed,
+            time_limit_s=options.time_limit_s,
+            max_expansions=options.max_expansions,
+            progress=options.progress,
+        )
+
+    return plan
+
+
+PLANNERS: dict[str, PlannerFn] = {"astar": _astar(True), "astar-plain": _astar(False)}
+
+
 def solve(
     scenario: Scenario,
     controls: ControlSet,
@@ -56,22 +86,21 @@ def solve(
     progress: Progress | None = None,
     max_expansions: int | None = None,
 ) -> Solution:
+    """Plan with `planner`, then execute the plan open-loop in MuJoCo (the ground truth)."""
     if planner not in PLANNERS:
         raise PlannerError(
             f"--planner: unknown planner {planner!r}; expected one of {', '.join(PLANNERS)}"
         )
-    limit = time_limit_s or scenario.time_limit_s or DEFAULT_TIME_LIMIT_S
-    spec = get_robot(scenario.robot)
-    world = PlanningWorld(spec, scenario, seed=seed)
-    t0 = time.perf_counter()
-    outcome = run_astar(
-        world,
-        controls,
-        informed=planner == "astar",
-        time_limit_s=limit,
-        progress=progress,
+    options = PlannerOptions(
+        time_limit_s=time_limit_s or scenario.time_limit_s or DEFAULT_TIME_LIMIT_S,
         max_expansions=max_expansions,
+        seed=scenario.seed if seed is None else seed,
+        progress=progress,
     )
+    spec = get_robot(scenario.robot)
+    world = PlanningWorld(spec, scenario, seed=options.seed)
+    t0 = time.perf_counter()
+    outcome = PLANNERS[planner](world, controls, options)
     wall = time.perf_counter() - t0
     plan, waypoints, executed = (), (), None
     if outcome.goal_node is not None:
