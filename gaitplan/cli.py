@@ -124,10 +124,6 @@ def evaluate(robot_name: str, params_text: str | None, seed: int, as_json: bool)
     )
 
 
-if __name__ == "__main__":
-    main()
-
-
 # ---------------------------------------------------------------- planning
 
 
@@ -166,9 +162,48 @@ if __name__ == "__main__":
     type=click.Path(dir_okay=False),
     help="Write the result JSON here.",
 )
+@click.option(
+    "--control-set",
+    "control_set",
+    default=None,
+    type=click.Choice(["random-cpg", "random-torque"]),
+    help="Plan with a random control set instead of a library (needs astar-plain).",
+)
+@click.option(
+    "--control-count",
+    default=15,
+    show_default=True,
+    type=click.IntRange(min=1),
+    help="Controls in a random set.",
+)
+@click.option(
+    "--control-seed",
+    default=0,
+    show_default=True,
+    type=click.IntRange(min=0),
+    help="Seed of a random set.",
+)
+@click.option(
+    "--heuristic-weight",
+    default=1.5,
+    show_default=True,
+    type=click.FloatRange(min=1.0),
+    help="A* f = g + w·h (1 = textbook A*).",
+)
 @_friendly_errors
 def solve(
-    scenario_path, planner, library_path, time_limit_s, seed, rrd_path, spawn, out_path
+    scenario_path,
+    planner,
+    library_path,
+    time_limit_s,
+    seed,
+    rrd_path,
+    spawn,
+    out_path,
+    control_set,
+    control_count,
+    control_seed,
+    heuristic_weight,
 ) -> None:
     """Plan a gait sequence to the scenario's goal, execute it in MuJoCo, record it to Rerun.
 
@@ -185,7 +220,15 @@ def solve(
 
     scenario = load_scenario(scenario_path)
     planner = planner or scenario.planner_name or "astar"
-    controls = library_controls(scenario, library_path)
+    if control_set is not None:
+        from gaitplan.plan.controls import random_control_set
+        from gaitplan.robots import get_robot
+
+        controls = random_control_set(
+            get_robot(scenario.robot), control_set, control_count, control_seed
+        )
+    else:
+        controls = library_controls(scenario, library_path)
     console = Console(stderr=True)
     with console.status("planning") as status:
 
@@ -194,7 +237,15 @@ def solve(
                 f"{planner}: {expanded} nodes expanded, best distance to goal {best_m:.2f} m"
             )
 
-        solution = solve_scenario(scenario, controls, planner, time_limit_s, seed, progress)
+        solution = solve_scenario(
+            scenario,
+            controls,
+            planner,
+            time_limit_s,
+            seed,
+            progress,
+            heuristic_weight=heuristic_weight,
+        )
     result = solution.result
     rrd = Path(rrd_path) if rrd_path else Path("runs") / scenario.name / f"{planner}.rrd"
     write_recording(solution, rrd, spawn=spawn)
@@ -222,3 +273,95 @@ def view(rrd_path) -> None:
     from gaitplan.viz import view as open_viewer
 
     open_viewer(rrd_path)
+
+
+# ---------------------------------------------------------------- planning benchmark
+
+
+@main.command()
+@click.argument("scenarios", nargs=-1, required=True, type=click.Path(dir_okay=False))
+@click.option(
+    "--control-sets",
+    required=True,
+    help="Comma list: random-torque, random-cpg and/or library files.",
+)
+@click.option("--planners", default="astar", show_default=True, help="Comma list of planners.")
+@click.option(
+    "--runs",
+    default=3,
+    show_default=True,
+    type=click.IntRange(min=1),
+    help="Runs per random control set.",
+)
+@click.option(
+    "--time-limit",
+    "time_limit_s",
+    default=300.0,
+    show_default=True,
+    type=click.FloatRange(min=0, min_open=True),
+)
+@click.option(
+    "--workers", default=None, type=click.IntRange(min=1), help="Parallel runs (default: cores)."
+)
+@click.option(
+    "--out", "out_dir", required=True, type=click.Path(file_okay=False), help="Output folder."
+)
+@_friendly_errors
+def benchmark(scenarios, control_sets, planners, runs, time_limit_s, workers, out_dir) -> None:
+    """Run every scenario × control set × planner (× runs) and write Table 5.1 + an OMPL database."""
+    import os
+    from pathlib import Path
+
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TimeElapsedColumn
+
+    from gaitplan.bench import (
+        make_jobs,
+        markdown_table,
+        ompl_database,
+        ompl_logs,
+        run_jobs,
+        write_csv,
+    )
+    from gaitplan.plan import PLANNERS, load_scenario
+    from gaitplan.plan.controls import RANDOM_CONTROL_SETS
+
+    for s in scenarios:
+        load_scenario(s)
+    sets = [c.strip() for c in control_sets.split(",") if c.strip()]
+    for c in sets:
+        if c not in RANDOM_CONTROL_SETS and not Path(c).is_file():
+            raise InputError(
+                f"--control-sets: {c!r} is neither {' nor '.join(RANDOM_CONTROL_SETS)} nor a library file"
+            )
+    names = [p.strip() for p in planners.split(",") if p.strip()]
+    for p in names:
+        if p not in PLANNERS:
+            raise InputError(
+                f"--planners: unknown planner {p!r}; expected one of {', '.join(PLANNERS)}"
+            )
+    out = Path(out_dir)
+    jobs = make_jobs(scenarios, sets, names, runs, time_limit_s)
+    with Progress(
+        "[progress.description]{task.description}",
+        BarColumn(),
+        MofNCompleteColumn(),
+        TimeElapsedColumn(),
+    ) as bar:
+        task = bar.add_task("benchmark runs", total=len(jobs))
+        records = run_jobs(
+            jobs, out / "runs", workers or os.cpu_count() or 1, on_done=lambda r: bar.advance(task)
+        )
+    write_csv(records, out / "results.csv")
+    table = markdown_table(records)
+    (out / "table.md").write_text(table + "\n")
+    (out / "ompl-logs").mkdir(parents=True, exist_ok=True)
+    ompl_database(ompl_logs(records, out / "ompl-logs", time_limit_s), out / "benchmark.db")
+    failed = sum(not r.ok for r in records)
+    click.echo(table)
+    click.echo(
+        f"{len(records)} runs ({failed} crashed or killed) -> {out}/results.csv, table.md, benchmark.db"
+    )
+
+
+if __name__ == "__main__":
+    main()

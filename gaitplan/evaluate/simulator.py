@@ -115,8 +115,20 @@ class RobotSimulator:
         physics_state = np.broadcast_to(physics_state, (batch, self.state_size))
         cpg_state = np.broadcast_to(cpg_state, (batch, cpg_state.shape[1]))
         setpoints, cpg_final = self.cpg.run(cpg_state, params, n_steps, self.dt_s)
+        trace, final = self.rollout_actuators(physics_state, setpoints, sample_stride)
+        return RolloutResult(trace, final, cpg_final, setpoints)
+
+    def rollout_actuators(
+        self, physics_state: np.ndarray, actuator_values: np.ndarray, sample_stride: int = 4
+    ) -> tuple[Trace, np.ndarray]:
+        """Open-loop rollout of given values for the spec's actuators ``(B, n_steps, n_act)``.
+
+        Returns the trace and the final physics state ``(B, nstate)``.
+        """
+        batch, n_steps, _ = actuator_values.shape
+        physics_state = np.broadcast_to(np.atleast_2d(physics_state), (batch, self.state_size))
         control = np.zeros((batch, n_steps, self.model.nu))
-        control[:, :, self._actuator_ids] = setpoints
+        control[:, :, self._actuator_ids] = actuator_values
         t0 = time.perf_counter()
         state, sensordata = mujoco.rollout.rollout(
             self.model,
@@ -128,7 +140,7 @@ class RobotSimulator:
         )
         self.physics_wall_s += time.perf_counter() - t0
         trace = self._trace(physics_state, state, sensordata, sample_stride)
-        return RolloutResult(trace, state[:, -1, :].copy(), cpg_final, setpoints)
+        return trace, state[:, -1, :].copy()
 
     def _trace(self, state0, state, sensordata, stride) -> Trace:
         batch, n_steps, _ = state.shape

@@ -58,6 +58,7 @@ def run_astar(
     max_expansions: int | None = None,
     grid: GridSpec = GridSpec(),
     progress: Progress | None = None,
+    heuristic_weight: float = 1.0,
 ) -> SearchOutcome:
     if informed and not controls.has_expectations:
         raise PlannerError(
@@ -68,7 +69,7 @@ def run_astar(
     speed = controls.top_speed_m_s
 
     def h(pose: SE2) -> float:
-        return goal.distance_m(pose.x, pose.y) / speed
+        return heuristic_weight * goal.distance_m(pose.x, pose.y) / speed
 
     t0 = time.perf_counter()
     tree = SearchTree()

@@ -7,9 +7,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from gaitplan.errors import InputError
 from gaitplan.evaluate.outcome import Transition
 from gaitplan.geometry import SE2
 from gaitplan.library import GaitLibrary
+from gaitplan.robots.spec import RobotSpec
 
 
 @dataclass(frozen=True)
@@ -25,11 +27,18 @@ class Control:
         return None if t is None else SE2(t.dx_m, t.dy_m, t.dtheta_rad)
 
 
+DRIVES = ("cpg", "torque")
+
+
 @dataclass(frozen=True)
 class ControlSet:
+    """Controls of one kind: `drive` "cpg" (params are CPG parameters) or "torque" (params are
+    constant joint torques in N·m, applied with the position servos turned into motors)."""
+
     name: str
     controls: tuple[Control, ...]
     duration_s: float
+    drive: str = "cpg"
 
     @property
     def has_expectations(self) -> bool:
@@ -55,3 +64,30 @@ def controls_from_library(library: GaitLibrary, name: str = "library") -> Contro
         for i, g in enumerate(library.gaits)
     )
     return ControlSet(name, controls, library.primitive_duration_s)
+
+
+RANDOM_CONTROL_SETS = ("random-cpg", "random-torque")
+MAX_RANDOM_TORQUE_NM = 0.5
+
+
+def random_control_set(spec: RobotSpec, kind: str, count: int, seed: int) -> ControlSet:
+    """`count` random controls without expectations (the thesis' random baselines, Table 5.1).
+
+    random-cpg: uniform CPG parameter vectors in the spec's bounds. random-torque: uniform
+    constant torque vectors in ±0.5 N·m for the spec's actuators.
+    """
+    rng = np.random.default_rng(seed)
+    if kind == "random-cpg":
+        vectors = rng.uniform(spec.lower_bounds, spec.upper_bounds, (count, spec.n_params))
+        drive = "cpg"
+    elif kind == "random-torque":
+        vectors = rng.uniform(
+            -MAX_RANDOM_TORQUE_NM, MAX_RANDOM_TORQUE_NM, (count, len(spec.actuators))
+        )
+        drive = "torque"
+    else:
+        raise InputError(
+            f"unknown control set {kind!r}; expected one of {', '.join(RANDOM_CONTROL_SETS)} or a library"
+        )
+    controls = tuple(Control(i, f"{kind}{i}", v, None) for i, v in enumerate(vectors))
+    return ControlSet(f"{kind}-s{seed}", controls, spec.primitive_duration_s, drive)

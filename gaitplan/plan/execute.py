@@ -76,10 +76,12 @@ def execute_plan(
     step = 0
     for control_index, duration_s in plan:
         n = sim.steps(duration_s)
-        setpoints, cpg_state = sim.cpg.run(
-            cpg_state, controls.controls[control_index].params, n, sim.dt_s
-        )
-        cpg_state = cpg_state[0]
+        params = controls.controls[control_index].params
+        if world.drive == "torque":
+            setpoints = np.broadcast_to(params, (1, n, len(params)))
+        else:
+            setpoints, cpg_state = sim.cpg.run(cpg_state, params, n, sim.dt_s)
+            cpg_state = cpg_state[0]
         for k in range(n):
             data.ctrl[actuators] = setpoints[0, k]
             mujoco.mj_step(model, data)

@@ -19,6 +19,11 @@ from gaitplan.plan.world import PlanningWorld
 from gaitplan.robots import get_robot
 
 DEFAULT_TIME_LIMIT_S = 300.0
+# Weighted A*: f = g + 1.5 h. Expected transitions are steady-state averages and so optimistic
+# right after a gait switch; with weight 1 the informed search validates nearly every sibling
+# before expanding (free goal3: 199 expansions/571 propagations at 1.0, 14/32 at 1.5, same plan
+# length; tools/results/astar-weight/). 1.0 restores plain f = g + h.
+DEFAULT_HEURISTIC_WEIGHT = 1.5
 
 
 @dataclass
@@ -55,6 +60,7 @@ class PlannerOptions:
     max_expansions: int | None = None
     seed: int = 0
     progress: Progress | None = None
+    heuristic_weight: float = DEFAULT_HEURISTIC_WEIGHT
 
 
 PlannerFn = Callable[[PlanningWorld, ControlSet, PlannerOptions], SearchOutcome]
@@ -69,6 +75,7 @@ def _astar(informed: bool) -> PlannerFn:
             time_limit_s=options.time_limit_s,
             max_expansions=options.max_expansions,
             progress=options.progress,
+            heuristic_weight=options.heuristic_weight,
         )
 
     return plan
@@ -85,6 +92,7 @@ def solve(
     seed: int | None = None,
     progress: Progress | None = None,
     max_expansions: int | None = None,
+    heuristic_weight: float = DEFAULT_HEURISTIC_WEIGHT,
 ) -> Solution:
     """Plan with `planner`, then execute the plan open-loop in MuJoCo (the ground truth)."""
     if planner not in PLANNERS:
@@ -96,9 +104,10 @@ def solve(
         max_expansions=max_expansions,
         seed=scenario.seed if seed is None else seed,
         progress=progress,
+        heuristic_weight=heuristic_weight,
     )
     spec = get_robot(scenario.robot)
-    world = PlanningWorld(spec, scenario, seed=options.seed)
+    world = PlanningWorld(spec, scenario, seed=options.seed, drive=controls.drive)
     t0 = time.perf_counter()
     outcome = PLANNERS[planner](world, controls, options)
     wall = time.perf_counter() - t0

@@ -62,10 +62,15 @@ class Edge:
 class PlanningWorld:
     """MuJoCo model of robot + obstacles with the start state placed at the scenario's start."""
 
-    def __init__(self, spec: RobotSpec, scenario: Scenario, seed: int | None = None) -> None:
+    def __init__(
+        self, spec: RobotSpec, scenario: Scenario, seed: int | None = None, drive: str = "cpg"
+    ) -> None:
         self.spec = spec
         self.scenario = scenario
+        self.drive = drive
         self.model = mujoco.MjModel.from_xml_string(world_mjcf(spec, scenario))
+        if drive == "torque":
+            servos_to_motors(self.model, spec)
         self.simulator = RobotSimulator(spec, model=self.model)
         rng = np.random.default_rng(scenario.seed if seed is None else seed)
         self.start_state = SimState(
@@ -78,10 +83,16 @@ class PlanningWorld:
 
     def simulate(self, parent: SimState, params, duration_s: float) -> Edge:
         n_steps = self.simulator.steps(duration_s)
-        result = self.simulator.rollout(parent.physics, parent.cpg, params, n_steps)
+        if self.drive == "torque":
+            torques = np.broadcast_to(np.asarray(params, dtype=float), (1, n_steps, len(params)))
+            trace, physics = self.simulator.rollout_actuators(parent.physics, torques)
+            end_state = SimState(physics[0], parent.cpg)
+        else:
+            result = self.simulator.rollout(parent.physics, parent.cpg, params, n_steps)
+            trace = result.trace
+            end_state = SimState(result.physics_state[0], result.cpg_state[0])
         self.physics_propagations += 1
         self.sim_time_s += n_steps * self.simulator.dt_s
-        trace = result.trace
         xy = trace.reference_xy_m[0]
         end_pose = SE2(xy[-1, 0], xy[-1, 1], trace.heading_rad[0, -1])
         reason = None
@@ -101,11 +112,22 @@ class PlanningWorld:
             valid=reason is None,
             reason=reason,
             end_pose=end_pose,
-            end_state=SimState(result.physics_state[0], result.cpg_state[0]),
+            end_state=end_state,
             path_xy_m=xy,
             reached_goal=reached,
             duration_s=n_steps * self.simulator.dt_s,
         )
+
+
+def servos_to_motors(model: mujoco.MjModel, spec: RobotSpec) -> None:
+    """Turn the spec's position servos into torque motors (ctrl in N·m, within forcerange)."""
+    for name in spec.actuators:
+        a = model.actuator(name).id
+        model.actuator_gainprm[a, :] = 0.0
+        model.actuator_gainprm[a, 0] = 1.0
+        model.actuator_biasprm[a, :] = 0.0
+        model.actuator_ctrlrange[a] = model.actuator_forcerange[a]
+        model.actuator_ctrllimited[a] = 1
 
 
 def pose_of(sim: RobotSimulator, physics_state: np.ndarray) -> SE2:

@@ -1,0 +1,164 @@
+"""Benchmark outputs: a tidy CSV, a markdown table laid out like the thesis' Table 5.1, and
+OMPL benchmark logs turned into the SQLite database Planner Arena opens."""
+
+from __future__ import annotations
+
+import csv
+import math
+import platform
+import subprocess
+import sys
+import time
+from collections import defaultdict
+from pathlib import Path
+
+from gaitplan import __version__
+from gaitplan.bench.jobs import RunRecord
+
+CSV_COLUMNS = (
+    "scenario", "control_set", "planner", "run", "ok", "failure", "status", "reached_goal", "collided",
+    "nodes_expanded", "physics_propagations", "wall_time_s", "path_duration_s", "path_length_m", "final_distance_m",
+)  # fmt: skip
+
+
+def _path_length_m(result: dict | None) -> float:
+    if not result or not result["waypoints"]:
+        return math.nan
+    w = result["waypoints"]
+    return sum(math.hypot(b[0] - a[0], b[1] - a[1]) for a, b in zip(w, w[1:]))
+
+
+def row(record: RunRecord) -> dict:
+    r = record.result or {}
+    executed = r.get("executed", {})
+    return {
+        "scenario": record.job.scenario_name,
+        "control_set": record.job.control_name,
+        "planner": record.job.planner,
+        "run": record.job.run,
+        "ok": record.ok,
+        "failure": record.failure or "",
+        "status": r.get("status", "crashed"),
+        "reached_goal": record.reached_goal,
+        "collided": bool(executed.get("collided", False)),
+        "nodes_expanded": r.get("nodes_expanded", ""),
+        "physics_propagations": r.get("physics_propagations", ""),
+        "wall_time_s": r.get("wall_time_s", record.wall_time_s),
+        "path_duration_s": sum(p["duration_s"] for p in r.get("plan", [])) if r.get("plan") else "",
+        "path_length_m": _path_length_m(r) if r.get("plan") else "",
+        "final_distance_m": executed.get("final_distance_m", ""),
+    }
+
+
+def write_csv(records: list[RunRecord], path: Path) -> None:
+    with path.open("w", newline="") as f:
+        writer = csv.DictWriter(f, fieldnames=CSV_COLUMNS)
+        writer.writeheader()
+        for r in records:
+            writer.writerow(row(r))
+
+
+def markdown_table(records: list[RunRecord]) -> str:
+    """Rows control set × planner, columns scenarios; cell = success %, mean nodes, mean wall s."""
+    scenarios = sorted({r.job.scenario_name for r in records}, key=_scenario_order)
+    groups: dict[tuple[str, str], dict[str, list[RunRecord]]] = defaultdict(
+        lambda: defaultdict(list)
+    )
+    for r in records:
+        groups[(r.job.control_name, r.job.planner)][r.job.scenario_name].append(r)
+    lines = [
+        "| control set | planner | " + " | ".join(scenarios) + " |",
+        "|---|---|" + "---|" * len(scenarios),
+    ]
+    for (control, planner), by_scenario in sorted(groups.items()):
+        cells = []
+        for s in scenarios:
+            runs = by_scenario.get(s, [])
+            if not runs:
+                cells.append("–")
+                continue
+            success = 100.0 * sum(r.reached_goal for r in runs) / len(runs)
+            nodes = [r.result["nodes_expanded"] for r in runs if r.result]
+            walls = [r.result["wall_time_s"] if r.result else r.wall_time_s for r in runs]
+            mean_nodes = f"{sum(nodes) / len(nodes):.0f}" if nodes else "–"
+            cells.append(f"{success:.0f}% · {mean_nodes} · {sum(walls) / len(walls):.0f}s")
+        lines.append(f"| {control} | {planner} | " + " | ".join(cells) + " |")
+    lines.append("")
+    lines.append("Cell: executed success rate · mean nodes expanded · mean wall time per run.")
+    return "\n".join(lines)
+
+
+def _scenario_order(name: str) -> tuple[int, str]:
+    return (1 if name.startswith("free-") else 0, name)
+
+
+def ompl_logs(records: list[RunRecord], out_dir: Path, time_limit_s: float) -> list[Path]:
+    """One OMPL benchmark log per scenario (experiment); planner = '<planner> [<control set>]'."""
+    by_scenario: dict[str, dict[str, list[RunRecord]]] = defaultdict(lambda: defaultdict(list))
+    for r in records:
+        by_scenario[r.job.scenario_name][f"{r.job.planner}[{r.job.control_name}]"].append(r)
+    paths = []
+    properties = [
+        ("time", "REAL"), ("solved", "BOOLEAN"), ("correct solution", "BOOLEAN"),
+        ("approximate solution", "BOOLEAN"), ("graph states", "INTEGER"),
+        ("physics propagations", "INTEGER"), ("path duration", "REAL"), ("solution length", "REAL"),
+        ("final distance", "REAL"), ("crashed", "BOOLEAN"), ("memory", "REAL"),
+    ]  # fmt: skip
+    for scenario, planners in sorted(by_scenario.items()):
+        runs_total = sum(r.wall_time_s for rs in planners.values() for r in rs)
+        lines = [
+            f"gaitplan version {__version__}",
+            f"Experiment {scenario}",
+            "0 experiment properties",
+            f"Running on {platform.node() or 'localhost'}",
+            f"Starting at {time.strftime('%Y-%m-%d %H:%M:%S')}",
+            "<<<|",
+            f"gaitplan benchmark, scenario {scenario}",
+            "|>>>",
+            "<<<|",
+            f"{platform.processor() or platform.machine()}",
+            "|>>>",
+            "0 is the random seed",
+            f"{time_limit_s:g} seconds per run",
+            "0 MB per run",
+            f"{max(len(rs) for rs in planners.values())} runs per planner",
+            f"{runs_total:.3f} seconds spent to collect the data",
+            "0 enum types",
+            f"{len(planners)} planners",
+        ]
+        for planner, runs in sorted(planners.items()):
+            lines += [planner, "0 common properties", f"{len(properties)} properties for each run"]
+            lines += [f"{name} {kind}" for name, kind in properties]
+            lines.append(f"{len(runs)} runs")
+            for r in runs:
+                d = row(r)
+                solved = r.solved
+                values = [
+                    d["wall_time_s"], int(solved), int(r.reached_goal), 0, d["nodes_expanded"] or 0,
+                    d["physics_propagations"] or 0, d["path_duration_s"] if solved else "nan",
+                    d["path_length_m"] if solved else "nan", d["final_distance_m"] if d["final_distance_m"] != "" else "nan",
+                    int(not r.ok), 0,
+                ]  # fmt: skip
+                lines.append("".join(f"{v}; " for v in values))
+            lines.append(".")
+        path = out_dir / f"ompl-log-{scenario}.log"
+        path.write_text("\n".join(lines) + "\n")
+        paths.append(path)
+    return paths
+
+
+def ompl_database(logs: list[Path], database: Path) -> None:
+    """Convert logs with OMPL's own `ompl_benchmark_statistics` (what Planner Arena reads)."""
+    database.unlink(missing_ok=True)
+    subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "ompl.ompl_benchmark_statistics",
+            *map(str, logs),
+            "-d",
+            str(database),
+        ],
+        check=True,
+        capture_output=True,
+    )

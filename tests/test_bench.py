@@ -1,0 +1,67 @@
+"""The planning benchmark: isolated runs, Table 5.1 layout, an OMPL/Planner Arena database."""
+
+from __future__ import annotations
+
+import csv
+import sqlite3
+import sys
+
+from click.testing import CliRunner
+
+from gaitplan.bench import make_jobs, run_jobs
+from gaitplan.cli import main
+
+SCENARIOS = ["scenarios/free/goal3.yaml", "scenarios/free/goal1.yaml"]
+
+
+def test_small_benchmark_writes_table_csv_and_ompl_database(tmp_path):
+    out = tmp_path / "bench"
+    result = CliRunner().invoke(
+        main,
+        [
+            "benchmark", *SCENARIOS,
+            "--control-sets", "random-torque,libraries/snake7_boknn.json",
+            "--planners", "astar-plain", "--runs", "1", "--time-limit", "20", "--workers", "2",
+            "--out", str(out),
+        ],
+    )  # fmt: skip
+    assert result.exit_code == 0, result.output
+    rows = list(csv.DictReader((out / "results.csv").open()))
+    assert len(rows) == 4
+    by = {(r["scenario"], r["control_set"]): r for r in rows}
+    for scenario in ("free-goal3", "free-goal1"):
+        assert by[(scenario, "snake7_boknn")]["reached_goal"] == "True"
+        assert by[(scenario, "random-torque")]["reached_goal"] == "False"  # as in the thesis
+    table = (out / "table.md").read_text()
+    assert "| control set | planner | free-goal1 | free-goal3 |" in table
+    assert "| snake7_boknn | astar-plain | 100%" in table
+    db = sqlite3.connect(out / "benchmark.db")
+    assert db.execute("select count(*) from runs").fetchone()[0] == 4
+    assert db.execute("select count(*) from experiments").fetchone()[0] == 2
+    planners = {name for (name,) in db.execute("select name from plannerConfigs")}
+    assert planners == {"astar-plain[random-torque]", "astar-plain[snake7_boknn]"}
+    columns = {c[1] for c in db.execute("pragma table_info(runs)")}
+    assert {"time", "solved", "graph_states", "path_duration"} <= columns
+
+
+def test_a_crashing_run_is_recorded_and_the_others_complete(tmp_path):
+    jobs = make_jobs(SCENARIOS[:1], ["random-torque"], ["astar-plain"], 3, 5.0)
+    crash = jobs[1]
+
+    def command_for(job):
+        if job == crash:  # a real process killed by SIGKILL mid-run
+            return [sys.executable, "-c", "import os, signal; os.kill(os.getpid(), signal.SIGKILL)"]
+        return None
+
+    records = run_jobs(jobs, tmp_path, workers=2, command_for=command_for)
+    assert [r.job for r in records] == jobs
+    assert not records[1].ok and "exit code -9" in records[1].failure
+    assert records[0].ok and records[2].ok
+    assert records[0].result["status"] in ("failed", "timeout")
+
+
+def test_a_hanging_run_is_killed_and_recorded(tmp_path):
+    jobs = make_jobs(SCENARIOS[:1], ["random-cpg"], ["astar-plain"], 1, 0.5)
+    hang = [sys.executable, "-c", "import time; time.sleep(60)"]
+    (record,) = run_jobs(jobs, tmp_path, workers=1, grace_s=1.0, command_for=lambda job: hang)
+    assert not record.ok and record.failure.startswith("killed after 1.5 s")
