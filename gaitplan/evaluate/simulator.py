@@ -132,8 +132,20 @@ class RobotSimulator:
         physics_state = np.broadcast_to(physics_state, (batch, self.state_size))
         cpg_state = np.broadcast_to(cpg_state, (batch, cpg_state.shape[1]))
         setpoints, cpg_final = self.cpg.run(cpg_state, params, n_steps, self.dt_s)
+        trace, final = self.rollout_actuators(physics_state, setpoints, sample_stride)
+        return RolloutResult(trace, final, cpg_final, setpoints)
+
+    def rollout_actuators(
+        self, physics_state: np.ndarray, actuator_values: np.ndarray, sample_stride: int = 4
+    ) -> tuple[Trace, np.ndarray]:
+        """Open-loop rollout of given values for the spec's actuators ``(B, n_steps, n_act)``.
+
+        Returns the trace and the final physics state ``(B, nstate)``.
+        """
+        batch, n_steps, _ = actuator_values.shape
+        physics_state = np.broadcast_to(np.atleast_2d(physics_state), (batch, self.state_size))
         control = np.zeros((batch, n_steps, self.model.nu))
-        control[:, :, self._actuator_ids] = setpoints
+        control[:, :, self._actuator_ids] = actuator_values
         t0 = time.perf_counter()
         state, sensordata = mujoco.rollout.rollout(
             self.model,
@@ -145,7 +157,7 @@ class RobotSimulator:
         )
         self.physics_wall_s += time.perf_counter() - t0
         trace = self._trace(physics_state, state, sensordata, sample_stride)
-        return RolloutResult(trace, state[:, -1, :].copy(), cpg_final, setpoints)
+        return trace, state[:, -1, :].copy()
 
     def _trace(self, state0, state, sensordata, stride) -> Trace:
         batch, n_steps, _ = state.shape
@@ -158,11 +170,12 @@ class RobotSimulator:
                 axis=(1, 2)
             )
         )
-        # sample 0 is the initial state; rollout outputs start after the first step
-        sensors0 = self._initial_sensors(state0)
-        sampled = np.concatenate(
-            [sensors0[:, None, :], sensordata[:, stride - 1 :: stride, :]], axis=1
-        )
+        # MuJoCo computes sensors at the start of each step, so sensordata[:, j] describes the
+        # state after j steps (j = 0 is the initial state); the final state needs its own pass.
+        if n_steps % stride:
+            raise ValueError(f"rollout of {n_steps} steps is not a multiple of the stride {stride}")
+        final_sensors = self._initial_sensors(state[:, -1, :])
+        sampled = np.concatenate([sensordata[:, ::stride, :], final_sensors[:, None, :]], axis=1)
         touched = None
         if self._touch_adr is not None:
             touched = (np.nan_to_num(sensordata[:, :, self._touch_adr][:, :, 0]) > 0).any(axis=1)
