@@ -124,5 +124,136 @@ def evaluate(robot_name: str, params_text: str | None, seed: int, as_json: bool)
     )
 
 
+# ---------------------------------------------------------------- library building (issue 4)
+
+
+@main.command("build-library")
+@click.option("--robot", "robot_name", default=None, help="Registered robot [default: snake7].")
+@click.option(
+    "--method",
+    type=click.Choice(["mc", "knn", "bo", "boknn"]),
+    default=None,
+    help="Builder method [required unless --resume].",
+)
+@click.option(
+    "--budget", type=int, default=None, help="Evaluations in total [required unless --resume]."
+)
+@click.option("--workers", type=int, default=None, help="Concurrent evaluations [default: cores].")
+@click.option("--seed", type=int, default=None, help="Run seed [default: 0].")
+@click.option(
+    "--out", "out_path", default=None, help="Library JSON [default: RUN_DIR/library.json]."
+)
+@click.option(
+    "--run-dir", default=None, help="Run directory [default: runs/ROBOT_METHOD_sSEED_TIME]."
+)
+@click.option("--resume", "resume_dir", default=None, help="Continue the run in this directory.")
+@click.option("--executor", type=click.Choice(["local", "ray"]), default="local", show_default=True)
+@click.option("--address", default=None, help="Ray cluster address (with --executor ray).")
+@click.option("--quiet", is_flag=True, help="No progress bar.")
+@_friendly_errors
+def build_library(
+    robot_name,
+    method,
+    budget,
+    workers,
+    seed,
+    out_path,
+    run_dir,
+    resume_dir,
+    executor,
+    address,
+    quiet,
+) -> None:
+    """Build a gait library: one fastest stable gait per yaw-rate bin."""
+    import time
+
+    from gaitplan.build import (
+        BuildSettings,
+        EvaluatorFactory,
+        RunStore,
+        make_executor,
+        resume_settings,
+        run_build,
+        start_run,
+    )
+    from gaitplan.build.progress import RichProgress
+
+    if resume_dir is not None:
+        if run_dir is not None or out_path is not None:
+            raise InputError("--resume continues a run in place; drop --run-dir/--out")
+        store = RunStore.open(resume_dir)
+        settings = resume_settings(store)
+        for flag, given, stored in (
+            ("--robot", robot_name, settings.robot),
+            ("--method", method, settings.method),
+            ("--seed", seed, settings.seed),
+        ):
+            if given is not None and given != stored:
+                raise InputError(f"{flag} {given} differs from the resumed run's {stored}")
+    else:
+        if method is None or budget is None:
+            raise InputError("--method and --budget are required (or --resume RUN_DIR)")
+        robot_name, seed = robot_name or "snake7", 0 if seed is None else seed
+        run_dir = run_dir or f"runs/{robot_name}_{method}_s{seed}_{time.strftime('%Y%m%d-%H%M%S')}"
+        out_path = out_path or f"{run_dir}/library.json"
+        store = start_run(BuildSettings(robot_name, method, budget, seed, out_path), run_dir)
+        settings = resume_settings(store)
+    pool = make_executor(executor, EvaluatorFactory(settings.robot), workers, address)
+    try:
+        report = run_build(
+            store,
+            pool,
+            progress_factory=None if quiet else (lambda total, done: RichProgress(total, done)),
+            budget=budget if resume_dir is not None else None,
+        )
+    finally:
+        pool.close()
+        store.close()
+    lib = report.library
+    click.echo(
+        f"wrote {report.out}: {len(lib.gaits)}/{lib.n_bins} bins, "
+        f"{lib.provenance.evaluations_used} evaluations ({report.n_replayed} replayed), "
+        f"{report.wall_time_s:.1f} s on {report.n_workers} workers; run dir {report.run_dir}"
+    )
+    _echo_library_table(lib)
+
+
+@main.command()
+@click.argument("library_path", metavar="LIBRARY")
+@_friendly_errors
+def show(library_path: str) -> None:
+    """Print a gait library as a table, one row per bin."""
+    from gaitplan.library import load_library
+
+    lib = load_library(library_path)
+    p = lib.provenance
+    click.echo(
+        f"{library_path}: robot {lib.robot} (model {lib.model_hash}), {len(lib.gaits)}/{lib.n_bins} "
+        f"bins; method {p.method}, seed {p.seed}, {p.evaluations_used}/{p.budget} evaluations, "
+        f"{p.wall_time_s:.0f} s, gaitplan {p.gaitplan_version}"
+    )
+    _echo_library_table(lib)
+
+
+def _echo_library_table(lib) -> None:
+    gaits = {g.bin: g for g in lib.gaits}
+    click.echo(
+        f"{'bin':>3} {'yaw range deg/s':>16} {'v m/s':>6} {'yaw deg/s':>9} {'dx m':>6} "
+        f"{'dy m':>6} {'dth rad':>7} {'evals':>5}  params ({', '.join(lib.param_names)})"
+    )
+    for k in range(lib.n_bins):
+        lo, hi = lib.bin_edges_deg_s[k], lib.bin_edges_deg_s[k + 1]
+        g = gaits.get(k)
+        if g is None:
+            click.echo(f"{k:>3} {f'[{lo:g}, {hi:g})':>16} {'-':>6}")
+            continue
+        t = g.transition
+        click.echo(
+            f"{k:>3} {f'[{lo:g}, {hi:g})':>16} {g.forward_velocity_m_s:6.3f} "
+            f"{g.yaw_rate_deg_s:9.2f} {t.dx_m:6.3f} {t.dy_m:6.3f} {t.dtheta_rad:7.3f} "
+            f"{g.n_evaluations:5d}  {' '.join(f'{v:.3g}' for v in g.params)}"
+        )
+
+
 if __name__ == "__main__":
     main()

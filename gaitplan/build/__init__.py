@@ -1,0 +1,77 @@
+"""Library building (thesis ch. 4): four methods on one ask/tell interface, an asynchronous loop
+over W workers, N + 1 publish channels, and an SQLite run store that survives kill -9."""
+
+from __future__ import annotations
+
+from gaitplan.build.acquisition import upper_confidence_bound
+from gaitplan.build.best import BestPerBin
+from gaitplan.build.candidates import mixture_proposal, rejection_sample, uniform_candidates
+from gaitplan.build.channels import Channels
+from gaitplan.build.executors import (
+    EvaluatorFactory,
+    Finished,
+    Job,
+    LocalExecutor,
+    RayExecutor,
+    make_executor,
+)
+from gaitplan.build.loop import (
+    BuildReport,
+    BuildSettings,
+    ask_rng,
+    evaluation_seed,
+    resume_settings,
+    run_build,
+    start_run,
+)
+from gaitplan.build.methods import (
+    METHODS,
+    BayesOpt,
+    BOkNN,
+    BONode,
+    KNNBiased,
+    MethodOptions,
+    MonteCarlo,
+    Stepper,
+    make_method,
+)
+from gaitplan.build.space import UnitBox
+from gaitplan.build.store import EvaluationRecord, RunStore
+from gaitplan.build.surrogates import BinClassifier, GPSurrogate, rbf_kernel
+
+__all__ = [
+    "METHODS",
+    "BONode",
+    "BOkNN",
+    "BayesOpt",
+    "BestPerBin",
+    "BinClassifier",
+    "BuildReport",
+    "BuildSettings",
+    "Channels",
+    "EvaluationRecord",
+    "EvaluatorFactory",
+    "Finished",
+    "GPSurrogate",
+    "Job",
+    "KNNBiased",
+    "LocalExecutor",
+    "MethodOptions",
+    "MonteCarlo",
+    "RayExecutor",
+    "RunStore",
+    "Stepper",
+    "UnitBox",
+    "ask_rng",
+    "evaluation_seed",
+    "make_executor",
+    "make_method",
+    "mixture_proposal",
+    "rbf_kernel",
+    "rejection_sample",
+    "resume_settings",
+    "run_build",
+    "start_run",
+    "uniform_candidates",
+    "upper_confidence_bound",
+]

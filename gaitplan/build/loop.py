@@ -1,0 +1,258 @@
+"""The asynchronous build loop: W workers, one budget, ask the next node whenever one frees.
+
+The loop owns scheduling, the budget, the run store, the progress display and the best-per-bin
+series; the methods only ask and tell. Node k of evaluation i is ``i mod n_nodes`` and all of
+evaluation i's randomness comes from (seed, i), so with one worker a run's asks are a function
+of (seed, budget) alone — and a resumed run replays the stored evaluations into a fresh stepper
+before asking again, which reproduces exactly the state the killed run had.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import os
+import time
+from collections import deque
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+
+import numpy as np
+from threadpoolctl import threadpool_limits
+
+import gaitplan
+from gaitplan.build.best import BestPerBin
+from gaitplan.build.executors import Finished, Job
+from gaitplan.build.methods import METHODS, MethodOptions, make_method
+from gaitplan.build.progress import NullProgress
+from gaitplan.build.store import EvaluationRecord, RunStore
+from gaitplan.errors import InputError
+from gaitplan.library.format import GaitLibrary, Provenance
+from gaitplan.robots import get_robot
+
+SERIES_EVERY = 25  # the thesis records the best gait per objective every 25 evaluations
+SERIES_FILE = "best_per_bin.csv"
+
+
+@dataclass(frozen=True)
+class BuildSettings:
+    """What defines a run (stored in its database; a resumed run reuses them)."""
+
+    robot: str
+    method: str
+    budget: int
+    seed: int
+    out: str
+
+    def __post_init__(self) -> None:
+        get_robot(self.robot)
+        if self.method not in METHODS:
+            raise InputError(
+                f"unknown method {self.method!r}; expected one of {', '.join(METHODS)}"
+            )
+        if self.budget < 1:
+            raise InputError(f"--budget must be >= 1, got {self.budget}")
+        if self.seed < 0:
+            raise InputError(f"--seed must be >= 0, got {self.seed}")
+
+
+@dataclass
+class BuildReport:
+    """What one session of a build did (a resumed run reports only its own session's work)."""
+
+    library: GaitLibrary
+    out: Path
+    run_dir: Path
+    n_workers: int
+    n_replayed: int
+    n_evaluated: int
+    wall_time_s: float
+    optimizer_time_s: float  # ask + tell: model fitting, candidate generation, acquisition
+    scheduling_time_s: float  # store writes, executor hand-off, progress, series file
+    simulation_time_s: float  # summed over workers
+    in_flight_at_wait: list[int] = field(default_factory=list)  # pending jobs at each wait
+
+
+def evaluation_seed(run_seed: int, index: int) -> int:
+    """Seed of the evaluator's perturbed start for evaluation `index` of a run."""
+    return int(np.random.SeedSequence([run_seed, index]).generate_state(1)[0])
+
+
+def ask_rng(run_seed: int, index: int) -> np.random.Generator:
+    """The generator a node gets for evaluation `index` (independent of evaluation_seed)."""
+    return np.random.default_rng(np.random.SeedSequence([run_seed, index, 1]))
+
+
+def start_run(settings: BuildSettings, run_dir: str | Path) -> RunStore:
+    """A new run directory holding an empty store with `settings`."""
+    meta = asdict(settings)
+    meta.update(
+        model_hash=get_robot(settings.robot).model_hash(),
+        gaitplan_version=gaitplan.__version__,
+        created_at=time.time(),
+        elapsed_s=0.0,
+    )
+    return RunStore.create(run_dir, meta)
+
+
+def resume_settings(store: RunStore, budget: int | None = None) -> BuildSettings:
+    """The stored settings of a run; `budget` may raise (never lower) its budget."""
+    meta = store.meta()
+    settings = BuildSettings(
+        meta["robot"], meta["method"], meta["budget"], meta["seed"], meta["out"]
+    )
+    spec = get_robot(settings.robot)
+    if meta["model_hash"] != spec.model_hash():
+        raise InputError(
+            f"{store.run_dir}: run was made for another {spec.name} model "
+            f"({meta['model_hash']}, now {spec.model_hash()}); start a new run"
+        )
+    if budget is not None and budget != settings.budget:
+        if budget < store.count():
+            raise InputError(
+                f"--budget {budget} is below the {store.count()} evaluations already stored"
+            )
+        store.set_meta("budget", budget)
+        settings = BuildSettings(
+            settings.robot, settings.method, budget, settings.seed, settings.out
+        )
+    return settings
+
+
+def run_build(
+    store: RunStore,
+    executor,
+    progress_factory=None,
+    options: MethodOptions | None = None,
+    budget: int | None = None,
+) -> BuildReport:
+    """Run (or continue) the build in `store` on `executor` until its budget is spent.
+
+    `progress_factory(total, done)` makes the progress display (default: none).
+    """
+    settings = resume_settings(store, budget)
+    meta = store.meta()
+    spec = get_robot(settings.robot)
+    stepper = make_method(settings.method, spec, options)
+    best = BestPerBin(spec.n_bins)
+    series: list[list] = []
+    created_at = meta["created_at"]
+
+    def account(outcome, finished_at: float, done: int) -> None:
+        best.update(outcome)
+        if done % SERIES_EVERY == 0:
+            series.append([done, round(finished_at - created_at, 3), *best.velocities()])
+
+    records = store.records()
+    for n, record in enumerate(records, start=1):
+        stepper.tell(record.params, record.outcome)
+        account(record.outcome, record.finished_at, n)
+    done = len(records)
+    stored = {r.eval_index for r in records}
+    todo = deque(i for i in range(settings.budget) if i not in stored)
+
+    optimizer_s = simulation_s = 0.0
+    in_flight: list[int] = []
+    start = time.perf_counter()
+    progress = (progress_factory or (lambda total, done: NullProgress()))(settings.budget, done)
+
+    def submit(index: int) -> None:
+        nonlocal optimizer_s
+        t = time.perf_counter()
+        node = index % stepper.n_nodes
+        params = stepper.ask(node, ask_rng(settings.seed, index))
+        optimizer_s += time.perf_counter() - t
+        executor.submit(
+            Job(index, node, params, evaluation_seed(settings.seed, index), time.time())
+        )
+
+    def receive(f: Finished) -> None:
+        nonlocal optimizer_s, simulation_s, done
+        store.append(
+            EvaluationRecord(
+                f.job.index,
+                f.job.node,
+                f.worker,
+                settings.method,
+                settings.seed,
+                f.outcome,
+                f.job.submitted_at,
+                f.started_at,
+                f.finished_at,
+            )
+        )
+        t = time.perf_counter()
+        stepper.tell(f.job.params, f.outcome)
+        optimizer_s += time.perf_counter() - t
+        simulation_s += f.finished_at - f.started_at
+        done += 1
+        account(f.outcome, f.finished_at, done)
+        if done % SERIES_EVERY == 0:
+            _write_series(store.run_dir / SERIES_FILE, spec.n_bins, series)
+            store.set_meta("elapsed_s", meta["elapsed_s"] + time.perf_counter() - start)
+
+    # The driver is one thread beside W busy workers: BLAS/OpenMP pools would only contend.
+    waiting_s = 0.0
+    with threadpool_limits(1), progress:
+        while todo and executor.n_pending < executor.n_workers:
+            submit(todo.popleft())
+        while executor.n_pending:
+            if todo:
+                in_flight.append(executor.n_pending)
+            t = time.perf_counter()
+            finished = executor.wait_any()
+            waiting_s += time.perf_counter() - t
+            for f in finished:
+                receive(f)
+            while todo and executor.n_pending < executor.n_workers:
+                submit(todo.popleft())
+            elapsed = time.perf_counter() - start
+            progress.update(done, (done - len(records)) / max(elapsed, 1e-9), best.velocities())
+    wall = time.perf_counter() - start
+    # Everything the driver did while not blocked on the workers and not asking/telling.
+    scheduling_s = max(wall - waiting_s - optimizer_s, 0.0)
+    elapsed_total = meta["elapsed_s"] + wall
+    store.set_meta("elapsed_s", elapsed_total)
+    _write_series(store.run_dir / SERIES_FILE, spec.n_bins, series)
+
+    library = GaitLibrary.for_robot(
+        spec,
+        best.gaits(),
+        Provenance(
+            method=settings.method,
+            seed=settings.seed,
+            budget=settings.budget,
+            evaluations_used=done,
+            wall_time_s=round(elapsed_total, 3),
+            gaitplan_version=gaitplan.__version__,
+        ),
+    )
+    out = Path(settings.out)
+    library.save(out)
+    return BuildReport(
+        library=library,
+        out=out,
+        run_dir=store.run_dir,
+        n_workers=executor.n_workers,
+        n_replayed=len(records),
+        n_evaluated=done - len(records),
+        wall_time_s=wall,
+        optimizer_time_s=optimizer_s,
+        scheduling_time_s=scheduling_s,
+        simulation_time_s=simulation_s,
+        in_flight_at_wait=in_flight,
+    )
+
+
+def _write_series(path: Path, n_bins: int, rows: list[list]) -> None:
+    """Rewrite the best-per-bin CSV (evaluations, elapsed_s, bin_0 … bin_{N-1}) atomically."""
+    buffer = io.StringIO()
+    writer = csv.writer(buffer)
+    writer.writerow(["evaluations", "elapsed_s", *(f"bin_{k}" for k in range(n_bins))])
+    for row in rows:
+        writer.writerow(
+            ["" if v is None else (f"{v:.4f}" if isinstance(v, float) else v) for v in row]
+        )
+    tmp = path.with_name(f".{path.name}.tmp")
+    tmp.write_text(buffer.getvalue())
+    os.replace(tmp, path)

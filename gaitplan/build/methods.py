@@ -1,0 +1,211 @@
+"""The four library-building methods as steppers on one ask/tell interface (thesis ch. 4–5).
+
+A stepper has `n_nodes` nodes (one per yaw-rate bin: node k works on objective k);
+`ask(node, rng)` returns the parameters node k wants evaluated next, given whatever has been
+told so far; `tell(params, outcome)` publishes a finished evaluation to its channel. Models are
+refitted lazily inside `ask`, and everything a stepper decides is a function of the ordered
+samples told so far and the `rng` it is handed, so replaying the same tells reproduces it.
+
+- `mc`: uniform random parameters.
+- `knn`: node k draws by rejection sampling from the region kNN classifier k predicts in bin k.
+- `bo`: node k maximises GP-UCB (GP on channel k only) over uniform random candidates.
+- `boknn`: node k maximises GP-UCB over candidates classifier k predicts in bin k.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from gaitplan.build.acquisition import upper_confidence_bound
+from gaitplan.build.candidates import mixture_proposal, rejection_sample, uniform_candidates
+from gaitplan.build.channels import Channels
+from gaitplan.build.space import UnitBox
+from gaitplan.build.surrogates import BinClassifier, GPSurrogate
+from gaitplan.evaluate.outcome import GaitOutcome
+from gaitplan.robots.spec import RobotSpec
+
+
+@dataclass(frozen=True)
+class MethodOptions:
+    """Knobs shared by the methods (defaults are what the shipped libraries used)."""
+
+    n_neighbors: int = 5  # kNN classifiers
+    n_candidates: int = 1000  # bo: uniform candidates scored per ask
+    n_biased_candidates: int = 64  # boknn: in-bin candidates scored per ask
+    rejection_batch: int = 256
+    rejection_max_draws: int = 2048
+    local_scale: float = 0.1  # σ of the proposal's steps around a bin's samples (unit cube)
+    kappa: float = 1.0  # UCB exploration weight (thesis: mean + σ)
+    min_gp_points: int = 3  # below this a node explores (uniform / kNN-biased)
+    max_gp_points: int = 150  # cap on a node's GP training set: best half + most recent half
+    max_hyperopt_points: int = 60  # hyperparameters are fitted on the best of these
+    hyperopt_growth: float = 2.0  # re-optimise GP hyperparameters when a channel grows this much
+
+
+class Stepper:
+    """Common state: the unit box and the N + 1 channels every method publishes to."""
+
+    name = ""
+
+    def __init__(self, spec: RobotSpec, options: MethodOptions | None = None):
+        self.spec = spec
+        self.options = options or MethodOptions()
+        self.box = UnitBox.for_robot(spec)
+        self.channels = Channels(spec.n_bins, self.box.dim)
+
+    @property
+    def n_nodes(self) -> int:
+        return self.spec.n_bins
+
+    def ask(self, node: int, rng: np.random.Generator) -> np.ndarray:
+        """Parameters ``(n_params,)`` node `node` wants evaluated next."""
+        return self.box.from_unit(self._ask_unit(node, rng))
+
+    def tell(self, params: np.ndarray, outcome: GaitOutcome) -> int:
+        """Publish one finished evaluation; returns its channel."""
+        return self.channels.publish(self.box.to_unit(params), outcome)
+
+    def _ask_unit(self, node: int, rng: np.random.Generator) -> np.ndarray:
+        raise NotImplementedError
+
+
+class ClassifierBank:
+    """The N binary kNN classifiers, each refitted on all channels when new samples arrived."""
+
+    def __init__(self, channels: Channels, n_neighbors: int):
+        self.channels = channels
+        self.classifiers = [BinClassifier(k, n_neighbors) for k in range(channels.n_bins)]
+        self._fitted_at = [-1] * channels.n_bins
+
+    def __getitem__(self, k: int) -> BinClassifier:
+        if self._fitted_at[k] != len(self.channels):
+            X, labels = self.channels.read_all()
+            self.classifiers[k].fit(X, labels)
+            self._fitted_at[k] = len(self.channels)
+        return self.classifiers[k]
+
+
+class BONode:
+    """BO node k: a GP on channel k only (it subscribes to nothing else)."""
+
+    def __init__(self, channel: int, channels: Channels, options: MethodOptions):
+        self.channel = channel
+        self.channels = channels
+        self.options = options
+        self._kernel = None
+        self._kernel_at = 0  # channel size the hyperparameters were optimised on
+        self._model: GPSurrogate | None = None
+        self._model_at = 0
+
+    def training_set(self, cap: int) -> tuple[np.ndarray, np.ndarray]:
+        """Channel k's samples, at most `cap`: the best half by velocity + the most recent."""
+        X, y = self.channels.subscribe(self.channel)
+        if len(y) <= cap:
+            return X, y
+        best = np.argsort(-y, kind="stable")[: cap // 2]
+        recent = np.setdiff1d(np.arange(len(y) - cap, len(y)), best)[-(cap - len(best)) :]
+        keep = np.sort(np.concatenate([best, recent]))
+        return X[keep], y[keep]
+
+    def model(self) -> GPSurrogate | None:
+        """The node's GP on its channel, or None while it has too few samples."""
+        n = self.channels.count(self.channel)
+        if n < self.options.min_gp_points:
+            return None
+        if n == self._model_at:
+            return self._model
+        # Hyperparameters are re-optimised only when the channel has grown by a factor; the
+        # schedule depends on the channel size alone, so a replay refits identically.
+        if self._kernel is None or n >= self._kernel_at * self.options.hyperopt_growth:
+            X, y = self.training_set(self.options.max_hyperopt_points)
+            self._kernel = GPSurrogate(optimize=True).fit(X, y).kernel_
+            self._kernel_at = n
+        X, y = self.training_set(self.options.max_gp_points)
+        self._model = GPSurrogate(self._kernel, optimize=False).fit(X, y)
+        self._model_at = n
+        return self._model
+
+    def best_candidate(self, candidates: np.ndarray) -> np.ndarray | None:
+        model = self.model()
+        if model is None:
+            return None
+        scores = upper_confidence_bound(candidates, model, self.options.kappa)
+        return candidates[int(np.argmax(scores))]
+
+
+class MonteCarlo(Stepper):
+    """Uniform random parameters; the node index only labels the evaluation."""
+
+    name = "mc"
+
+    def _ask_unit(self, node, rng):
+        return uniform_candidates(rng, 1, self.box.dim)[0]
+
+
+class KNNBiased(Stepper):
+    """Node k samples where kNN classifier k predicts bin k (rejection sampling, §4.4)."""
+
+    name = "knn"
+
+    def __init__(self, spec, options=None):
+        super().__init__(spec, options)
+        self.classifiers = ClassifierBank(self.channels, self.options.n_neighbors)
+
+    def biased_candidates(self, node: int, rng: np.random.Generator, n: int) -> np.ndarray:
+        """``(n, dim)`` unit points classifier `node` predicts in bin `node` (with fallback)."""
+        o = self.options
+        anchors, _ = self.channels.subscribe(node)
+        proposal = mixture_proposal(anchors, o.local_scale)
+        candidates, _ = rejection_sample(
+            rng, self.classifiers[node], proposal, n, o.rejection_batch, o.rejection_max_draws
+        )
+        return candidates
+
+    def _ask_unit(self, node, rng):
+        return self.biased_candidates(node, rng, 1)[0]
+
+
+class BayesOpt(Stepper):
+    """N GP-UCB nodes over uniform random candidates; node k trains on channel k only."""
+
+    name = "bo"
+
+    def __init__(self, spec, options=None):
+        super().__init__(spec, options)
+        self.nodes = [BONode(k, self.channels, self.options) for k in range(self.n_nodes)]
+
+    def _ask_unit(self, node, rng):
+        candidates = uniform_candidates(rng, self.options.n_candidates, self.box.dim)
+        best = self.nodes[node].best_candidate(candidates)
+        return candidates[0] if best is None else best
+
+
+class BOkNN(KNNBiased):
+    """The thesis method: BO node k maximises GP-UCB over candidates classifier k puts in bin k."""
+
+    name = "boknn"
+
+    def __init__(self, spec, options=None):
+        super().__init__(spec, options)
+        self.nodes = [BONode(k, self.channels, self.options) for k in range(self.n_nodes)]
+
+    def _ask_unit(self, node, rng):
+        candidates = self.biased_candidates(node, rng, self.options.n_biased_candidates)
+        best = self.nodes[node].best_candidate(candidates)
+        return candidates[0] if best is None else best
+
+
+METHODS: dict[str, type[Stepper]] = {
+    cls.name: cls for cls in (MonteCarlo, KNNBiased, BayesOpt, BOkNN)
+}
+
+
+def make_method(name: str, spec: RobotSpec, options: MethodOptions | None = None) -> Stepper:
+    """A fresh stepper for method `name` (one of `METHODS`)."""
+    from gaitplan.errors import InputError
+
+    if name not in METHODS:
+        raise InputError(f"unknown method {name!r}; expected one of {', '.join(METHODS)}")
+    return METHODS[name](spec, options)

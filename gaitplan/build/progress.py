@@ -1,0 +1,53 @@
+"""Progress display of a build: evaluations done, evaluations/s, best velocity per bin."""
+
+from __future__ import annotations
+
+import sys
+
+from rich.console import Console
+from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+
+
+def format_best(velocities: list[float | None]) -> str:
+    """'0.61 0.70 - 0.55 …': best m/s per bin, '-' for an empty bin."""
+    return " ".join("-" if v is None else f"{v:.2f}" for v in velocities)
+
+
+class NullProgress:
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc) -> None:
+        pass
+
+    def update(self, done: int, rate: float, velocities: list[float | None]) -> None:
+        pass
+
+
+class RichProgress(NullProgress):
+    """A rich progress bar on stderr."""
+
+    def __init__(self, total: int, done: int = 0, description: str = "build"):
+        self.total = total
+        self._progress = Progress(
+            TextColumn("{task.description}"),
+            BarColumn(),
+            MofNCompleteColumn(),
+            TextColumn("{task.fields[rate]:.1f} eval/s"),
+            TimeElapsedColumn(),
+            TextColumn("best m/s per bin: {task.fields[best]}"),
+            console=Console(file=sys.stderr),
+        )
+        self._task = self._progress.add_task(
+            description, total=total, completed=done, rate=0.0, best=""
+        )
+
+    def __enter__(self):
+        self._progress.start()
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self._progress.stop()
+
+    def update(self, done: int, rate: float, velocities: list[float | None]) -> None:
+        self._progress.update(self._task, completed=done, rate=rate, best=format_best(velocities))

@@ -1,0 +1,90 @@
+"""Learned models over the unit cube: a GP velocity surrogate and a binary in-bin kNN classifier.
+
+Both follow scikit-learn (constructor stores parameters, `fit` returns self, fitted state ends
+in `_`) and wrap scikit-learn's own estimators.
+"""
+
+from __future__ import annotations
+
+import warnings
+
+import numpy as np
+from sklearn.exceptions import ConvergenceWarning
+from sklearn.gaussian_process import GaussianProcessRegressor
+from sklearn.gaussian_process.kernels import RBF, ConstantKernel, Kernel, WhiteKernel
+from sklearn.neighbors import KNeighborsClassifier
+
+
+def rbf_kernel(dim: int) -> Kernel:
+    """Amplitude × anisotropic RBF + white noise (evaluations from different starts differ)."""
+    return ConstantKernel(1.0, (1e-2, 1e2)) * RBF(np.full(dim, 0.3), (1e-2, 1e1)) + WhiteKernel(
+        1e-2, (1e-6, 1.0)
+    )
+
+
+class GPSurrogate:
+    """GP regression of forward velocity (m/s) on unit-cube points.
+
+    With `optimize=False` the kernel's hyperparameters are used as given (a cheap refit: one
+    Cholesky factorisation), which is how a BO node refits between hyperparameter updates.
+    """
+
+    def __init__(self, kernel: Kernel | None = None, optimize: bool = True, random_state: int = 0):
+        self.kernel = kernel
+        self.optimize = optimize
+        self.random_state = random_state
+
+    def fit(self, X: np.ndarray, y: np.ndarray) -> GPSurrogate:
+        X = np.asarray(X, dtype=float)
+        kernel = self.kernel if self.kernel is not None else rbf_kernel(X.shape[1])
+        gp = GaussianProcessRegressor(
+            kernel=kernel,
+            normalize_y=True,
+            optimizer="fmin_l_bfgs_b" if self.optimize else None,
+            random_state=self.random_state,
+        )
+        with warnings.catch_warnings():
+            # Length scales at their bounds are expected for parameters that barely matter.
+            warnings.simplefilter("ignore", ConvergenceWarning)
+            self.gp_ = gp.fit(X, np.asarray(y, dtype=float))
+        self.kernel_ = self.gp_.kernel_
+        return self
+
+    def predict(self, X: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Posterior mean and standard deviation ``(n,)``, ``(n,)`` in m/s."""
+        return self.gp_.predict(np.asarray(X, dtype=float), return_std=True)
+
+
+class BinClassifier:
+    """Binary kNN classifier: will a unit-cube point land in bin `bin` (channel `bin`)?
+
+    Trained on every published sample (all channels); with no positive sample yet it predicts
+    probability 0 everywhere.
+    """
+
+    def __init__(self, bin: int, n_neighbors: int = 5):
+        self.bin = bin
+        self.n_neighbors = n_neighbors
+
+    def fit(self, X: np.ndarray, channels: np.ndarray) -> BinClassifier:
+        labels = np.asarray(channels) == self.bin
+        self.n_samples_ = len(labels)
+        self.n_positive_ = int(labels.sum())
+        self.knn_ = None
+        if 0 < self.n_positive_ < self.n_samples_:
+            self.knn_ = KNeighborsClassifier(
+                n_neighbors=min(self.n_neighbors, self.n_samples_), algorithm="brute"
+            ).fit(np.asarray(X, dtype=float), labels)
+        return self
+
+    def predict_proba(self, X: np.ndarray) -> np.ndarray:
+        """Probability ``(n,)`` that each point lands in the bin (fraction of in-bin neighbours)."""
+        X = np.atleast_2d(np.asarray(X, dtype=float))
+        if self.knn_ is None:
+            return np.full(len(X), 1.0 if self.n_positive_ else 0.0)
+        proba = self.knn_.predict_proba(X)
+        return proba[:, list(self.knn_.classes_).index(True)]
+
+    def predict(self, X: np.ndarray) -> np.ndarray:
+        """Boolean ``(n,)``: predicted to land in the bin (a strict majority of neighbours)."""
+        return self.predict_proba(X) > 0.5
