@@ -48,12 +48,13 @@ def rejection_sample(
     batch: int = 256,
     max_draws: int = 2048,
 ) -> tuple[np.ndarray, int]:
-    """Candidates that `classifier` predicts positive: ``(n_target, dim)`` and how many were.
+    """Candidates that `classifier` predicts positive ``(m, dim)``, and how many of them are.
 
     Draws batches from `proposal` until `n_target` points are predicted positive or `max_draws`
-    points were tried. Fallback when too few are positive (early on, or for a bin nobody has
-    reached yet): fill up with the drawn points of highest predicted probability, which are
-    plain proposal draws when the classifier predicts 0 everywhere.
+    points were tried, and returns the positives found (1 <= m <= n_target). Fallback when none
+    is positive (early on, or for a bin nobody has reached yet): the `n_target` drawn points of
+    highest predicted probability, which are plain proposal draws when the classifier predicts
+    0 everywhere.
     """
     accepted: list[np.ndarray] = []
     n_accepted = 0
@@ -69,11 +70,7 @@ def rejection_sample(
         drawn.append(x)
         probas.append(p)
         n_drawn += batch
-    positives = np.concatenate(accepted)[:n_target]
-    if len(positives) == n_target:
-        return positives, n_target
+    if n_accepted:
+        return np.concatenate(accepted)[:n_target], min(n_accepted, n_target)
     x, p = np.concatenate(drawn), np.concatenate(probas)
-    rejected = p <= 0.5
-    order = np.argsort(-p[rejected], kind="stable")
-    rest = x[rejected][order][: n_target - len(positives)]
-    return np.concatenate([positives, rest]), len(positives)
+    return x[np.argsort(-p, kind="stable")[:n_target]], 0

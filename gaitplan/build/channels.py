@@ -18,9 +18,10 @@ class Channels:
     def __init__(self, n_bins: int, dim: int):
         self.n_bins = n_bins
         self.dim = dim
-        self._x: list[np.ndarray] = []
-        self._velocity: list[float] = []
-        self._channel: list[int] = []
+        self._n = 0
+        self._x = np.empty((64, dim))  # grown by doubling; rows [0, _n) are samples
+        self._velocity = np.empty(64)
+        self._channel = np.empty(64, dtype=int)
         self._by_channel: list[list[int]] = [[] for _ in range(n_bins + 1)]
 
     @property
@@ -29,7 +30,7 @@ class Channels:
         return self.n_bins
 
     def __len__(self) -> int:
-        return len(self._channel)
+        return self._n
 
     def channel_of(self, outcome: GaitOutcome) -> int:
         return self.negative if outcome.bin is None else int(outcome.bin)
@@ -37,10 +38,15 @@ class Channels:
     def publish(self, x_unit: np.ndarray, outcome: GaitOutcome) -> int:
         """Record one sample (unit-cube point, outcome); returns the channel it went to."""
         channel = self.channel_of(outcome)
-        self._by_channel[channel].append(len(self._channel))
-        self._x.append(np.asarray(x_unit, dtype=float).reshape(self.dim))
-        self._velocity.append(float(outcome.forward_velocity_m_s))
-        self._channel.append(channel)
+        if self._n == len(self._channel):
+            self._x = np.concatenate([self._x, np.empty_like(self._x)])
+            self._velocity = np.concatenate([self._velocity, np.empty_like(self._velocity)])
+            self._channel = np.concatenate([self._channel, np.empty_like(self._channel)])
+        self._x[self._n] = np.asarray(x_unit, dtype=float).reshape(self.dim)
+        self._velocity[self._n] = float(outcome.forward_velocity_m_s)
+        self._channel[self._n] = channel
+        self._by_channel[channel].append(self._n)
+        self._n += 1
         return channel
 
     def count(self, channel: int) -> int:
@@ -49,12 +55,8 @@ class Channels:
     def subscribe(self, channel: int) -> tuple[np.ndarray, np.ndarray]:
         """What a subscriber of one channel sees: points ``(n, dim)`` and velocities ``(n,)``."""
         rows = self._by_channel[channel]
-        if not rows:
-            return np.empty((0, self.dim)), np.empty(0)
-        return np.stack([self._x[i] for i in rows]), np.array([self._velocity[i] for i in rows])
+        return self._x[rows], self._velocity[rows]
 
     def read_all(self) -> tuple[np.ndarray, np.ndarray]:
         """What the classifiers see: every point ``(n, dim)`` and its channel ``(n,)``."""
-        if not self._x:
-            return np.empty((0, self.dim)), np.empty(0, dtype=int)
-        return np.stack(self._x), np.array(self._channel, dtype=int)
+        return self._x[: self._n].copy(), self._channel[: self._n].copy()

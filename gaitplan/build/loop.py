@@ -18,6 +18,7 @@ from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
 import numpy as np
+import sklearn
 from threadpoolctl import threadpool_limits
 
 import gaitplan

@@ -33,15 +33,16 @@ class MethodOptions:
 
     n_neighbors: int = 5  # kNN classifiers
     n_candidates: int = 1000  # bo: uniform candidates scored per ask
-    n_biased_candidates: int = 64  # boknn: in-bin candidates scored per ask
+    n_biased_candidates: int = 16  # boknn: in-bin candidates scored per ask
     rejection_batch: int = 256
-    rejection_max_draws: int = 2048
-    local_scale: float = 0.1  # σ of the proposal's steps around a bin's samples (unit cube)
+    rejection_max_draws: int = 1024
+    local_scale: float = 0.08  # σ of the proposal's steps around a bin's samples (unit cube)
+    uniform_share: float = 0.25  # of the proposal; the rest steps from the bin's samples
     kappa: float = 1.0  # UCB exploration weight (thesis: mean + σ)
-    min_gp_points: int = 3  # below this a node explores (uniform / kNN-biased)
+    min_gp_points: int = 4  # below this a node explores (uniform / kNN-biased)
     max_gp_points: int = 150  # cap on a node's GP training set: best half + most recent half
-    max_hyperopt_points: int = 60  # hyperparameters are fitted on the best of these
-    hyperopt_growth: float = 2.0  # re-optimise GP hyperparameters when a channel grows this much
+    max_hyperopt_points: int = 40  # hyperparameters are fitted on the best of these
+    hyperopt_growth: float = 3.0  # re-optimise GP hyperparameters when a channel grows this much
 
 
 class Stepper:
@@ -157,7 +158,7 @@ class KNNBiased(Stepper):
         """``(n, dim)`` unit points classifier `node` predicts in bin `node` (with fallback)."""
         o = self.options
         anchors, _ = self.channels.subscribe(node)
-        proposal = mixture_proposal(anchors, o.local_scale)
+        proposal = mixture_proposal(anchors, o.local_scale, o.uniform_share)
         candidates, _ = rejection_sample(
             rng, self.classifiers[node], proposal, n, o.rejection_batch, o.rejection_max_draws
         )

@@ -9,6 +9,7 @@ from __future__ import annotations
 import warnings
 
 import numpy as np
+import scipy.optimize
 from sklearn.exceptions import ConvergenceWarning
 from sklearn.gaussian_process import GaussianProcessRegressor
 from sklearn.gaussian_process.kernels import RBF, ConstantKernel, Kernel, WhiteKernel
@@ -20,6 +21,22 @@ def rbf_kernel(dim: int) -> Kernel:
     return ConstantKernel(1.0, (1e-2, 1e2)) * RBF(np.full(dim, 0.3), (1e-2, 1e1)) + WhiteKernel(
         1e-2, (1e-6, 1.0)
     )
+
+
+def _lbfgsb(obj_func, initial_theta, bounds, maxiter: int = 30):
+    """Hyperparameter search for the GP: L-BFGS-B on the log marginal likelihood, few steps.
+
+    A BO node refits often; a rough optimum of the kernel is worth far less than the time.
+    """
+    result = scipy.optimize.minimize(
+        obj_func,
+        initial_theta,
+        method="L-BFGS-B",
+        jac=True,
+        bounds=bounds,
+        options={"maxiter": maxiter},
+    )
+    return result.x, result.fun
 
 
 class GPSurrogate:
@@ -40,7 +57,7 @@ class GPSurrogate:
         gp = GaussianProcessRegressor(
             kernel=kernel,
             normalize_y=True,
-            optimizer="fmin_l_bfgs_b" if self.optimize else None,
+            optimizer=_lbfgsb if self.optimize else None,
             random_state=self.random_state,
         )
         with warnings.catch_warnings():

@@ -1,0 +1,165 @@
+"""Method semantics on synthetic outcomes (no simulation): channels, classifiers, BO nodes."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from gaitplan.build import (
+    BayesOpt,
+    BONode,
+    Channels,
+    KNNBiased,
+    MethodOptions,
+    make_method,
+    uniform_candidates,
+)
+from gaitplan.evaluate import GaitOutcome, Transition
+
+
+@pytest.fixture(autouse=True)
+def single_threaded():
+    """As in the build loop: BLAS/OpenMP pools only contend on a machine full of simulations."""
+    from threadpoolctl import threadpool_limits
+
+    with threadpool_limits(1):
+        yield
+
+
+def synthetic_outcome(params, velocity: float, bin_index: int | None) -> GaitOutcome:
+    return GaitOutcome(
+        params=tuple(float(v) for v in params),
+        seed=0,
+        forward_velocity_m_s=float(velocity),
+        yaw_rate_deg_s=0.0,
+        yaw_rate_spread_deg_s=0.0,
+        stable=bin_index is not None,
+        bin=bin_index,
+        diverged=False,
+        tipped=False,
+        transition=Transition.zero(1.0),
+    )
+
+
+def landscape(spec, x_unit):
+    """A toy gait space: the bin follows x0 (only where x1 < 0.5), velocity rises with x2."""
+    if x_unit[1] >= 0.5:
+        return 0.0, None
+    return 0.2 + 0.5 * x_unit[2], int(min(x_unit[0] * spec.n_bins, spec.n_bins - 1))
+
+
+def tell_uniform(stepper, spec, n, seed=0):
+    rng = np.random.default_rng(seed)
+    for x in uniform_candidates(rng, n, spec.n_params):
+        velocity, b = landscape(spec, x)
+        params = stepper.box.from_unit(x)
+        stepper.tell(params, synthetic_outcome(params, velocity, b))
+
+
+def test_channels_publish_to_bin_or_negative(snake7):
+    channels = Channels(snake7.n_bins, 2)
+    assert channels.publish([0.1, 0.2], synthetic_outcome([0, 0], 0.5, 3)) == 3
+    assert channels.publish([0.3, 0.4], synthetic_outcome([0, 0], 0.0, None)) == snake7.n_bins
+    X, y = channels.subscribe(3)
+    assert X.tolist() == [[0.1, 0.2]] and y.tolist() == [0.5]
+    X_all, labels = channels.read_all()
+    assert len(X_all) == 2 and labels.tolist() == [3, snake7.n_bins]
+
+
+def test_rejection_sampler_candidates_are_predicted_in_bin(snake7):
+    stepper = KNNBiased(snake7)
+    tell_uniform(stepper, snake7, 600)
+    rng = np.random.default_rng(1)
+    for k in (2, 7, 12):
+        candidates = stepper.biased_candidates(k, rng, 32)
+        assert 1 <= len(candidates) <= 32 and candidates.shape[1] == snake7.n_params
+        assert stepper.classifiers[k].predict(candidates).all()
+        # ... which biases sampling: uniform draws land in bin k with probability 1/30 here
+        truth = [landscape(snake7, x)[1] == k for x in candidates]
+        assert np.mean(truth) > 4 / 30
+    # the classifiers read every channel, positives and negatives alike
+    assert all(stepper.classifiers[k].n_samples_ == 600 for k in range(snake7.n_bins))
+    # a knn ask is a point of its own node's predicted region
+    params = stepper.ask(7, rng)
+    assert stepper.classifiers[7].predict(stepper.box.to_unit(params)[None])[0]
+
+
+def test_rejection_sampler_falls_back_when_nothing_is_predicted(snake7):
+    stepper = KNNBiased(snake7)
+    rng = np.random.default_rng(0)
+    for x in uniform_candidates(rng, 50, snake7.n_params):  # only negatives so far
+        params = stepper.box.from_unit(x)
+        stepper.tell(params, synthetic_outcome(params, 0.0, None))
+    candidates = stepper.biased_candidates(4, rng, 8)
+    assert candidates.shape == (8, snake7.n_params)
+    assert not stepper.classifiers[4].predict(candidates).any()
+    assert ((candidates >= 0) & (candidates <= 1)).all()
+
+
+@pytest.mark.parametrize("method", ["bo", "boknn"])
+def test_bo_node_trains_only_on_its_channel(snake7, method):
+    stepper = make_method(method, snake7)
+    tell_uniform(stepper, snake7, 300)
+    k = 5
+    gp = stepper.nodes[k].model().gp_
+    X_k, _ = stepper.channels.subscribe(k)
+    assert len(X_k) >= 3
+    assert np.array_equal(np.sort(gp.X_train_, axis=0), np.sort(X_k, axis=0))
+    # a sample published to any other channel leaves node k's model untouched
+    model_before = stepper.nodes[k].model()
+    x = np.full(snake7.n_params, 0.25)
+    other = synthetic_outcome(stepper.box.from_unit(x), 0.9, 6)
+    stepper.tell(stepper.box.from_unit(x), other)
+    stepper.tell(stepper.box.from_unit(x), synthetic_outcome(x, 0.0, None))
+    assert stepper.nodes[k].model() is model_before
+    # ... while one on channel k is trained on
+    stepper.tell(stepper.box.from_unit(x), synthetic_outcome(x, 0.9, k))
+    assert len(stepper.nodes[k].model().gp_.X_train_) == len(X_k) + 1
+
+
+def test_boknn_asks_inside_the_predicted_bin(snake7):
+    stepper = make_method("boknn", snake7)
+    tell_uniform(stepper, snake7, 400)
+    rng = np.random.default_rng(3)
+    for k in (3, 9):
+        x = stepper.box.to_unit(stepper.ask(k, rng))
+        assert stepper.classifiers[k].predict(x[None])[0]
+
+
+def smooth(x: np.ndarray) -> float:
+    """A smooth bump with its maximum 1.0 at (0.7, 0.2, 0.5, 0.35)."""
+    centre = np.array([0.7, 0.2, 0.5, 0.35])
+    return float(np.exp(-8.0 * np.sum((x - centre) ** 2)))
+
+
+def test_gp_ucb_node_beats_random_search_at_equal_budget():
+    dim, budget, n_seeds = 4, 40, 5
+    wins, bo_best, rs_best = 0, [], []
+    for seed in range(n_seeds):
+        rng = np.random.default_rng(seed)
+        channels = Channels(1, dim)
+        node = BONode(0, channels, MethodOptions())
+        for _ in range(budget):
+            candidates = uniform_candidates(rng, 1000, dim)
+            x = node.best_candidate(candidates)
+            x = candidates[0] if x is None else x
+            channels.publish(x, synthetic_outcome(x, smooth(x), 0))
+        bo = channels.subscribe(0)[1].max()
+        rs = max(
+            smooth(x) for x in uniform_candidates(np.random.default_rng(100 + seed), budget, dim)
+        )
+        bo_best.append(bo)
+        rs_best.append(rs)
+        wins += bo > rs
+    assert wins >= 4, (bo_best, rs_best)
+    assert np.mean(bo_best) > np.mean(rs_best) + 0.1
+
+
+def test_steppers_are_replayable(snake7):
+    """Same tells + same per-ask generators => same asks (what --resume relies on)."""
+    asks = []
+    for _ in range(2):
+        stepper = BayesOpt(snake7)
+        tell_uniform(stepper, snake7, 120)
+        asks.append([stepper.ask(k, np.random.default_rng(k)) for k in range(snake7.n_bins)])
+    assert np.array_equal(np.array(asks[0]), np.array(asks[1]))
