@@ -192,9 +192,11 @@ def run_build(
             _write_series(store.run_dir / SERIES_FILE, spec.n_bins, series)
             store.set_meta("elapsed_s", meta["elapsed_s"] + time.perf_counter() - start)
 
-    # The driver is one thread beside W busy workers: BLAS/OpenMP pools would only contend.
     waiting_s = 0.0
-    with threadpool_limits(1), progress:
+    # The driver is one thread beside W busy workers: BLAS/OpenMP pools would only contend.
+    # Its models only ever see finite unit-cube arrays it made itself: skip sklearn's checks.
+    quick = sklearn.config_context(assume_finite=True, skip_parameter_validation=True)
+    with threadpool_limits(1), quick, progress:
         while todo and executor.n_pending < executor.n_workers:
             submit(todo.popleft())
         while executor.n_pending:
