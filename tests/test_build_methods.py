@@ -163,3 +163,20 @@ def test_steppers_are_replayable(snake7):
         tell_uniform(stepper, snake7, 120)
         asks.append([stepper.ask(k, np.random.default_rng(k)) for k in range(snake7.n_bins)])
     assert np.array_equal(np.array(asks[0]), np.array(asks[1]))
+
+
+def test_replay_reproduces_asks_whatever_sizes_the_nodes_were_asked_at(snake7):
+    """A node asked along the way and one asked only after a replay agree (kill + --resume)."""
+    rng = np.random.default_rng(0)
+    xs = uniform_candidates(rng, 240, snake7.n_params)
+    live, replayed = make_method("bo", snake7), make_method("bo", snake7)
+    for i, x in enumerate(xs):
+        velocity, b = landscape(snake7, x)
+        params = live.box.from_unit(x)
+        live.tell(params, synthetic_outcome(params, velocity, b))
+        replayed.tell(params, synthetic_outcome(params, velocity, b))
+        if i % 15 == 0:
+            live.ask(4, np.random.default_rng(i))  # fits node 4 at many intermediate sizes
+    assert np.array_equal(
+        live.ask(4, np.random.default_rng(9)), replayed.ask(4, np.random.default_rng(9))
+    )

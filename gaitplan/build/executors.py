@@ -7,9 +7,12 @@ loop can ask the next node the moment a worker frees.
 
 from __future__ import annotations
 
+import ctypes
 import multiprocessing
 import os
+import signal
 import socket
+import sys
 import time
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from dataclasses import dataclass
@@ -64,9 +67,20 @@ def run_job(evaluator, job: Job, worker: str) -> Finished:
 _worker_evaluator = None
 
 
+def _die_with_parent() -> None:
+    """Linux: have the kernel SIGTERM this worker when the driver dies (even by kill -9)."""
+    if sys.platform.startswith("linux"):
+        try:
+            ctypes.CDLL("libc.so.6", use_errno=True).prctl(1, signal.SIGTERM)  # PR_SET_PDEATHSIG
+        except OSError:
+            pass
+
+
 def _init_worker(factory) -> None:
     global _worker_evaluator
     from threadpoolctl import threadpool_limits
+
+    _die_with_parent()
 
     threadpool_limits(1)  # the workers own the cores; no BLAS/OpenMP threads on top
     _worker_evaluator = factory()

@@ -14,6 +14,7 @@ samples told so far and the `rng` it is handed, so replaying the same tells repr
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -96,19 +97,32 @@ class BONode:
         self.channels = channels
         self.options = options
         self._kernel = None
-        self._kernel_at = 0  # channel size the hyperparameters were optimised on
+        self._kernel_at = 0  # channel prefix the hyperparameters were optimised on
         self._model: GPSurrogate | None = None
         self._model_at = 0
 
-    def training_set(self, cap: int) -> tuple[np.ndarray, np.ndarray]:
-        """Channel k's samples, at most `cap`: the best half by velocity + the most recent."""
+    def training_set(self, cap: int, n: int | None = None) -> tuple[np.ndarray, np.ndarray]:
+        """Channel k's first `n` samples (default all), at most `cap`: best half + most recent."""
         X, y = self.channels.subscribe(self.channel)
+        X, y = X[:n], y[:n]
         if len(y) <= cap:
             return X, y
         best = np.argsort(-y, kind="stable")[: cap // 2]
         recent = np.setdiff1d(np.arange(len(y) - cap, len(y)), best)[-(cap - len(best)) :]
         keep = np.sort(np.concatenate([best, recent]))
         return X[keep], y[keep]
+
+    def hyperopt_size(self, n: int) -> int:
+        """Channel prefix the hyperparameters are optimised on when the channel holds n samples.
+
+        The largest point of min_gp_points·growth^j not above n: a function of n alone, so a run
+        that is replayed from its store (asking at other channel sizes) gets the same kernels.
+        """
+        o = self.options
+        size = o.min_gp_points
+        while math.ceil(size * o.hyperopt_growth) <= n:
+            size = math.ceil(size * o.hyperopt_growth)
+        return size
 
     def model(self) -> GPSurrogate | None:
         """The node's GP on its channel, or None while it has too few samples."""
@@ -117,12 +131,11 @@ class BONode:
             return None
         if n == self._model_at:
             return self._model
-        # Hyperparameters are re-optimised only when the channel has grown by a factor; the
-        # schedule depends on the channel size alone, so a replay refits identically.
-        if self._kernel is None or n >= self._kernel_at * self.options.hyperopt_growth:
-            X, y = self.training_set(self.options.max_hyperopt_points)
+        size = self.hyperopt_size(n)
+        if size != self._kernel_at:
+            X, y = self.training_set(self.options.max_hyperopt_points, size)
             self._kernel = GPSurrogate(optimize=True).fit(X, y).kernel_
-            self._kernel_at = n
+            self._kernel_at = size
         X, y = self.training_set(self.options.max_gp_points)
         self._model = GPSurrogate(self._kernel, optimize=False).fit(X, y)
         self._model_at = n

@@ -1,0 +1,214 @@
+"""The build loop on real MuJoCo evaluations: CLI, asynchronous workers, kill -9 and resume."""
+
+from __future__ import annotations
+
+import json
+import os
+import re
+import signal
+import sqlite3
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+from click.testing import CliRunner
+
+from gaitplan.build import (
+    BuildSettings,
+    EvaluatorFactory,
+    LocalExecutor,
+    run_build,
+    start_run,
+)
+from gaitplan.cli import main
+from gaitplan.library import load_library
+
+REPO = Path(__file__).resolve().parents[1]
+
+
+def rows(run_dir: Path) -> list[tuple]:
+    with sqlite3.connect(run_dir / "run.sqlite") as db:
+        return db.execute(
+            "SELECT eval_index, node, worker, started_at, finished_at FROM evaluations ORDER BY row"
+        ).fetchall()
+
+
+@pytest.mark.parametrize("method", ["mc", "knn", "bo", "boknn"])
+def test_cli_builds_a_valid_library(tmp_path, snake7, method):
+    run_dir, out = tmp_path / "run", tmp_path / f"{method}.json"
+    result = CliRunner().invoke(
+        main,
+        ["build-library", "--robot", "snake7", "--method", method, "--budget", "30"]
+        + [
+            "--workers",
+            "2",
+            "--seed",
+            "3",
+            "--run-dir",
+            str(run_dir),
+            "--out",
+            str(out),
+            "--quiet",
+        ],
+    )
+    assert result.exit_code == 0, result.output
+    library = load_library(out, snake7)
+    assert library.provenance.method == method and library.provenance.evaluations_used == 30
+    assert len(library.gaits) >= 3
+    for g in library.gaits:  # each bin's gait is the fastest stable evaluation that landed there
+        assert snake7.bin_of(g.yaw_rate_deg_s) == g.bin
+        assert g.forward_velocity_m_s >= snake7.stability.min_forward_velocity_m_s
+    assert sorted(r[0] for r in rows(run_dir)) == list(range(30))
+    series = (run_dir / "best_per_bin.csv").read_text().splitlines()
+    assert series[0].split(",")[:3] == ["evaluations", "elapsed_s", "bin_0"]
+    assert [line.split(",")[0] for line in series[1:]] == ["25"]
+    shown = CliRunner().invoke(main, ["show", str(out)])
+    assert shown.exit_code == 0 and f"{len(library.gaits)}/15 bins" in shown.output
+
+
+def test_asynchronous_scheduling_keeps_every_worker_busy(tmp_path, snake7):
+    settings = BuildSettings("snake7", "boknn", 24, 0, str(tmp_path / "lib.json"))
+    store = start_run(settings, tmp_path / "run")
+    pool = LocalExecutor(EvaluatorFactory("snake7"), workers=2)
+    try:
+        report = run_build(store, pool)
+    finally:
+        pool.close()
+        store.close()
+    # whenever the loop waited, both workers had a job: nobody waits for a slower node
+    assert report.in_flight_at_wait and set(report.in_flight_at_wait) == {2}
+    done = rows(tmp_path / "run")
+    workers = {r[2] for r in done}
+    assert len(workers) == 2
+    # each worker's jobs ran back to back: the gaps are small next to a job's duration
+    for w in workers:
+        mine = sorted((r[3], r[4]) for r in done if r[2] == w)
+        durations = [f - s for s, f in mine]
+        gaps = [mine[i + 1][0] - mine[i][1] for i in range(len(mine) - 1)]
+        assert max(gaps) < 0.5 * min(durations) + 0.05, (gaps, durations)
+    # the two workers ran concurrently (their busy periods overlap almost entirely)
+    spans = [
+        (min(r[3] for r in done if r[2] == w), max(r[4] for r in done if r[2] == w))
+        for w in workers
+    ]
+    overlap = min(s[1] for s in spans) - max(s[0] for s in spans)
+    assert overlap > 0.8 * min(s[1] - s[0] for s in spans)
+
+
+def build_cmd(*args: str) -> list[str]:
+    return [sys.executable, "-m", "gaitplan.cli", "build-library", "--quiet", *args]
+
+
+def test_kill_9_then_resume_loses_and_repeats_nothing(tmp_path, snake7):
+    budget = 30
+    env = dict(os.environ, PYTHONPATH=str(REPO))
+    run_dir = tmp_path / "killed"
+    args = ["--method", "boknn", "--budget", str(budget), "--workers", "1", "--seed", "5"]
+    proc = subprocess.Popen(
+        build_cmd(*args, "--run-dir", str(run_dir), "--out", str(tmp_path / "killed.json")),
+        env=env,
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.PIPE,
+    )
+    deadline = time.time() + 120
+    while time.time() < deadline and proc.poll() is None:
+        if (run_dir / "run.sqlite").exists() and len(rows(run_dir)) >= 10:
+            break
+        time.sleep(0.05)
+    assert proc.poll() is None, proc.stderr.read().decode()
+    proc.send_signal(signal.SIGKILL)
+    proc.wait()
+    n_before = len(rows(run_dir))
+    assert 10 <= n_before < budget
+    assert not (tmp_path / "killed.json").exists()
+
+    resumed = subprocess.run(
+        build_cmd("--resume", str(run_dir)), env=env, capture_output=True, text=True
+    )
+    assert resumed.returncode == 0, resumed.stderr
+    assert f"({n_before} replayed)" in resumed.stdout
+    indices = [r[0] for r in rows(run_dir)]
+    assert len(indices) == budget and sorted(indices) == list(range(budget))
+
+    # the same seed and budget without interruption gives the same library
+    straight = subprocess.run(
+        build_cmd(
+            *args, "--run-dir", str(tmp_path / "straight"), "--out", str(tmp_path / "s.json")
+        ),
+        env=env,
+        capture_output=True,
+        text=True,
+    )
+    assert straight.returncode == 0, straight.stderr
+    killed, clean = load_library(tmp_path / "killed.json"), load_library(tmp_path / "s.json")
+    assert killed.gaits == clean.gaits
+    assert killed.provenance.evaluations_used == budget
+
+
+def test_resume_refuses_mismatched_settings_and_finished_store_is_a_noop(tmp_path, snake7):
+    run_dir = tmp_path / "run"
+    first = CliRunner().invoke(
+        main,
+        ["build-library", "--method", "mc", "--budget", "4", "--workers", "1"]
+        + ["--run-dir", str(run_dir), "--quiet"],
+    )
+    assert first.exit_code == 0, first.output
+    again = CliRunner().invoke(main, ["build-library", "--resume", str(run_dir), "--quiet"])
+    assert again.exit_code == 0 and "(4 replayed)" in again.output
+    assert len(rows(run_dir)) == 4
+    clash = CliRunner().invoke(
+        main, ["build-library", "--resume", str(run_dir), "--method", "bo", "--quiet"]
+    )
+    assert clash.exit_code == 1
+    assert clash.output.strip() == "error: --method bo differs from the resumed run's mc"
+    taken = CliRunner().invoke(
+        main, ["build-library", "--method", "mc", "--budget", "4", "--run-dir", str(run_dir)]
+    )
+    assert taken.exit_code == 1 and "already holds a run" in taken.output
+
+
+@pytest.fixture(scope="module")
+def built_library_text(tmp_path_factory):
+    tmp = tmp_path_factory.mktemp("built")
+    out = tmp / "lib.json"
+    built = CliRunner().invoke(
+        main,
+        ["build-library", "--method", "mc", "--budget", "16", "--workers", "2"]
+        + ["--run-dir", str(tmp / "run"), "--out", str(out), "--quiet"],
+    )
+    assert built.exit_code == 0, built.output
+    assert load_library(out).gaits
+    return out.read_text()
+
+
+@pytest.mark.parametrize(
+    "corrupt, fragment",
+    [
+        (lambda text: text[: len(text) // 2], "not valid JSON"),
+        (lambda text: _set(text, "schema_version", 7), "schema_version must be 1"),
+        (lambda text: _set(text, "model_hash", "feedfacefeedface"), "model_hash feedfacefeedface"),
+        (
+            lambda text: re.sub(
+                r'"forward_velocity_m_s": [-0-9.e]+', '"forward_velocity_m_s": NaN', text, count=1
+            ),
+            "NaN is not allowed",
+        ),
+    ],
+)
+def test_show_rejects_a_damaged_library_in_one_line(
+    tmp_path, built_library_text, corrupt, fragment
+):
+    out = tmp_path / "lib.json"
+    out.write_text(corrupt(built_library_text))
+    result = CliRunner().invoke(main, ["show", str(out)])
+    assert result.exit_code == 1
+    message = result.output.strip()
+    assert message.startswith("error: ") and "\n" not in message and fragment in message
+
+
+def _set(text: str, key: str, value) -> str:
+    d = json.loads(text)
+    d[key] = value
+    return json.dumps(d)
