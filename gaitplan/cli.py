@@ -370,7 +370,7 @@ def benchmark(scenarios, control_sets, planners, runs, time_limit_s, workers, ou
 @click.option("--robot", "robot_name", default=None, help="Registered robot [default: snake7].")
 @click.option(
     "--method",
-    type=click.Choice(["mc", "knn", "bo", "boknn"]),
+    type=click.Choice(["mc", "knn", "bo", "boknn", "map-elites"]),
     default=None,
     help="Builder method [required unless --resume].",
 )
@@ -492,6 +492,76 @@ def _echo_library_table(lib) -> None:
             f"{g.yaw_rate_deg_s:9.2f} {t.dx_m:6.3f} {t.dy_m:6.3f} {t.dtheta_rad:7.3f} "
             f"{g.n_evaluations:5d}  {' '.join(f'{v:.3g}' for v in g.params)}"
         )
+
+
+# ---------------------------------------------------------------- optimizer comparison
+
+
+@main.command()
+@click.option(
+    "--robot", "robot_name", default="snake7", show_default=True, help="Registered robot."
+)
+@click.option(
+    "--methods",
+    default="mc,knn,bo,boknn",
+    show_default=True,
+    help="Comma list (mc, knn, bo, boknn, map-elites).",
+)
+@click.option("--trials", default=10, show_default=True, type=click.IntRange(min=1))
+@click.option(
+    "--budget", required=True, type=click.IntRange(min=25), help="Evaluations per (method, trial)."
+)
+@click.option(
+    "--workers",
+    default=None,
+    type=click.IntRange(min=1),
+    help="Parallel evaluations (default: cores).",
+)
+@click.option("--seed", default=0, show_default=True, type=click.IntRange(min=0))
+@click.option(
+    "--out",
+    "out_dir",
+    required=True,
+    type=click.Path(file_okay=False),
+    help="Output folder (re-run to resume).",
+)
+@_friendly_errors
+def compare(robot_name, methods, trials, budget, workers, seed, out_dir) -> None:
+    """Compare library-building methods over trials (thesis Fig. 5.1): CSV, PNG, markdown."""
+    from pathlib import Path
+
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+
+    from gaitplan.build.methods import ALL_METHODS
+    from gaitplan.compare import plot, read_series, run_experiment, summary_markdown, write_tidy_csv
+    from gaitplan.robots import get_robot
+
+    spec = get_robot(robot_name)
+    names = [m.strip() for m in methods.split(",") if m.strip()]
+    for m in names:
+        if m not in ALL_METHODS:
+            raise InputError(
+                f"--methods: unknown method {m!r}; expected one of {', '.join(ALL_METHODS)}"
+            )
+    if len(set(names)) != len(names):
+        raise InputError(f"--methods: {methods!r} names a method twice")
+    out = Path(out_dir)
+    columns = (TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(),
+               TextColumn("{task.fields[pair]} {task.fields[rate]:.1f} eval/s"), TimeElapsedColumn())  # fmt: skip
+    with Progress(*columns) as progress:
+        task = progress.add_task("compare", total=len(names) * trials * budget, pair="", rate=0.0)
+
+        def bar(done, pair, rate):
+            progress.update(task, completed=done, pair=pair, rate=rate)
+
+        pairs = run_experiment(robot_name, names, trials, budget, out, workers, seed, bar)
+    rows = read_series(out, pairs)
+    write_tidy_csv(rows, out / "best_per_bin.csv")
+    title = f"{robot_name}: {', '.join(names)}; {trials} trials x {budget} evaluations"
+    plot(rows, spec.n_bins, spec.yaw_rate_bin_edges_deg_s, out / "compare.png", title)
+    summary = summary_markdown(rows, spec.n_bins, title)
+    (out / "summary.md").write_text(summary)
+    click.echo(summary)
 
 
 if __name__ == "__main__":

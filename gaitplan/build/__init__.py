@@ -25,6 +25,7 @@ from gaitplan.build.loop import (
     start_run,
 )
 from gaitplan.build.methods import (
+    ALL_METHODS,
     METHODS,
     BayesOpt,
     BOkNN,
@@ -40,6 +41,7 @@ from gaitplan.build.store import EvaluationRecord, RunStore
 from gaitplan.build.surrogates import BinClassifier, GPSurrogate, rbf_kernel
 
 __all__ = [
+    "ALL_METHODS",
     "METHODS",
     "BONode",
     "BOkNN",

@@ -24,7 +24,7 @@ from threadpoolctl import threadpool_limits
 import gaitplan
 from gaitplan.build.best import BestPerBin
 from gaitplan.build.executors import Finished, Job
-from gaitplan.build.methods import METHODS, MethodOptions, make_method
+from gaitplan.build.methods import ALL_METHODS, MethodOptions, make_method
 from gaitplan.build.progress import NullProgress
 from gaitplan.build.store import EvaluationRecord, RunStore
 from gaitplan.errors import InputError
@@ -47,9 +47,9 @@ class BuildSettings:
 
     def __post_init__(self) -> None:
         get_robot(self.robot)
-        if self.method not in METHODS:
+        if self.method not in ALL_METHODS:
             raise InputError(
-                f"unknown method {self.method!r}; expected one of {', '.join(METHODS)}"
+                f"unknown method {self.method!r}; expected one of {', '.join(ALL_METHODS)}"
             )
         if self.budget < 1:
             raise InputError(f"--budget must be >= 1, got {self.budget}")

@@ -217,9 +217,16 @@ METHODS: dict[str, type[Stepper]] = {
 
 
 def make_method(name: str, spec: RobotSpec, options: MethodOptions | None = None) -> Stepper:
-    """A fresh stepper for method `name` (one of `METHODS`)."""
+    """A fresh stepper for method `name` (one of `METHODS`, or `map-elites` with gaitplan[qd])."""
     from gaitplan.errors import InputError
 
+    if name == "map-elites":
+        from gaitplan.build.qd import MapElites
+
+        return MapElites(spec, options)
     if name not in METHODS:
-        raise InputError(f"unknown method {name!r}; expected one of {', '.join(METHODS)}")
+        raise InputError(f"unknown method {name!r}; expected one of {', '.join(ALL_METHODS)}")
     return METHODS[name](spec, options)
+
+
+ALL_METHODS = (*METHODS, "map-elites")

@@ -1,0 +1,69 @@
+"""MAP-Elites (Mouret & Clune 2015) as a library-building method, backed by pyribs.
+
+A modern quality-diversity peer for the thesis' methods, on the same ask/tell interface, budget
+and executors: a pyribs `GridArchive` with one cell per yaw-rate bin (measure = the yaw rate's
+position among the bin edges, so uneven bins work) holds the fastest stable gait per bin, and a
+pyribs `GaussianEmitter` proposes mutations of its elites (uniform-ish from the box centre while
+the archive is empty). Unstable gaits are not inserted (feasibility by rejection).
+
+Replay-safe like the other methods: the archive is a function of the tells, and every ask builds
+a one-solution emitter seeded from the loop's per-evaluation rng, so a resumed run asks the same.
+Install with ``pip install 'gaitplan[qd]'`` (PyPI name `ribs`; `pyribs` on PyPI is a placeholder).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from gaitplan.build.methods import MethodOptions, Stepper
+from gaitplan.errors import InputError
+from gaitplan.evaluate.outcome import GaitOutcome
+from gaitplan.robots.spec import RobotSpec
+
+MUTATION_SIGMA = 0.1  # of the unit cube
+EMPTY_ARCHIVE_SIGMA = 0.5
+
+
+class MapElites(Stepper):
+    name = "map-elites"
+
+    def __init__(self, spec: RobotSpec, options: MethodOptions | None = None):
+        super().__init__(spec, options)
+        try:
+            from ribs.archives import GridArchive
+        except ImportError:
+            raise InputError(
+                "method map-elites needs pyribs: pip install 'gaitplan[qd]' (package `ribs`)"
+            ) from None
+        self.edges = np.asarray(spec.yaw_rate_bin_edges_deg_s)
+        self.archive = GridArchive(
+            solution_dim=self.box.dim, dims=[spec.n_bins], ranges=[(0.0, float(spec.n_bins))]
+        )
+
+    def measure(self, yaw_rate_deg_s: float) -> float:
+        """Position of a yaw rate on the bin axis: bin k spans [k, k + 1)."""
+        return float(np.interp(yaw_rate_deg_s, self.edges, np.arange(len(self.edges))))
+
+    def _ask_unit(self, node, rng):
+        from ribs.emitters import GaussianEmitter
+
+        empty = self.archive.empty
+        emitter = GaussianEmitter(
+            self.archive,
+            sigma=EMPTY_ARCHIVE_SIGMA if empty else MUTATION_SIGMA,
+            x0=np.full(self.box.dim, 0.5),
+            bounds=[(0.0, 1.0)] * self.box.dim,
+            batch_size=1,
+            seed=int(rng.integers(2**31 - 1)),
+        )
+        return emitter.ask()[0]
+
+    def tell(self, params: np.ndarray, outcome: GaitOutcome) -> int:
+        channel = super().tell(params, outcome)
+        if outcome.stable and outcome.bin is not None:
+            self.archive.add(
+                self.box.to_unit(params)[None, :],
+                np.array([outcome.forward_velocity_m_s]),
+                np.array([[min(self.measure(outcome.yaw_rate_deg_s), self.spec.n_bins - 1e-6)]]),
+            )
+        return channel

@@ -1,0 +1,17 @@
+"""Optimizer comparison (thesis Fig. 5.1): methods × trials on one robot, QD metrics, plots."""
+
+from __future__ import annotations
+
+from gaitplan.compare.report import mean_ci, plot, summary_markdown, write_tidy_csv
+from gaitplan.compare.runner import Pair, make_pairs, read_series, run_experiment
+
+__all__ = [
+    "Pair",
+    "make_pairs",
+    "mean_ci",
+    "plot",
+    "read_series",
+    "run_experiment",
+    "summary_markdown",
+    "write_tidy_csv",
+]

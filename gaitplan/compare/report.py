@@ -1,0 +1,119 @@
+"""Comparison outputs: tidy CSV, a Fig. 5.1-style PNG, and a markdown summary with QD metrics.
+
+Aggregate = QD score = sum over bins of the best velocity found (a bin with nothing stable yet
+counts 0); coverage = fraction of bins filled. Bands are 90 % t-intervals over trials.
+"""
+
+from __future__ import annotations
+
+import csv
+import math
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+from scipy import stats  # noqa: E402
+
+CSV_COLUMNS = ("method", "trial", "evaluations", "bin", "best_velocity_m_s")
+
+
+def write_tidy_csv(rows: list[dict], path: Path) -> None:
+    with path.open("w", newline="") as f:
+        writer = csv.DictWriter(f, fieldnames=CSV_COLUMNS)
+        writer.writeheader()
+        writer.writerows(rows)
+
+
+def curves(rows: list[dict], n_bins: int) -> dict[str, tuple[np.ndarray, np.ndarray]]:
+    """method -> (evaluations ``(T,)``, best velocity ``(trials, T, n_bins)`` with 0 = none)."""
+    out = {}
+    for method in dict.fromkeys(r["method"] for r in rows):
+        mine = [r for r in rows if r["method"] == method]
+        evals = np.array(sorted({r["evaluations"] for r in mine}))
+        trials = sorted({r["trial"] for r in mine})
+        v = np.zeros((len(trials), len(evals), n_bins))
+        ti = {t: i for i, t in enumerate(trials)}
+        ei = {e: i for i, e in enumerate(evals)}
+        for r in mine:
+            if r["best_velocity_m_s"] not in ("", None):
+                v[ti[r["trial"]], ei[r["evaluations"]], r["bin"]] = float(r["best_velocity_m_s"])
+        out[method] = (evals, v)
+    return out
+
+
+def mean_ci(samples: np.ndarray, level: float = 0.90) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Mean and `level` t-interval over axis 0 (lo <= mean <= hi; zero width for one trial)."""
+    n = samples.shape[0]
+    mean = samples.mean(axis=0)
+    if n < 2:
+        return mean, mean.copy(), mean.copy()
+    half = stats.t.ppf(0.5 + level / 2, n - 1) * samples.std(axis=0, ddof=1) / math.sqrt(n)
+    return mean, mean - half, mean + half
+
+
+def plot(rows: list[dict], n_bins: int, bin_edges, path: Path, title: str) -> int:
+    """Fig. 5.1 layout: aggregate top-left, then one panel per bin. Returns the panel count."""
+    data = curves(rows, n_bins)
+    n_panels = n_bins + 1
+    cols = 4
+    rows_n = math.ceil(n_panels / cols)
+    fig, axes = plt.subplots(rows_n, cols, figsize=(4 * cols, 2.8 * rows_n), squeeze=False)
+    colors = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    for idx in range(rows_n * cols):
+        ax = axes[idx // cols][idx % cols]
+        if idx >= n_panels:
+            ax.axis("off")
+            continue
+        for c, (method, (evals, v)) in enumerate(data.items()):
+            series = v.sum(axis=2) if idx == 0 else v[:, :, idx - 1]
+            mean, lo, hi = mean_ci(series)
+            ax.plot(evals, mean, color=colors[c % len(colors)], label=method, lw=1.5)
+            ax.fill_between(evals, lo, hi, color=colors[c % len(colors)], alpha=0.2)
+        if idx == 0:
+            ax.set_title("aggregate: sum of best velocity over bins (m/s)", fontsize=9)
+            ax.legend(fontsize=7)
+        else:
+            k = idx - 1
+            ax.set_title(f"bin {k}: [{bin_edges[k]:g}, {bin_edges[k + 1]:g}) deg/s", fontsize=9)
+        ax.set_xlabel("evaluations", fontsize=8)
+        ax.tick_params(labelsize=7)
+        ax.grid(alpha=0.3)
+    fig.suptitle(title)
+    fig.tight_layout()
+    fig.savefig(path, dpi=90)
+    plt.close(fig)
+    return n_panels
+
+
+def summary_markdown(rows: list[dict], n_bins: int, title: str) -> str:
+    data = curves(rows, n_bins)
+    finals = {m: v[:, -1, :] for m, (_, v) in data.items()}
+    best_final = max(f.sum(axis=1).mean() for f in finals.values())
+    lines = [
+        f"# {title}",
+        "",
+        "Aggregate = QD score = sum over bins of the best stable forward velocity (m/s; empty bin = 0).",
+        "Coverage = fraction of bins with a stable gait. ± is the 90 % t-interval half-width over trials.",
+        "",
+        "| method | trials | final aggregate (QD score) | coverage | evaluations to 90 % of best final aggregate |",
+        "|---|---|---|---|---|",
+    ]
+    for method, (evals, v) in data.items():
+        agg = v.sum(axis=2)
+        mean, lo, hi = mean_ci(agg)
+        cover = (v[:, -1, :] > 0).mean()
+        reach = np.nonzero(mean >= 0.9 * best_final)[0]
+        reach_txt = str(evals[reach[0]]) if len(reach) else f"not within {evals[-1]}"
+        lines.append(
+            f"| {method} | {v.shape[0]} | {mean[-1]:.2f} ± {(hi[-1] - lo[-1]) / 2:.2f} | "
+            f"{100 * cover:.0f} % | {reach_txt} |"
+        )
+    lines += ["", "Final best velocity per bin (mean over trials, m/s):", ""]
+    lines.append("| method | " + " | ".join(f"bin {k}" for k in range(n_bins)) + " |")
+    lines.append("|---|" + "---|" * n_bins)
+    for method, f in finals.items():
+        lines.append(f"| {method} | " + " | ".join(f"{x:.2f}" for x in f.mean(axis=0)) + " |")
+    return "\n".join(lines) + "\n"

@@ -1,0 +1,49 @@
+"""`gaitplan compare`: every (method, trial) pair, a tidy CSV, a Fig. 5.1 PNG, a summary."""
+
+from __future__ import annotations
+
+import csv
+
+import numpy as np
+from click.testing import CliRunner
+from PIL import Image
+
+from gaitplan.cli import main
+from gaitplan.compare import make_pairs, mean_ci, plot, read_series
+
+
+def test_compare_two_methods_two_trials(tmp_path):
+    out = tmp_path / "cmp"
+    args = ["compare", "--robot", "snake7", "--methods", "mc,boknn", "--trials", "2",
+            "--budget", "25", "--workers", "2", "--out", str(out)]  # fmt: skip
+    result = CliRunner().invoke(main, args)
+    assert result.exit_code == 0, result.output
+    rows = list(csv.DictReader((out / "best_per_bin.csv").open()))
+    assert rows and set(rows[0]) == {"method", "trial", "evaluations", "bin", "best_velocity_m_s"}
+    assert {(r["method"], r["trial"]) for r in rows} == {
+        ("mc", "0"),
+        ("mc", "1"),
+        ("boknn", "0"),
+        ("boknn", "1"),
+    }
+    assert {r["bin"] for r in rows} == {str(k) for k in range(15)}
+    assert {r["evaluations"] for r in rows} == {"25"}
+    pairs = make_pairs(["mc", "boknn"], 2, 0)
+    assert len({p.seed for p in pairs}) == 4
+    assert plot(read_series(out, pairs), 15, list(range(16)), tmp_path / "p.png", "t") == 16
+    image = Image.open(out / "compare.png")
+    assert image.width > 800 and image.height > 600
+    summary = (out / "summary.md").read_text()
+    assert "| mc | 2 |" in summary and "| boknn | 2 |" in summary and "coverage" in summary
+    # distinct seeds per pair, all four run stores complete: re-running resumes and does nothing
+    again = CliRunner().invoke(main, args)
+    assert again.exit_code == 0 and (out / "summary.md").read_text() == summary
+
+
+def test_confidence_bands_are_ordered():
+    rng = np.random.default_rng(0)
+    samples = rng.normal(1.0, 0.3, (10, 5))
+    mean, lo, hi = mean_ci(samples)
+    assert (lo <= mean).all() and (mean <= hi).all() and (hi - lo > 0).all()
+    wide = mean_ci(samples, level=0.99)
+    assert (wide[2] - wide[1] > hi - lo).all()
