@@ -24,6 +24,7 @@ from gaitplan.build.candidates import mixture_proposal, rejection_sample, unifor
 from gaitplan.build.channels import Channels
 from gaitplan.build.space import UnitBox
 from gaitplan.build.surrogates import BinClassifier, GPSurrogate
+from gaitplan.errors import InputError
 from gaitplan.evaluate.outcome import GaitOutcome
 from gaitplan.robots.spec import RobotSpec
 
@@ -218,8 +219,6 @@ METHODS: dict[str, type[Stepper]] = {
 
 def make_method(name: str, spec: RobotSpec, options: MethodOptions | None = None) -> Stepper:
     """A fresh stepper for method `name` (one of `METHODS`)."""
-    from gaitplan.errors import InputError
-
     if name not in METHODS:
         raise InputError(f"unknown method {name!r}; expected one of {', '.join(METHODS)}")
     return METHODS[name](spec, options)
