@@ -18,6 +18,8 @@ from pathlib import Path
 
 from gaitplan.plan.controls import RANDOM_CONTROL_SETS
 
+INFORMED_PLANNERS = {"astar"}  # planners that need the control set's expected transitions
+
 
 @dataclass(frozen=True)
 class Job:
@@ -86,11 +88,16 @@ def make_jobs(
     runs: int,
     time_limit_s: float,
 ) -> list[Job]:
-    """Random control sets run `runs` times (seeds 0..runs-1); libraries once (deterministic)."""
+    """Random control sets run `runs` times (seeds 0..runs-1); libraries once (deterministic).
+
+    Informed planners need expected transitions, which random sets lack: those pairs are skipped.
+    """
     jobs = []
     for scenario in scenarios:
         for control in control_sets:
             for planner in planners:
+                if planner in INFORMED_PLANNERS and control in RANDOM_CONTROL_SETS:
+                    continue
                 repeats = runs if control in RANDOM_CONTROL_SETS else 1
                 jobs.extend(
                     Job(scenario, control, planner, r, time_limit_s) for r in range(repeats)
