@@ -124,16 +124,28 @@ def evaluate(robot_name: str, params_text: str | None, seed: int, as_json: bool)
     )
 
 
-if __name__ == "__main__":
-    main()
-
-
 # ---------------------------------------------------------------- planning
 
 
 @main.command()
 @click.argument("scenario_path", metavar="SCENARIO", type=click.Path(dir_okay=False))
-@click.option("--planner", default=None, help="astar (default) or astar-plain.")
+@click.option(
+    "--planner", default=None, help="astar (default), astar-plain, rrt, kpiece, est or sst."
+)
+@click.option(
+    "--propagation",
+    type=click.Choice(["physics", "expected"]),
+    default="physics",
+    show_default=True,
+    help="OMPL planners: simulate each edge in MuJoCo, or compose expected transitions.",
+)
+@click.option(
+    "--max-propagations",
+    "max_propagations",
+    default=None,
+    type=click.IntRange(min=1),
+    help="OMPL planners: stop after N propagations (same seed + budget => same plan).",
+)
 @click.option(
     "--library",
     "library_path",
@@ -168,7 +180,16 @@ if __name__ == "__main__":
 )
 @_friendly_errors
 def solve(
-    scenario_path, planner, library_path, time_limit_s, seed, rrd_path, spawn, out_path
+    scenario_path,
+    planner,
+    propagation,
+    max_propagations,
+    library_path,
+    time_limit_s,
+    seed,
+    rrd_path,
+    spawn,
+    out_path,
 ) -> None:
     """Plan a gait sequence to the scenario's goal, execute it in MuJoCo, record it to Rerun.
 
@@ -188,13 +209,21 @@ def solve(
     controls = library_controls(scenario, library_path)
     console = Console(stderr=True)
     with console.status("planning") as status:
+        unit = "nodes expanded" if planner.startswith("astar") else "propagations"
 
-        def progress(expanded: int, best_m: float) -> None:
-            status.update(
-                f"{planner}: {expanded} nodes expanded, best distance to goal {best_m:.2f} m"
-            )
+        def progress(count: int, best_m: float) -> None:
+            status.update(f"{planner}: {count} {unit}, best distance to goal {best_m:.2f} m")
 
-        solution = solve_scenario(scenario, controls, planner, time_limit_s, seed, progress)
+        solution = solve_scenario(
+            scenario,
+            controls,
+            planner,
+            time_limit_s,
+            seed,
+            progress,
+            propagation=propagation,
+            max_propagations=max_propagations,
+        )
     result = solution.result
     rrd = Path(rrd_path) if rrd_path else Path("runs") / scenario.name / f"{planner}.rrd"
     write_recording(solution, rrd, spawn=spawn)
@@ -222,3 +251,7 @@ def view(rrd_path) -> None:
     from gaitplan.viz import view as open_viewer
 
     open_viewer(rrd_path)
+
+
+if __name__ == "__main__":
+    main()

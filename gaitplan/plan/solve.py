@@ -12,9 +12,10 @@ from gaitplan.library import load_library
 from gaitplan.plan.astar import Progress, SearchOutcome, run_astar
 from gaitplan.plan.controls import ControlSet, controls_from_library
 from gaitplan.plan.execute import execute_plan
+from gaitplan.plan.ompl_planners import OMPL_PLANNERS, run_ompl
 from gaitplan.plan.result import PlanResult
 from gaitplan.plan.scenario import Scenario
-from gaitplan.plan.tree import SearchTree
+from gaitplan.plan.tree import Node, SearchTree
 from gaitplan.plan.world import PlanningWorld
 from gaitplan.robots import get_robot
 
@@ -29,6 +30,7 @@ class Solution:
     tree: SearchTree
     world: PlanningWorld
     controls: ControlSet
+    goal_node: Node | None = None  # the tree node the plan ends at
 
 
 def library_controls(scenario: Scenario, library_path: str | Path | None) -> ControlSet:
@@ -55,6 +57,8 @@ class PlannerOptions:
     max_expansions: int | None = None
     seed: int = 0
     progress: Progress | None = None
+    propagation: str = "physics"  # OMPL planners: physics | expected
+    max_propagations: int | None = None  # OMPL planners: non-time budget, reproducible runs
 
 
 PlannerFn = Callable[[PlanningWorld, ControlSet, PlannerOptions], SearchOutcome]
@@ -74,7 +78,27 @@ def _astar(informed: bool) -> PlannerFn:
     return plan
 
 
-PLANNERS: dict[str, PlannerFn] = {"astar": _astar(True), "astar-plain": _astar(False)}
+def _ompl(name: str) -> PlannerFn:
+    def plan(world: PlanningWorld, controls: ControlSet, options: PlannerOptions) -> SearchOutcome:
+        return run_ompl(
+            name,
+            world,
+            controls,
+            propagation=options.propagation,
+            time_limit_s=options.time_limit_s,
+            max_propagations=options.max_propagations,
+            seed=options.seed,
+            progress=options.progress,
+        )
+
+    return plan
+
+
+PLANNERS: dict[str, PlannerFn] = {
+    "astar": _astar(True),
+    "astar-plain": _astar(False),
+    **{name: _ompl(name) for name in OMPL_PLANNERS},
+}
 
 
 def solve(
@@ -85,6 +109,8 @@ def solve(
     seed: int | None = None,
     progress: Progress | None = None,
     max_expansions: int | None = None,
+    propagation: str = "physics",
+    max_propagations: int | None = None,
 ) -> Solution:
     """Plan with `planner`, then execute the plan open-loop in MuJoCo (the ground truth)."""
     if planner not in PLANNERS:
@@ -96,6 +122,8 @@ def solve(
         max_expansions=max_expansions,
         seed=scenario.seed if seed is None else seed,
         progress=progress,
+        propagation=propagation,
+        max_propagations=max_propagations,
     )
     spec = get_robot(scenario.robot)
     world = PlanningWorld(spec, scenario, seed=options.seed)
@@ -121,4 +149,4 @@ def solve(
         waypoints=waypoints,
         executed=executed,
     )
-    return Solution(result, outcome.tree, world, controls)
+    return Solution(result, outcome.tree, world, controls, outcome.goal_node)

@@ -141,7 +141,9 @@ def _log_tree(rec: rr.RecordingStream, sol: Solution) -> None:
         arcs = [
             _xyz(arc_points(node.pose, sol.controls.controls[c.control].expected_delta))
             for c in kids
-            if not c.validated and sol.controls.controls[c.control].expected_delta is not None
+            if not c.validated
+            and c.expansion_index is None  # a tree vertex draws its own edge when it appears
+            and sol.controls.controls[c.control].expected_delta is not None
         ]
         if arcs:
             rec.log(
@@ -159,7 +161,7 @@ def _log_tree(rec: rr.RecordingStream, sol: Solution) -> None:
 def _log_plan(rec: rr.RecordingStream, sol: Solution) -> None:
     if not sol.result.waypoints:
         return
-    goal_node = next(n for n in sol.tree.nodes if n.reached_goal and n.validated)
+    goal_node = sol.goal_node or next(n for n in sol.tree.nodes if n.reached_goal and n.validated)
     pieces = [n.path_xy_m for n in sol.tree.lineage(goal_node)[1:] if n.path_xy_m is not None]
     if pieces:
         rec.log(

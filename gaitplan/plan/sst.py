@@ -1,0 +1,188 @@
+"""Stable Sparse RRT (Li, Littlefield & Bekris 2016) as a Python subclass of `ob.Planner`.
+
+The 2.0.1 wheel binds `oc.SST` without a constructor, so this is the planner in Python, run by
+`oc.SimpleSetup` like the C++ ones: `solve(ptc)` is overridden (nanobind dispatches it), and
+every propagation goes through the same `oc.SpaceInformation.propagateWhileValid`, hence the
+same propagator, validity checker and goal region as RRT. Overriding `getPlannerData` makes
+the wheel abort ("Critical nanobind error"), so the tree is read with `tree_keys()` instead.
+
+Per iteration: sample a pose (5 % inside the goal disc); *best-near* selection = among active
+nodes within `selection_radius` of it, the cheapest, else the nearest; *Monte-Carlo
+propagation* of a random gait for one primitive; the new node survives only if it is the
+cheapest so far in the witness disc (`pruning_radius`) it falls in, and then the witness's
+previous representative turns inactive and inactive leaves are removed up the tree. Costs are
+elapsed seconds; a node no cheaper than the best solution is dropped (branch and bound). The
+planner is anytime: it runs until the termination condition and keeps the best path.
+Distances are OMPL's SE(2) metric: ||Δxy|| + 0.5 |Δθ|.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from ompl import base as ob
+from ompl import control as oc
+
+from gaitplan.geometry import SE2, wrap_angle
+
+GOAL_BIAS = 0.05
+
+
+def se2_distance(poses: np.ndarray, pose: np.ndarray) -> np.ndarray:
+    """OMPL's SE(2) distance from each row of `poses` ``(n, 3)`` to `pose` ``(3,)``."""
+    d = poses - pose
+    return np.hypot(d[:, 0], d[:, 1]) + 0.5 * np.abs(wrap_angle(d[:, 2]))
+
+
+class _Nodes:
+    """Growable arrays of tree nodes: pose, cost, parent, key, liveness, child count."""
+
+    def __init__(self, capacity: int = 1024) -> None:
+        self.n = 0
+        self.pose = np.zeros((capacity, 3))
+        self.cost = np.zeros(capacity)
+        self.parent = np.full(capacity, -1, dtype=int)
+        self.key = np.zeros(capacity, dtype=int)
+        self.active = np.zeros(capacity, dtype=bool)  # may be selected for expansion
+        self.alive = np.zeros(capacity, dtype=bool)  # still in the tree
+        self.children = np.zeros(capacity, dtype=int)
+
+    def add(self, pose, cost: float, parent: int, key: int, active: bool) -> int:
+        if self.n == len(self.cost):
+            for name in ("pose", "cost", "parent", "key", "active", "alive", "children"):
+                a = getattr(self, name)
+                setattr(self, name, np.concatenate([a, np.zeros_like(a)]))
+        i = self.n
+        self.n += 1
+        self.pose[i], self.cost[i], self.parent[i], self.key[i] = pose, cost, parent, key
+        self.active[i], self.alive[i] = active, True
+        if parent >= 0:
+            self.children[parent] += 1
+        return i
+
+
+class SST(ob.Planner):
+    """SST over an `EdgeTable`-backed compound state (SE(2) + key), gait-index controls."""
+
+    def __init__(
+        self,
+        si,
+        table,
+        rng: np.random.Generator,
+        selection_radius: float = 0.4,
+        pruning_radius: float = 0.2,
+    ) -> None:
+        super().__init__(si, "SST")
+        self._table = table
+        self._rng = rng
+        self.selection_radius = selection_radius
+        self.pruning_radius = pruning_radius
+        self._nodes = _Nodes()
+        self._best_path: list[int] = []  # keys root..goal of the best solution so far
+
+    def tree_keys(self) -> list[int]:
+        """Keys of the nodes alive in the tree, plus the best path (pruning may have hit it)."""
+        nodes = self._nodes
+        alive = nodes.key[: nodes.n][nodes.alive[: nodes.n]]
+        return sorted(set(alive.tolist()) | set(self._best_path))
+
+    def solve(self, ptc):
+        from gaitplan.plan.ompl_planners import state_key, write_state
+
+        si = self.getSpaceInformation()
+        goal = self.getProblemDefinition().getGoal()
+        table, rng, nodes = self._table, self._rng, self._nodes
+        world = table.world
+        bounds, disc = world.scenario.bounds, world.scenario.goal
+        n_gaits, duration = len(table.controls), table.controls.duration_s
+        start = self.getPlannerInputStates().nextStart()
+        root = table.records[state_key(start)]
+        nodes.add(root.pose.as_array(), 0.0, -1, root.key, True)
+        witnesses = [root.pose.as_array()]
+        reps = [0]
+        best_cost = math.inf
+        src, dst = si.allocState(), si.allocState()
+        control = si.allocControl()
+
+        while not ptc():
+            if rng.random() < GOAL_BIAS:
+                r, a = disc.radius_m * math.sqrt(rng.random()), rng.uniform(-math.pi, math.pi)
+                target = np.array([disc.x + r * math.cos(a), disc.y + r * math.sin(a), 0.0])
+                target[2] = rng.uniform(-math.pi, math.pi)
+            else:
+                target = np.array(
+                    [
+                        rng.uniform(bounds.xmin, bounds.xmax),
+                        rng.uniform(bounds.ymin, bounds.ymax),
+                        rng.uniform(-math.pi, math.pi),
+                    ]
+                )
+            candidates = np.flatnonzero(nodes.active[: nodes.n])
+            d = se2_distance(nodes.pose[candidates], target)
+            near = candidates[d <= self.selection_radius]
+            parent = (
+                int(near[np.argmin(nodes.cost[near])])
+                if len(near)
+                else int(candidates[np.argmin(d)])
+            )
+            control[0] = rng.uniform(-0.5, n_gaits - 0.5)
+            write_state(src, SE2.from_array(nodes.pose[parent]), int(nodes.key[parent]))
+            if si.propagateWhileValid(src, control, 1, dst) < 1:
+                continue
+            cost = nodes.cost[parent] + duration
+            if cost >= best_cost:
+                continue
+            rec = table.records[state_key(dst)]
+            pose = rec.pose.as_array()
+            wd = se2_distance(np.asarray(witnesses), pose)
+            w = int(np.argmin(wd))
+            if wd[w] > self.pruning_radius:
+                witnesses.append(pose)
+                reps.append(-1)
+                w = len(reps) - 1
+            old = reps[w]
+            if old >= 0 and nodes.cost[old] <= cost:
+                continue
+            reached = goal.distanceGoal(dst) <= 0.0
+            new = nodes.add(pose, cost, parent, rec.key, active=not reached)
+            reps[w] = new
+            if old >= 0:
+                self._prune(old)
+            if reached and cost < best_cost:
+                best_cost = cost
+                self._best_path = self._lineage_keys(new)
+
+        if not self._best_path:
+            return ob.PlannerStatus(ob.PlannerStatus.TIMEOUT)
+        path = oc.PathControl(si)
+        for i, key in enumerate(self._best_path):
+            rec = table.records[key]
+            state = si.allocState()
+            write_state(state, rec.pose, key)
+            if i == 0:
+                path.append(state)
+            else:
+                control = si.allocControl()
+                control[0] = float(rec.gait)
+                path.append(state, control, duration)
+        self.getProblemDefinition().addSolutionPath(path, False, 0.0, self.getName())
+        return ob.PlannerStatus(ob.PlannerStatus.EXACT_SOLUTION)
+
+    def _prune(self, i: int) -> None:
+        """Deactivate node i; remove it and its inactive ancestors while they are leaves."""
+        nodes = self._nodes
+        nodes.active[i] = False
+        while i >= 0 and nodes.alive[i] and not nodes.active[i] and nodes.children[i] == 0:
+            nodes.alive[i] = False
+            p = int(nodes.parent[i])
+            if p >= 0:
+                nodes.children[p] -= 1
+            i = p
+
+    def _lineage_keys(self, i: int) -> list[int]:
+        keys = []
+        while i >= 0:
+            keys.append(int(self._nodes.key[i]))
+            i = int(self._nodes.parent[i])
+        return keys[::-1]
