@@ -1,0 +1,163 @@
+"""OMPL control planners over the gait library: rounding, reproducibility, recording, SST."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from gaitplan.plan import (
+    PlanningWorld,
+    gait_index,
+    library_controls,
+    load_scenario,
+    run_ompl,
+    solve,
+)
+from gaitplan.viz import write_recording
+from gaitplan.viz.readback import read_recording
+
+
+def test_control_rounds_to_the_nearest_gait_and_stays_in_range():
+    n = 15
+    assert [gait_index(u, n) for u in (-0.5, -0.2, 0.49, 0.5, 6.6, 13.5, 14.49, 14.5)] == [
+        0,
+        0,
+        0,
+        1,
+        7,
+        14,
+        14,
+        14,
+    ]
+    # the control space [-0.5, n-0.5] splits into n equal cells, one per gait
+    u = np.linspace(-0.5, n - 0.5, 15001)[:-1]
+    counts = np.bincount([gait_index(v, n) for v in u], minlength=n)
+    assert counts.min() == counts.max() == 1000
+
+
+@pytest.fixture(scope="module")
+def free_goal():
+    scenario = load_scenario("scenarios/free/goal1.yaml")
+    return scenario, library_controls(scenario, None)
+
+
+@pytest.fixture(scope="module")
+def physics_rrt(free_goal):
+    scenario, controls = free_goal
+    return solve(scenario, controls, "rrt", time_limit_s=120, max_propagations=1500)
+
+
+def test_physics_rrt_plan_reaches_the_goal_in_mujoco(physics_rrt):
+    sol = physics_rrt
+    r = sol.result
+    assert r.status == "solved" and r.reached_goal and not r.executed.collided
+    vertices = [n for n in sol.tree.nodes if n.expansion_index is not None]
+    assert r.nodes_expanded == len(vertices)
+    # every propagation was simulated from its parent's full state; tree vertices are the valid ones
+    assert r.physics_propagations >= r.nodes_expanded - 1
+    assert all(n.validated and n.invalid_reason is None for n in vertices)
+    chain = sol.tree.lineage(sol.goal_node)
+    for parent, child in zip(chain, chain[1:]):
+        assert np.allclose(child.path_xy_m[0], [parent.pose.x, parent.pose.y], atol=1e-6)
+    assert [g for g, _ in r.plan] == [n.control for n in chain[1:]]
+
+
+def test_tree_appears_in_the_recording_in_creation_order(physics_rrt, tmp_path):
+    rrd = write_recording(physics_rrt, tmp_path / "rrt.rrd")
+    entities = read_recording(rrd)
+    n = physics_rrt.result.nodes_expanded
+    nodes = entities["/world/tree/nodes"]
+    assert "expansion" in nodes.timelines and nodes.rows == n
+    assert sorted(nodes.index["expansion"]) == list(range(n))
+    assert entities["/world/tree/edges"].rows == n - 1  # one simulated edge per non-root vertex
+    for name in ("path", "executed", "goal", "start"):
+        assert f"/world/{name}" in entities, name
+
+
+def test_expected_propagation_runs_without_physics(free_goal):
+    scenario, controls = free_goal
+    sol = solve(
+        scenario, controls, "rrt", time_limit_s=60, propagation="expected", max_propagations=3000
+    )
+    r = sol.result
+    assert r.status == "solved" and r.plan
+    assert r.physics_propagations == 0  # the search never touched MuJoCo ...
+    assert r.executed is not None  # ... but the plan was still executed there
+    assert all(n.state is None for n in sol.tree.nodes[1:])
+    # the composed expected poses are what the planner believed; the goal node is in the disc
+    assert scenario.goal.distance_m(sol.goal_node.pose.x, sol.goal_node.pose.y) < 0.35
+
+
+@pytest.mark.parametrize("planner", ["kpiece", "est"])
+def test_kpiece_and_est_solve_a_free_goal(free_goal, planner):
+    scenario, controls = free_goal
+    r = solve(
+        scenario, controls, planner, time_limit_s=60, propagation="expected", max_propagations=3000
+    ).result
+    assert r.status == "solved" and len(r.waypoints) == len(r.plan) + 1
+
+
+def test_sst_path_no_longer_than_rrt_at_equal_budget(free_goal, snake7):
+    scenario, controls = free_goal
+    budget = 3000
+    rrt = solve(scenario, controls, "rrt", propagation="expected", max_propagations=budget).result
+    sst = solve(scenario, controls, "sst", propagation="expected", max_propagations=budget).result
+    assert rrt.status == sst.status == "solved"
+    duration = lambda r: sum(d for _, d in r.plan)  # noqa: E731
+    assert duration(sst) <= duration(rrt)
+    # witness pruning keeps the tree sparse: far fewer vertices than propagations
+    assert sst.nodes_expanded < budget / 2
+
+
+def test_sst_same_seed_and_budget_same_plan(free_goal, snake7):
+    scenario, controls = free_goal
+    plans = []
+    for _ in range(2):
+        world = PlanningWorld(snake7, scenario, seed=4)
+        out = run_ompl("sst", world, controls, propagation="expected", max_propagations=800, seed=4)
+        plans.append([n.control for n in out.tree.lineage(out.goal_node)[1:]])
+    assert plans[0] == plans[1] and plans[0]
+
+
+def _cli_solve(tmp_path, name: str) -> tuple[dict, str]:
+    out = tmp_path / f"{name}.json"
+    proc = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "gaitplan.cli",
+            "solve",
+            "scenarios/free/goal3.yaml",
+            "--planner",
+            "rrt",
+            "--max-propagations",
+            "400",
+            "--seed",
+            "3",
+            "--rrd",
+            str(tmp_path / f"{name}.rrd"),
+            "--out",
+            str(out),
+        ],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+    assert proc.returncode in (0, 2), proc.stderr
+    return json.loads(out.read_text()), proc.stderr
+
+
+def test_cli_same_seed_and_budget_same_plan_and_a_quiet_terminal(tmp_path):
+    """Two `gaitplan solve` processes, same seed and propagation budget: same plan; no leaks."""
+    a, err_a = _cli_solve(tmp_path, "a")
+    b, err_b = _cli_solve(tmp_path, "b")
+    assert a["planner"] == "rrt" and a["plan"]
+    for key in ("plan", "waypoints", "nodes_expanded", "physics_propagations"):
+        assert a[key] == b[key], key
+    for err in (err_a, err_b):
+        assert "leaked" not in err and "nanobind" not in err
+        assert "Info:" not in err and "Warning:" not in err and "Error:" not in err
