@@ -317,8 +317,6 @@ def _outcome(
 ) -> SearchOutcome:
     tree, node_of = tree_from_records(table, tree_keys)
     goal_node = node_of.get(goal_key) if goal_key is not None else None
-    if status == "solved" and goal_key == 0:
-        goal_node = node_of[0]
     n_vertices = sum(1 for n in tree.nodes if n.expansion_index is not None)
     return SearchOutcome(status, tree, goal_node, n_vertices, time.perf_counter() - t0)
 
@@ -330,11 +328,10 @@ def tree_from_records(table: EdgeTable, tree_keys) -> tuple[SearchTree, dict[int
     speed = table.controls.top_speed_m_s
     tree = SearchTree()
     node_of: dict[int, Node] = {}
-    keys = sorted(set(int(k) for k in tree_keys) | {0})
-    for index, key in enumerate(keys):
+    for key in sorted(set(int(k) for k in tree_keys) | {0}):
         rec = table.records[key]
         if rec.parent is not None and rec.parent not in node_of:
-            continue  # a vertex whose ancestors the planner pruned; never happens for 1-step edges
+            continue  # cannot happen with one-primitive edges: a vertex's parent is a vertex
         node = tree.add(
             parent=None if rec.parent is None else node_of[rec.parent].id,
             control=rec.gait,
@@ -343,7 +340,7 @@ def tree_from_records(table: EdgeTable, tree_keys) -> tuple[SearchTree, dict[int
             f_s=rec.g_s + goal.distance_m(rec.pose.x, rec.pose.y) / speed,
             state=rec.state,
             path_xy_m=rec.path_xy_m,
-            expansion_index=index,
+            expansion_index=len(node_of),
             reached_goal=rec.reached_goal,
         )
         node_of[key] = node
