@@ -177,7 +177,7 @@ def _seed_ompl(ou, seed: int) -> None:
     it samples with its own numpy Generator from `seed`).
     """
     if not _OMPL_SEEDED:
-        ou.RNG.setSeed(int(seed) + 1)  # OMPL treats seed 0 as "not set"
+        ou.RNG.setSeed(int(seed) + 1)  # OMPL refuses seed 0
         _OMPL_SEEDED.append(int(seed))
 
 
@@ -196,7 +196,8 @@ def run_ompl(
 
     Stops at the first exact solution (rrt, kpiece, est) or at the time limit / propagation
     budget (sst, which keeps improving its best path until then). With `max_propagations` and a
-    generous time limit the run is a pure function of (scenario, library, seed, budget).
+    generous time limit the run is a pure function of (scenario, library, seed, budget) for sst
+    always and for the others in the first OMPL solve of a process (see `_seed_ompl`).
     """
     from ompl import base as ob
     from ompl import control as oc
@@ -256,7 +257,9 @@ def run_ompl(
     def sample_goal(state) -> None:
         disc = world.scenario.goal
         r, a = disc.radius_m * math.sqrt(goal_rng.random()), goal_rng.uniform(-math.pi, math.pi)
-        pose = SE2(disc.x + r * math.cos(a), disc.y + r * math.sin(a), goal_rng.uniform(-3.2, 3.2))
+        pose = SE2(
+            disc.x + r * math.cos(a), disc.y + r * math.sin(a), goal_rng.uniform(-math.pi, math.pi)
+        )
         write_state(state, pose, int(KEY_MAX))  # a key no record has
 
     class GoalDisc(ob.GoalSampleableRegion):
@@ -266,13 +269,13 @@ def run_ompl(
             super().__init__(si_)
             self.setThreshold(GOAL_THRESHOLD)
 
-        def distanceGoal(self, state) -> float:  # noqa: N802 (OMPL's names)
+        def distanceGoal(self, state) -> float:
             return goal_distance(state)
 
-        def sampleGoal(self, state) -> None:  # noqa: N802
+        def sampleGoal(self, state) -> None:
             sample_goal(state)
 
-        def maxSampleCount(self) -> int:  # noqa: N802
+        def maxSampleCount(self) -> int:
             return 1 << 30
 
     ss.setStatePropagator(propagate)
@@ -283,7 +286,6 @@ def run_ompl(
     write_state(start, world.start_pose, 0)
     ss.setStartState(start)
     ss.setGoal(GoalDisc(si))
-    rng_seed = seed
     if planner_name == "rrt":
         planner = oc.RRT(si)
     elif planner_name == "kpiece":
@@ -291,7 +293,7 @@ def run_ompl(
     elif planner_name == "est":
         planner = oc.EST(si)
     else:
-        planner = SST(si, table, np.random.default_rng(rng_seed))
+        planner = SST(si, table, np.random.default_rng(seed))
     ss.setPlanner(planner)
 
     def stop() -> bool:
