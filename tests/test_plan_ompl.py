@@ -101,8 +101,9 @@ def test_kpiece_and_est_solve_a_free_goal(free_goal, planner):
     assert r.status == "solved" and len(r.waypoints) == len(r.plan) + 1
 
 
-def test_sst_path_no_longer_than_rrt_at_equal_budget(free_goal, snake7):
-    scenario, controls = free_goal
+def test_sst_path_no_longer_than_rrt_at_equal_budget():
+    scenario = load_scenario("scenarios/goal7.yaml")  # around the ring of cylinders
+    controls = library_controls(scenario, None)
     budget = 3000
     rrt = solve(scenario, controls, "rrt", propagation="expected", max_propagations=budget).result
     sst = solve(scenario, controls, "sst", propagation="expected", max_propagations=budget).result
