@@ -16,10 +16,10 @@ planner is anytime: it runs until the termination condition and keeps the best p
 Distances are OMPL's SE(2) metric: ||Δxy|| + 0.5 |Δθ|.
 
 Radii default to the scale of one primitive (`default_radii`): δ_s = 0.8 x the median expected
-displacement, δ_bn = 2 δ_s (about 0.5 m and 1.0 m for snake7). On the eight obstacle goals
-(expected propagation, 3000 propagations, 3 seeds, goals 2/3/5/6) the total plan length was 83
-primitives with these against 103 with a fixed 0.2/0.4 m, and the latter needed 10000
-propagations to reach 81.
+displacement, δ_bn = 2 δ_s (0.46 m and 0.93 m for the snake7 library). Measured on obstacle
+goals 2, 3, 5, 6 (expected propagation, 3000 propagations, seeds 0-2): total plan length 83
+primitives with δ_s/δ_bn = 0.5/1.0 m against 103 with 0.2/0.4 m, which needed 10000
+propagations to get to 81.
 """
 
 from __future__ import annotations
