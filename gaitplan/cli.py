@@ -129,7 +129,23 @@ def evaluate(robot_name: str, params_text: str | None, seed: int, as_json: bool)
 
 @main.command()
 @click.argument("scenario_path", metavar="SCENARIO", type=click.Path(dir_okay=False))
-@click.option("--planner", default=None, help="astar (default) or astar-plain.")
+@click.option(
+    "--planner", default=None, help="astar (default), astar-plain, rrt, kpiece, est or sst."
+)
+@click.option(
+    "--propagation",
+    type=click.Choice(["physics", "expected"]),
+    default="physics",
+    show_default=True,
+    help="OMPL planners: simulate each edge in MuJoCo, or compose expected transitions.",
+)
+@click.option(
+    "--max-propagations",
+    "max_propagations",
+    default=None,
+    type=click.IntRange(min=1),
+    help="OMPL planners: stop after N propagations (same seed + budget => same plan).",
+)
 @click.option(
     "--library",
     "library_path",
@@ -194,6 +210,8 @@ def evaluate(robot_name: str, params_text: str | None, seed: int, as_json: bool)
 def solve(
     scenario_path,
     planner,
+    propagation,
+    max_propagations,
     library_path,
     time_limit_s,
     seed,
@@ -231,11 +249,10 @@ def solve(
         controls = library_controls(scenario, library_path)
     console = Console(stderr=True)
     with console.status("planning") as status:
+        unit = "nodes expanded" if planner.startswith("astar") else "propagations"
 
-        def progress(expanded: int, best_m: float) -> None:
-            status.update(
-                f"{planner}: {expanded} nodes expanded, best distance to goal {best_m:.2f} m"
-            )
+        def progress(count: int, best_m: float) -> None:
+            status.update(f"{planner}: {count} {unit}, best distance to goal {best_m:.2f} m")
 
         solution = solve_scenario(
             scenario,
@@ -245,6 +262,8 @@ def solve(
             seed,
             progress,
             heuristic_weight=heuristic_weight,
+            propagation=propagation,
+            max_propagations=max_propagations,
         )
     result = solution.result
     rrd = Path(rrd_path) if rrd_path else Path("runs") / scenario.name / f"{planner}.rrd"
