@@ -88,8 +88,9 @@ def test_expected_propagation_runs_without_physics(free_goal):
     assert r.physics_propagations == 0  # the search never touched MuJoCo ...
     assert r.executed is not None  # ... but the plan was still executed there
     assert all(n.state is None for n in sol.tree.nodes[1:])
-    # the composed expected poses are what the planner believed; the goal node is in the disc
-    assert scenario.goal.distance_m(sol.goal_node.pose.x, sol.goal_node.pose.y) < 0.35
+    # the composed expected poses are what the planner believed: the goal edge crosses the disc
+    path = sol.goal_node.path_xy_m
+    assert min(scenario.goal.distance_m(x, y) for x, y in path) < 0.05
 
 
 @pytest.mark.parametrize("planner", ["kpiece", "est"])

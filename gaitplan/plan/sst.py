@@ -19,7 +19,10 @@ Radii default to the scale of one primitive (`default_radii`): δ_s = 0.8 x the 
 displacement, δ_bn = 2 δ_s (0.46 m and 0.93 m for the snake7 library). Measured on obstacle
 goals 2, 3, 5, 6 (expected propagation, 3000 propagations, seeds 0-2): total plan length 83
 primitives with δ_s/δ_bn = 0.5/1.0 m against 103 with 0.2/0.4 m, which needed 10000
-propagations to get to 81.
+propagations to get to 81. With the shipped BOkNN library (about 1 m per primitive) the
+uncapped δ_s = 0.8 m witness discs are wider than the ring's 0.65 m gaps and SST found no path to
+goal7 in 3000 propagations, so δ_s is capped at 0.3 m: goal7/goal3/goal5 then take 4/4/7
+primitives (expected propagation, 3000 propagations) where RRT's first solution takes 12/4/10.
 """
 
 from __future__ import annotations
@@ -33,6 +36,7 @@ from ompl import control as oc
 from gaitplan.geometry import SE2, wrap_angle
 
 GOAL_BIAS = 0.05
+MAX_PRUNING_RADIUS_M = 0.3  # about half the 0.65 m gaps of the scenarios' obstacle ring
 
 
 def se2_distance(poses: np.ndarray, pose: np.ndarray) -> np.ndarray:
@@ -48,7 +52,7 @@ def default_radii(controls) -> tuple[float, float]:
         for c in controls.controls
         if c.transition is not None
     ]
-    pruning = 0.8 * (float(np.median(steps)) if steps else 0.6)
+    pruning = min(0.8 * (float(np.median(steps)) if steps else 0.6), MAX_PRUNING_RADIUS_M)
     return 2.0 * pruning, pruning
 
 
