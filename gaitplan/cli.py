@@ -138,7 +138,12 @@ def evaluate(robot_name: str, params_text: str | None, seed: int, as_json: bool)
 @click.option(
     "--budget", type=int, default=None, help="Evaluations in total [required unless --resume]."
 )
-@click.option("--workers", type=int, default=None, help="Concurrent evaluations [default: cores].")
+@click.option(
+    "--workers",
+    type=int,
+    default=None,
+    help="Concurrent evaluations [default: cores; a resumed run: its own].",
+)
 @click.option("--seed", type=int, default=None, help="Run seed [default: 0].")
 @click.option(
     "--out", "out_path", default=None, help="Library JSON [default: RUN_DIR/library.json]."
@@ -196,9 +201,18 @@ def build_library(
         robot_name, seed = robot_name or "snake7", 0 if seed is None else seed
         run_dir = run_dir or f"runs/{robot_name}_{method}_s{seed}_{time.strftime('%Y%m%d-%H%M%S')}"
         out_path = out_path or f"{run_dir}/library.json"
-        store = start_run(BuildSettings(robot_name, method, budget, seed, out_path), run_dir)
-        settings = resume_settings(store)
+        settings = BuildSettings(robot_name, method, budget, seed, out_path)
+    if resume_dir is not None and workers is None:
+        workers = store.meta().get("workers")  # a resumed run keeps its worker count
+    # The executor first: a run directory is only created once its workers exist.
     pool = make_executor(executor, EvaluatorFactory(settings.robot), workers, address)
+    if resume_dir is None:
+        try:
+            store = start_run(settings, run_dir)
+        except BaseException:
+            pool.close()
+            raise
+    store.set_meta("workers", pool.n_workers)
     try:
         report = run_build(
             store,

@@ -97,6 +97,14 @@ def test_asynchronous_scheduling_keeps_every_worker_busy(tmp_path, snake7):
     assert overlap > 0.8 * min(s[1] - s[0] for s in spans)
 
 
+def stored_count(run_dir: Path) -> int:
+    """Rows stored so far by a running build (0 while its database is still being created)."""
+    try:
+        return len(rows(run_dir)) if (run_dir / "run.sqlite").exists() else 0
+    except sqlite3.OperationalError:
+        return 0
+
+
 def build_cmd(*args: str) -> list[str]:
     return [sys.executable, "-m", "gaitplan.cli", "build-library", "--quiet", *args]
 
@@ -114,7 +122,7 @@ def test_kill_9_then_resume_loses_and_repeats_nothing(tmp_path, snake7):
     )
     deadline = time.time() + 120
     while time.time() < deadline and proc.poll() is None:
-        if (run_dir / "run.sqlite").exists() and len(rows(run_dir)) >= 10:
+        if stored_count(run_dir) >= 10:
             break
         time.sleep(0.05)
     assert proc.poll() is None, proc.stderr.read().decode()
@@ -129,6 +137,7 @@ def test_kill_9_then_resume_loses_and_repeats_nothing(tmp_path, snake7):
     )
     assert resumed.returncode == 0, resumed.stderr
     assert f"({n_before} replayed)" in resumed.stdout
+    assert "on 1 workers" in resumed.stdout  # a resumed run keeps its worker count
     indices = [r[0] for r in rows(run_dir)]
     assert len(indices) == budget and sorted(indices) == list(range(budget))
 

@@ -153,10 +153,20 @@ class RayExecutor:
         self._ray = ray
         self._owns_ray = False
         if not ray.is_initialized():
+            if address is not None:
+                _check_reachable(address)
             os.environ.setdefault("RAY_USAGE_STATS_ENABLED", "0")
             init_kwargs.setdefault("include_dashboard", False)
             init_kwargs.setdefault("log_to_driver", False)
-            ray.init(address=address or "local", **init_kwargs)
+            try:
+                ray.init(address=address or "local", **init_kwargs)
+            except (ConnectionError, RuntimeError, ValueError) as exc:
+                first_line = (
+                    str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
+                )
+                raise InputError(
+                    f"--address {address}: cannot start/connect Ray ({first_line})"
+                ) from None
             self._owns_ray = True
         actor = ray.remote(num_cpus=1)(_RayWorker)
         self.n_workers = workers
@@ -187,6 +197,21 @@ class RayExecutor:
             self._ray.kill(a)
         if self._owns_ray:
             self._ray.shutdown()
+
+
+def _check_reachable(address: str, timeout_s: float = 5.0) -> None:
+    """Fail fast on a HOST:PORT (or ray://HOST:PORT) nobody listens on; Ray itself retries
+    for minutes before giving up."""
+    hostport = address.removeprefix("ray://")
+    host, sep, port = hostport.rpartition(":")
+    if not sep or not port.isdigit():
+        return  # "auto", "local" and the like: Ray resolves those itself
+    try:
+        socket.create_connection((host, int(port)), timeout=timeout_s).close()
+    except OSError as exc:
+        raise InputError(
+            f"--address {address}: no Ray head reachable ({exc.strerror or exc})"
+        ) from None
 
 
 def make_executor(
