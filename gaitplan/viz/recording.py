@@ -142,6 +142,7 @@ def _log_tree(rec: rr.RecordingStream, sol: Solution) -> None:
             _xyz(arc_points(node.pose, sol.controls.controls[c.control].expected_delta))
             for c in kids
             if not c.validated
+            and c.invalid_reason is None  # rejected edges are drawn as simulated, below
             and c.expansion_index is None  # a tree vertex draws its own edge when it appears
             and sol.controls.controls[c.control].expected_delta is not None
         ]
