@@ -129,7 +129,23 @@ def evaluate(robot_name: str, params_text: str | None, seed: int, as_json: bool)
 
 @main.command()
 @click.argument("scenario_path", metavar="SCENARIO", type=click.Path(dir_okay=False))
-@click.option("--planner", default=None, help="astar (default) or astar-plain.")
+@click.option(
+    "--planner", default=None, help="astar (default), astar-plain, rrt, kpiece, est or sst."
+)
+@click.option(
+    "--propagation",
+    type=click.Choice(["physics", "expected"]),
+    default="physics",
+    show_default=True,
+    help="OMPL planners: simulate each edge in MuJoCo, or compose expected transitions.",
+)
+@click.option(
+    "--max-propagations",
+    "max_propagations",
+    default=None,
+    type=click.IntRange(min=1),
+    help="OMPL planners: stop after N propagations (same seed + budget => same plan).",
+)
 @click.option(
     "--library",
     "library_path",
@@ -194,6 +210,8 @@ def evaluate(robot_name: str, params_text: str | None, seed: int, as_json: bool)
 def solve(
     scenario_path,
     planner,
+    propagation,
+    max_propagations,
     library_path,
     time_limit_s,
     seed,
@@ -231,11 +249,10 @@ def solve(
         controls = library_controls(scenario, library_path)
     console = Console(stderr=True)
     with console.status("planning") as status:
+        unit = "nodes expanded" if planner.startswith("astar") else "propagations"
 
-        def progress(expanded: int, best_m: float) -> None:
-            status.update(
-                f"{planner}: {expanded} nodes expanded, best distance to goal {best_m:.2f} m"
-            )
+        def progress(count: int, best_m: float) -> None:
+            status.update(f"{planner}: {count} {unit}, best distance to goal {best_m:.2f} m")
 
         solution = solve_scenario(
             scenario,
@@ -245,6 +262,8 @@ def solve(
             seed,
             progress,
             heuristic_weight=heuristic_weight,
+            propagation=propagation,
+            max_propagations=max_propagations,
         )
     result = solution.result
     rrd = Path(rrd_path) if rrd_path else Path("runs") / scenario.name / f"{planner}.rrd"
@@ -361,6 +380,221 @@ def benchmark(scenarios, control_sets, planners, runs, time_limit_s, workers, ou
     click.echo(
         f"{len(records)} runs ({failed} crashed or killed) -> {out}/results.csv, table.md, benchmark.db"
     )
+
+
+# ---------------------------------------------------------------- library building (issue 4)
+
+
+@main.command("build-library")
+@click.option("--robot", "robot_name", default=None, help="Registered robot [default: snake7].")
+@click.option(
+    "--method",
+    type=click.Choice(["mc", "knn", "bo", "boknn", "map-elites"]),
+    default=None,
+    help="Builder method [required unless --resume].",
+)
+@click.option(
+    "--budget", type=int, default=None, help="Evaluations in total [required unless --resume]."
+)
+@click.option(
+    "--workers",
+    type=int,
+    default=None,
+    help="Concurrent evaluations [default: cores; a resumed run: its own].",
+)
+@click.option("--seed", type=int, default=None, help="Run seed [default: 0].")
+@click.option(
+    "--out", "out_path", default=None, help="Library JSON [default: RUN_DIR/library.json]."
+)
+@click.option(
+    "--run-dir", default=None, help="Run directory [default: runs/ROBOT_METHOD_sSEED_TIME]."
+)
+@click.option("--resume", "resume_dir", default=None, help="Continue the run in this directory.")
+@click.option("--executor", type=click.Choice(["local", "ray"]), default="local", show_default=True)
+@click.option("--address", default=None, help="Ray cluster address (with --executor ray).")
+@click.option("--quiet", is_flag=True, help="No progress bar.")
+@_friendly_errors
+def build_library(
+    robot_name,
+    method,
+    budget,
+    workers,
+    seed,
+    out_path,
+    run_dir,
+    resume_dir,
+    executor,
+    address,
+    quiet,
+) -> None:
+    """Build a gait library: one fastest stable gait per yaw-rate bin."""
+    import time
+
+    from gaitplan.build import (
+        BuildSettings,
+        EvaluatorFactory,
+        RunStore,
+        make_executor,
+        resume_settings,
+        run_build,
+        start_run,
+    )
+    from gaitplan.build.progress import RichProgress
+
+    if resume_dir is not None:
+        if run_dir is not None or out_path is not None:
+            raise InputError("--resume continues a run in place; drop --run-dir/--out")
+        store = RunStore.open(resume_dir)
+        settings = resume_settings(store)
+        for flag, given, stored in (
+            ("--robot", robot_name, settings.robot),
+            ("--method", method, settings.method),
+            ("--seed", seed, settings.seed),
+        ):
+            if given is not None and given != stored:
+                raise InputError(f"{flag} {given} differs from the resumed run's {stored}")
+    else:
+        if method is None or budget is None:
+            raise InputError("--method and --budget are required (or --resume RUN_DIR)")
+        robot_name, seed = robot_name or "snake7", 0 if seed is None else seed
+        run_dir = run_dir or f"runs/{robot_name}_{method}_s{seed}_{time.strftime('%Y%m%d-%H%M%S')}"
+        out_path = out_path or f"{run_dir}/library.json"
+        settings = BuildSettings(robot_name, method, budget, seed, out_path)
+    if resume_dir is not None and workers is None:
+        workers = store.meta().get("workers")  # a resumed run keeps its worker count
+    # The executor first: a run directory is only created once its workers exist.
+    pool = make_executor(executor, EvaluatorFactory(settings.robot), workers, address)
+    if resume_dir is None:
+        try:
+            store = start_run(settings, run_dir)
+        except BaseException:
+            pool.close()
+            raise
+    store.set_meta("workers", pool.n_workers)
+    try:
+        report = run_build(
+            store,
+            pool,
+            progress_factory=None if quiet else (lambda total, done: RichProgress(total, done)),
+            budget=budget if resume_dir is not None else None,
+        )
+    finally:
+        pool.close()
+        store.close()
+    lib = report.library
+    click.echo(
+        f"wrote {report.out}: {len(lib.gaits)}/{lib.n_bins} bins, "
+        f"{lib.provenance.evaluations_used} evaluations ({report.n_replayed} replayed), "
+        f"{report.wall_time_s:.1f} s on {report.n_workers} workers; run dir {report.run_dir}"
+    )
+    _echo_library_table(lib)
+
+
+@main.command()
+@click.argument("library_path", metavar="LIBRARY")
+@_friendly_errors
+def show(library_path: str) -> None:
+    """Print a gait library as a table, one row per bin."""
+    from gaitplan.library import load_library
+
+    lib = load_library(library_path)
+    p = lib.provenance
+    click.echo(
+        f"{library_path}: robot {lib.robot} (model {lib.model_hash}), {len(lib.gaits)}/{lib.n_bins} "
+        f"bins; method {p.method}, seed {p.seed}, {p.evaluations_used}/{p.budget} evaluations, "
+        f"{p.wall_time_s:.0f} s, gaitplan {p.gaitplan_version}"
+    )
+    _echo_library_table(lib)
+
+
+def _echo_library_table(lib) -> None:
+    gaits = {g.bin: g for g in lib.gaits}
+    click.echo(
+        f"{'bin':>3} {'yaw range deg/s':>16} {'v m/s':>6} {'yaw deg/s':>9} {'dx m':>6} "
+        f"{'dy m':>6} {'dth rad':>7} {'evals':>5}  params ({', '.join(lib.param_names)})"
+    )
+    for k in range(lib.n_bins):
+        lo, hi = lib.bin_edges_deg_s[k], lib.bin_edges_deg_s[k + 1]
+        g = gaits.get(k)
+        if g is None:
+            click.echo(f"{k:>3} {f'[{lo:g}, {hi:g})':>16} {'-':>6}")
+            continue
+        t = g.transition
+        click.echo(
+            f"{k:>3} {f'[{lo:g}, {hi:g})':>16} {g.forward_velocity_m_s:6.3f} "
+            f"{g.yaw_rate_deg_s:9.2f} {t.dx_m:6.3f} {t.dy_m:6.3f} {t.dtheta_rad:7.3f} "
+            f"{g.n_evaluations:5d}  {' '.join(f'{v:.3g}' for v in g.params)}"
+        )
+
+
+# ---------------------------------------------------------------- optimizer comparison
+
+
+@main.command()
+@click.option(
+    "--robot", "robot_name", default="snake7", show_default=True, help="Registered robot."
+)
+@click.option(
+    "--methods",
+    default="mc,knn,bo,boknn",
+    show_default=True,
+    help="Comma list (mc, knn, bo, boknn, map-elites).",
+)
+@click.option("--trials", default=10, show_default=True, type=click.IntRange(min=1))
+@click.option(
+    "--budget", required=True, type=click.IntRange(min=25), help="Evaluations per (method, trial)."
+)
+@click.option(
+    "--workers",
+    default=None,
+    type=click.IntRange(min=1),
+    help="Parallel evaluations (default: cores).",
+)
+@click.option("--seed", default=0, show_default=True, type=click.IntRange(min=0))
+@click.option(
+    "--out",
+    "out_dir",
+    required=True,
+    type=click.Path(file_okay=False),
+    help="Output folder (re-run to resume).",
+)
+@_friendly_errors
+def compare(robot_name, methods, trials, budget, workers, seed, out_dir) -> None:
+    """Compare library-building methods over trials (thesis Fig. 5.1): CSV, PNG, markdown."""
+    from pathlib import Path
+
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+
+    from gaitplan.build.methods import ALL_METHODS
+    from gaitplan.compare import plot, read_series, run_experiment, summary_markdown, write_tidy_csv
+    from gaitplan.robots import get_robot
+
+    spec = get_robot(robot_name)
+    names = [m.strip() for m in methods.split(",") if m.strip()]
+    for m in names:
+        if m not in ALL_METHODS:
+            raise InputError(
+                f"--methods: unknown method {m!r}; expected one of {', '.join(ALL_METHODS)}"
+            )
+    if len(set(names)) != len(names):
+        raise InputError(f"--methods: {methods!r} names a method twice")
+    out = Path(out_dir)
+    columns = (TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(),
+               TextColumn("{task.fields[pair]} {task.fields[rate]:.1f} eval/s"), TimeElapsedColumn())  # fmt: skip
+    with Progress(*columns) as progress:
+        task = progress.add_task("compare", total=len(names) * trials * budget, pair="", rate=0.0)
+
+        def bar(done, pair, rate):
+            progress.update(task, completed=done, pair=pair, rate=rate)
+
+        pairs = run_experiment(robot_name, names, trials, budget, out, workers, seed, bar)
+    rows = read_series(out, pairs)
+    write_tidy_csv(rows, out / "best_per_bin.csv")
+    title = f"{robot_name}: {', '.join(names)}; {trials} trials x {budget} evaluations"
+    plot(rows, spec.n_bins, spec.yaw_rate_bin_edges_deg_s, out / "compare.png", title)
+    summary = summary_markdown(rows, spec.n_bins, title)
+    (out / "summary.md").write_text(summary)
+    click.echo(summary)
 
 
 # ---------------------------------------------------------------- sparsity study

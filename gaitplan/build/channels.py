@@ -1,0 +1,62 @@
+"""The N + 1 publish channels of the thesis' architecture (§4.5, Fig. 4.2).
+
+Every finished evaluation is published to exactly one channel: channel k for a stable gait whose
+yaw rate fell in bin k, channel N ("negative") for everything else. BO node k subscribes to
+channel k only; the kNN classifiers read every channel.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from gaitplan.evaluate.outcome import GaitOutcome
+
+
+class Channels:
+    """Append-only record of published samples, in publication order, split by channel."""
+
+    def __init__(self, n_bins: int, dim: int):
+        self.n_bins = n_bins
+        self.dim = dim
+        self._n = 0
+        self._x = np.empty((64, dim))  # grown by doubling; rows [0, _n) are samples
+        self._velocity = np.empty(64)
+        self._channel = np.empty(64, dtype=int)
+        self._by_channel: list[list[int]] = [[] for _ in range(n_bins + 1)]
+
+    @property
+    def negative(self) -> int:
+        """Index of the negative channel (unstable, diverged or out-of-bin gaits)."""
+        return self.n_bins
+
+    def __len__(self) -> int:
+        return self._n
+
+    def channel_of(self, outcome: GaitOutcome) -> int:
+        return self.negative if outcome.bin is None else int(outcome.bin)
+
+    def publish(self, x_unit: np.ndarray, outcome: GaitOutcome) -> int:
+        """Record one sample (unit-cube point, outcome); returns the channel it went to."""
+        channel = self.channel_of(outcome)
+        if self._n == len(self._channel):
+            self._x = np.concatenate([self._x, np.empty_like(self._x)])
+            self._velocity = np.concatenate([self._velocity, np.empty_like(self._velocity)])
+            self._channel = np.concatenate([self._channel, np.empty_like(self._channel)])
+        self._x[self._n] = np.asarray(x_unit, dtype=float).reshape(self.dim)
+        self._velocity[self._n] = float(outcome.forward_velocity_m_s)
+        self._channel[self._n] = channel
+        self._by_channel[channel].append(self._n)
+        self._n += 1
+        return channel
+
+    def count(self, channel: int) -> int:
+        return len(self._by_channel[channel])
+
+    def subscribe(self, channel: int) -> tuple[np.ndarray, np.ndarray]:
+        """What a subscriber of one channel sees: points ``(n, dim)`` and velocities ``(n,)``."""
+        rows = self._by_channel[channel]
+        return self._x[rows], self._velocity[rows]
+
+    def read_all(self) -> tuple[np.ndarray, np.ndarray]:
+        """What the classifiers see: every point ``(n, dim)`` and its channel ``(n,)``."""
+        return self._x[: self._n].copy(), self._channel[: self._n].copy()
