@@ -1,0 +1,72 @@
+"""Per-bin head-to-head of one method against the others in a `gaitplan compare` output.
+
+    python tools/compare_wins.py tools/results/compare-snake7 [--method boknn]
+
+For each other method: in how many bins the method's final mean best velocity is higher, and
+in how many of those the 90 % intervals do not overlap; also the aggregate at a few budgets.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+from pathlib import Path
+
+import numpy as np
+
+from gaitplan.compare.report import curves, mean_ci
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("out_dir")
+    parser.add_argument("--method", default="boknn")
+    args = parser.parse_args()
+    rows = []
+    with (Path(args.out_dir) / "best_per_bin.csv").open() as f:
+        for r in csv.DictReader(f):
+            rows.append(
+                {
+                    **r,
+                    "trial": int(r["trial"]),
+                    "evaluations": int(r["evaluations"]),
+                    "bin": int(r["bin"]),
+                }
+            )
+    n_bins = 1 + max(r["bin"] for r in rows)
+    data = curves(rows, n_bins)
+    evals, mine = data[args.method]
+    m_mean, m_lo, m_hi = mean_ci(mine[:, -1, :])
+    print(f"{args.method} vs each method, final ({evals[-1]} evaluations), {n_bins} bins:")
+    print(
+        "| other | bins where it is faster | of those, intervals apart | bins where other is faster | of those, apart |"
+    )
+    print("|---|---|---|---|---|")
+    for other, (_, v) in data.items():
+        if other == args.method:
+            continue
+        o_mean, o_lo, o_hi = mean_ci(v[:, -1, :])
+        wins = m_mean > o_mean
+        print(
+            f"| {other} | {wins.sum()} | {(wins & (m_lo > o_hi)).sum()} | {(~wins).sum()} | "
+            f"{(~wins & (o_lo > m_hi)).sum()} |"
+        )
+    print()
+    marks = [e for e in (50, 100, 150, 200, evals[-1]) if e in set(evals)]
+    print("| method | " + " | ".join(f"aggregate @ {e}" for e in marks) + " |")
+    print("|---|" + "---|" * len(marks))
+    for method, (ev, v) in data.items():
+        mean, lo, hi = mean_ci(v.sum(axis=2))
+        cells = [
+            f"{mean[list(ev).index(e)]:.2f} ± {(hi - lo)[list(ev).index(e)] / 2:.2f}" for e in marks
+        ]
+        print(f"| {method} | " + " | ".join(cells) + " |")
+    best = np.array([v[:, -1, :].mean(axis=0) for _, v in data.values()])
+    print()
+    print(
+        f"bins where {args.method} has the highest final mean: {(best.argmax(axis=0) == list(data).index(args.method)).sum()} of {n_bins}"
+    )
+
+
+if __name__ == "__main__":
+    main()
