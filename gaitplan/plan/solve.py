@@ -23,7 +23,7 @@ DEFAULT_TIME_LIMIT_S = 300.0
 # Weighted A*: f = g + 1.5 h. Expected transitions are steady-state averages and so optimistic
 # right after a gait switch; with weight 1 the informed search validates nearly every sibling
 # before expanding (free goal3: 199 expansions/571 propagations at 1.0, 14/32 at 1.5, same plan
-# length; measured with the approach of tools/astar_weight.py). 1.0 restores f = g + h.
+# length; all 16 goals: tools/results/astar-weight/). 1.0 restores f = g + h.
 DEFAULT_HEURISTIC_WEIGHT = 1.5
 
 
