@@ -20,6 +20,7 @@ from gaitplan.build import (
     start_run,
 )
 from gaitplan.build.loop import SERIES_FILE
+from gaitplan.build.methods import MethodOptions
 from gaitplan.build.store import DB_NAME
 from gaitplan.errors import InputError
 from gaitplan.library import load_library
@@ -70,8 +71,12 @@ def run_experiment(
     workers: int | None = None,
     seed: int = 0,
     bar=None,
+    options: MethodOptions | None = None,
 ) -> list[Pair]:
-    """Run (or resume) every pair on one local executor; `bar(done, pair, rate)` shows progress."""
+    """Run (or resume) every pair on one local executor; `bar(done, pair, rate)` shows progress.
+
+    `options` overrides the methods' defaults (for ablations, e.g. tools/boknn_variants.py).
+    """
     out_dir.mkdir(parents=True, exist_ok=True)
     pairs = make_pairs(methods, trials, seed)
     executor = make_executor("local", EvaluatorFactory(robot), workers)

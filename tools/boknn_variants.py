@@ -1,0 +1,56 @@
+"""BOkNN ablation on snake7: the thesis leaves the UCB weight and candidate count open.
+
+    python tools/boknn_variants.py --out tools/results/compare-snake7-variants
+
+Runs boknn with changed `MethodOptions` (5 trials x 250 evaluations each, like the main
+comparison's budget) and prints each variant's final QD score next to the default boknn of
+tools/results/compare-snake7 (10 trials).
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+from pathlib import Path
+
+from gaitplan.build.methods import MethodOptions
+from gaitplan.compare import mean_ci, read_series, run_experiment, write_tidy_csv
+from gaitplan.compare.report import curves
+
+VARIANTS = {
+    "kappa-0.3": MethodOptions(kappa=0.3),
+    "candidates-64": MethodOptions(n_biased_candidates=64),
+}
+
+
+def qd(rows, n_bins=15):
+    ((_, v),) = curves(rows, n_bins).values()
+    mean, lo, hi = mean_ci(v.sum(axis=2)[:, -1:])
+    return f"{mean[0]:.2f} ± {(hi[0] - lo[0]) / 2:.2f} ({v.shape[0]} trials)"
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--out", default="tools/results/compare-snake7-variants")
+    parser.add_argument("--trials", type=int, default=5)
+    parser.add_argument("--budget", type=int, default=250)
+    parser.add_argument("--baseline", default="tools/results/compare-snake7")
+    args = parser.parse_args()
+    base_rows = [
+        {**r, "trial": int(r["trial"]), "evaluations": int(r["evaluations"]), "bin": int(r["bin"])}
+        for r in csv.DictReader((Path(args.baseline) / "best_per_bin.csv").open())
+        if r["method"] == "boknn"
+    ]
+    print(f"boknn default (kappa 1.0, 16 candidates): {qd(base_rows)}")
+    for name, options in VARIANTS.items():
+        out = Path(args.out) / name
+        pairs = run_experiment(
+            "snake7", ["boknn"], args.trials, args.budget, out, 2, 100, None, options
+        )
+        rows = read_series(out, pairs)
+        write_tidy_csv(rows, out / "best_per_bin.csv")
+        print(f"boknn {name}: {qd(rows)}", flush=True)
+
+
+if __name__ == "__main__":
+    main()
