@@ -162,24 +162,25 @@ class RobotSimulator:
     def _trace(self, state0, state, sensordata, stride) -> Trace:
         batch, n_steps, _ = state.shape
         expected_time = state0[:, :1] + self.dt_s * np.arange(1, n_steps + 1)[None, :]
-        diverged = (
-            ~np.isfinite(state).all(axis=(1, 2))
-            | ~np.isfinite(sensordata).all(axis=(1, 2))
-            | (np.abs(state[:, :, 0] - expected_time) > 0.5 * self.dt_s).any(axis=1)
-            | (np.abs(np.nan_to_num(state[:, :, self._qvel_slice], nan=np.inf)) > MAX_SPEED).any(
-                axis=(1, 2)
-            )
-        )
+        # NaN fails every comparison below, so no full-array isfinite/nan_to_num passes are
+        # needed: MuJoCo's silent reset shows in the time column, a blow-up in the speeds.
+        time_ok = (np.abs(state[:, :, 0] - expected_time) <= 0.5 * self.dt_s).all(axis=1)
+        speed_ok = (np.abs(state[:, :, self._qvel_slice]) <= MAX_SPEED).all(axis=(1, 2))
+        final_ok = np.isfinite(state[:, -1, :]).all(axis=1)
         # MuJoCo computes sensors at the start of each step, so sensordata[:, j] describes the
         # state after j steps (j = 0 is the initial state); the final state needs its own pass.
         if n_steps % stride:
             raise ValueError(f"rollout of {n_steps} steps is not a multiple of the stride {stride}")
         final_sensors = self._initial_sensors(state[:, -1, :])
         sampled = np.concatenate([sensordata[:, ::stride, :], final_sensors[:, None, :]], axis=1)
+        sensors_ok = np.isfinite(sampled).all(axis=(1, 2))
+        diverged = ~(time_ok & speed_ok & final_ok & sensors_ok)
+        if not sensors_ok.all():
+            sampled = np.nan_to_num(sampled)
         touched = None
         if self._touch_adr is not None:
-            touched = (np.nan_to_num(sensordata[:, :, self._touch_adr][:, :, 0]) > 0).any(axis=1)
-        return self._measure(np.nan_to_num(sampled), diverged, touched, self.dt_s * stride)
+            touched = (sensordata[:, :, self._touch_adr][:, :, 0] > 0).any(axis=1)
+        return self._measure(sampled, diverged, touched, self.dt_s * stride)
 
     def _measure(self, sampled, diverged, touched, sample_dt_s) -> Trace:
         weights = self._ref_mass / self._ref_mass.sum()
