@@ -182,8 +182,7 @@ def evaluate(robot_name: str, params_text: str | None, seed: int, as_json: bool)
     "--control-set",
     "control_set",
     default=None,
-    type=click.Choice(["random-cpg", "random-torque"]),
-    help="Plan with a random control set instead of a library (needs astar-plain).",
+    help="random-cpg or random-torque instead of a library (needs a planner without expectations, e.g. astar-plain).",
 )
 @click.option(
     "--control-count",
@@ -201,10 +200,9 @@ def evaluate(robot_name: str, params_text: str | None, seed: int, as_json: bool)
 )
 @click.option(
     "--heuristic-weight",
-    default=1.5,
-    show_default=True,
+    default=None,
     type=click.FloatRange(min=1.0),
-    help="A* f = g + w·h (1 = textbook A*).",
+    help="A* f = g + w·h (default 1.5; 1 = textbook A*).",
 )
 @_friendly_errors
 def solve(
@@ -389,9 +387,8 @@ def benchmark(scenarios, control_sets, planners, runs, time_limit_s, workers, ou
 @click.option("--robot", "robot_name", default=None, help="Registered robot [default: snake7].")
 @click.option(
     "--method",
-    type=click.Choice(["mc", "knn", "bo", "boknn", "map-elites"]),
     default=None,
-    help="Builder method [required unless --resume].",
+    help="mc, knn, bo, boknn or map-elites [required unless --resume].",
 )
 @click.option(
     "--budget", type=int, default=None, help="Evaluations in total [required unless --resume]."

@@ -17,6 +17,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from gaitplan.plan.controls import RANDOM_CONTROL_SETS
+from gaitplan.plan.scenario import load_scenario
 
 INFORMED_PLANNERS = {"astar"}  # planners that need the control set's expected transitions
 
@@ -24,18 +25,11 @@ INFORMED_PLANNERS = {"astar"}  # planners that need the control set's expected t
 @dataclass(frozen=True)
 class Job:
     scenario: str  # path
+    scenario_name: str  # the scenario file's `name`
     control_set: str  # random-cpg | random-torque | library path
     planner: str
     run: int
     time_limit_s: float
-
-    @property
-    def scenario_name(self) -> str:
-        return (
-            Path(self.scenario).stem
-            if "free" not in Path(self.scenario).parts
-            else f"free-{Path(self.scenario).stem}"
-        )
 
     @property
     def control_name(self) -> str:
@@ -94,13 +88,14 @@ def make_jobs(
     """
     jobs = []
     for scenario in scenarios:
+        name = load_scenario(scenario).name
         for control in control_sets:
             for planner in planners:
                 if planner in INFORMED_PLANNERS and control in RANDOM_CONTROL_SETS:
                     continue
                 repeats = runs if control in RANDOM_CONTROL_SETS else 1
                 jobs.extend(
-                    Job(scenario, control, planner, r, time_limit_s) for r in range(repeats)
+                    Job(scenario, name, control, planner, r, time_limit_s) for r in range(repeats)
                 )
     return jobs
 

@@ -171,7 +171,7 @@ class RobotSimulator:
         # state after j steps (j = 0 is the initial state); the final state needs its own pass.
         if n_steps % stride:
             raise ValueError(f"rollout of {n_steps} steps is not a multiple of the stride {stride}")
-        final_sensors = self._initial_sensors(state[:, -1, :])
+        final_sensors = self._sensors_of(state[:, -1, :])
         sampled = np.concatenate([sensordata[:, ::stride, :], final_sensors[:, None, :]], axis=1)
         sensors_ok = np.isfinite(sampled).all(axis=(1, 2))
         diverged = ~(time_ok & speed_ok & final_ok & sensors_ok)
@@ -196,7 +196,7 @@ class RobotSimulator:
     def trace_of_state(self, physics_state: np.ndarray) -> Trace:
         """A one-sample trace of a state (pose, up axis) without stepping."""
         state = np.atleast_2d(physics_state)
-        sensors = self._initial_sensors(state)[:, None, :]
+        sensors = self._sensors_of(state)[:, None, :]
         return self._measure(sensors, np.zeros(len(state), dtype=bool), None, 0.0)
 
     def _travel_direction(self, xy: np.ndarray, sample_dt_s: float) -> np.ndarray:
@@ -212,7 +212,7 @@ class RobotSimulator:
         behind = np.maximum(k - half, 0)
         return xy[:, ahead] - xy[:, behind]
 
-    def _initial_sensors(self, state0: np.ndarray) -> np.ndarray:
+    def _sensors_of(self, state0: np.ndarray) -> np.ndarray:
         data = self._datas[0]
         out = np.empty((state0.shape[0], self.model.nsensordata))
         for i, s in enumerate(state0):

@@ -93,17 +93,6 @@ class GaitLibrary:
     def n_bins(self) -> int:
         return len(self.bin_edges_deg_s) - 1
 
-    @property
-    def top_speed_m_s(self) -> float:
-        """Largest primitive displacement per second among the gaits (for admissible heuristics)."""
-        return max(
-            (
-                math.hypot(g.transition.dx_m, g.transition.dy_m) / g.transition.duration_s
-                for g in self.gaits
-            ),
-            default=0.0,
-        )
-
     def to_dict(self) -> dict:
         return {
             "schema_version": SCHEMA_VERSION,

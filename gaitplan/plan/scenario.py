@@ -11,7 +11,7 @@ from pathlib import Path
 
 import yaml
 
-from gaitplan.errors import GaitplanError, ScenarioError
+from gaitplan.errors import ScenarioError
 from gaitplan.geometry import SE2
 from gaitplan.robots import ROBOTS
 
@@ -223,15 +223,3 @@ def _check_geometry(sc: Scenario, r: _Reader) -> None:
             )
         if c.clearance_m(sc.goal.x, sc.goal.y) < 0:
             raise r.error("goal", f"lies inside obstacles[{i}]")
-
-
-def check_library_robot(scenario: Scenario, library_robot: str, library_path) -> None:
-    if library_robot != scenario.robot:
-        raise ScenarioError(
-            f"{scenario.source}: library {library_path} is for robot {library_robot!r}, "
-            f"but the scenario's robot is {scenario.robot!r}"
-        )
-
-
-def wrap_library_error(scenario: Scenario, exc: GaitplanError) -> ScenarioError:
-    return ScenarioError(f"{scenario.source}: library: {exc}")

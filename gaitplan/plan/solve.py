@@ -116,7 +116,7 @@ def solve(
     seed: int | None = None,
     progress: Progress | None = None,
     max_expansions: int | None = None,
-    heuristic_weight: float = DEFAULT_HEURISTIC_WEIGHT,
+    heuristic_weight: float | None = None,
     propagation: str = "physics",
     max_propagations: int | None = None,
 ) -> Solution:
@@ -130,7 +130,7 @@ def solve(
         max_expansions=max_expansions,
         seed=scenario.seed if seed is None else seed,
         progress=progress,
-        heuristic_weight=heuristic_weight,
+        heuristic_weight=DEFAULT_HEURISTIC_WEIGHT if heuristic_weight is None else heuristic_weight,
         propagation=propagation,
         max_propagations=max_propagations,
     )
