@@ -5,6 +5,7 @@ from __future__ import annotations
 import csv
 
 import numpy as np
+import pytest
 from click.testing import CliRunner
 from PIL import Image
 
@@ -47,3 +48,26 @@ def test_confidence_bands_are_ordered():
     assert (lo <= mean).all() and (mean <= hi).all() and (hi - lo > 0).all()
     wide = mean_ci(samples, level=0.99)
     assert (wide[2] - wide[1] > hi - lo).all()
+
+
+def test_experiment_extends_to_a_larger_budget_and_keeps_its_method_options(tmp_path):
+    from gaitplan.build import RunStore, resume_settings
+    from gaitplan.build.methods import MethodOptions
+    from gaitplan.compare import run_experiment
+    from gaitplan.errors import InputError
+
+    out = tmp_path / "cmp"
+    options = MethodOptions(gp_transfer_bins=1)
+    pairs = run_experiment("snake7", ["boknn"], 1, 25, out, 2, 0, None, options)
+    first = read_series(out, pairs)
+    store = RunStore.open(out / "runs" / "boknn-t0")
+    assert resume_settings(store).options == options  # stored with the run, used on resume
+    store.close()
+    run_experiment("snake7", ["boknn"], 1, 50, out, 2, 0, None, options)
+    extended = read_series(out, pairs)
+    assert {r["evaluations"] for r in extended} == {25, 50}
+    assert [r for r in extended if r["evaluations"] == 25] == first  # same prefix
+    with pytest.raises(InputError, match="not lower it to 25"):
+        run_experiment("snake7", ["boknn"], 1, 25, out, 2, 0, None, options)
+    with pytest.raises(InputError, match="other method options"):
+        run_experiment("snake7", ["boknn"], 1, 50, out, 2, 0, None, MethodOptions())

@@ -14,7 +14,7 @@ import io
 import os
 import time
 from collections import deque
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 
 import numpy as np
@@ -44,6 +44,7 @@ class BuildSettings:
     budget: int
     seed: int
     out: str
+    options: MethodOptions = MethodOptions()  # the method's knobs (ablations change them)
 
     def __post_init__(self) -> None:
         get_robot(self.robot)
@@ -100,7 +101,12 @@ def resume_settings(store: RunStore, budget: int | None = None) -> BuildSettings
     """The stored settings of a run; `budget` may raise (never lower) its budget."""
     meta = store.meta()
     settings = BuildSettings(
-        meta["robot"], meta["method"], meta["budget"], meta["seed"], meta["out"]
+        meta["robot"],
+        meta["method"],
+        meta["budget"],
+        meta["seed"],
+        meta["out"],
+        MethodOptions(**meta.get("options", {})),  # stores from before options were stored
     )
     spec = get_robot(settings.robot)
     if meta["model_hash"] != spec.model_hash():
@@ -114,9 +120,7 @@ def resume_settings(store: RunStore, budget: int | None = None) -> BuildSettings
                 f"--budget {budget} is below the {store.count()} evaluations already stored"
             )
         store.set_meta("budget", budget)
-        settings = BuildSettings(
-            settings.robot, settings.method, budget, settings.seed, settings.out
-        )
+        settings = replace(settings, budget=budget)
     return settings
 
 
@@ -124,17 +128,19 @@ def run_build(
     store: RunStore,
     executor,
     progress_factory=None,
-    options: MethodOptions | None = None,
     budget: int | None = None,
 ) -> BuildReport:
     """Run (or continue) the build in `store` on `executor` until its budget is spent.
+
+    The method runs with the options stored with the run (`BuildSettings.options`), so a
+    resumed ablation continues as the variant it started as.
 
     `progress_factory(total, done)` makes the progress display (default: none).
     """
     settings = resume_settings(store, budget)
     meta = store.meta()
     spec = get_robot(settings.robot)
-    stepper = make_method(settings.method, spec, options)
+    stepper = make_method(settings.method, spec, settings.options)
     best = BestPerBin(spec.n_bins)
     series: list[list] = []
     created_at = meta["created_at"]

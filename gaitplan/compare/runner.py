@@ -2,7 +2,7 @@
 
 Each pair is an ordinary library build with its own run store under ``DIR/runs/<method>-t<k>``,
 so an interrupted experiment resumes where it stopped (finished pairs are skipped, a half-done
-pair continues from its store). Seeds are distinct per pair: seed + trial·n_methods + m.
+pair continues from its store), and rerunning with a larger budget extends every pair. Seeds are distinct per pair: seed + trial·n_methods + m.
 """
 
 from __future__ import annotations
@@ -16,6 +16,7 @@ from gaitplan.build import (
     EvaluatorFactory,
     RunStore,
     make_executor,
+    resume_settings,
     run_build,
     start_run,
 )
@@ -77,6 +78,7 @@ def run_experiment(
 
     `options` overrides the methods' defaults (for ablations, e.g. tools/boknn_variants.py).
     """
+    options = options or MethodOptions()
     out_dir.mkdir(parents=True, exist_ok=True)
     pairs = make_pairs(methods, trials, seed)
     executor = make_executor("local", EvaluatorFactory(robot), workers)
@@ -86,22 +88,33 @@ def run_experiment(
             library = run_dir / "library.json"
             if (run_dir / DB_NAME).exists():
                 store = RunStore.open(run_dir)
-                if store.meta()["budget"] != budget:
+                stored = resume_settings(store)
+                if stored.budget > budget:
+                    store.close()
                     raise InputError(
-                        f"{run_dir}: this experiment was run with --budget "
-                        f"{store.meta()['budget']}, not {budget}"
+                        f"{run_dir}: this experiment was run with --budget {stored.budget}; "
+                        f"a resumed experiment can keep or raise it, not lower it to {budget}"
+                    )
+                if stored.options != options:
+                    store.close()
+                    raise InputError(
+                        f"{run_dir}: this pair was run with other method options "
+                        f"({stored.options}); use another --out for a variant"
                     )
                 if store.count() >= budget and library.exists():
                     store.close()
                     continue
             else:
-                settings = BuildSettings(robot, pair.method, budget, pair.seed, str(library))
+                settings = BuildSettings(
+                    robot, pair.method, budget, pair.seed, str(library), options
+                )
                 store = start_run(settings, run_dir)
             base = i * budget
             run_build(
                 store,
                 executor,
                 progress_factory=lambda total, done, b=base, p=pair: _PairProgress(bar, b, p),
+                budget=budget,
             )
             store.close()
     finally:
