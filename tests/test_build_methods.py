@@ -117,6 +117,47 @@ def test_bo_node_trains_only_on_its_channel(snake7, method):
     assert len(stepper.nodes[k].model().gp_.X_train_) == len(X_k) + 1
 
 
+def test_channels_subscribe_several_in_publication_order(snake7):
+    channels = Channels(snake7.n_bins, 1)
+    for i, b in enumerate([4, 2, None, 3, 4, 9]):
+        channels.publish([i], synthetic_outcome([0], 0.1 * i, b))
+    assert channels.neighbourhood(3, 1) == (2, 3, 4)
+    assert channels.neighbourhood(0, 2) == (0, 1, 2)
+    assert channels.neighbourhood(snake7.n_bins - 1, 1) == (snake7.n_bins - 2, snake7.n_bins - 1)
+    X, y = channels.subscribe(channels.neighbourhood(3, 1))
+    assert X[:, 0].tolist() == [0, 1, 3, 4] and np.allclose(y, [0.0, 0.1, 0.3, 0.4])
+    assert channels.count((2, 3, 4)) == 4 and channels.count(9) == 1
+
+
+def test_gp_transfer_trains_node_on_neighbouring_bins(snake7):
+    stepper = make_method("boknn", snake7, MethodOptions(gp_transfer_bins=1))
+    tell_uniform(stepper, snake7, 300)
+    k = 5
+    X_near, _ = stepper.channels.subscribe((4, 5, 6))
+    gp = stepper.nodes[k].model().gp_
+    assert len(gp.X_train_) == len(X_near) > stepper.channels.count(k)
+    # a sample two bins away is not trained on; one in a neighbouring bin is
+    model_before = stepper.nodes[k].model()
+    x = np.full(snake7.n_params, 0.25)
+    stepper.tell(stepper.box.from_unit(x), synthetic_outcome(x, 0.9, 7))
+    assert stepper.nodes[k].model() is model_before
+    stepper.tell(stepper.box.from_unit(x), synthetic_outcome(x, 0.9, 6))
+    assert len(stepper.nodes[k].model().gp_.X_train_) == len(X_near) + 1
+
+
+def test_anchor_transfer_proposes_near_neighbouring_bins_before_the_bin_is_reached(snake7):
+    """With no sample in bin k yet, transfer steps from bin k±1's samples instead of uniform."""
+    options = MethodOptions(anchor_transfer_bins=1, uniform_share=0.0, local_scale=0.01)
+    stepper = KNNBiased(snake7, options)
+    anchor = np.full(snake7.n_params, 0.3)
+    stepper.tell(stepper.box.from_unit(anchor), synthetic_outcome(anchor, 0.5, 8))
+    candidates = stepper.biased_candidates(7, np.random.default_rng(0), 8)
+    assert np.abs(candidates - anchor).max() < 0.1
+    thesis = KNNBiased(snake7, MethodOptions(uniform_share=0.0, local_scale=0.01))
+    thesis.tell(thesis.box.from_unit(anchor), synthetic_outcome(anchor, 0.5, 8))
+    assert np.abs(thesis.biased_candidates(7, np.random.default_rng(0), 8) - anchor).max() > 0.3
+
+
 def test_boknn_asks_inside_the_predicted_bin(snake7):
     stepper = make_method("boknn", snake7)
     tell_uniform(stepper, snake7, 400)

@@ -1,4 +1,4 @@
-"""BOkNN ablation on snake7: the thesis leaves the UCB weight and candidate count open.
+"""BOkNN ablation on snake7: UCB weight, candidate count and cross-bin transfer.
 
     python tools/boknn_variants.py --out tools/results/compare-snake7-variants
 
@@ -18,8 +18,13 @@ from gaitplan.compare import mean_ci, read_series, run_experiment, write_tidy_cs
 from gaitplan.compare.report import curves
 
 VARIANTS = {
+    "default": MethodOptions(),  # the same seeds as the variants: the baseline they differ from
     "kappa-0.3": MethodOptions(kappa=0.3),
     "candidates-64": MethodOptions(n_biased_candidates=64),
+    # cross-bin transfer: node k also learns from bins k-1..k+1 (GP data, proposal anchors, both)
+    "gp-transfer-1": MethodOptions(gp_transfer_bins=1),
+    "anchor-transfer-1": MethodOptions(anchor_transfer_bins=1),
+    "transfer-1": MethodOptions(gp_transfer_bins=1, anchor_transfer_bins=1),
 }
 
 
@@ -35,6 +40,7 @@ def main() -> None:
     parser.add_argument("--trials", type=int, default=5)
     parser.add_argument("--budget", type=int, default=250)
     parser.add_argument("--baseline", default="tools/results/compare-snake7")
+    parser.add_argument("--only", default="", help="comma-separated variant names (default all)")
     args = parser.parse_args()
     base_rows = [
         {**r, "trial": int(r["trial"]), "evaluations": int(r["evaluations"]), "bin": int(r["bin"])}
@@ -42,7 +48,9 @@ def main() -> None:
         if r["method"] == "boknn"
     ]
     print(f"boknn default (kappa 1.0, 16 candidates): {qd(base_rows)}")
-    for name, options in VARIANTS.items():
+    names = args.only.split(",") if args.only else list(VARIANTS)
+    for name in names:
+        options = VARIANTS[name]
         out = Path(args.out) / name
         pairs = run_experiment(
             "snake7", ["boknn"], args.trials, args.budget, out, 2, 100, None, options

@@ -7,6 +7,8 @@ channel k only; the kNN classifiers read every channel.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+
 import numpy as np
 
 from gaitplan.evaluate.outcome import GaitOutcome
@@ -49,14 +51,27 @@ class Channels:
         self._n += 1
         return channel
 
-    def count(self, channel: int) -> int:
-        return len(self._by_channel[channel])
+    def count(self, channels: int | Sequence[int]) -> int:
+        return sum(len(self._by_channel[c]) for c in _as_tuple(channels))
 
-    def subscribe(self, channel: int) -> tuple[np.ndarray, np.ndarray]:
-        """What a subscriber of one channel sees: points ``(n, dim)`` and velocities ``(n,)``."""
-        rows = self._by_channel[channel]
+    def subscribe(self, channels: int | Sequence[int]) -> tuple[np.ndarray, np.ndarray]:
+        """What a subscriber of one or more channels sees, in publication order: points
+        ``(n, dim)`` and velocities ``(n,)``."""
+        channels = _as_tuple(channels)
+        if len(channels) == 1:
+            rows = self._by_channel[channels[0]]
+        else:
+            rows = sorted(i for c in channels for i in self._by_channel[c])
         return self._x[rows], self._velocity[rows]
+
+    def neighbourhood(self, bin: int, radius: int) -> tuple[int, ...]:
+        """Bin channels within `radius` bins of `bin` (clipped to the bins; never the negative)."""
+        return tuple(range(max(0, bin - radius), min(self.n_bins, bin + radius + 1)))
 
     def read_all(self) -> tuple[np.ndarray, np.ndarray]:
         """What the classifiers see: every point ``(n, dim)`` and its channel ``(n,)``."""
         return self._x[: self._n].copy(), self._channel[: self._n].copy()
+
+
+def _as_tuple(channels: int | Sequence[int]) -> tuple[int, ...]:
+    return (int(channels),) if np.isscalar(channels) else tuple(int(c) for c in channels)

@@ -45,6 +45,9 @@ class MethodOptions:
     max_gp_points: int = 150  # cap on a node's GP training set: best half + most recent half
     max_hyperopt_points: int = 40  # hyperparameters are fitted on the best of these
     hyperopt_growth: float = 3.0  # re-optimise GP hyperparameters when a channel grows this much
+    # Cross-bin transfer (not in the thesis; 0 = the thesis' design, node k sees channel k only):
+    gp_transfer_bins: int = 0  # bo/boknn: node k's GP also trains on bins k-r..k+r
+    anchor_transfer_bins: int = 0  # knn/boknn: proposal steps also start from bins k-r..k+r
 
 
 class Stepper:
@@ -91,10 +94,16 @@ class ClassifierBank:
 
 
 class BONode:
-    """BO node k: a GP on channel k only (it subscribes to nothing else)."""
+    """BO node k: a GP on channel k (thesis), or on bins k-r..k+r with `gp_transfer_bins` r.
+
+    Forward velocity is one function of the parameters whatever bin a gait lands in, so with
+    r > 0 the GP also learns from neighbouring bins' samples; the node still only proposes
+    points it expects in bin k (boknn's classifier does that filtering).
+    """
 
     def __init__(self, channel: int, channels: Channels, options: MethodOptions):
         self.channel = channel
+        self.subscribed = channels.neighbourhood(channel, options.gp_transfer_bins)
         self.channels = channels
         self.options = options
         self._kernel = None
@@ -103,8 +112,8 @@ class BONode:
         self._model_at = 0
 
     def training_set(self, cap: int, n: int | None = None) -> tuple[np.ndarray, np.ndarray]:
-        """Channel k's first `n` samples (default all), at most `cap`: best half + most recent."""
-        X, y = self.channels.subscribe(self.channel)
+        """The first `n` subscribed samples (default all), at most `cap`: best half + most recent."""
+        X, y = self.channels.subscribe(self.subscribed)
         X, y = X[:n], y[:n]
         if len(y) <= cap:
             return X, y
@@ -126,8 +135,8 @@ class BONode:
         return size
 
     def model(self) -> GPSurrogate | None:
-        """The node's GP on its channel, or None while it has too few samples."""
-        n = self.channels.count(self.channel)
+        """The node's GP on its channel(s), or None while it has too few samples."""
+        n = self.channels.count(self.subscribed)
         if n < self.options.min_gp_points:
             return None
         if n == self._model_at:
@@ -171,7 +180,9 @@ class KNNBiased(Stepper):
     def biased_candidates(self, node: int, rng: np.random.Generator, n: int) -> np.ndarray:
         """``(n, dim)`` unit points classifier `node` predicts in bin `node` (with fallback)."""
         o = self.options
-        anchors, _ = self.channels.subscribe(node)
+        anchors, _ = self.channels.subscribe(
+            self.channels.neighbourhood(node, o.anchor_transfer_bins)
+        )
         proposal = mixture_proposal(anchors, o.local_scale, o.uniform_share)
         candidates, _ = rejection_sample(
             rng, self.classifiers[node], proposal, n, o.rejection_batch, o.rejection_max_draws
