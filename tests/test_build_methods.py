@@ -221,3 +221,10 @@ def test_replay_reproduces_asks_whatever_sizes_the_nodes_were_asked_at(snake7):
     assert np.array_equal(
         live.ask(4, np.random.default_rng(9)), replayed.ask(4, np.random.default_rng(9))
     )
+
+
+def test_boknn_transfer_is_boknn_with_neighbour_gps(snake7):
+    stepper = make_method("boknn-transfer", snake7)
+    assert stepper.options.gp_transfer_bins == 1 and stepper.options.anchor_transfer_bins == 0
+    assert stepper.nodes[0].subscribed == (0, 1) and stepper.nodes[5].subscribed == (4, 5, 6)
+    assert make_method("boknn", snake7).nodes[5].subscribed == (5,)

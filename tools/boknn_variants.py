@@ -25,6 +25,7 @@ VARIANTS = {
     "gp-transfer-1": MethodOptions(gp_transfer_bins=1),
     "anchor-transfer-1": MethodOptions(anchor_transfer_bins=1),
     "transfer-1": MethodOptions(gp_transfer_bins=1, anchor_transfer_bins=1),
+    "gp-transfer-all": MethodOptions(gp_transfer_bins=14),  # one GP on every stable sample
 }
 
 

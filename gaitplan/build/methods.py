@@ -10,12 +10,13 @@ samples told so far and the `rng` it is handed, so replaying the same tells repr
 - `knn`: node k draws by rejection sampling from the region kNN classifier k predicts in bin k.
 - `bo`: node k maximises GP-UCB (GP on channel k only) over uniform random candidates.
 - `boknn`: node k maximises GP-UCB over candidates classifier k predicts in bin k.
+- `boknn-transfer`: boknn whose GPs also train on the neighbouring bins' samples (ours).
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -223,8 +224,26 @@ class BOkNN(KNNBiased):
         return candidates[0] if best is None else best
 
 
+class BOkNNTransfer(BOkNN):
+    """boknn whose node k's GP also learns from bins k-1..k+1 (not in the thesis).
+
+    The fastest gaits of neighbouring bins differ mainly in their steering parameters, so a
+    node that sees its neighbours' samples need not rediscover the fast region on its own
+    (tools/results/compare-snake7-variants). Same as boknn with `gp_transfer_bins=1`.
+    """
+
+    name = "boknn-transfer"
+    gp_transfer_bins = 1
+
+    def __init__(self, spec, options=None):
+        options = options or MethodOptions()
+        if options.gp_transfer_bins == 0:
+            options = replace(options, gp_transfer_bins=self.gp_transfer_bins)
+        super().__init__(spec, options)
+
+
 METHODS: dict[str, type[Stepper]] = {
-    cls.name: cls for cls in (MonteCarlo, KNNBiased, BayesOpt, BOkNN)
+    cls.name: cls for cls in (MonteCarlo, KNNBiased, BayesOpt, BOkNN, BOkNNTransfer)
 }
 
 
