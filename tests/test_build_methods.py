@@ -223,8 +223,11 @@ def test_replay_reproduces_asks_whatever_sizes_the_nodes_were_asked_at(snake7):
     )
 
 
-def test_boknn_transfer_is_boknn_with_neighbour_gps(snake7):
+def test_boknn_transfer_gps_see_every_stable_sample(snake7):
     stepper = make_method("boknn-transfer", snake7)
-    assert stepper.options.gp_transfer_bins == 1 and stepper.options.anchor_transfer_bins == 0
-    assert stepper.nodes[0].subscribed == (0, 1) and stepper.nodes[5].subscribed == (4, 5, 6)
+    every_bin = tuple(range(snake7.n_bins))  # not the negative channel
+    assert all(node.subscribed == every_bin for node in stepper.nodes)
     assert make_method("boknn", snake7).nodes[5].subscribed == (5,)
+    assert make_method("boknn-transfer", snake7, MethodOptions(gp_transfer_bins=1)).nodes[
+        5
+    ].subscribed == (4, 5, 6)

@@ -10,7 +10,7 @@ samples told so far and the `rng` it is handed, so replaying the same tells repr
 - `knn`: node k draws by rejection sampling from the region kNN classifier k predicts in bin k.
 - `bo`: node k maximises GP-UCB (GP on channel k only) over uniform random candidates.
 - `boknn`: node k maximises GP-UCB over candidates classifier k predicts in bin k.
-- `boknn-transfer`: boknn whose GPs also train on the neighbouring bins' samples (ours).
+- `boknn-transfer`: boknn whose GPs train on every bin's stable samples (ours, not the thesis').
 """
 
 from __future__ import annotations
@@ -225,20 +225,22 @@ class BOkNN(KNNBiased):
 
 
 class BOkNNTransfer(BOkNN):
-    """boknn whose node k's GP also learns from bins k-1..k+1 (not in the thesis).
+    """boknn whose node GPs learn from every stable sample, whatever its bin (not in the thesis).
 
-    The fastest gaits of neighbouring bins differ mainly in their steering parameters, so a
-    node that sees its neighbours' samples need not rediscover the fast region on its own
-    (tools/results/compare-snake7-variants). Same as boknn with `gp_transfer_bins=1`.
+    Forward velocity is one function of the parameters; the bins only split it by turn rate,
+    and the fastest gaits of all bins share one region of the box (they differ mainly in the
+    steering parameters). So node k's GP trains on every bin's channel, and the kNN
+    classifier still keeps its candidates in bin k. Same as boknn with `gp_transfer_bins` at
+    least the number of bins (tools/results/compare-snake7-variants: r = 1 helps, all helps
+    more).
     """
 
     name = "boknn-transfer"
-    gp_transfer_bins = 1
 
     def __init__(self, spec, options=None):
         options = options or MethodOptions()
         if options.gp_transfer_bins == 0:
-            options = replace(options, gp_transfer_bins=self.gp_transfer_bins)
+            options = replace(options, gp_transfer_bins=spec.n_bins)
         super().__init__(spec, options)
 
 
