@@ -52,7 +52,8 @@ def main() -> None:
             f"{(~wins & (o_lo > m_hi)).sum()} |"
         )
     print()
-    marks = [e for e in (50, 100, 150, 200, evals[-1]) if e in set(evals)]
+    marks = [e for e in (50, 100, 250, 500, 750) if e in set(evals) and e < evals[-1]]
+    marks.append(int(evals[-1]))
     print("| method | " + " | ".join(f"aggregate @ {e}" for e in marks) + " |")
     print("|---|" + "---|" * len(marks))
     for method, (ev, v) in data.items():

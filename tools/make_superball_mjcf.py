@@ -38,6 +38,7 @@ from gaitplan.robots.superball import (
     ROD_LENGTH_M,
     ROD_MASS_KG,
     ROD_RADIUS_M,
+    TIMESTEP_S,
 )
 
 OUT = Path(__file__).resolve().parents[1] / "gaitplan" / "robots" / "superball.xml"
@@ -158,7 +159,7 @@ def mjcf() -> str:
         f"     tension capped at {CABLE_MAX_TENSION_N} N. Units: m, kg, s, rad. -->",
         '<mujoco model="superball">',
         '  <compiler angle="radian" autolimits="true"/>',
-        '  <option timestep="0.01" integrator="implicitfast" solver="Newton" iterations="50"'
+        f'  <option timestep="{TIMESTEP_S:g}" integrator="implicitfast" solver="Newton" iterations="50"'
         ' tolerance="1e-8"/>',
         '  <size memory="4M"/>',
         "  <visual>",

@@ -15,6 +15,7 @@ and timestep.png to --out.
 from __future__ import annotations
 
 import argparse
+import csv
 import json
 from pathlib import Path
 
@@ -24,7 +25,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from gaitplan.evaluate import Evaluator, RobotSimulator  # noqa: E402
+from gaitplan.evaluate import Evaluator, RobotSimulator, combine_starts  # noqa: E402
 from gaitplan.robots import get_robot  # noqa: E402
 from gaitplan.robots.superball import DOCUMENTED_GAITS  # noqa: E402
 
@@ -32,12 +33,27 @@ VELOCITY_REL_TOL = 0.15
 YAW_TOL_DEG_S = 2.0
 
 
-def evaluate_at(spec, dt_s: float, params: np.ndarray, seeds: list[int]) -> dict:
+def evaluator_at(spec, dt_s: float) -> Evaluator:
+    """The normal evaluator on the robot's model with its timestep replaced (re-settled)."""
     model = spec.load_model()
     model.opt.timestep = dt_s
-    evaluator = Evaluator(spec, simulator=RobotSimulator(spec, model=model, n_threads=2))
-    starts = evaluator.evaluate_starts(np.tile(params, (len(seeds), 1)), seeds)
-    outcomes = evaluator.evaluate_batch(np.tile(params, (len(seeds), 1)), seeds)
+    return Evaluator(spec, simulator=RobotSimulator(spec, model=model, n_threads=2))
+
+
+def evaluate_rows(evaluator: Evaluator, params: np.ndarray, seeds: list[int]):
+    """Per-start measurements and the robust outcome of each row, from one set of rollouts."""
+    starts = evaluator.evaluate_starts(params, seeds)
+    outcomes = [
+        combine_starts(evaluator.spec, st, params[i], seed)
+        for i, (st, seed) in enumerate(zip(starts, seeds))
+    ]
+    return starts, outcomes
+
+
+def evaluate_at(spec, dt_s: float, params: np.ndarray, seeds: list[int]) -> dict:
+    starts, outcomes = evaluate_rows(
+        evaluator_at(spec, dt_s), np.tile(params, (len(seeds), 1)), seeds
+    )
     return {
         "dt_s": dt_s,
         "velocity_m_s": [o.forward_velocity_m_s for o in outcomes],
@@ -45,6 +61,47 @@ def evaluate_at(spec, dt_s: float, params: np.ndarray, seeds: list[int]) -> dict
         "stable": [o.stable for o in outcomes],
         "single_start_velocity_m_s": [s[0].velocity_m_s for s in starts],
         "single_start_yaw_rate_deg_s": [s[0].yaw_rate_deg_s for s in starts],
+    }
+
+
+def sample_check(spec, samples_csv: Path, dts: list[float], max_samples: int) -> dict:
+    """Re-score the sparsity study's stable in-bin samples at dt and dt/2 (their own seeds)."""
+    with samples_csv.open() as f:
+        rows = [r for r in csv.DictReader(f) if r["stable"] in ("1", "True") and r["bin"] != ""]
+    rows = rows[:max_samples]
+    params = np.array([[float(r[n]) for n in spec.param_names] for r in rows])
+    seeds = [int(r["seed"]) for r in rows]
+    runs = [evaluate_rows(evaluator_at(spec, dt), params, seeds)[1] for dt in dts[:2]]
+    per_sample = [
+        {
+            "index": int(r["index"]),
+            "bin": [o.bin for o in (a, b)],
+            "velocity_m_s": [o.forward_velocity_m_s for o in (a, b)],
+            "yaw_rate_deg_s": [o.yaw_rate_deg_s for o in (a, b)],
+        }
+        for r, a, b in zip(rows, *runs)
+    ]
+    # the dt/2 comparison is over the samples that are in a bin at dt when re-evaluated from the
+    # CSV's 7-digit parameters (a sample that drops out there is sensitive to that rounding)
+    kept = [s for s in per_sample if s["bin"][0] is not None]
+    v = np.array([s["velocity_m_s"] for s in kept]).reshape(-1, 2)
+    y = np.array([s["yaw_rate_deg_s"] for s in kept]).reshape(-1, 2)
+    b0 = [s["bin"][0] for s in kept]
+    b1 = [s["bin"][1] for s in kept]
+    return {
+        "csv": str(samples_csv),
+        "n": len(per_sample),
+        "dt_s": dts[:2],
+        "in_bin_at_dt": len(kept),
+        "same_bin": sum(a == b for a, b in zip(b0, b1)),
+        "in_a_bin_at_dt/2": sum(b is not None for b in b1),
+        "within_one_bin": sum(b is not None and abs(b - a) <= 1 for a, b in zip(b0, b1)),
+        "median_velocity_rel_diff": float(np.median(np.abs(v[:, 1] - v[:, 0]) / v[:, 0])),
+        "velocity_within_tolerance": int(
+            (np.abs(v[:, 1] - v[:, 0]) <= VELOCITY_REL_TOL * v[:, 0]).sum()
+        ),
+        "median_yaw_rate_diff_deg_s": float(np.median(np.abs(y[:, 1] - y[:, 0]))),
+        "samples": per_sample,
     }
 
 
@@ -73,6 +130,13 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--seeds", type=int, default=8)
     parser.add_argument("--out", type=Path, default=Path("tools/results/superball-timestep"))
+    parser.add_argument(
+        "--samples",
+        type=Path,
+        default=None,
+        help="samples.csv of a sparsity study: also re-score its stable in-bin samples at dt/2",
+    )
+    parser.add_argument("--max-samples", type=int, default=200)
     args = parser.parse_args()
     spec = get_robot("superball")
     base_dt = float(spec.load_model().opt.timestep)
@@ -97,6 +161,9 @@ def main() -> None:
             },
         }
         print(name, json.dumps(result["gaits"][name]["robust"]))
+    if args.samples is not None:
+        result["samples"] = sample_check(spec, args.samples, dts, args.max_samples)
+        print({k: v for k, v in result["samples"].items() if k != "samples"})
     args.out.mkdir(parents=True, exist_ok=True)
     (args.out / "result.json").write_text(json.dumps(result, indent=2) + "\n")
     (args.out / "result.md").write_text(markdown(result, dts))
@@ -136,6 +203,24 @@ def markdown(result: dict, dts: list[float]) -> str:
                 lines.append(
                     f"| {name} | {label} | {run['dt_s']:g} | {v:.3f} | {y:.2f} | {st} {cmp}"
                 )
+    if "samples" in result:
+        c = result["samples"]
+        n = c["n"]
+        lines += [
+            "",
+            f"## Stable in-bin samples of the sparsity study, re-scored at dt/2 ({n} samples)",
+            "",
+            f"From `{c['csv']}`, each with its own seed, at dt = {c['dt_s'][0]:g} s and "
+            f"{c['dt_s'][1]:g} s:",
+            "",
+            f"- re-evaluated at dt from the CSV's 7-digit parameters, {c['in_bin_at_dt']} of {n} "
+            "are still in a bin (the rest are sensitive to that rounding alone);",
+            f"- of those {c['in_bin_at_dt']}, at dt/2: same bin {c['same_bin']}, within one bin "
+            f"{c['within_one_bin']}, in some bin {c['in_a_bin_at_dt/2']}; velocity within "
+            f"{100 * tol['velocity_rel']:.0f} %: {c['velocity_within_tolerance']}; median velocity change "
+            f"{100 * c['median_velocity_rel_diff']:.1f} %; median yaw-rate change "
+            f"{c['median_yaw_rate_diff_deg_s']:.2f} deg/s",
+        ]
     return "\n".join(lines) + "\n"
 
 

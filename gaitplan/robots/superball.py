@@ -27,6 +27,11 @@ CABLE_DAMPING_N_S_M = 30.0
 CABLE_REST_LENGTH_M = 0.9
 CABLE_MAX_TENSION_N = 1500.0
 MIN_REST_LENGTH_M = 0.4
+# Crawling gaits slide the rods over the floor by stick-slip friction, which a 10 ms step does
+# not resolve: the "crawl" gaits were 8 % and 18 % faster at 5 ms than at 10 ms, and within 2 %
+# between 5 and 2.5 ms. Fast turns still are not converged at 5 ms: "crawl-fast" turns
+# 16 / 22 / 27 deg/s at 5 / 2.5 / 1.25 ms (tools/results/superball-timestep).
+TIMESTEP_S = 0.005
 
 RODS = tuple(f"rod{k}" for k in range(6))
 ACTUATED = (
@@ -93,7 +98,7 @@ SUPERBALL = RobotSpec(
     primitive_duration_s=2.0,
     footprint_radius_m=0.9,
     extra={
-        "rest_settle_s": 10.0,
+        "rest_settle_s": 16.0,
         "heading_kind": "travel-direction",
         "heading_window_s": 4.0,
         "n_starts": 3,
@@ -102,12 +107,13 @@ SUPERBALL = RobotSpec(
 
 # Documented gaits (nu, dphi, A_L, A_C, A_R); used by the tests and tools/timestep_study.py.
 # - "roll": the spec default, one travelling contraction wave round the ring. It shuffles and
-#   rocks over the ring cable on the ground at ~0.25 m/s, curving ~10 °/s to a side that
+#   rocks over the ring cable on the ground at ~0.27 m/s, curving ~5 °/s to a side that
 #   depends on the start, so robust scoring calls it unstable.
 # - "crawl": ring nearly still, the left triangle (and a little of the right) pumping at 3·nu:
 #   the body vibrates forward while curving left, the same from every start. Found by the
-#   20,000-sample study (sample 1385 of seed 0, rounded to 3 decimals).
-# - "crawl-fast": the same mechanism, faster and curving harder (sample 905, rounded).
+#   20,000-sample study at the earlier 10 ms step (sample 1385 of seed 0, rounded).
+# - "crawl-fast": the same mechanism, faster and curving harder than any bin (sample 905);
+#   its turn rate is not converged in the timestep (see TIMESTEP_S).
 DOCUMENTED_GAITS = {
     "roll": tuple(p.default for p in PARAMS),
     "crawl": (0.782, 2.429, 0.113, 0.012, 0.009),

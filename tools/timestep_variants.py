@@ -1,0 +1,58 @@
+"""Side check for the timestep study: do other contact/integrator settings converge better?
+
+    python tools/timestep_variants.py VARIANT [DT,DT,...]
+
+VARIANT is `base` or `+`-joined changes to the superball model: `solrefT` (every geom's contact
+time constant T s), `elliptic` (elliptic friction cones), `euler` (explicit Euler integrator).
+Prints, for each documented gait at each timestep, the median over seeds 0-3 of the robust
+velocity and yaw rate and the stable fraction. Output of the runs the README quotes:
+tools/results/superball-timestep/variants.txt.
+"""
+
+from __future__ import annotations
+
+import sys
+
+import mujoco
+import numpy as np
+
+from gaitplan.evaluate import Evaluator, RobotSimulator
+from gaitplan.robots import get_robot
+from gaitplan.robots.superball import DOCUMENTED_GAITS
+
+SEEDS = [0, 1, 2, 3]
+
+
+def apply(variant: str, model: mujoco.MjModel) -> None:
+    for change in variant.split("+"):
+        if change.startswith("solref"):
+            model.geom_solref[:, 0] = float(change[len("solref") :])
+        elif change == "elliptic":
+            model.opt.cone = mujoco.mjtCone.mjCONE_ELLIPTIC
+        elif change == "euler":
+            model.opt.integrator = mujoco.mjtIntegrator.mjINT_EULER
+        elif change != "base":
+            raise SystemExit(f"unknown variant part {change!r}")
+
+
+def main() -> None:
+    variant = sys.argv[1]
+    dts = [float(x) for x in sys.argv[2].split(",")] if len(sys.argv) > 2 else [0.01, 0.005, 0.0025]
+    spec = get_robot("superball")
+    for name, params in DOCUMENTED_GAITS.items():
+        cells = []
+        for dt in dts:
+            model = spec.load_model()
+            apply(variant, model)
+            model.opt.timestep = dt
+            evaluator = Evaluator(spec, simulator=RobotSimulator(spec, model=model))
+            out = evaluator.evaluate_batch(np.tile(np.array(params), (len(SEEDS), 1)), SEEDS)
+            v = np.median([o.forward_velocity_m_s for o in out])
+            y = np.median([o.yaw_rate_deg_s for o in out])
+            s = np.mean([o.stable for o in out])
+            cells.append(f"{dt:g}: v {v:.3f} y {y:.2f} s {s:.2f}")
+        print(variant, name, " | ".join(cells), flush=True)
+
+
+if __name__ == "__main__":
+    main()
