@@ -388,7 +388,7 @@ def benchmark(scenarios, control_sets, planners, runs, time_limit_s, workers, ou
 @click.option(
     "--method",
     default=None,
-    help="mc, knn, bo, boknn or map-elites [required unless --resume].",
+    help="mc, knn, bo, boknn, boknn-transfer or map-elites [required unless --resume].",
 )
 @click.option(
     "--budget", type=int, default=None, help="Evaluations in total [required unless --resume]."
@@ -535,11 +535,14 @@ def _echo_library_table(lib) -> None:
     "--methods",
     default="mc,knn,bo,boknn",
     show_default=True,
-    help="Comma list (mc, knn, bo, boknn, map-elites).",
+    help="Comma list (mc, knn, bo, boknn, boknn-transfer, map-elites).",
 )
 @click.option("--trials", default=10, show_default=True, type=click.IntRange(min=1))
 @click.option(
-    "--budget", required=True, type=click.IntRange(min=25), help="Evaluations per (method, trial)."
+    "--budget",
+    required=True,
+    type=click.IntRange(min=25),
+    help="Evaluations per (method, trial); a larger one extends a finished experiment.",
 )
 @click.option(
     "--workers",
