@@ -10,11 +10,10 @@ tools/results/compare-snake7 (10 trials).
 from __future__ import annotations
 
 import argparse
-import csv
 from pathlib import Path
 
 from gaitplan.build.methods import MethodOptions
-from gaitplan.compare import mean_ci, read_series, run_experiment, write_tidy_csv
+from gaitplan.compare import mean_ci, read_series, read_tidy_csv, run_experiment, write_tidy_csv
 from gaitplan.compare.report import curves
 
 VARIANTS = {
@@ -43,12 +42,12 @@ def main() -> None:
     parser.add_argument("--baseline", default="tools/results/compare-snake7")
     parser.add_argument("--only", default="", help="comma-separated variant names (default all)")
     args = parser.parse_args()
-    base_rows = [
-        {**r, "trial": int(r["trial"]), "evaluations": int(r["evaluations"]), "bin": int(r["bin"])}
-        for r in csv.DictReader((Path(args.baseline) / "best_per_bin.csv").open())
-        if r["method"] == "boknn"
+    base_rows = [  # the main comparison's boknn, cut at this ablation's budget
+        r
+        for r in read_tidy_csv(Path(args.baseline) / "best_per_bin.csv")
+        if r["method"] == "boknn" and r["evaluations"] <= args.budget
     ]
-    print(f"boknn default (kappa 1.0, 16 candidates): {qd(base_rows)}")
+    print(f"boknn of {args.baseline} at {args.budget} evaluations: {qd(base_rows)}")
     names = args.only.split(",") if args.only else list(VARIANTS)
     for name in names:
         options = VARIANTS[name]

@@ -9,12 +9,11 @@ in how many of those the 90 % intervals do not overlap; also the aggregate at a 
 from __future__ import annotations
 
 import argparse
-import csv
 from pathlib import Path
 
 import numpy as np
 
-from gaitplan.compare.report import curves, mean_ci
+from gaitplan.compare.report import curves, mean_ci, read_tidy_csv
 
 
 def main() -> None:
@@ -22,17 +21,7 @@ def main() -> None:
     parser.add_argument("out_dir")
     parser.add_argument("--method", default="boknn")
     args = parser.parse_args()
-    rows = []
-    with (Path(args.out_dir) / "best_per_bin.csv").open() as f:
-        for r in csv.DictReader(f):
-            rows.append(
-                {
-                    **r,
-                    "trial": int(r["trial"]),
-                    "evaluations": int(r["evaluations"]),
-                    "bin": int(r["bin"]),
-                }
-            )
+    rows = read_tidy_csv(Path(args.out_dir) / "best_per_bin.csv")
     n_bins = 1 + max(r["bin"] for r in rows)
     data = curves(rows, n_bins)
     evals, mine = data[args.method]

@@ -9,25 +9,11 @@ DIR/best_per_bin.csv, DIR/compare.png and DIR/summary.md exactly as `gaitplan co
 from __future__ import annotations
 
 import argparse
-import csv
 from pathlib import Path
 
-from gaitplan.compare import plot, summary_markdown, write_tidy_csv
+from gaitplan.compare import plot, read_tidy_csv, summary_markdown, write_tidy_csv
 from gaitplan.errors import InputError
 from gaitplan.robots import get_robot
-
-
-def read_rows(src: Path) -> list[dict]:
-    with (src / "best_per_bin.csv").open() as f:
-        return [
-            {
-                **r,
-                "trial": int(r["trial"]),
-                "evaluations": int(r["evaluations"]),
-                "bin": int(r["bin"]),
-            }
-            for r in csv.DictReader(f)
-        ]
 
 
 def main() -> None:
@@ -39,7 +25,7 @@ def main() -> None:
     spec = get_robot(args.robot)
     rows, seen = [], {}
     for src in args.sources:
-        src_rows = read_rows(src)
+        src_rows = read_tidy_csv(src / "best_per_bin.csv")
         for method in {r["method"] for r in src_rows}:
             if method in seen:
                 raise InputError(f"{src}: method {method!r} is also in {seen[method]}")

@@ -33,9 +33,12 @@ VELOCITY_REL_TOL = 0.15
 YAW_TOL_DEG_S = 2.0
 
 
-def evaluator_at(spec, dt_s: float) -> Evaluator:
-    """The normal evaluator on the robot's model with its timestep replaced (re-settled)."""
+def evaluator_at(spec, dt_s: float, modify=None) -> Evaluator:
+    """The normal evaluator on the robot's model with its timestep replaced (re-settled);
+    `modify(model)`, if given, changes the model first."""
     model = spec.load_model()
+    if modify is not None:
+        modify(model)
     model.opt.timestep = dt_s
     return Evaluator(spec, simulator=RobotSimulator(spec, model=model, n_threads=2))
 

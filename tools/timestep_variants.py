@@ -15,8 +15,8 @@ import sys
 
 import mujoco
 import numpy as np
+from timestep_study import evaluator_at
 
-from gaitplan.evaluate import Evaluator, RobotSimulator
 from gaitplan.robots import get_robot
 from gaitplan.robots.superball import DOCUMENTED_GAITS
 
@@ -42,10 +42,7 @@ def main() -> None:
     for name, params in DOCUMENTED_GAITS.items():
         cells = []
         for dt in dts:
-            model = spec.load_model()
-            apply(variant, model)
-            model.opt.timestep = dt
-            evaluator = Evaluator(spec, simulator=RobotSimulator(spec, model=model))
+            evaluator = evaluator_at(spec, dt, lambda model: apply(variant, model))
             out = evaluator.evaluate_batch(np.tile(np.array(params), (len(SEEDS), 1)), SEEDS)
             v = np.median([o.forward_velocity_m_s for o in out])
             y = np.median([o.yaw_rate_deg_s for o in out])

@@ -2,7 +2,13 @@
 
 from __future__ import annotations
 
-from gaitplan.compare.report import mean_ci, plot, summary_markdown, write_tidy_csv
+from gaitplan.compare.report import (
+    mean_ci,
+    plot,
+    read_tidy_csv,
+    summary_markdown,
+    write_tidy_csv,
+)
 from gaitplan.compare.runner import Pair, make_pairs, read_series, run_experiment
 
 __all__ = [
@@ -13,5 +19,6 @@ __all__ = [
     "read_series",
     "run_experiment",
     "summary_markdown",
+    "read_tidy_csv",
     "write_tidy_csv",
 ]

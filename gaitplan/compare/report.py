@@ -27,6 +27,20 @@ def write_tidy_csv(rows: list[dict], path: Path) -> None:
         writer.writerows(rows)
 
 
+def read_tidy_csv(path: Path) -> list[dict]:
+    """Rows written by `write_tidy_csv`, with trial, evaluations and bin as integers."""
+    with Path(path).open() as f:
+        return [
+            {
+                **r,
+                "trial": int(r["trial"]),
+                "evaluations": int(r["evaluations"]),
+                "bin": int(r["bin"]),
+            }
+            for r in csv.DictReader(f)
+        ]
+
+
 def curves(rows: list[dict], n_bins: int) -> dict[str, tuple[np.ndarray, np.ndarray]]:
     """method -> (evaluations ``(T,)``, best velocity ``(trials, T, n_bins)`` with 0 = none)."""
     out = {}
