@@ -12,6 +12,7 @@ from scipy.spatial import ConvexHull
 
 from gaitplan.evaluate import RobotSimulator
 from gaitplan.evaluate.measure import forward_velocity_m_s
+from gaitplan.robots.superball import DOCUMENTED_GAITS
 
 STATE = mujoco.mjtState.mjSTATE_FULLPHYSICS
 ROOT = Path(__file__).resolve().parents[1]
@@ -172,6 +173,14 @@ def test_default_gait_rolls_at_a_steady_rate(superball, sim):
         ]
         assert min(windows) >= 0.15, windows
         assert max(windows) <= 1.3 * np.mean(windows) and min(windows) >= 0.7 * np.mean(windows)
+
+
+def test_crawl_straight_is_robustly_stable_and_nearly_straight(superball_evaluator):
+    """The documented in-bin gait: every start fast enough and steady, turning under 1.5 deg/s."""
+    out = superball_evaluator.evaluate(np.array(DOCUMENTED_GAITS["crawl-straight"]), 0)
+    assert out.stable
+    assert out.forward_velocity_m_s > 0.2
+    assert abs(out.yaw_rate_deg_s) < 1.5
 
 
 def test_same_seed_is_bit_identical_and_seed_matters(superball, superball_evaluator):

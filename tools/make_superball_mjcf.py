@@ -33,6 +33,7 @@ from gaitplan.robots.superball import (
     CABLE_MAX_TENSION_N,
     CABLE_REST_LENGTH_M,
     CABLE_STIFFNESS_N_M,
+    INTEGRATOR,
     MIN_REST_LENGTH_M,
     ROD_AXIAL_RADIUS_M,
     ROD_LENGTH_M,
@@ -159,7 +160,7 @@ def mjcf() -> str:
         f"     tension capped at {CABLE_MAX_TENSION_N} N. Units: m, kg, s, rad. -->",
         '<mujoco model="superball">',
         '  <compiler angle="radian" autolimits="true"/>',
-        f'  <option timestep="{TIMESTEP_S:g}" integrator="implicitfast" solver="Newton" iterations="50"'
+        f'  <option timestep="{TIMESTEP_S:g}" integrator="{INTEGRATOR}" solver="Newton" iterations="50"'
         ' tolerance="1e-8"/>',
         '  <size memory="4M"/>',
         "  <visual>",

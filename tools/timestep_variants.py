@@ -3,7 +3,8 @@
     python tools/timestep_variants.py VARIANT [DT,DT,...]
 
 VARIANT is `base` or `+`-joined changes to the superball model: `solrefT` (every geom's contact
-time constant T s), `elliptic` (elliptic friction cones), `euler` (explicit Euler integrator).
+time constant T s), `elliptic` (elliptic friction cones), `euler` / `implicitfast` / `rk4` (that
+integrator), `kvD` (cable damping D N s/m).
 Prints, for each documented gait at each timestep, the median over seeds 0-3 of the robust
 velocity and yaw rate and the stable fraction. Output of the runs the README quotes:
 tools/results/superball-timestep/variants.txt.
@@ -29,8 +30,10 @@ def apply(variant: str, model: mujoco.MjModel) -> None:
             model.geom_solref[:, 0] = float(change[len("solref") :])
         elif change == "elliptic":
             model.opt.cone = mujoco.mjtCone.mjCONE_ELLIPTIC
-        elif change == "euler":
-            model.opt.integrator = mujoco.mjtIntegrator.mjINT_EULER
+        elif change in ("euler", "implicitfast", "rk4"):
+            model.opt.integrator = getattr(mujoco.mjtIntegrator, f"mjINT_{change.upper()}")
+        elif change.startswith("kv"):
+            model.actuator_biasprm[:, 2] = -float(change[len("kv") :])
         elif change != "base":
             raise SystemExit(f"unknown variant part {change!r}")
 

@@ -27,11 +27,14 @@ CABLE_DAMPING_N_S_M = 30.0
 CABLE_REST_LENGTH_M = 0.9
 CABLE_MAX_TENSION_N = 1500.0
 MIN_REST_LENGTH_M = 0.4
-# Crawling gaits slide the rods over the floor by stick-slip friction, which a 10 ms step does
-# not resolve: the "crawl" gaits were 8 % and 18 % faster at 5 ms than at 10 ms, and within 2 %
-# between 5 and 2.5 ms. Fast turns still are not converged at 5 ms: "crawl-fast" turns
-# 16 / 22 / 27 deg/s at 5 / 2.5 / 1.25 ms (tools/results/superball-timestep).
-TIMESTEP_S = 0.005
+# Integration (tools/results/superball-timestep). Crawling gaits slide and twist the rods over
+# the floor by stick-slip friction. MuJoCo's first-order integrators do not resolve it: with
+# implicitfast the gait "crawl-fast" turned 16 / 22 / 27 / 30 deg/s at 5 / 2.5 / 1.25 / 0.625 ms
+# and with Euler 39 / 40 / 37 / 35 deg/s, both creeping towards ~33. RK4 gives 34.7 / 33.1 /
+# 33.3 / 33.6 deg/s at 10 / 5 / 2.5 / 1.25 ms, and RK4 at 10 ms costs what implicitfast did at
+# 5 ms (0.17 s per 3-start gait on one core).
+INTEGRATOR = "RK4"
+TIMESTEP_S = 0.01
 
 RODS = tuple(f"rod{k}" for k in range(6))
 ACTUATED = (
@@ -106,16 +109,22 @@ SUPERBALL = RobotSpec(
 )
 
 # Documented gaits (nu, dphi, A_L, A_C, A_R); used by the tests and tools/timestep_study.py.
+# Figures: medians over seeds 0-3 at the model's RK4 10 ms (tools/results/superball-timestep).
 # - "roll": the spec default, one travelling contraction wave round the ring. It shuffles and
-#   rocks over the ring cable on the ground at ~0.27 m/s, curving ~5 °/s to a side that
+#   rocks over the ring cable on the ground at ~0.30 m/s, curving a few deg/s to a side that
 #   depends on the start, so robust scoring calls it unstable.
 # - "crawl": ring nearly still, the left triangle (and a little of the right) pumping at 3·nu:
-#   the body vibrates forward while curving left, the same from every start. Found by the
-#   20,000-sample study at the earlier 10 ms step (sample 1385 of seed 0, rounded).
-# - "crawl-fast": the same mechanism, faster and curving harder than any bin (sample 905);
-#   its turn rate is not converged in the timestep (see TIMESTEP_S).
+#   the body vibrates forward at ~0.22 m/s while curving left at ~13 deg/s, the same from every
+#   start, beyond the last bin. Found by the 20,000-sample study at the earlier implicitfast
+#   10 ms model (sample 1385 of seed 0, rounded).
+# - "crawl-fast": the same mechanism, faster (~0.40 m/s) and turning ~35 deg/s, wobbling by more
+#   than the steadiness limit: unstable (sample 905 of that study). At the earlier implicitfast
+#   steps its turn rate was 16-30 deg/s and "stable", a numerical artefact.
+# - "crawl-straight": the same mechanism nearly straight, in bin 5 ([0.5, 1.5) deg/s) at
+#   ~0.25 m/s from every start (sample 1282 of seed 0 in the RK4 study, rounded).
 DOCUMENTED_GAITS = {
     "roll": tuple(p.default for p in PARAMS),
     "crawl": (0.782, 2.429, 0.113, 0.012, 0.009),
     "crawl-fast": (0.716, -0.912, 0.198, 0.002, 0.041),
+    "crawl-straight": (0.672, 2.562, 0.12, 0.025, 0.004),
 }

@@ -8,7 +8,7 @@
      tension capped at 1500.0 N. Units: m, kg, s, rad. -->
 <mujoco model="superball">
   <compiler angle="radian" autolimits="true"/>
-  <option timestep="0.005" integrator="implicitfast" solver="Newton" iterations="50" tolerance="1e-8"/>
+  <option timestep="0.01" integrator="RK4" solver="Newton" iterations="50" tolerance="1e-8"/>
   <size memory="4M"/>
   <visual>
     <global offwidth="1280" offheight="960"/>
