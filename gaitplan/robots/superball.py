@@ -27,12 +27,12 @@ CABLE_DAMPING_N_S_M = 30.0
 CABLE_REST_LENGTH_M = 0.9
 CABLE_MAX_TENSION_N = 1500.0
 MIN_REST_LENGTH_M = 0.4
-# Integration (tools/results/superball-timestep). Crawling gaits slide and twist the rods over
-# the floor by stick-slip friction. MuJoCo's first-order integrators do not resolve it: with
-# implicitfast the gait "crawl-fast" turned 16 / 22 / 27 / 30 deg/s at 5 / 2.5 / 1.25 / 0.625 ms
-# and with Euler 39 / 40 / 37 / 35 deg/s, both creeping towards ~33. RK4 gives 34.7 / 33.1 /
-# 33.3 / 33.6 deg/s at 10 / 5 / 2.5 / 1.25 ms, and RK4 at 10 ms costs what implicitfast did at
-# 5 ms (0.17 s per 3-start gait on one core).
+# Integration (tools/results/superball-timestep, variants.txt: medians over 4 seeds). Crawling
+# gaits slide and twist the rods over the floor, and MuJoCo's first-order integrators converge
+# slowly on them (cause not pinned down): "crawl-fast" turned 16.4 / 21.6 / 27.5 / 31.0 deg/s
+# at 5 / 2.5 / 1.25 / 0.625 ms with implicitfast and 45.4 / 41.0 / 37.1 / 35.2 deg/s with
+# Euler, both creeping towards ~34. RK4 gives 34.9 / 33.6 / 33.9 / 34.1 deg/s at 10 / 5 / 2.5 /
+# 1.25 ms, and RK4 at 10 ms costs what implicitfast did at 5 ms (0.17 s per 3-start gait).
 INTEGRATOR = "RK4"
 TIMESTEP_S = 0.01
 
