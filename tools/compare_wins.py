@@ -28,17 +28,18 @@ def main() -> None:
     m_mean, m_lo, m_hi = mean_ci(mine[:, -1, :])
     print(f"{args.method} vs each method, final ({evals[-1]} evaluations), {n_bins} bins:")
     print(
-        "| other | bins where it is faster | of those, intervals apart | bins where other is faster | of those, apart |"
+        "| other | bins where it is faster | of those, intervals apart | bins where other is faster"
+        " | of those, apart | tied (same mean, e.g. both empty) |"
     )
-    print("|---|---|---|---|---|")
+    print("|---|---|---|---|---|---|")
     for other, (_, v) in data.items():
         if other == args.method:
             continue
         o_mean, o_lo, o_hi = mean_ci(v[:, -1, :])
-        wins = m_mean > o_mean
+        wins, losses = m_mean > o_mean, m_mean < o_mean
         print(
-            f"| {other} | {wins.sum()} | {(wins & (m_lo > o_hi)).sum()} | {(~wins).sum()} | "
-            f"{(~wins & (o_lo > m_hi)).sum()} |"
+            f"| {other} | {wins.sum()} | {(wins & (m_lo > o_hi)).sum()} | {losses.sum()} | "
+            f"{(losses & (o_lo > m_hi)).sum()} | {(~wins & ~losses).sum()} |"
         )
     print()
     marks = [e for e in (50, 100, 250, 500, 750) if e in set(evals) and e < evals[-1]]
