@@ -3,7 +3,7 @@ timesteps with one integrator, and say how many keep their verdict and their bin
 
     python tools/integrator_sample_check.py SAMPLES_CSV INTEGRATOR DT,DT [--out result.json]
 
-INTEGRATOR is euler, implicitfast, implicit or rk4 (MuJoCo's). Every stable row of the CSV (in
+INTEGRATOR is euler, implicitfast or rk4 (set by `timestep_variants.apply`). Every stable row of the CSV (in
 a bin or not) is scored with its own seed at both timesteps, each re-settled.
 """
 
@@ -14,9 +14,9 @@ import csv
 import json
 from pathlib import Path
 
-import mujoco
 import numpy as np
 from timestep_study import evaluator_at
+from timestep_variants import apply
 
 from gaitplan.robots import get_robot
 
@@ -24,7 +24,7 @@ from gaitplan.robots import get_robot
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("samples", type=Path)
-    parser.add_argument("integrator", choices=["euler", "implicitfast", "implicit", "rk4"])
+    parser.add_argument("integrator", choices=["euler", "implicitfast", "rk4"])
     parser.add_argument("dts", help="two timesteps in s, comma-separated")
     parser.add_argument("--out", type=Path, default=None)
     args = parser.parse_args()
@@ -36,12 +36,12 @@ def main() -> None:
         rows = [r for r in csv.DictReader(f) if r["stable"] in ("1", "True")]
     params = np.array([[float(r[n]) for n in spec.param_names] for r in rows])
     seeds = [int(r["seed"]) for r in rows]
-    integrator = getattr(mujoco.mjtIntegrator, f"mjINT_{args.integrator.upper()}")
-
-    def use_integrator(model: mujoco.MjModel) -> None:
-        model.opt.integrator = integrator
-
-    a, b = (evaluator_at(spec, dt, use_integrator).evaluate_batch(params, seeds) for dt in dts)
+    a, b = (
+        evaluator_at(spec, dt, lambda model: apply(args.integrator, model)).evaluate_batch(
+            params, seeds
+        )
+        for dt in dts
+    )
     stable = [(x, y) for x, y in zip(a, b) if x.stable]
     in_bin = [(x, y) for x, y in stable if x.bin is not None]
     dyaw = np.array([abs(x.yaw_rate_deg_s - y.yaw_rate_deg_s) for x, y in stable])
