@@ -231,3 +231,17 @@ def test_boknn_transfer_gps_see_every_stable_sample(snake7):
     assert make_method("boknn-transfer", snake7, MethodOptions(gp_transfer_bins=1)).nodes[
         5
     ].subscribed == (4, 5, 6)
+    # ... through one shared node, which proposes what one node per bin would
+    shared = make_method("boknn-transfer", snake7)
+    assert len({id(node) for node in shared.nodes}) == 1
+    assert len({id(node) for node in make_method("boknn", snake7).nodes}) == snake7.n_bins
+    per_bin = make_method("boknn-transfer", snake7)
+    per_bin.nodes = [
+        BONode(every_bin, per_bin.channels, per_bin.options) for _ in range(snake7.n_bins)
+    ]
+    for stepper in (shared, per_bin):
+        tell_uniform(stepper, snake7, 200)
+    for k in (0, 3, 3, 9, 14):
+        assert np.array_equal(
+            shared.ask(k, np.random.default_rng(k)), per_bin.ask(k, np.random.default_rng(k))
+        )

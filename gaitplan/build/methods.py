@@ -95,16 +95,16 @@ class ClassifierBank:
 
 
 class BONode:
-    """BO node k: a GP on channel k (thesis), or on bins k-r..k+r with `gp_transfer_bins` r.
+    """A BO node's GP on the channels it subscribes to: channel k for node k (thesis), or bins
+    k-r..k+r with `gp_transfer_bins` r.
 
     Forward velocity is one function of the parameters whatever bin a gait lands in, so with
     r > 0 the GP also learns from neighbouring bins' samples; the node still only proposes
     points it expects in bin k (boknn's classifier does that filtering).
     """
 
-    def __init__(self, channel: int, channels: Channels, options: MethodOptions):
-        self.channel = channel
-        self.subscribed = channels.neighbourhood(channel, options.gp_transfer_bins)
+    def __init__(self, subscribed: tuple[int, ...], channels: Channels, options: MethodOptions):
+        self.subscribed = subscribed
         self.channels = channels
         self.options = options
         self._kernel = None
@@ -160,6 +160,22 @@ class BONode:
         return candidates[int(np.argmax(scores))]
 
 
+def bo_nodes(channels: Channels, options: MethodOptions) -> list[BONode]:
+    """One BO node per bin; bins whose GPs subscribe to the same channels share one node.
+
+    A node's model is a function of its subscribed samples alone, so sharing changes no
+    proposal; it saves refitting the same GP once per bin (boknn-transfer: one GP, not N).
+    """
+    shared: dict[tuple[int, ...], BONode] = {}
+    nodes = []
+    for k in range(channels.n_bins):
+        subscribed = channels.neighbourhood(k, options.gp_transfer_bins)
+        if subscribed not in shared:
+            shared[subscribed] = BONode(subscribed, channels, options)
+        nodes.append(shared[subscribed])
+    return nodes
+
+
 class MonteCarlo(Stepper):
     """Uniform random parameters; the node index only labels the evaluation."""
 
@@ -201,7 +217,7 @@ class BayesOpt(Stepper):
 
     def __init__(self, spec, options=None):
         super().__init__(spec, options)
-        self.nodes = [BONode(k, self.channels, self.options) for k in range(self.n_nodes)]
+        self.nodes = bo_nodes(self.channels, self.options)
 
     def _ask_unit(self, node, rng):
         candidates = uniform_candidates(rng, self.options.n_candidates, self.box.dim)
@@ -216,7 +232,7 @@ class BOkNN(KNNBiased):
 
     def __init__(self, spec, options=None):
         super().__init__(spec, options)
-        self.nodes = [BONode(k, self.channels, self.options) for k in range(self.n_nodes)]
+        self.nodes = bo_nodes(self.channels, self.options)
 
     def _ask_unit(self, node, rng):
         candidates = self.biased_candidates(node, rng, self.options.n_biased_candidates)
