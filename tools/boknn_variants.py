@@ -1,10 +1,12 @@
-"""BOkNN ablation on snake7: UCB weight, candidate count and cross-bin transfer.
+"""BOkNN ablation: UCB weight, candidate count and cross-bin transfer.
 
     python tools/boknn_variants.py --out tools/results/compare-snake7-variants
+    python tools/boknn_variants.py --robot superball --budget 500 \
+        --only default,anchor-transfer-all,transfer-all --out tools/results/compare-superball-variants
 
-Runs boknn with changed `MethodOptions` (5 trials x 250 evaluations each, like the main
-comparison's budget) and prints each variant's final QD score next to the default boknn of
-tools/results/compare-snake7 (10 trials).
+Runs boknn with changed `MethodOptions` (5 trials x 250 evaluations each by default, seeds
+from 100) and prints each variant's final QD score next to the default boknn of the robot's
+main comparison (tools/results/compare-ROBOT, cut at this budget).
 """
 
 from __future__ import annotations
@@ -15,20 +17,28 @@ from pathlib import Path
 from gaitplan.build.methods import MethodOptions
 from gaitplan.compare import mean_ci, read_series, read_tidy_csv, run_experiment, write_tidy_csv
 from gaitplan.compare.report import curves
-
-VARIANTS = {
-    "default": MethodOptions(),  # the same seeds as the variants: the baseline they differ from
-    "kappa-0.3": MethodOptions(kappa=0.3),
-    "candidates-64": MethodOptions(n_biased_candidates=64),
-    # cross-bin transfer: node k also learns from bins k-1..k+1 (GP data, proposal anchors, both)
-    "gp-transfer-1": MethodOptions(gp_transfer_bins=1),
-    "anchor-transfer-1": MethodOptions(anchor_transfer_bins=1),
-    "transfer-1": MethodOptions(gp_transfer_bins=1, anchor_transfer_bins=1),
-    "gp-transfer-all": MethodOptions(gp_transfer_bins=14),  # one GP on every stable sample
-}
+from gaitplan.robots import get_robot
 
 
-def qd(rows, n_bins=15):
+def variants(n_bins: int) -> dict[str, MethodOptions]:
+    """The ablation's variants; "all" is a radius covering every bin of an `n_bins` robot."""
+    every = n_bins - 1
+    return {
+        "default": MethodOptions(),  # the same seeds as the variants: what they differ from
+        "kappa-0.3": MethodOptions(kappa=0.3),
+        "candidates-64": MethodOptions(n_biased_candidates=64),
+        # cross-bin transfer: node k also learns from bins k-1..k+1 or from every bin
+        # (GP training data, proposal anchors, or both)
+        "gp-transfer-1": MethodOptions(gp_transfer_bins=1),
+        "anchor-transfer-1": MethodOptions(anchor_transfer_bins=1),
+        "transfer-1": MethodOptions(gp_transfer_bins=1, anchor_transfer_bins=1),
+        "gp-transfer-all": MethodOptions(gp_transfer_bins=every),  # one GP on every stable gait
+        "anchor-transfer-all": MethodOptions(anchor_transfer_bins=every),  # steps from any bin's
+        "transfer-all": MethodOptions(gp_transfer_bins=every, anchor_transfer_bins=every),
+    }
+
+
+def qd(rows, n_bins):
     ((_, v),) = curves(rows, n_bins).values()
     mean, lo, hi = mean_ci(v.sum(axis=2)[:, -1:])
     return f"{mean[0]:.2f} ± {(hi[0] - lo[0]) / 2:.2f} ({v.shape[0]} trials)"
@@ -36,28 +46,35 @@ def qd(rows, n_bins=15):
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--out", default="tools/results/compare-snake7-variants")
+    parser.add_argument("--robot", default="snake7")
+    parser.add_argument("--out", default=None, help="default tools/results/compare-ROBOT-variants")
     parser.add_argument("--trials", type=int, default=5)
     parser.add_argument("--budget", type=int, default=250)
-    parser.add_argument("--baseline", default="tools/results/compare-snake7")
+    parser.add_argument("--baseline", default=None, help="default tools/results/compare-ROBOT")
     parser.add_argument("--only", default="", help="comma-separated variant names (default all)")
     args = parser.parse_args()
+    n_bins = get_robot(args.robot).n_bins
+    table = variants(n_bins)
+    names = args.only.split(",") if args.only else list(table)
+    unknown = [n for n in names if n not in table]
+    if unknown:
+        raise SystemExit(f"--only: unknown variant(s) {unknown}; expected some of {list(table)}")
+    args.out = args.out or f"tools/results/compare-{args.robot}-variants"
+    args.baseline = args.baseline or f"tools/results/compare-{args.robot}"
     base_rows = [  # the main comparison's boknn, cut at this ablation's budget
         r
         for r in read_tidy_csv(Path(args.baseline) / "best_per_bin.csv")
         if r["method"] == "boknn" and r["evaluations"] <= args.budget
     ]
-    print(f"boknn of {args.baseline} at {args.budget} evaluations: {qd(base_rows)}")
-    names = args.only.split(",") if args.only else list(VARIANTS)
+    print(f"boknn of {args.baseline} at {args.budget} evaluations: {qd(base_rows, n_bins)}")
     for name in names:
-        options = VARIANTS[name]
         out = Path(args.out) / name
         pairs = run_experiment(
-            "snake7", ["boknn"], args.trials, args.budget, out, 2, 100, None, options
+            args.robot, ["boknn"], args.trials, args.budget, out, 2, 100, None, table[name]
         )
         rows = read_series(out, pairs)
         write_tidy_csv(rows, out / "best_per_bin.csv")
-        print(f"boknn {name}: {qd(rows)}", flush=True)
+        print(f"boknn {name}: {qd(rows, n_bins)}", flush=True)
 
 
 if __name__ == "__main__":
