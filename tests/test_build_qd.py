@@ -39,3 +39,12 @@ def test_asks_are_mutations_of_elites_and_replayable(snake7):
     assert max(distance) < 0.6 and np.median(distance) < 0.25  # near the elite, σ = 0.1
     again = [me.ask(0, np.random.default_rng(i)) for i in range(20)]
     assert np.array_equal(np.array(asks), np.array(again))
+
+
+def test_asks_are_uniform_while_the_archive_is_empty(snake7):
+    """No elite yet: uniform in the box, like the other methods (never piled on its faces)."""
+    me = make_method("map-elites", snake7)
+    x = np.array([me.box.to_unit(me.ask(0, np.random.default_rng(i))) for i in range(400)])
+    assert not np.isclose(x, 0.0).any() and not np.isclose(x, 1.0).any()
+    assert np.allclose(x.mean(axis=0), 0.5, atol=0.05)
+    assert np.allclose(x.std(axis=0), np.sqrt(1 / 12), atol=0.03)

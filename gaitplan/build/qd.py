@@ -3,8 +3,12 @@
 A modern quality-diversity peer for the thesis' methods, on the same ask/tell interface, budget
 and executors: a pyribs `GridArchive` with one cell per yaw-rate bin (measure = the yaw rate's
 position among the bin edges, so uneven bins work) holds the fastest stable gait per bin, and a
-pyribs `GaussianEmitter` proposes mutations of its elites (uniform-ish from the box centre while
-the archive is empty). Unstable gaits are not inserted (feasibility by rejection).
+pyribs `GaussianEmitter` proposes mutations of its elites, clipped to the box. While the archive
+is empty it samples uniformly, like the other methods and Mouret & Clune's random initial
+solutions. (An earlier version used the emitter's N(centre, 0.5) there, clipped: a third of
+each coordinate's draws sat on a bound, and on superball that is where the fast gaits are;
+tools/results/compare-superball/README.md.) Unstable gaits are not inserted (feasibility by
+rejection).
 
 Replay-safe like the other methods: the archive is a function of the tells, and every ask builds
 a one-solution emitter seeded from the loop's per-evaluation rng, so a resumed run asks the same.
@@ -15,13 +19,13 @@ from __future__ import annotations
 
 import numpy as np
 
+from gaitplan.build.candidates import uniform_candidates
 from gaitplan.build.methods import MethodOptions, Stepper
 from gaitplan.errors import InputError
 from gaitplan.evaluate.outcome import GaitOutcome
 from gaitplan.robots.spec import RobotSpec
 
 MUTATION_SIGMA = 0.1  # of the unit cube
-EMPTY_ARCHIVE_SIGMA = 0.5
 
 
 class MapElites(Stepper):
@@ -47,10 +51,11 @@ class MapElites(Stepper):
     def _ask_unit(self, node, rng):
         from ribs.emitters import GaussianEmitter
 
-        empty = self.archive.empty
+        if self.archive.empty:
+            return uniform_candidates(rng, 1, self.box.dim)[0]
         emitter = GaussianEmitter(
             self.archive,
-            sigma=EMPTY_ARCHIVE_SIGMA if empty else MUTATION_SIGMA,
+            sigma=MUTATION_SIGMA,
             x0=np.full(self.box.dim, 0.5),
             bounds=[(0.0, 1.0)] * self.box.dim,
             batch_size=1,
