@@ -1,0 +1,60 @@
+"""Which superball gait family each comparison run's in-bin gaits fall in.
+
+    python tools/superball_families.py tools/results/compare-superball [MORE_EXPERIMENT_DIRS]
+
+superball's in-bin gaits split into two families (tools/results/compare-superball/README.md):
+a fast one with the centre cable amplitude A_C near its upper bound and |Δφ| near π
+(0.45–1.2 m/s), and a slow one with A_C near 0 (below ~0.37 m/s). Per method, this prints in
+how many runs the first in-bin gait is in the fast family, and in how many any in-bin gait is.
+Reads the run stores (`runs/METHOD-tK/run.sqlite`, not committed).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sqlite3
+from pathlib import Path
+
+FAST_MIN_A_C = 0.19  # of the 0.25 bound
+FAST_MIN_ABS_DPHI_RAD = 1.9
+
+
+def is_fast_family(params: list[float]) -> bool:
+    """params in superball's order: nu, dphi, A_L, A_C, A_R."""
+    return params[3] >= FAST_MIN_A_C and abs(params[1]) >= FAST_MIN_ABS_DPHI_RAD
+
+
+def in_bin_params(store: Path) -> list[list[float]]:
+    with sqlite3.connect(f"file:{store}?mode=ro", uri=True) as db:
+        rows = db.execute(
+            "SELECT params FROM evaluations WHERE bin IS NOT NULL ORDER BY eval_index"
+        ).fetchall()
+    return [json.loads(p) for (p,) in rows]
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("experiments", type=Path, nargs="+")
+    args = parser.parse_args()
+    print("| experiment | method | runs with an in-bin gait | first in-bin gait fast | any fast |")
+    print("|---|---|---|---|---|")
+    for experiment in args.experiments:
+        stores = sorted((experiment / "runs").glob("*-t*/run.sqlite"))
+        if not stores:
+            raise SystemExit(f"{experiment}/runs: no run.sqlite stores (run gaitplan compare)")
+        methods: dict[str, list[list[list[float]]]] = {}
+        for store in stores:
+            method = store.parent.name.rsplit("-t", 1)[0]
+            methods.setdefault(method, []).append(in_bin_params(store))
+        for method, runs in methods.items():
+            found = [run for run in runs if run]
+            first = sum(is_fast_family(run[0]) for run in found)
+            any_fast = sum(any(is_fast_family(p) for p in run) for run in found)
+            print(
+                f"| {experiment} | {method} | {len(found)} of {len(runs)} | {first} | {any_fast} |"
+            )
+
+
+if __name__ == "__main__":
+    main()
