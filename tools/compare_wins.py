@@ -1,9 +1,10 @@
 """Per-bin head-to-head of one method against the others in a `gaitplan compare` output.
 
-    python tools/compare_wins.py tools/results/compare-snake7 [--method boknn]
+    python tools/compare_wins.py tools/results/compare-snake7 [--method boknn] [--at N]
 
 For each other method: in how many bins the method's final mean best velocity is higher, and
 in how many of those the 90 % intervals do not overlap; also the aggregate at a few budgets.
+`--at N` compares at N evaluations instead of at the end (N a multiple of 25).
 """
 
 from __future__ import annotations
@@ -20,8 +21,13 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("out_dir")
     parser.add_argument("--method", default="boknn")
+    parser.add_argument("--at", type=int, default=None, help="evaluations (default: the last)")
     args = parser.parse_args()
     rows = read_tidy_csv(Path(args.out_dir) / "best_per_bin.csv")
+    if args.at is not None:
+        if args.at not in {r["evaluations"] for r in rows}:
+            raise SystemExit(f"--at: no series point at {args.at} evaluations in {args.out_dir}")
+        rows = [r for r in rows if r["evaluations"] <= args.at]
     n_bins = 1 + max(r["bin"] for r in rows)
     data = curves(rows, n_bins)
     evals, mine = data[args.method]
