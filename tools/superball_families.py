@@ -1,6 +1,6 @@
 """Which superball gait family each comparison run's in-bin gaits fall in.
 
-    python tools/superball_families.py tools/results/compare-superball [MORE_EXPERIMENT_DIRS]
+    python tools/superball_families.py tools/results/compare-superball [MORE_DIRS] [--budget N]
 
 superball's in-bin gaits split into two families (tools/results/compare-superball/README.md):
 a fast one with the centre cable amplitude A_C near its upper bound and |Δφ| near π
@@ -25,10 +25,13 @@ def is_fast_family(params: list[float]) -> bool:
     return params[3] >= FAST_MIN_A_C and abs(params[1]) >= FAST_MIN_ABS_DPHI_RAD
 
 
-def in_bin_params(store: Path) -> list[list[float]]:
+def in_bin_params(store: Path, budget: int) -> list[list[float]]:
+    """Parameters of the in-bin gaits among a run's first `budget` asks, in ask order."""
     with sqlite3.connect(f"file:{store}?mode=ro", uri=True) as db:
         rows = db.execute(
-            "SELECT params FROM evaluations WHERE bin IS NOT NULL ORDER BY eval_index"
+            "SELECT params FROM evaluations WHERE bin IS NOT NULL AND eval_index < ? "
+            "ORDER BY eval_index",
+            (budget,),
         ).fetchall()
     return [json.loads(p) for (p,) in rows]
 
@@ -36,6 +39,7 @@ def in_bin_params(store: Path) -> list[list[float]]:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("experiments", type=Path, nargs="+")
+    parser.add_argument("--budget", type=int, default=10**9, help="default: every evaluation")
     args = parser.parse_args()
     print("| experiment | method | runs with an in-bin gait | first in-bin gait fast | any fast |")
     print("|---|---|---|---|---|")
@@ -46,7 +50,7 @@ def main() -> None:
         methods: dict[str, list[list[list[float]]]] = {}
         for store in stores:
             method = store.parent.name.rsplit("-t", 1)[0]
-            methods.setdefault(method, []).append(in_bin_params(store))
+            methods.setdefault(method, []).append(in_bin_params(store, args.budget))
         for method, runs in methods.items():
             found = [run for run in runs if run]
             first = sum(is_fast_family(run[0]) for run in found)
