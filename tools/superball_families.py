@@ -12,9 +12,9 @@ Reads the run stores (`runs/METHOD-tK/run.sqlite`, not committed).
 from __future__ import annotations
 
 import argparse
-import json
-import sqlite3
 from pathlib import Path
+
+from first_hits import read_run
 
 FAST_MIN_A_C = 0.19  # of the 0.25 bound
 FAST_MIN_ABS_DPHI_RAD = 1.9
@@ -27,13 +27,7 @@ def is_fast_family(params: list[float]) -> bool:
 
 def in_bin_params(store: Path, budget: int) -> list[list[float]]:
     """Parameters of the in-bin gaits among a run's first `budget` asks, in ask order."""
-    with sqlite3.connect(f"file:{store}?mode=ro", uri=True) as db:
-        rows = db.execute(
-            "SELECT params FROM evaluations WHERE bin IS NOT NULL AND eval_index < ? "
-            "ORDER BY eval_index",
-            (budget,),
-        ).fetchall()
-    return [json.loads(p) for (p,) in rows]
+    return [params for _, _, b, _, params in read_run(store, budget) if b is not None]
 
 
 def main() -> None:
