@@ -10,7 +10,7 @@ from click.testing import CliRunner
 from PIL import Image
 
 from gaitplan.cli import main
-from gaitplan.compare import make_pairs, mean_ci, plot, read_series
+from gaitplan.compare import make_pairs, mean_ci, plot, read_series, summary_markdown
 
 
 def test_compare_two_methods_two_trials(tmp_path):
@@ -48,6 +48,25 @@ def test_confidence_bands_are_ordered():
     assert (lo <= mean).all() and (mean <= hi).all() and (hi - lo > 0).all()
     wide = mean_ci(samples, level=0.99)
     assert (wide[2] - wide[1] > hi - lo).all()
+
+
+def test_summary_says_which_methods_still_rise_in_the_last_quarter():
+    def row(method, trial, evaluations, velocity):
+        return {"method": method, "trial": trial, "evaluations": evaluations, "bin": 0,
+                "best_velocity_m_s": velocity}  # fmt: skip
+
+    rows = []
+    for e in (25, 50, 75, 100):
+        # "flat" stops improving at 50; "rising" doubles over the last quarter in one trial
+        rows += [row("flat", t, e, min(e, 50) / 100) for t in (0, 1)]
+        rows += [row("rising", 0, e, e / 100 if e <= 75 else 1.5), row("rising", 1, e, 0.5)]
+        rows.append(row("never", 0, e, ""))
+    lines = summary_markdown(rows, 1, "t").splitlines()
+    table = {line.split(" | ")[0]: line for line in lines if " since " in line}
+    assert table["| flat"].endswith("| +0 % since 75 | 0 of 2 |")
+    # mean over trials 0.625 -> 1.0 (trial 0: 0.75 -> 1.5, trial 1 flat at 0.5)
+    assert table["| rising"].endswith("| +60 % since 75 | 1 of 2 |")
+    assert table["| never"].endswith("| none (0 throughout) since 75 | 0 of 1 |")
 
 
 def test_experiment_extends_to_a_larger_budget_and_keeps_its_method_options(tmp_path):

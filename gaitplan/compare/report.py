@@ -18,6 +18,7 @@ import numpy as np  # noqa: E402
 from scipy import stats  # noqa: E402
 
 CSV_COLUMNS = ("method", "trial", "evaluations", "bin", "best_velocity_m_s")
+RISING_FRACTION = 0.01  # a trial whose aggregate rose more than 1 % over the last quarter
 
 
 def write_tidy_csv(rows: list[dict], path: Path) -> None:
@@ -102,6 +103,31 @@ def plot(rows: list[dict], n_bins: int, bin_edges, path: Path, title: str) -> in
     return n_panels
 
 
+def last_quarter(evals: np.ndarray, aggregate: np.ndarray) -> tuple[int, float, int]:
+    """How much a method still gained over the last quarter of its budget.
+
+    aggregate ``(trials, T)`` at ``evals``. The quarter starts at the last record at or before
+    3/4 of the final evaluation count. Returns (that start, the mean aggregate's relative gain
+    since it — inf when it started at 0, nan when it is 0 throughout — and the number of trials
+    whose own aggregate rose by more than `RISING_FRACTION`).
+    """
+    start = int(np.nonzero(evals <= 0.75 * evals[-1])[0][-1]) if evals[0] <= 0.75 * evals[-1] else 0
+    before, after = aggregate[:, start], aggregate[:, -1]
+    mean_before, mean_after = before.mean(), after.mean()
+    if mean_before > 0:
+        gain = mean_after / mean_before - 1.0
+    else:
+        gain = math.inf if mean_after > 0 else math.nan
+    rising = int((after > before * (1.0 + RISING_FRACTION)).sum())
+    return int(evals[start]), float(gain), rising
+
+
+def _gain_text(gain: float) -> str:
+    if math.isinf(gain):
+        return "from 0"
+    return "none (0 throughout)" if math.isnan(gain) else f"{100 * gain:+.0f} %"
+
+
 def summary_markdown(rows: list[dict], n_bins: int, title: str) -> str:
     data = curves(rows, n_bins)
     finals = {m: v[:, -1, :] for m, (_, v) in data.items()}
@@ -111,9 +137,13 @@ def summary_markdown(rows: list[dict], n_bins: int, title: str) -> str:
         "",
         "Aggregate = QD score = sum over bins of the best stable forward velocity (m/s; empty bin = 0).",
         "Coverage = fraction of bins with a stable gait. ± is the 90 % t-interval half-width over trials.",
+        "Last quarter: the mean aggregate's gain from the last record at or before 3/4 of the budget "
+        f"to the end, and how many trials still rose by more than {100 * RISING_FRACTION:.0f} % "
+        "(a levelled-off method has a small gain and few rising trials).",
         "",
-        "| method | trials | final aggregate (QD score) | coverage | evaluations to 90 % of best final aggregate |",
-        "|---|---|---|---|---|",
+        "| method | trials | final aggregate (QD score) | coverage "
+        "| evaluations to 90 % of best final aggregate | last-quarter gain | trials still rising |",
+        "|---|---|---|---|---|---|---|",
     ]
     for method, (evals, v) in data.items():
         agg = v.sum(axis=2)
@@ -121,9 +151,11 @@ def summary_markdown(rows: list[dict], n_bins: int, title: str) -> str:
         cover = (v[:, -1, :] > 0).mean()
         reach = np.nonzero(mean >= 0.9 * best_final)[0]
         reach_txt = str(evals[reach[0]]) if len(reach) else f"not within {evals[-1]}"
+        start, gain, rising = last_quarter(evals, agg)
         lines.append(
             f"| {method} | {v.shape[0]} | {mean[-1]:.2f} ± {(hi[-1] - lo[-1]) / 2:.2f} | "
-            f"{100 * cover:.0f} % | {reach_txt} |"
+            f"{100 * cover:.0f} % | {reach_txt} | {_gain_text(gain)} since {start} | "
+            f"{rising} of {v.shape[0]} |"
         )
     lines += ["", "Final best velocity per bin (mean over trials, m/s):", ""]
     lines.append("| method | " + " | ".join(f"bin {k}" for k in range(n_bins)) + " |")
