@@ -1,6 +1,7 @@
 """`gaitplan` command line: parses arguments, calls the library, prints results.
 
-Every `GaitplanError` becomes one line on stderr and exit code 1.
+Every `GaitplanError` becomes one line on stderr and exit code 1; every `GaitplanWarning` one
+line on stderr.
 """
 
 from __future__ import annotations
@@ -9,22 +10,37 @@ import functools
 import json
 import math
 import sys
+import warnings
 
 import click
 
-from gaitplan.errors import GaitplanError, InputError
+from gaitplan.errors import GaitplanError, GaitplanWarning, InputError
 
 
 def _friendly_errors(fn):
     @functools.wraps(fn)
     def wrapper(*args, **kwargs):
-        try:
-            return fn(*args, **kwargs)
-        except GaitplanError as exc:
-            click.echo(f"error: {exc}", err=True)
-            sys.exit(1)
+        with warnings.catch_warnings():
+            warnings.simplefilter("always", GaitplanWarning)
+            previous = warnings.showwarning
+            warnings.showwarning = _show_warning(previous)
+            try:
+                return fn(*args, **kwargs)
+            except GaitplanError as exc:
+                click.echo(f"error: {exc}", err=True)
+                sys.exit(1)
 
     return wrapper
+
+
+def _show_warning(fallback):
+    def show(message, category, filename, lineno, file=None, line=None):
+        if issubclass(category, GaitplanWarning):
+            click.echo(f"warning: {message}", err=True)
+        else:
+            fallback(message, category, filename, lineno, file, line)
+
+    return show
 
 
 def parse_param_overrides(text: str | None) -> dict[str, float]:

@@ -9,6 +9,7 @@ __all__ = [
     "PlannerError",
     "ScenarioError",
     "SimulationError",
+    "GaitplanWarning",
 ]
 
 
@@ -34,3 +35,7 @@ class SimulationError(GaitplanError):
 
 class PlannerError(GaitplanError):
     """A planner was misconfigured (failing to find a path is a status, not this error)."""
+
+
+class GaitplanWarning(UserWarning):
+    """Something a user should know that does not stop the command (the CLI prints one line)."""

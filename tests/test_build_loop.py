@@ -178,6 +178,38 @@ def test_resume_refuses_mismatched_settings_and_finished_store_is_a_noop(tmp_pat
     assert taken.exit_code == 1 and "already holds a run" in taken.output
 
 
+def test_a_store_records_when_other_code_continues_it(tmp_path, snake7):
+    from gaitplan.source import source_hash
+
+    run_dir = tmp_path / "run"
+    build = ["build-library", "--method", "mc", "--workers", "1", "--quiet"]
+    first = CliRunner().invoke(main, build + ["--budget", "4", "--run-dir", str(run_dir)])
+    assert first.exit_code == 0, first.output
+    assert "warning" not in first.output
+
+    def meta(key):
+        with sqlite3.connect(run_dir / "run.sqlite") as db:
+            return json.loads(
+                db.execute("SELECT value FROM meta WHERE key = ?", (key,)).fetchone()[0]
+            )
+
+    assert meta("code_hash") == source_hash() and meta("code_changes") == []
+    with sqlite3.connect(run_dir / "run.sqlite") as db:  # as if an older gaitplan made them
+        db.execute("UPDATE meta SET value = ? WHERE key = 'code_hash'", ('"0123456789abcdef"',))
+    resume = ["build-library", "--resume", str(run_dir), "--quiet", "--budget"]
+    extended = CliRunner().invoke(main, resume + ["6"])
+    assert extended.exit_code == 0, extended.output
+    assert (
+        f"warning: {run_dir}: continuing from evaluation 4 with other gaitplan code than made "
+        f"the stored evaluations (0123456789abcdef, now {source_hash()})"
+    ) in extended.output
+    assert meta("code_changes") == [{"code_hash": source_hash(), "from_evaluation": 4}]
+    for budget in ("8", "8"):  # same code again, then a finished store: nothing more to note
+        again = CliRunner().invoke(main, resume + [budget])
+        assert again.exit_code == 0 and "warning" not in again.output
+    assert len(meta("code_changes")) == 1
+
+
 @pytest.fixture(scope="module")
 def built_library_text(tmp_path_factory):
     tmp = tmp_path_factory.mktemp("built")

@@ -13,6 +13,7 @@ import csv
 import io
 import os
 import time
+import warnings
 from collections import deque
 from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
@@ -27,9 +28,10 @@ from gaitplan.build.executors import Finished, Job
 from gaitplan.build.methods import ALL_METHODS, MethodOptions, make_method
 from gaitplan.build.progress import NullProgress
 from gaitplan.build.store import EvaluationRecord, RunStore
-from gaitplan.errors import InputError
+from gaitplan.errors import GaitplanWarning, InputError
 from gaitplan.library.format import GaitLibrary, Provenance
 from gaitplan.robots import get_robot
+from gaitplan.source import source_hash
 
 SERIES_EVERY = 25  # the thesis records the best gait per objective every 25 evaluations
 SERIES_FILE = "best_per_bin.csv"
@@ -91,6 +93,8 @@ def start_run(settings: BuildSettings, run_dir: str | Path) -> RunStore:
     meta.update(
         model_hash=get_robot(settings.robot).model_hash(),
         gaitplan_version=gaitplan.__version__,
+        code_hash=source_hash(),
+        code_changes=[],
         created_at=time.time(),
         elapsed_s=0.0,
     )
@@ -157,6 +161,8 @@ def run_build(
     done = len(records)
     stored = {r.eval_index for r in records}
     todo = deque(i for i in range(settings.budget) if i not in stored)
+    if todo:
+        _record_code_change(store, meta, done)
 
     optimizer_s = simulation_s = 0.0
     in_flight: list[int] = []
@@ -250,6 +256,27 @@ def run_build(
         scheduling_time_s=scheduling_s,
         simulation_time_s=simulation_s,
         in_flight_at_wait=in_flight,
+    )
+
+
+def _record_code_change(store: RunStore, meta: dict, done: int) -> None:
+    """Note in the store (and warn) when this session's code differs from the code before it.
+
+    meta["code_changes"] lists {"code_hash", "from_evaluation"} for every session that went on
+    with other code than the one before it; stores older than this record have no code_hash.
+    """
+    changes = meta.get("code_changes", [])
+    previous = changes[-1]["code_hash"] if changes else meta.get("code_hash")
+    now = source_hash()
+    if previous == now:
+        return
+    store.set_meta("code_changes", [*changes, {"code_hash": now, "from_evaluation": done}])
+    warnings.warn(
+        f"{store.run_dir}: continuing from evaluation {done} with other gaitplan code than "
+        f"made the stored evaluations ({previous or 'unrecorded'}, now {now}); "
+        "the store's meta code_changes records it",
+        GaitplanWarning,
+        stacklevel=2,
     )
 
 
