@@ -5,7 +5,9 @@
 superball's in-bin gaits split into two families (tools/results/compare-superball/README.md):
 a fast one with the centre cable amplitude A_C near its upper bound and |Δφ| near π
 (0.45–1.2 m/s), and a slow one with A_C near 0 (below ~0.37 m/s). Per method, this prints in
-how many runs the first in-bin gait is in the fast family, and in how many any in-bin gait is.
+how many runs the first in-bin gait is in the fast family, in how many any in-bin gait is, and
+at which evaluation each of those runs found its first fast in-bin gait (a run that started in
+the slow family and found the fast one later shows a late index there).
 Reads the run stores (`runs/METHOD-tK/run.sqlite`, not committed).
 """
 
@@ -25,9 +27,10 @@ def is_fast_family(params: list[float]) -> bool:
     return params[3] >= FAST_MIN_A_C and abs(params[1]) >= FAST_MIN_ABS_DPHI_RAD
 
 
-def in_bin_params(store: Path, budget: int) -> list[list[float]]:
-    """Parameters of the in-bin gaits among a run's first `budget` asks, in ask order."""
-    return [params for _, _, b, _, params in read_run(store, budget) if b is not None]
+def in_bin_params(store: Path, budget: int) -> list[tuple[int, list[float]]]:
+    """(eval_index, parameters) of the in-bin gaits among a run's first `budget` asks, in ask
+    order."""
+    return [(i, params) for i, _, b, _, params in read_run(store, budget) if b is not None]
 
 
 def main() -> None:
@@ -35,22 +38,30 @@ def main() -> None:
     parser.add_argument("experiments", type=Path, nargs="+")
     parser.add_argument("--budget", type=int, default=10**9, help="default: every evaluation")
     args = parser.parse_args()
-    print("| experiment | method | runs with an in-bin gait | first in-bin gait fast | any fast |")
-    print("|---|---|---|---|---|")
+    print(
+        "| experiment | method | runs with an in-bin gait | first in-bin gait fast | any fast "
+        "| evaluation of each run's first fast in-bin gait |"
+    )
+    print("|---|---|---|---|---|---|")
     for experiment in args.experiments:
         stores = sorted((experiment / "runs").glob("*-t*/run.sqlite"))
         if not stores:
             raise SystemExit(f"{experiment}/runs: no run.sqlite stores (run gaitplan compare)")
-        methods: dict[str, list[list[list[float]]]] = {}
+        methods: dict[str, list[list[tuple[int, list[float]]]]] = {}
         for store in stores:
             method = store.parent.name.rsplit("-t", 1)[0]
             methods.setdefault(method, []).append(in_bin_params(store, args.budget))
         for method, runs in methods.items():
             found = [run for run in runs if run]
-            first = sum(is_fast_family(run[0]) for run in found)
-            any_fast = sum(any(is_fast_family(p) for p in run) for run in found)
+            first = sum(is_fast_family(run[0][1]) for run in found)
+            first_fast = [
+                next(i for i, p in run if is_fast_family(p))
+                for run in found
+                if any(is_fast_family(p) for _, p in run)
+            ]
             print(
-                f"| {experiment} | {method} | {len(found)} of {len(runs)} | {first} | {any_fast} |"
+                f"| {experiment} | {method} | {len(found)} of {len(runs)} | {first} "
+                f"| {len(first_fast)} | {', '.join(map(str, sorted(first_fast))) or '–'} |"
             )
 
 
