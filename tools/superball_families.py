@@ -54,11 +54,10 @@ def main() -> None:
         for method, runs in methods.items():
             found = [run for run in runs if run]
             first = sum(is_fast_family(run[0][1]) for run in found)
-            first_fast = [
-                next(i for i, p in run if is_fast_family(p))
-                for run in found
-                if any(is_fast_family(p) for _, p in run)
-            ]
+            first_fast_or_none = (
+                next((i for i, p in run if is_fast_family(p)), None) for run in found
+            )
+            first_fast = [i for i in first_fast_or_none if i is not None]
             print(
                 f"| {experiment} | {method} | {len(found)} of {len(runs)} | {first} "
                 f"| {len(first_fast)} | {', '.join(map(str, sorted(first_fast))) or '–'} |"

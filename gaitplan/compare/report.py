@@ -111,7 +111,7 @@ def last_quarter(evals: np.ndarray, aggregate: np.ndarray) -> tuple[int, float, 
     since it — inf when it started at 0, nan when it is 0 throughout — and the number of trials
     whose own aggregate rose by more than `RISING_FRACTION`).
     """
-    start = int(np.nonzero(evals <= 0.75 * evals[-1])[0][-1]) if evals[0] <= 0.75 * evals[-1] else 0
+    start = max(int(np.searchsorted(evals, 0.75 * evals[-1], side="right")) - 1, 0)
     before, after = aggregate[:, start], aggregate[:, -1]
     mean_before, mean_after = before.mean(), after.mean()
     if mean_before > 0:
