@@ -24,6 +24,17 @@ from gaitplan.compare.report import curves  # noqa: E402
 from gaitplan.errors import InputError  # noqa: E402
 
 
+def experiment_title(directory: Path) -> str:
+    """The heading of the comparison's summary.md ("superball: boknn, knn; 10 trials x 3000
+    evaluations"), or the directory's name when it has none."""
+    summary = directory / "summary.md"
+    if summary.exists():
+        heading = summary.read_text().partition("\n")[0]
+        if heading.startswith("# "):
+            return heading[2:]
+    return directory.name
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("dir", type=Path, help="a `gaitplan compare` output directory")
@@ -53,7 +64,9 @@ def main() -> None:
         ax.tick_params(labelsize=7)
         ax.grid(alpha=0.3)
     axes.flat[0].legend(fontsize=6, ncol=2)
-    fig.suptitle(f"{args.dir.name}: each trial's aggregate (sum of best velocity over bins)")
+    fig.suptitle(
+        f"{experiment_title(args.dir)}: each trial's aggregate (sum of best velocity over bins)"
+    )
     fig.tight_layout()
     out = args.out or args.dir / "run_curves.png"
     fig.savefig(out, dpi=90)
