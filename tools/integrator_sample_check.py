@@ -10,12 +10,11 @@ a bin or not) is scored with its own seed at both timesteps, each re-settled.
 from __future__ import annotations
 
 import argparse
-import csv
 import json
 from pathlib import Path
 
 import numpy as np
-from timestep_study import evaluator_at
+from timestep_study import read_stable_samples, rescore_at
 from timestep_variants import apply
 
 from gaitplan.robots import get_robot
@@ -32,16 +31,8 @@ def main() -> None:
     if len(dts) != 2:
         raise SystemExit(f"dts: expected two timesteps, got {args.dts!r}")
     spec = get_robot("superball")
-    with args.samples.open() as f:
-        rows = [r for r in csv.DictReader(f) if r["stable"] in ("1", "True")]
-    params = np.array([[float(r[n]) for n in spec.param_names] for r in rows])
-    seeds = [int(r["seed"]) for r in rows]
-    a, b = (
-        evaluator_at(spec, dt, lambda model: apply(args.integrator, model)).evaluate_batch(
-            params, seeds
-        )
-        for dt in dts
-    )
+    rows = read_stable_samples(spec, args.samples, in_bin_only=False)
+    a, b = rescore_at(spec, rows, dts, lambda model: apply(args.integrator, model))
     stable = [(x, y) for x, y in zip(a, b) if x.stable]
     in_bin = [(x, y) for x, y in stable if x.bin is not None]
     dyaw = np.array([abs(x.yaw_rate_deg_s - y.yaw_rate_deg_s) for x, y in stable])

@@ -67,14 +67,25 @@ def evaluate_at(spec, dt_s: float, params: np.ndarray, seeds: list[int]) -> dict
     }
 
 
-def sample_check(spec, samples_csv: Path, dts: list[float], max_samples: int) -> dict:
-    """Re-score the sparsity study's stable in-bin samples at dt and dt/2 (their own seeds)."""
+def read_stable_samples(spec, samples_csv: Path, *, in_bin_only: bool) -> list[dict]:
+    """The stable rows of a `gaitplan sample` CSV (only those in a bin, if asked), in order."""
     with samples_csv.open() as f:
-        rows = [r for r in csv.DictReader(f) if r["stable"] in ("1", "True") and r["bin"] != ""]
-    rows = rows[:max_samples]
+        rows = [r for r in csv.DictReader(f) if r["stable"] in ("1", "True")]
+    return [r for r in rows if r["bin"] != ""] if in_bin_only else rows
+
+
+def rescore_at(spec, rows: list[dict], dts: list[float], modify=None) -> list[list]:
+    """Each sample's outcome (its own seed, robust scoring) at every timestep in `dts`, each
+    re-settled; `modify(model)` as in `evaluator_at`."""
     params = np.array([[float(r[n]) for n in spec.param_names] for r in rows])
     seeds = [int(r["seed"]) for r in rows]
-    runs = [evaluate_rows(evaluator_at(spec, dt), params, seeds)[1] for dt in dts[:2]]
+    return [evaluator_at(spec, dt, modify).evaluate_batch(params, seeds) for dt in dts]
+
+
+def sample_check(spec, samples_csv: Path, dts: list[float], max_samples: int) -> dict:
+    """Re-score the sparsity study's stable in-bin samples at dt and dt/2 (their own seeds)."""
+    rows = read_stable_samples(spec, samples_csv, in_bin_only=True)[:max_samples]
+    runs = rescore_at(spec, rows, dts[:2])
     per_sample = [
         {
             "index": int(r["index"]),
