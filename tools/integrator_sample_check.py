@@ -31,7 +31,7 @@ def main() -> None:
     if len(dts) != 2:
         raise SystemExit(f"dts: expected two timesteps, got {args.dts!r}")
     spec = get_robot("superball")
-    rows = read_stable_samples(spec, args.samples, in_bin_only=False)
+    rows = read_stable_samples(args.samples, in_bin_only=False)
     a, b = rescore_at(spec, rows, dts, lambda model: apply(args.integrator, model))
     stable = [(x, y) for x, y in zip(a, b) if x.stable]
     in_bin = [(x, y) for x, y in stable if x.bin is not None]

@@ -16,7 +16,6 @@ interval over trials) are printed beside it at the budgets that experiment recor
 from __future__ import annotations
 
 import argparse
-import csv
 from collections import defaultdict
 from pathlib import Path
 
@@ -25,26 +24,24 @@ import numpy as np
 from gaitplan.compare import mean_ci, read_tidy_csv
 from gaitplan.compare.report import curves
 from gaitplan.errors import InputError
+from gaitplan.evaluate.sampling import read_samples
 
 DEFAULT_BUDGETS = (250, 500, 1000, 1250, 2000, 3000, 5000, 10000, 20000)
 
 
 def in_bin_velocities(samples_csv: Path) -> tuple[int, dict[int, np.ndarray]]:
     """(number of samples, bin -> stable in-bin forward velocities in m/s, fastest first)."""
-    by_bin: dict[int, list[float]] = defaultdict(list)
-    n = 0
-    with samples_csv.open() as f:
-        reader = csv.DictReader(f)
-        missing = {"stable", "bin", "forward_velocity_m_s"} - set(reader.fieldnames or ())
-        if missing:
-            raise InputError(f"{samples_csv}: missing column(s) {', '.join(sorted(missing))}")
-        for row in reader:
-            n += 1
-            if row["stable"] == "1" and row["bin"] != "":
-                by_bin[int(float(row["bin"]))].append(float(row["forward_velocity_m_s"]))
-    if n == 0:
+    rows = read_samples(samples_csv)
+    if not rows:
         raise InputError(f"{samples_csv}: no samples")
-    return n, {b: np.sort(v)[::-1] for b, v in sorted(by_bin.items())}
+    missing = {"stable", "bin", "forward_velocity_m_s"} - set(rows[0])
+    if missing:
+        raise InputError(f"{samples_csv}: missing column(s) {', '.join(sorted(missing))}")
+    by_bin: dict[int, list[float]] = defaultdict(list)
+    for row in rows:
+        if row["stable"] == "1" and row["bin"] != "":
+            by_bin[int(float(row["bin"]))].append(float(row["forward_velocity_m_s"]))
+    return len(rows), {b: np.sort(v)[::-1] for b, v in sorted(by_bin.items())}
 
 
 def expected_best(velocities: np.ndarray, n_samples: int, n_draws: int) -> float:

@@ -15,7 +15,6 @@ and timestep.png to --out.
 from __future__ import annotations
 
 import argparse
-import csv
 import json
 from pathlib import Path
 
@@ -26,6 +25,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from gaitplan.evaluate import Evaluator, RobotSimulator, combine_starts  # noqa: E402
+from gaitplan.evaluate.sampling import read_samples  # noqa: E402
 from gaitplan.robots import get_robot  # noqa: E402
 from gaitplan.robots.superball import DOCUMENTED_GAITS  # noqa: E402
 
@@ -67,10 +67,9 @@ def evaluate_at(spec, dt_s: float, params: np.ndarray, seeds: list[int]) -> dict
     }
 
 
-def read_stable_samples(spec, samples_csv: Path, *, in_bin_only: bool) -> list[dict]:
+def read_stable_samples(samples_csv: Path, *, in_bin_only: bool) -> list[dict]:
     """The stable rows of a `gaitplan sample` CSV (only those in a bin, if asked), in order."""
-    with samples_csv.open() as f:
-        rows = [r for r in csv.DictReader(f) if r["stable"] in ("1", "True")]
+    rows = [r for r in read_samples(samples_csv) if r["stable"] in ("1", "True")]
     return [r for r in rows if r["bin"] != ""] if in_bin_only else rows
 
 
@@ -84,7 +83,7 @@ def rescore_at(spec, rows: list[dict], dts: list[float], modify=None) -> list[li
 
 def sample_check(spec, samples_csv: Path, dts: list[float], max_samples: int) -> dict:
     """Re-score the sparsity study's stable in-bin samples at dt and dt/2 (their own seeds)."""
-    rows = read_stable_samples(spec, samples_csv, in_bin_only=True)[:max_samples]
+    rows = read_stable_samples(samples_csv, in_bin_only=True)[:max_samples]
     runs = rescore_at(spec, rows, dts[:2])
     per_sample = [
         {
