@@ -443,7 +443,7 @@ def build_library(
     """Build a gait library: one fastest stable gait per yaw-rate bin."""
     import time
 
-    from gaitplan.build import (
+    from gaitplan.learn import (
         BuildSettings,
         EvaluatorFactory,
         RunStore,
@@ -452,7 +452,7 @@ def build_library(
         run_build,
         start_run,
     )
-    from gaitplan.build.progress import RichProgress
+    from gaitplan.learn.progress import RichProgress
 
     if resume_dir is not None:
         if run_dir is not None or out_path is not None:
@@ -581,7 +581,7 @@ def compare(robot_name, methods, trials, budget, workers, seed, out_dir) -> None
 
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 
-    from gaitplan.build.methods import ALL_METHODS
+    from gaitplan.learn.methods import ALL_METHODS
     from gaitplan.compare import plot, read_series, run_experiment, summary_markdown, write_tidy_csv
     from gaitplan.robots import get_robot
 

@@ -6,6 +6,7 @@ import csv
 import sqlite3
 import sys
 
+import pytest
 from click.testing import CliRunner
 
 from gaitplan.bench import make_jobs, run_jobs
@@ -14,6 +15,7 @@ from gaitplan.cli import main
 SCENARIOS = ["scenarios/free/goal3.yaml", "scenarios/free/goal1.yaml"]
 
 
+@pytest.mark.slow
 def test_small_benchmark_writes_table_csv_and_ompl_database(tmp_path):
     out = tmp_path / "bench"
     result = CliRunner().invoke(
@@ -44,6 +46,7 @@ def test_small_benchmark_writes_table_csv_and_ompl_database(tmp_path):
     assert {"time", "solved", "graph_states", "path_duration"} <= columns
 
 
+@pytest.mark.slow
 def test_a_crashing_run_is_recorded_and_the_others_complete(tmp_path):
     jobs = make_jobs(SCENARIOS[:1], ["random-torque"], ["astar-plain"], 3, 5.0)
     crash = jobs[1]

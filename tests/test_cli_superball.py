@@ -26,6 +26,7 @@ def test_robots_lists_superball_with_params_bins_and_thresholds():
     assert "superball" in text and "A_C" in text
 
 
+@pytest.mark.slow
 def test_evaluate_json_has_the_same_keys_as_snake7():
     ball = run("evaluate", "--robot", "superball", "--params", "A_L=0.1", "--seed", "2", "--json")
     snake = run("evaluate", "--robot", "snake7", "--json")

@@ -13,6 +13,7 @@ from gaitplan.cli import main
 from gaitplan.compare import make_pairs, mean_ci, plot, read_series, summary_markdown
 
 
+@pytest.mark.slow
 def test_compare_two_methods_two_trials(tmp_path):
     out = tmp_path / "cmp"
     args = ["compare", "--robot", "snake7", "--methods", "mc,boknn", "--trials", "2",
@@ -69,11 +70,12 @@ def test_summary_says_which_methods_still_rise_in_the_last_quarter():
     assert table["| never"].endswith("| none (0 throughout) since 75 | 0 of 1 |")
 
 
+@pytest.mark.slow
 def test_experiment_extends_to_a_larger_budget_and_keeps_its_method_options(tmp_path):
-    from gaitplan.build import RunStore, resume_settings
-    from gaitplan.build.methods import MethodOptions
     from gaitplan.compare import run_experiment
     from gaitplan.errors import InputError
+    from gaitplan.learn import RunStore, resume_settings
+    from gaitplan.learn.methods import MethodOptions
 
     out = tmp_path / "cmp"
     options = MethodOptions(gp_transfer_bins=1)

@@ -102,6 +102,7 @@ def test_kpiece_and_est_solve_a_free_goal(free_goal, planner):
     assert r.status == "solved" and len(r.waypoints) == len(r.plan) + 1
 
 
+@pytest.mark.slow
 def test_sst_path_no_longer_than_rrt_at_equal_budget():
     scenario = load_scenario("scenarios/goal7.yaml")  # around the ring of cylinders
     controls = library_controls(scenario, None)
@@ -153,6 +154,7 @@ def _cli_solve(tmp_path, name: str) -> tuple[dict, str]:
     return json.loads(out.read_text()), proc.stderr
 
 
+@pytest.mark.slow
 def test_cli_same_seed_and_budget_same_plan_and_a_quiet_terminal(tmp_path):
     """Two `gaitplan solve` processes, same seed and propagation budget: same plan; no leaks."""
     a, err_a = _cli_solve(tmp_path, "a")

@@ -114,6 +114,7 @@ def boxed_in(tmp_path):
     return path
 
 
+@pytest.mark.slow
 def test_unreachable_goal_exits_2_and_still_records(tmp_path):
     rrd = tmp_path / "boxed.rrd"
     out = tmp_path / "boxed.json"

@@ -12,6 +12,7 @@ from gaitplan.errors import InputError
 from gaitplan.evaluate.sampling import read_samples, run_sampling, sample_plan
 
 
+@pytest.mark.slow
 def test_sample_run_resumes_and_reports(superball, tmp_path):
     out = tmp_path / "study"
     csv_path = run_sampling(superball, 6, 7, out, workers=2, chunk=2)

@@ -14,7 +14,7 @@ import argparse
 import tempfile
 from pathlib import Path
 
-from gaitplan.build import BuildSettings, EvaluatorFactory, LocalExecutor, run_build, start_run
+from gaitplan.learn import BuildSettings, EvaluatorFactory, LocalExecutor, run_build, start_run
 
 
 def main() -> None:

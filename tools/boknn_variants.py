@@ -14,7 +14,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from gaitplan.build.methods import MethodOptions
+from gaitplan.learn.methods import MethodOptions
 from gaitplan.compare import mean_ci, read_series, read_tidy_csv, run_experiment, write_tidy_csv
 from gaitplan.compare.report import curves
 from gaitplan.robots import get_robot

@@ -11,7 +11,7 @@ import csv
 from dataclasses import dataclass
 from pathlib import Path
 
-from gaitplan.build import (
+from gaitplan.learn import (
     BuildSettings,
     EvaluatorFactory,
     RunStore,
@@ -20,9 +20,9 @@ from gaitplan.build import (
     run_build,
     start_run,
 )
-from gaitplan.build.loop import SERIES_FILE
-from gaitplan.build.methods import MethodOptions
-from gaitplan.build.store import DB_NAME
+from gaitplan.learn.loop import SERIES_FILE
+from gaitplan.learn.methods import MethodOptions
+from gaitplan.learn.store import DB_NAME
 from gaitplan.errors import InputError
 from gaitplan.library import load_library
 

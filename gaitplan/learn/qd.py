@@ -19,8 +19,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from gaitplan.build.candidates import uniform_candidates
-from gaitplan.build.methods import MethodOptions, Stepper
+from gaitplan.learn.candidates import uniform_candidates
+from gaitplan.learn.methods import MethodOptions, Stepper
 from gaitplan.errors import InputError
 from gaitplan.evaluate.outcome import GaitOutcome
 from gaitplan.robots.spec import RobotSpec

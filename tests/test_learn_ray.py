@@ -8,7 +8,7 @@ import tempfile
 
 import pytest
 
-from gaitplan.build import BuildSettings, EvaluatorFactory, RayExecutor, run_build, start_run
+from gaitplan.learn import BuildSettings, EvaluatorFactory, RayExecutor, run_build, start_run
 from gaitplan.library import load_library
 
 ray = pytest.importorskip(
@@ -16,6 +16,7 @@ ray = pytest.importorskip(
 )
 
 
+@pytest.mark.slow
 def test_ray_executor_builds_a_library(tmp_path, snake7, monkeypatch):
     monkeypatch.setenv("RAY_USAGE_STATS_ENABLED", "0")
     # Ray's socket paths must stay short, so its session lives in a short temp folder.

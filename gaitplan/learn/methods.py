@@ -20,11 +20,11 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from gaitplan.build.acquisition import upper_confidence_bound
-from gaitplan.build.candidates import mixture_proposal, rejection_sample, uniform_candidates
-from gaitplan.build.channels import Channels
-from gaitplan.build.space import UnitBox
-from gaitplan.build.surrogates import BinClassifier, GPSurrogate
+from gaitplan.learn.acquisition import upper_confidence_bound
+from gaitplan.learn.candidates import mixture_proposal, rejection_sample, uniform_candidates
+from gaitplan.learn.channels import Channels
+from gaitplan.learn.space import UnitBox
+from gaitplan.learn.surrogates import BinClassifier, GPSurrogate
 from gaitplan.errors import InputError
 from gaitplan.evaluate.outcome import GaitOutcome
 from gaitplan.robots.spec import RobotSpec
@@ -268,7 +268,7 @@ METHODS: dict[str, type[Stepper]] = {
 def make_method(name: str, spec: RobotSpec, options: MethodOptions | None = None) -> Stepper:
     """A fresh stepper for method `name` (one of `METHODS`, or `map-elites` with gaitplan[qd])."""
     if name == "map-elites":
-        from gaitplan.build.qd import MapElites
+        from gaitplan.learn.qd import MapElites
 
         return MapElites(spec, options)
     if name not in METHODS:

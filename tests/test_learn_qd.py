@@ -3,9 +3,10 @@
 from __future__ import annotations
 
 import numpy as np
+import pytest
 
-from gaitplan.build import make_method
 from gaitplan.evaluate import GaitOutcome, Transition
+from gaitplan.learn import make_method
 
 
 def outcome(params, velocity, yaw, stable=True, spec=None):
@@ -17,6 +18,7 @@ def outcome(params, velocity, yaw, stable=True, spec=None):
     )  # fmt: skip
 
 
+@pytest.mark.slow
 def test_archive_keeps_the_fastest_stable_gait_per_bin(snake7):
     me = make_method("map-elites", snake7)
     a, b, c = (me.box.from_unit(np.full(snake7.n_params, v)) for v in (0.2, 0.5, 0.8))

@@ -5,7 +5,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from gaitplan.build import (
+from gaitplan.evaluate import GaitOutcome, Transition
+from gaitplan.learn import (
     BayesOpt,
     BONode,
     Channels,
@@ -14,7 +15,6 @@ from gaitplan.build import (
     make_method,
     uniform_candidates,
 )
-from gaitplan.evaluate import GaitOutcome, Transition
 
 
 @pytest.fixture(autouse=True)

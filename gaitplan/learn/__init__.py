@@ -3,11 +3,11 @@ over W workers, N + 1 publish channels, and an SQLite run store that survives ki
 
 from __future__ import annotations
 
-from gaitplan.build.acquisition import upper_confidence_bound
-from gaitplan.build.best import BestPerBin
-from gaitplan.build.candidates import mixture_proposal, rejection_sample, uniform_candidates
-from gaitplan.build.channels import Channels
-from gaitplan.build.executors import (
+from gaitplan.learn.acquisition import upper_confidence_bound
+from gaitplan.learn.best import BestPerBin
+from gaitplan.learn.candidates import mixture_proposal, rejection_sample, uniform_candidates
+from gaitplan.learn.channels import Channels
+from gaitplan.learn.executors import (
     EvaluatorFactory,
     Finished,
     Job,
@@ -15,7 +15,7 @@ from gaitplan.build.executors import (
     RayExecutor,
     make_executor,
 )
-from gaitplan.build.loop import (
+from gaitplan.learn.loop import (
     BuildReport,
     BuildSettings,
     ask_rng,
@@ -24,7 +24,7 @@ from gaitplan.build.loop import (
     run_build,
     start_run,
 )
-from gaitplan.build.methods import (
+from gaitplan.learn.methods import (
     ALL_METHODS,
     METHODS,
     BayesOpt,
@@ -36,9 +36,9 @@ from gaitplan.build.methods import (
     Stepper,
     make_method,
 )
-from gaitplan.build.space import UnitBox
-from gaitplan.build.store import EvaluationRecord, RunStore
-from gaitplan.build.surrogates import BinClassifier, GPSurrogate, rbf_kernel
+from gaitplan.learn.space import UnitBox
+from gaitplan.learn.store import EvaluationRecord, RunStore
+from gaitplan.learn.surrogates import BinClassifier, GPSurrogate, rbf_kernel
 
 __all__ = [
     "ALL_METHODS",

@@ -23,11 +23,11 @@ import sklearn
 from threadpoolctl import threadpool_limits
 
 import gaitplan
-from gaitplan.build.best import BestPerBin
-from gaitplan.build.executors import Finished, Job
-from gaitplan.build.methods import ALL_METHODS, MethodOptions, make_method
-from gaitplan.build.progress import NullProgress
-from gaitplan.build.store import EvaluationRecord, RunStore
+from gaitplan.learn.best import BestPerBin
+from gaitplan.learn.executors import Finished, Job
+from gaitplan.learn.methods import ALL_METHODS, MethodOptions, make_method
+from gaitplan.learn.progress import NullProgress
+from gaitplan.learn.store import EvaluationRecord, RunStore
 from gaitplan.errors import GaitplanWarning, InputError
 from gaitplan.library.format import GaitLibrary, Provenance
 from gaitplan.robots import get_robot

@@ -15,14 +15,14 @@ from pathlib import Path
 import pytest
 from click.testing import CliRunner
 
-from gaitplan.build import (
+from gaitplan.cli import main
+from gaitplan.learn import (
     BuildSettings,
     EvaluatorFactory,
     LocalExecutor,
     run_build,
     start_run,
 )
-from gaitplan.cli import main
 from gaitplan.library import load_library
 
 REPO = Path(__file__).resolve().parents[1]
@@ -35,6 +35,7 @@ def rows(run_dir: Path) -> list[tuple]:
         ).fetchall()
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("method", ["mc", "knn", "bo", "boknn"])
 def test_cli_builds_a_valid_library(tmp_path, snake7, method):
     run_dir, out = tmp_path / "run", tmp_path / f"{method}.json"
@@ -68,6 +69,7 @@ def test_cli_builds_a_valid_library(tmp_path, snake7, method):
     assert shown.exit_code == 0 and f"{len(library.gaits)}/15 bins" in shown.output
 
 
+@pytest.mark.slow
 def test_asynchronous_scheduling_keeps_every_worker_busy(tmp_path, snake7):
     settings = BuildSettings("snake7", "boknn", 24, 0, str(tmp_path / "lib.json"))
     store = start_run(settings, tmp_path / "run")
@@ -109,6 +111,7 @@ def build_cmd(*args: str) -> list[str]:
     return [sys.executable, "-m", "gaitplan.cli", "build-library", "--quiet", *args]
 
 
+@pytest.mark.slow
 def test_kill_9_then_resume_loses_and_repeats_nothing(tmp_path, snake7):
     budget = 30
     env = dict(os.environ, PYTHONPATH=str(REPO))
@@ -156,6 +159,7 @@ def test_kill_9_then_resume_loses_and_repeats_nothing(tmp_path, snake7):
     assert killed.provenance.evaluations_used == budget
 
 
+@pytest.mark.slow
 def test_resume_refuses_mismatched_settings_and_finished_store_is_a_noop(tmp_path, snake7):
     run_dir = tmp_path / "run"
     first = CliRunner().invoke(
@@ -178,6 +182,7 @@ def test_resume_refuses_mismatched_settings_and_finished_store_is_a_noop(tmp_pat
     assert taken.exit_code == 1 and "already holds a run" in taken.output
 
 
+@pytest.mark.slow
 def test_a_store_records_when_other_code_continues_it(tmp_path, snake7):
     from gaitplan.source import source_hash
 
@@ -238,6 +243,7 @@ def built_library_text(tmp_path_factory):
         ),
     ],
 )
+@pytest.mark.slow
 def test_show_rejects_a_damaged_library_in_one_line(
     tmp_path, built_library_text, corrupt, fragment
 ):
