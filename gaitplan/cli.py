@@ -581,8 +581,8 @@ def compare(robot_name, methods, trials, budget, workers, seed, out_dir) -> None
 
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 
-    from gaitplan.learn.methods import ALL_METHODS
     from gaitplan.compare import plot, read_series, run_experiment, summary_markdown, write_tidy_csv
+    from gaitplan.learn.methods import ALL_METHODS
     from gaitplan.robots import get_robot
 
     spec = get_robot(robot_name)

@@ -11,6 +11,7 @@ import csv
 from dataclasses import dataclass
 from pathlib import Path
 
+from gaitplan.errors import InputError
 from gaitplan.learn import (
     BuildSettings,
     EvaluatorFactory,
@@ -23,7 +24,6 @@ from gaitplan.learn import (
 from gaitplan.learn.loop import SERIES_FILE
 from gaitplan.learn.methods import MethodOptions
 from gaitplan.learn.store import DB_NAME
-from gaitplan.errors import InputError
 from gaitplan.library import load_library
 
 

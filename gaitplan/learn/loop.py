@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import csv
 import io
-import os
 import time
 import warnings
 from collections import deque
@@ -23,12 +22,13 @@ import sklearn
 from threadpoolctl import threadpool_limits
 
 import gaitplan
+from gaitplan.errors import GaitplanWarning, InputError
+from gaitplan.files import write_atomic
 from gaitplan.learn.best import BestPerBin
 from gaitplan.learn.executors import Finished, Job
 from gaitplan.learn.methods import ALL_METHODS, MethodOptions, make_method
 from gaitplan.learn.progress import NullProgress
 from gaitplan.learn.store import EvaluationRecord, RunStore
-from gaitplan.errors import GaitplanWarning, InputError
 from gaitplan.library.format import GaitLibrary, Provenance
 from gaitplan.robots import get_robot
 from gaitplan.source import source_hash
@@ -289,6 +289,4 @@ def _write_series(path: Path, n_bins: int, rows: list[list]) -> None:
         writer.writerow(
             ["" if v is None else (f"{v:.4f}" if isinstance(v, float) else v) for v in row]
         )
-    tmp = path.with_name(f".{path.name}.tmp")
-    tmp.write_text(buffer.getvalue())
-    os.replace(tmp, path)
+    write_atomic(path, buffer.getvalue())

@@ -20,13 +20,13 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
+from gaitplan.errors import InputError
+from gaitplan.evaluate.outcome import GaitOutcome
 from gaitplan.learn.acquisition import upper_confidence_bound
 from gaitplan.learn.candidates import mixture_proposal, rejection_sample, uniform_candidates
 from gaitplan.learn.channels import Channels
 from gaitplan.learn.space import UnitBox
 from gaitplan.learn.surrogates import BinClassifier, GPSurrogate
-from gaitplan.errors import InputError
-from gaitplan.evaluate.outcome import GaitOutcome
 from gaitplan.robots.spec import RobotSpec
 
 

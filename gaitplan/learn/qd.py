@@ -19,10 +19,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from gaitplan.learn.candidates import uniform_candidates
-from gaitplan.learn.methods import MethodOptions, Stepper
 from gaitplan.errors import InputError
 from gaitplan.evaluate.outcome import GaitOutcome
+from gaitplan.learn.candidates import uniform_candidates
+from gaitplan.learn.methods import MethodOptions, Stepper
 from gaitplan.robots.spec import RobotSpec
 
 MUTATION_SIGMA = 0.1  # of the unit cube

@@ -9,13 +9,12 @@ from __future__ import annotations
 
 import json
 import math
-import os
-import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 
 from gaitplan.errors import LibraryFormatError
 from gaitplan.evaluate.outcome import Transition
+from gaitplan.files import write_json_atomic
 from gaitplan.robots import get_robot
 from gaitplan.robots.spec import RobotSpec
 
@@ -108,23 +107,6 @@ class GaitLibrary:
 
     def save(self, path: str | Path) -> None:
         write_json_atomic(path, self.to_dict())
-
-
-def write_json_atomic(path: str | Path, payload: dict) -> None:
-    """Write JSON to a temp file in the same folder, fsync, then rename over `path`."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    try:
-        with os.fdopen(fd, "w") as f:
-            json.dump(payload, f, indent=1, allow_nan=False)
-            f.write("\n")
-            f.flush()
-            os.fsync(f.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
 
 
 # ---------------------------------------------------------------- loading and validation
