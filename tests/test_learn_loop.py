@@ -239,7 +239,7 @@ def built_library_text(tmp_path_factory):
             lambda text: re.sub(
                 r'"forward_velocity_m_s": [-0-9.e]+', '"forward_velocity_m_s": NaN', text, count=1
             ),
-            "NaN is not allowed",
+            "NaN is not a number JSON allows",
         ),
     ],
 )

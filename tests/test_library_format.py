@@ -14,7 +14,7 @@ def library(snake7):
     t = Transition(0.5, 0.01, -0.2, 1.0, ((1e-4, 0, 0), (0, 1e-4, 0), (0, 0, 1e-3)))
     gaits = [
         Gait(7, tuple(snake7.default_params), 0.66, -0.2, t, 12),
-        Gait(2, tuple(snake7.default_params), 0.6, -50.0, t, 3),
+        Gait(2, tuple(snake7.default_params), 0.6, -60.0, t, 3),
     ]
     prov = Provenance("mc", 0, 10, 10, 1.5, "0.1.0")
     return GaitLibrary.for_robot(snake7, gaits, prov)
@@ -43,18 +43,45 @@ def write(tmp_path, payload, text=None):
             lambda d: d.update(model_hash="0123456789abcdef"),
             "model_hash 0123456789abcdef does not match",
         ),
-        (lambda d: d.pop("bin_edges_deg_s"), "missing key bin_edges_deg_s"),
-        (lambda d: d.update(colour="red"), "unexpected key colour"),
+        (lambda d: d.pop("bin_edges_deg_s"), "bin_edges_deg_s is missing"),
+        (lambda d: d.update(colour="red"), "colour is not a known key"),
         (
             lambda d: d["gaits"][0].update(forward_velocity_m_s="fast"),
-            "gaits[0].forward_velocity_m_s must be a number",
+            "gaits[0].forward_velocity_m_s must be a finite number",
         ),
         (
             lambda d: d["gaits"][1]["transition"].update(cov=[[1, 2]]),
-            "gaits[1].transition.cov must be a 3x3",
+            "gaits[1].transition.cov[0] must have 3 items, got 2",
         ),
         (lambda d: d["gaits"][0].update(bin=99), "gaits[0].bin must be an integer < 15"),
         (lambda d: d.update(robot="snake9"), "robot 'snake9' is not a registered robot"),
+        (lambda d: d.update(schema_version=True), "schema_version must be 1"),
+        (lambda d: d.update(schema_version=1.0), "schema_version must be 1"),
+        (
+            lambda d: d["param_bounds"][0].__setitem__(0, -9.0),
+            "param_bounds must be the snake7 bounds",
+        ),
+        (
+            lambda d: d["gaits"][0].update(yaw_rate_deg_s=0.0),
+            "gaits[0].yaw_rate_deg_s must be in its bin",
+        ),
+        (
+            lambda d: d["gaits"][0]["transition"].update(dx_m=1e308),
+            "gaits[0].transition moves 1e+308 m in 1 s",
+        ),
+        (
+            lambda d: d["gaits"][0]["transition"].update(cov=[[1, 0, 0], [0, -1, 0], [0, 0, 1]]),
+            "gaits[0].transition cov must be positive semi-definite",
+        ),
+        (
+            lambda d: d["gaits"][0]["transition"].update(cov=[[1, 0.5, 0], [0, 1, 0], [0, 0, 1]]),
+            "gaits[0].transition cov must be symmetric",
+        ),
+        (
+            lambda d: d["gaits"][0]["transition"].update(duration_s=2.0),
+            "gaits[0].transition.duration_s must be primitive_duration_s 1",
+        ),
+        (lambda d: d["provenance"].update(seed=-1), "provenance.seed must be >= 0, got -1"),
     ],
 )
 def test_malformed_libraries_are_rejected_by_field(tmp_path, library, mutate, fragment):
@@ -68,9 +95,9 @@ def test_malformed_libraries_are_rejected_by_field(tmp_path, library, mutate, fr
 
 def test_nan_and_truncation_are_rejected(tmp_path, library):
     text = json.dumps(library.to_dict())
-    with pytest.raises(LibraryFormatError, match="NaN is not allowed"):
+    with pytest.raises(LibraryFormatError, match="NaN is not a number JSON allows"):
         load_library(write(tmp_path, None, text.replace("0.66", "NaN")))
-    with pytest.raises(LibraryFormatError, match="not valid JSON.*truncated"):
+    with pytest.raises(LibraryFormatError, match="not valid JSON"):
         load_library(write(tmp_path, None, text[: len(text) // 2]))
-    with pytest.raises(LibraryFormatError, match="no such library file"):
+    with pytest.raises(LibraryFormatError, match="no such file"):
         load_library(tmp_path / "missing.json")

@@ -114,4 +114,4 @@ def test_library_for_another_robot_or_missing_is_rejected(tmp_path):
     result = CliRunner().invoke(main, ["solve", str(write(tmp_path, GOOD, bad))])
     assert result.exit_code == 1 and "does not match the current snake7 model" in result.output
     result = CliRunner().invoke(main, ["solve", str(write(tmp_path, GOOD, tmp_path / "none.json"))])
-    assert result.exit_code == 1 and "no such library file" in result.output
+    assert result.exit_code == 1 and "no such file" in result.output

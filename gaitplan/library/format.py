@@ -7,16 +7,20 @@ documents every key.
 
 from __future__ import annotations
 
-import json
 import math
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Annotated
 
-from gaitplan.errors import LibraryFormatError
+import numpy as np
+from pydantic import Field, StringConstraints, model_validator
+
+from gaitplan.errors import GaitplanError, LibraryFormatError
 from gaitplan.evaluate.outcome import Transition
-from gaitplan.files import write_json_atomic
+from gaitplan.files import load_json, short, write_json_atomic
 from gaitplan.robots import get_robot
 from gaitplan.robots.spec import RobotSpec
+from gaitplan.validation import FileModel, validate
 
 SCHEMA_VERSION = 1
 
@@ -53,6 +57,7 @@ class Provenance:
     evaluations_used: int
     wall_time_s: float
     gaitplan_version: str
+    source_hash: str | None = None  # gaitplan.source.source_hash() of the code that built it
 
     def to_dict(self) -> dict:
         return dict(self.__dict__)
@@ -112,208 +117,178 @@ class GaitLibrary:
 # ---------------------------------------------------------------- loading and validation
 
 
-class _Checker:
-    def __init__(self, source: str) -> None:
-        self.source = source
-
-    def fail(self, key: str, expected: str, got) -> None:
-        shown = repr(got)
-        if len(shown) > 60:
-            shown = shown[:57] + "..."
-        raise LibraryFormatError(f"{self.source}: {key} must be {expected}, got {shown}")
-
-    def keys(self, obj, key: str, required: set[str]) -> dict:
-        if not isinstance(obj, dict):
-            self.fail(key or "the top level", "an object", obj)
-        missing = sorted(required - obj.keys())
-        extra = sorted(obj.keys() - required)
-        where = f"{key}." if key else ""
-        if missing:
-            raise LibraryFormatError(f"{self.source}: missing key {where}{missing[0]}")
-        if extra:
-            raise LibraryFormatError(f"{self.source}: unexpected key {where}{extra[0]}")
-        return obj
-
-    def number(self, value, key: str) -> float:
-        if isinstance(value, bool) or not isinstance(value, (int, float)):
-            self.fail(key, "a number", value)
-        if not math.isfinite(value):
-            self.fail(key, "a finite number", value)
-        return float(value)
-
-    def integer(self, value, key: str, minimum: int = 0) -> int:
-        if isinstance(value, bool) or not isinstance(value, int) or value < minimum:
-            self.fail(key, f"an integer >= {minimum}", value)
-        return value
-
-    def string(self, value, key: str) -> str:
-        if not isinstance(value, str) or not value:
-            self.fail(key, "a non-empty string", value)
-        return value
-
-    def numbers(self, value, key: str, length: int | None = None) -> tuple[float, ...]:
-        if not isinstance(value, list) or (length is not None and len(value) != length):
-            self.fail(key, f"a list of {length if length is not None else 'some'} numbers", value)
-        return tuple(self.number(v, f"{key}[{i}]") for i, v in enumerate(value))
+MAX_SPEED_M_S = 100.0  # no gait of a legged, wheeled or rolling robot is faster
+MAX_COVARIANCE = 1e6
 
 
-GAIT_KEYS = {
-    "bin",
-    "params",
-    "forward_velocity_m_s",
-    "yaw_rate_deg_s",
-    "transition",
-    "n_evaluations",
-}
-TRANSITION_KEYS = {"dx_m", "dy_m", "dtheta_rad", "duration_s", "cov"}
-PROVENANCE_KEYS = {
-    "method",
-    "seed",
-    "budget",
-    "evaluations_used",
-    "wall_time_s",
-    "gaitplan_version",
-}
-TOP_KEYS = {
-    "schema_version",
-    "robot",
-    "model_hash",
-    "param_names",
-    "param_bounds",
-    "bin_edges_deg_s",
-    "primitive_duration_s",
-    "gaits",
-    "provenance",
-}
+class _TransitionFile(FileModel):
+    dx_m: float
+    dy_m: float
+    dtheta_rad: Annotated[float, Field(ge=-1e3, le=1e3)]
+    duration_s: Annotated[float, Field(gt=0)]
+    cov: Annotated[
+        list[
+            Annotated[
+                list[Annotated[float, Field(ge=-MAX_COVARIANCE, le=MAX_COVARIANCE)]],
+                Field(min_length=3, max_length=3),
+            ]
+        ],
+        Field(min_length=3, max_length=3),
+    ]
+
+    @model_validator(mode="after")
+    def _plausible(self) -> _TransitionFile:
+        distance_m = math.hypot(self.dx_m, self.dy_m)
+        if distance_m > MAX_SPEED_M_S * self.duration_s:
+            raise ValueError(
+                f"moves {distance_m:.3g} m in {self.duration_s:g} s, over {MAX_SPEED_M_S:g} m/s"
+            )
+        cov = np.asarray(self.cov)
+        if not np.allclose(cov, cov.T, rtol=1e-6, atol=1e-12):
+            raise ValueError("cov must be symmetric")
+        if np.linalg.eigvalsh(cov).min() < -1e-9 * max(1.0, float(np.abs(cov).max())):
+            raise ValueError("cov must be positive semi-definite")
+        return self
+
+
+class _GaitFile(FileModel):
+    bin: Annotated[int, Field(ge=0)]
+    params: list[float]
+    forward_velocity_m_s: Annotated[float, Field(ge=-MAX_SPEED_M_S, le=MAX_SPEED_M_S)]
+    yaw_rate_deg_s: float
+    transition: _TransitionFile
+    n_evaluations: Annotated[int, Field(ge=0)]
+
+
+class _ProvenanceFile(FileModel):
+    method: Annotated[str, StringConstraints(min_length=1, max_length=64)]
+    seed: Annotated[int, Field(ge=0, lt=2**63)]
+    budget: Annotated[int, Field(ge=0)]
+    evaluations_used: Annotated[int, Field(ge=0)]
+    wall_time_s: Annotated[float, Field(ge=0)]
+    gaitplan_version: Annotated[str, StringConstraints(min_length=1, max_length=64)]
+    source_hash: Annotated[str, StringConstraints(min_length=1, max_length=64)] | None = None
+
+
+class _LibraryFile(FileModel):
+    schema_version: int
+    robot: Annotated[str, StringConstraints(min_length=1, max_length=200)]
+    model_hash: Annotated[str, StringConstraints(min_length=1, max_length=64)]
+    param_names: list[str]
+    param_bounds: list[Annotated[list[float], Field(min_length=2, max_length=2)]]
+    bin_edges_deg_s: list[float]
+    primitive_duration_s: Annotated[float, Field(gt=0)]
+    gaits: Annotated[list[_GaitFile], Field(max_length=10_000)]
+    provenance: _ProvenanceFile
+
+
+def _fail(source: str, key: str, expected: str, got: object) -> LibraryFormatError:
+    return LibraryFormatError(f"{source}: {key} must be {expected}, got {short(got)}")
 
 
 def library_from_dict(d, source: str = "library", spec: RobotSpec | None = None) -> GaitLibrary:
-    """Validate a parsed library; LibraryFormatError naming the first bad field."""
-    c = _Checker(source)
-    if isinstance(d, dict) and "schema_version" in d and d["schema_version"] != SCHEMA_VERSION:
-        c.fail(
-            "schema_version",
-            f"{SCHEMA_VERSION} (this gaitplan reads version {SCHEMA_VERSION})",
-            d["schema_version"],
-        )
-    c.keys(d, "", TOP_KEYS)
-    robot = c.string(d["robot"], "robot")
+    """Validate a parsed library against its schema and its robot; LibraryFormatError naming
+    the first bad field (the checks are listed in `libraries/README.md`)."""
+    if isinstance(d, dict) and "schema_version" in d:
+        version = d["schema_version"]
+        if type(version) is not int or version != SCHEMA_VERSION:
+            raise _fail(
+                source,
+                "schema_version",
+                f"{SCHEMA_VERSION} (this gaitplan reads version {SCHEMA_VERSION})",
+                version,
+            )
+    f = validate(_LibraryFile, d, source, LibraryFormatError)
     if spec is None:
         try:
-            spec = get_robot(robot)
-        except Exception:
+            spec = get_robot(f.robot)
+        except GaitplanError:
             raise LibraryFormatError(
-                f"{source}: robot {robot!r} is not a registered robot"
+                f"{source}: robot {f.robot!r} is not a registered robot"
             ) from None
-    elif robot != spec.name:
+    elif f.robot != spec.name:
         raise LibraryFormatError(
-            f"{source}: library is for robot {robot!r}, expected {spec.name!r}"
+            f"{source}: library is for robot {f.robot!r}, expected {spec.name!r}"
         )
-    model_hash = c.string(d["model_hash"], "model_hash")
-    if model_hash != spec.model_hash():
+    if f.model_hash != spec.model_hash():
         raise LibraryFormatError(
-            f"{source}: model_hash {model_hash} does not match the current {spec.name} model "
+            f"{source}: model_hash {f.model_hash} does not match the current {spec.name} model "
             f"({spec.model_hash()}); rebuild the library"
         )
-    names = d["param_names"]
-    if names != list(spec.param_names):
-        c.fail("param_names", f"{list(spec.param_names)}", names)
-    bounds = d["param_bounds"]
-    if not isinstance(bounds, list) or len(bounds) != spec.n_params:
-        c.fail("param_bounds", f"a list of {spec.n_params} [low, high] pairs", bounds)
-    bounds = tuple(c.numbers(b, f"param_bounds[{i}]", 2) for i, b in enumerate(bounds))
-    edges = c.numbers(d["bin_edges_deg_s"], "bin_edges_deg_s")
+    if f.param_names != list(spec.param_names):
+        raise _fail(source, "param_names", f"{list(spec.param_names)}", f.param_names)
+    robot_bounds = [[p.low, p.high] for p in spec.params]
+    if f.param_bounds != robot_bounds:
+        raise _fail(
+            source, "param_bounds", f"the {spec.name} bounds {robot_bounds}", f.param_bounds
+        )
+    edges = tuple(f.bin_edges_deg_s)
     if edges != spec.yaw_rate_bin_edges_deg_s:
-        c.fail(
+        raise _fail(
+            source,
             "bin_edges_deg_s",
             f"the {spec.name} bins {list(spec.yaw_rate_bin_edges_deg_s)}",
             list(edges),
         )
-    duration = c.number(d["primitive_duration_s"], "primitive_duration_s")
-    if duration <= 0:
-        c.fail("primitive_duration_s", "> 0", duration)
-    if not isinstance(d["gaits"], list):
-        c.fail("gaits", "a list", d["gaits"])
-    gaits = []
-    seen = set()
-    for i, g in enumerate(d["gaits"]):
-        key = f"gaits[{i}]"
-        c.keys(g, key, GAIT_KEYS)
-        bin_index = c.integer(g["bin"], f"{key}.bin")
-        if bin_index >= len(edges) - 1:
-            c.fail(f"{key}.bin", f"an integer < {len(edges) - 1}", bin_index)
-        if bin_index in seen:
-            raise LibraryFormatError(f"{source}: {key}.bin {bin_index} appears twice")
-        seen.add(bin_index)
-        params = c.numbers(g["params"], f"{key}.params", spec.n_params)
-        for p, v in zip(spec.params, params):
-            if not p.low <= v <= p.high:
-                c.fail(f"{key}.params ({p.name})", f"within [{p.low:g}, {p.high:g}]", v)
-        t = c.keys(g["transition"], f"{key}.transition", TRANSITION_KEYS)
-        cov = t["cov"]
-        if not isinstance(cov, list) or len(cov) != 3:
-            c.fail(f"{key}.transition.cov", "a 3x3 list of numbers", cov)
-        cov = tuple(c.numbers(row, f"{key}.transition.cov[{r}]", 3) for r, row in enumerate(cov))
-        transition = Transition(
-            c.number(t["dx_m"], f"{key}.transition.dx_m"),
-            c.number(t["dy_m"], f"{key}.transition.dy_m"),
-            c.number(t["dtheta_rad"], f"{key}.transition.dtheta_rad"),
-            c.number(t["duration_s"], f"{key}.transition.duration_s"),
-            cov,
+    if f.primitive_duration_s != spec.primitive_duration_s:
+        raise _fail(
+            source,
+            "primitive_duration_s",
+            f"{spec.name}'s {spec.primitive_duration_s:g}",
+            f.primitive_duration_s,
         )
+    gaits, seen = [], set()
+    for i, g in enumerate(f.gaits):
+        key = f"gaits[{i}]"
+        if g.bin >= len(edges) - 1:
+            raise _fail(source, f"{key}.bin", f"an integer < {len(edges) - 1}", g.bin)
+        if g.bin in seen:
+            raise LibraryFormatError(f"{source}: {key}.bin {g.bin} appears twice")
+        seen.add(g.bin)
+        if len(g.params) != spec.n_params:
+            raise _fail(source, f"{key}.params", f"a list of {spec.n_params} numbers", g.params)
+        for p, v in zip(spec.params, g.params):
+            if not p.low <= v <= p.high:
+                raise _fail(
+                    source, f"{key}.params ({p.name})", f"within [{p.low:g}, {p.high:g}]", v
+                )
+        low, high = edges[g.bin], edges[g.bin + 1]
+        if not low <= g.yaw_rate_deg_s < high:
+            raise _fail(
+                source, f"{key}.yaw_rate_deg_s", f"in its bin [{low:g}, {high:g})", g.yaw_rate_deg_s
+            )
+        t = g.transition
+        if t.duration_s != f.primitive_duration_s:
+            raise _fail(
+                source,
+                f"{key}.transition.duration_s",
+                f"primitive_duration_s {f.primitive_duration_s:g}",
+                t.duration_s,
+            )
         gaits.append(
             Gait(
-                bin=bin_index,
-                params=params,
-                forward_velocity_m_s=c.number(
-                    g["forward_velocity_m_s"], f"{key}.forward_velocity_m_s"
+                bin=g.bin,
+                params=tuple(g.params),
+                forward_velocity_m_s=g.forward_velocity_m_s,
+                yaw_rate_deg_s=g.yaw_rate_deg_s,
+                transition=Transition(
+                    t.dx_m, t.dy_m, t.dtheta_rad, t.duration_s, tuple(tuple(row) for row in t.cov)
                 ),
-                yaw_rate_deg_s=c.number(g["yaw_rate_deg_s"], f"{key}.yaw_rate_deg_s"),
-                transition=transition,
-                n_evaluations=c.integer(g["n_evaluations"], f"{key}.n_evaluations"),
+                n_evaluations=g.n_evaluations,
             )
         )
-    p = c.keys(d["provenance"], "provenance", PROVENANCE_KEYS)
-    provenance = Provenance(
-        method=c.string(p["method"], "provenance.method"),
-        seed=c.integer(p["seed"], "provenance.seed"),
-        budget=c.integer(p["budget"], "provenance.budget"),
-        evaluations_used=c.integer(p["evaluations_used"], "provenance.evaluations_used"),
-        wall_time_s=c.number(p["wall_time_s"], "provenance.wall_time_s"),
-        gaitplan_version=c.string(p["gaitplan_version"], "provenance.gaitplan_version"),
-    )
     return GaitLibrary(
-        robot=robot,
-        model_hash=model_hash,
-        param_names=tuple(names),
-        param_bounds=bounds,
+        robot=f.robot,
+        model_hash=f.model_hash,
+        param_names=tuple(f.param_names),
+        param_bounds=tuple(tuple(b) for b in f.param_bounds),
         bin_edges_deg_s=edges,
-        primitive_duration_s=duration,
+        primitive_duration_s=f.primitive_duration_s,
         gaits=tuple(sorted(gaits, key=lambda g: g.bin)),
-        provenance=provenance,
+        provenance=Provenance(**f.provenance.model_dump()),
     )
 
 
 def load_library(path: str | Path, spec: RobotSpec | None = None) -> GaitLibrary:
     """Read and validate a library file; `spec` pins the robot it must be for."""
-    path = Path(path)
-    try:
-        text = path.read_text()
-    except FileNotFoundError:
-        raise LibraryFormatError(f"{path}: no such library file") from None
-    except OSError as exc:
-        raise LibraryFormatError(f"{path}: cannot read ({exc.strerror})") from None
-    try:
-        data = json.loads(text, parse_constant=_reject_constant(path))
-    except json.JSONDecodeError as exc:
-        raise LibraryFormatError(
-            f"{path}: not valid JSON (line {exc.lineno}, column {exc.colno}: {exc.msg}); truncated?"
-        ) from None
-    return library_from_dict(data, str(path), spec)
-
-
-def _reject_constant(path: Path):
-    def reject(name: str):
-        raise LibraryFormatError(f"{path}: {name} is not allowed in a library (non-finite number)")
-
-    return reject
+    return library_from_dict(load_json(path, error=LibraryFormatError), str(path), spec)

@@ -1,4 +1,4 @@
-"""Planning problems as YAML files (format in DESIGN.md / README): loading validates every key.
+"""Planning problems as YAML files (keys in the README's Scenarios section), validated on load.
 
 Errors name the file and the key: ``scenarios/x.yaml: goal.radius must be > 0, got -1``.
 """
@@ -8,12 +8,15 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Annotated, Literal
 
-import yaml
+from pydantic import Field, StringConstraints, field_validator, model_validator
 
 from gaitplan.errors import ScenarioError
+from gaitplan.files import load_yaml, short
 from gaitplan.geometry import SE2
 from gaitplan.robots import ROBOTS
+from gaitplan.validation import FileModel, validate
 
 
 @dataclass(frozen=True)
@@ -72,154 +75,128 @@ class Scenario:
     extra: dict = field(default_factory=dict)
 
 
-TOP_KEYS = {"name", "robot", "library", "start", "goal", "bounds", "obstacles", "planner", "seed"}
-REQUIRED = {"name", "robot", "start", "goal", "bounds"}
+MAX_COORDINATE_M = 1e4  # scenarios are robot-scale; beyond this a typo is likelier than a map
 
 
-class _Reader:
-    def __init__(self, source: str) -> None:
-        self.source = source
+Coordinate = Annotated[float, Field(ge=-MAX_COORDINATE_M, le=MAX_COORDINATE_M)]
+Length = Annotated[float, Field(gt=0, le=MAX_COORDINATE_M)]
 
-    def error(self, key: str, message: str) -> ScenarioError:
-        return ScenarioError(f"{self.source}: {key} {message}")
 
-    def mapping(
-        self, value, key: str, required: set[str], optional: set[str] = frozenset()
-    ) -> dict:
-        if not isinstance(value, dict):
-            raise self.error(
-                key, f"must be a mapping with keys {sorted(required | optional)}, got {value!r}"
+class _Pose(FileModel):
+    x: Coordinate
+    y: Coordinate
+    theta: Annotated[float, Field(ge=-1e3, le=1e3)]
+
+
+class _Goal(FileModel):
+    x: Coordinate
+    y: Coordinate
+    radius: Length
+
+
+class _Bounds(FileModel):
+    xmin: Coordinate
+    xmax: Coordinate
+    ymin: Coordinate
+    ymax: Coordinate
+
+    @model_validator(mode="after")
+    def _ordered(self) -> _Bounds:
+        if self.xmin >= self.xmax or self.ymin >= self.ymax:
+            raise ValueError(
+                f"must have xmin < xmax and ymin < ymax, got x [{self.xmin:g}, {self.xmax:g}], "
+                f"y [{self.ymin:g}, {self.ymax:g}]"
             )
-        for k in sorted(required - value.keys()):
-            raise self.error(f"{key}.{k}", "is missing")
-        for k in sorted(value.keys() - required - optional):
-            raise self.error(
-                f"{key}.{k}", f"is not a known key; expected one of {sorted(required | optional)}"
-            )
-        return value
+        return self
 
-    def number(self, value, key: str, positive: bool = False) -> float:
-        if (
-            isinstance(value, bool)
-            or not isinstance(value, (int, float))
-            or not math.isfinite(value)
-        ):
-            raise self.error(key, f"must be a finite number, got {value!r}")
-        if positive and value <= 0:
-            raise self.error(key, f"must be > 0, got {value!r}")
-        return float(value)
 
-    def string(self, value, key: str) -> str:
-        if not isinstance(value, str) or not value.strip():
-            raise self.error(key, f"must be a non-empty string, got {value!r}")
+class _Cylinder(FileModel):
+    type: Literal["cylinder"]
+    x: Coordinate
+    y: Coordinate
+    radius: Length
+    height: Length
+
+
+class _Planner(FileModel):
+    name: Annotated[str, StringConstraints(min_length=1, max_length=64)] | None = None
+    time_limit_s: Annotated[float, Field(gt=0, le=1e6)] | None = None
+
+
+class _ScenarioFile(FileModel):
+    name: Annotated[str, StringConstraints(min_length=1, max_length=100)]
+    robot: Annotated[str, StringConstraints(min_length=1, max_length=200)]
+    library: Annotated[str, StringConstraints(min_length=1, max_length=4096)] | None = None
+    start: _Pose
+    goal: _Goal
+    bounds: _Bounds
+    obstacles: Annotated[list[_Cylinder], Field(max_length=100_000)] | None = None
+    planner: _Planner | None = None
+    seed: Annotated[int, Field(ge=0, lt=2**63)] = 0
+
+    @field_validator("name", "robot")
+    @classmethod
+    def _printable(cls, value: str) -> str:
+        if not value.strip() or not value.isprintable():
+            raise ValueError(f"must be a non-empty line of printable text, got {short(value)}")
         return value
 
 
 def load_scenario(path: str | Path) -> Scenario:
     """Read and validate a scenario file (robot registered, start/goal free and in bounds)."""
-    path = Path(path)
-    source = str(path)
-    try:
-        raw = yaml.safe_load(path.read_text())
-    except FileNotFoundError:
-        raise ScenarioError(f"{source}: no such scenario file") from None
-    except yaml.YAMLError as exc:
-        raise ScenarioError(f"{source}: not valid YAML ({str(exc).splitlines()[0]})") from None
-    return scenario_from_dict(raw, source, base_dir=path.parent)
+    raw = load_yaml(path, error=ScenarioError)
+    return scenario_from_dict(raw, str(path), base_dir=Path(path).parent)
 
 
 def scenario_from_dict(raw, source: str = "<scenario>", base_dir: Path | None = None) -> Scenario:
-    r = _Reader(source)
-    if not isinstance(raw, dict):
+    """Validate a parsed scenario (see the README's Scenarios section for the keys)."""
+    f = validate(_ScenarioFile, raw, source, ScenarioError)
+    if f.robot not in ROBOTS:
         raise ScenarioError(
-            f"{source}: expected a mapping at the top level, got {type(raw).__name__}"
-        )
-    for k in sorted(REQUIRED - raw.keys()):
-        raise r.error(k, "is missing")
-    for k in sorted(raw.keys() - TOP_KEYS):
-        raise r.error(k, f"is not a known key; expected one of {sorted(TOP_KEYS)}")
-    name = r.string(raw["name"], "name")
-    robot = r.string(raw["robot"], "robot")
-    if robot not in ROBOTS:
-        raise r.error(
-            "robot", f"{robot!r} is not a registered robot; expected one of {sorted(ROBOTS)}"
+            f"{source}: robot {f.robot!r} is not a registered robot; "
+            f"expected one of {sorted(ROBOTS)}"
         )
     library = None
-    if raw.get("library") is not None:
-        library = Path(r.string(raw["library"], "library"))
+    if f.library is not None:
+        library = Path(f.library)
         if not library.is_absolute() and base_dir is not None:
             library = base_dir / library
-    s = r.mapping(raw["start"], "start", {"x", "y", "theta"})
-    start = SE2(
-        r.number(s["x"], "start.x"),
-        r.number(s["y"], "start.y"),
-        r.number(s["theta"], "start.theta"),
-    )
-    g = r.mapping(raw["goal"], "goal", {"x", "y", "radius"})
-    goal = Goal(
-        r.number(g["x"], "goal.x"),
-        r.number(g["y"], "goal.y"),
-        r.number(g["radius"], "goal.radius", True),
-    )
-    b = r.mapping(raw["bounds"], "bounds", {"xmin", "xmax", "ymin", "ymax"})
-    bounds = Bounds(*(r.number(b[k], f"bounds.{k}") for k in ("xmin", "xmax", "ymin", "ymax")))
-    if bounds.xmin >= bounds.xmax or bounds.ymin >= bounds.ymax:
-        raise r.error("bounds", f"must have xmin < xmax and ymin < ymax, got {b}")
-    obstacles_raw = raw.get("obstacles") or []
-    if not isinstance(obstacles_raw, list):
-        raise r.error("obstacles", f"must be a list, got {obstacles_raw!r}")
-    obstacles = []
-    for i, o in enumerate(obstacles_raw):
-        key = f"obstacles[{i}]"
-        r.mapping(o, key, {"type", "x", "y", "radius", "height"})
-        if o["type"] != "cylinder":
-            raise r.error(f"{key}.type", f"must be 'cylinder', got {o['type']!r}")
-        obstacles.append(
-            Cylinder(
-                r.number(o["x"], f"{key}.x"),
-                r.number(o["y"], f"{key}.y"),
-                r.number(o["radius"], f"{key}.radius", True),
-                r.number(o["height"], f"{key}.height", True),
-            )
-        )
-    planner_name, time_limit = None, None
-    if raw.get("planner") is not None:
-        p = r.mapping(raw["planner"], "planner", set(), {"name", "time_limit_s"})
-        if "name" in p:
-            planner_name = r.string(p["name"], "planner.name")
-        if "time_limit_s" in p:
-            time_limit = r.number(p["time_limit_s"], "planner.time_limit_s", True)
-    seed = raw.get("seed", 0)
-    if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
-        raise r.error("seed", f"must be a non-negative integer, got {seed!r}")
+    planner = f.planner or _Planner()
     scenario = Scenario(
-        name,
-        robot,
-        library,
-        start,
-        goal,
-        bounds,
-        tuple(obstacles),
-        planner_name,
-        time_limit,
-        seed,
-        source,
+        name=f.name,
+        robot=f.robot,
+        library_path=library,
+        start=SE2(f.start.x, f.start.y, f.start.theta),
+        goal=Goal(f.goal.x, f.goal.y, f.goal.radius),
+        bounds=Bounds(f.bounds.xmin, f.bounds.xmax, f.bounds.ymin, f.bounds.ymax),
+        obstacles=tuple(Cylinder(o.x, o.y, o.radius, o.height) for o in f.obstacles or ()),
+        planner_name=planner.name,
+        time_limit_s=planner.time_limit_s,
+        seed=f.seed,
+        source=source,
     )
-    _check_geometry(scenario, r)
+    _check_geometry(scenario)
     return scenario
 
 
-def _check_geometry(sc: Scenario, r: _Reader) -> None:
+def _check_geometry(sc: Scenario) -> None:
     footprint = ROBOTS[sc.robot].footprint_radius_m
     if not sc.bounds.contains(sc.start.x, sc.start.y):
-        raise r.error("start", f"({sc.start.x:g}, {sc.start.y:g}) lies outside the bounds")
+        raise _geometry_error(
+            sc, "start", f"({sc.start.x:g}, {sc.start.y:g}) lies outside the bounds"
+        )
     if not sc.bounds.contains(sc.goal.x, sc.goal.y):
-        raise r.error("goal", f"({sc.goal.x:g}, {sc.goal.y:g}) lies outside the bounds")
+        raise _geometry_error(sc, "goal", f"({sc.goal.x:g}, {sc.goal.y:g}) lies outside the bounds")
     for i, c in enumerate(sc.obstacles):
         if c.clearance_m(sc.start.x, sc.start.y) < footprint:
-            raise r.error(
+            raise _geometry_error(
+                sc,
                 "start",
                 f"lies inside obstacles[{i}] (within the robot's footprint radius {footprint} m)",
             )
         if c.clearance_m(sc.goal.x, sc.goal.y) < 0:
-            raise r.error("goal", f"lies inside obstacles[{i}]")
+            raise _geometry_error(sc, "goal", f"lies inside obstacles[{i}]")
+
+
+def _geometry_error(sc: Scenario, key: str, message: str) -> ScenarioError:
+    return ScenarioError(f"{sc.source}: {key} {message}")
