@@ -1,0 +1,56 @@
+"""Heuristic weight study for the A* planners (why `--heuristic-weight` defaults to 1.5).
+
+    python -m tools.experiments.astar_weight.astar_weight --library libraries/snake7_boknn.json --out tools/experiments/astar_weight
+
+For every scenario, planner (astar, astar-plain) and weight w in f = g + w·h: status, nodes
+expanded, physics propagations, wall time, plan length. Writes results.csv and prints a table.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import glob
+from pathlib import Path
+
+from gaitplan.plan import library_controls, load_scenario, solve
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--library", default=None)
+    parser.add_argument(
+        "--scenarios",
+        nargs="*",
+        default=sorted(glob.glob("scenarios/goal*.yaml"))
+        + sorted(glob.glob("scenarios/free/goal*.yaml")),
+    )
+    parser.add_argument("--weights", default="1.0,1.5,2.0")
+    parser.add_argument("--time-limit", type=float, default=300.0)
+    parser.add_argument("--out", default="tools/experiments/astar_weight")
+    args = parser.parse_args()
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    rows = []
+    for path in args.scenarios:
+        scenario = load_scenario(path)
+        controls = library_controls(scenario, args.library)
+        for planner in ("astar", "astar-plain"):
+            for w in (float(x) for x in args.weights.split(",")):
+                r = solve(scenario, controls, planner, args.time_limit, heuristic_weight=w).result
+                row = {
+                    "scenario": scenario.name, "planner": planner, "weight": w, "status": r.status,
+                    "reached_goal": r.reached_goal, "nodes_expanded": r.nodes_expanded,
+                    "physics_propagations": r.physics_propagations, "wall_time_s": round(r.wall_time_s, 2),
+                    "plan_gaits": len(r.plan),
+                }  # fmt: skip
+                rows.append(row)
+                print(" ".join(f"{k}={v}" for k, v in row.items()), flush=True)
+    with (out / "results.csv").open("w", newline="") as f:
+        writer = csv.DictWriter(f, fieldnames=list(rows[0]))
+        writer.writeheader()
+        writer.writerows(rows)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,68 @@
+"""Which superball gait family each comparison run's in-bin gaits fall in.
+
+    python -m tools.experiments.compare_superball.superball_families tools/experiments/compare_superball [MORE_DIRS] [--budget N]
+
+superball's in-bin gaits split into two families (tools/experiments/compare_superball/README.md):
+a fast one with the centre cable amplitude A_C near its upper bound and |Δφ| near π
+(0.45–1.2 m/s), and a slow one with A_C near 0 (below ~0.37 m/s). Per method, this prints in
+how many runs the first in-bin gait is in the fast family, in how many any in-bin gait is, and
+at which evaluation each of those runs found its first fast in-bin gait (a run that started in
+the slow family and found the fast one later shows a late index there).
+Reads the run stores (`runs/METHOD-tK/run.sqlite`, not committed).
+"""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+from tools.experiments.compare_superball.first_hits import read_run
+
+FAST_MIN_A_C = 0.19  # of the 0.25 bound
+FAST_MIN_ABS_DPHI_RAD = 1.9
+
+
+def is_fast_family(params: list[float]) -> bool:
+    """params in superball's order: nu, dphi, A_L, A_C, A_R."""
+    return params[3] >= FAST_MIN_A_C and abs(params[1]) >= FAST_MIN_ABS_DPHI_RAD
+
+
+def in_bin_params(store: Path, budget: int) -> list[tuple[int, list[float]]]:
+    """(eval_index, parameters) of the in-bin gaits among a run's first `budget` asks, in ask
+    order."""
+    return [(i, params) for i, _, b, _, params in read_run(store, budget) if b is not None]
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("experiments", type=Path, nargs="+")
+    parser.add_argument("--budget", type=int, default=10**9, help="default: every evaluation")
+    args = parser.parse_args()
+    print(
+        "| experiment | method | runs with an in-bin gait | first in-bin gait fast | any fast "
+        "| evaluation of each run's first fast in-bin gait |"
+    )
+    print("|---|---|---|---|---|---|")
+    for experiment in args.experiments:
+        stores = sorted((experiment / "runs").glob("*-t*/run.sqlite"))
+        if not stores:
+            raise SystemExit(f"{experiment}/runs: no run.sqlite stores (run gaitplan compare)")
+        methods: dict[str, list[list[tuple[int, list[float]]]]] = {}
+        for store in stores:
+            method = store.parent.name.rsplit("-t", 1)[0]
+            methods.setdefault(method, []).append(in_bin_params(store, args.budget))
+        for method, runs in methods.items():
+            found = [run for run in runs if run]
+            first = sum(is_fast_family(run[0][1]) for run in found)
+            first_fast_or_none = (
+                next((i for i, p in run if is_fast_family(p)), None) for run in found
+            )
+            first_fast = [i for i in first_fast_or_none if i is not None]
+            print(
+                f"| {experiment} | {method} | {len(found)} of {len(runs)} | {first} "
+                f"| {len(first_fast)} | {', '.join(map(str, sorted(first_fast))) or '–'} |"
+            )
+
+
+if __name__ == "__main__":
+    main()

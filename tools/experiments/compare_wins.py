@@ -1,0 +1,70 @@
+"""Per-bin head-to-head of one method against the others in a `gaitplan compare` output.
+
+    python -m tools.experiments.compare_wins tools/experiments/compare_snake7 [MORE_DIRS] [--method boknn] [--at N]
+
+Reads the runs' series (several DIRs: their methods together). For each other method: in how many bins the method's final mean best velocity is higher, and
+in how many of those the 90 % intervals do not overlap; also the aggregate at a few budgets.
+`--at N` compares at N evaluations instead of at the end (N a multiple of 25).
+"""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+import numpy as np
+
+from gaitplan.compare.report import curves, mean_ci
+from tools.experiments.comparison import read_runs
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("dirs", type=Path, nargs="+", help="`gaitplan compare` output folders")
+    parser.add_argument("--method", default="boknn")
+    parser.add_argument("--at", type=int, default=None, help="evaluations (default: the last)")
+    args = parser.parse_args()
+    rows = read_runs(args.dirs)
+    if args.at is not None:
+        if args.at not in {r["evaluations"] for r in rows}:
+            raise SystemExit(f"--at: no series point at {args.at} evaluations in {args.dirs[0]}")
+        rows = [r for r in rows if r["evaluations"] <= args.at]
+    n_bins = 1 + max(r["bin"] for r in rows)
+    data = curves(rows, n_bins)
+    evals, mine = data[args.method]
+    m_mean, m_lo, m_hi = mean_ci(mine[:, -1, :])
+    print(f"{args.method} vs each method, final ({evals[-1]} evaluations), {n_bins} bins:")
+    print(
+        "| other | bins where it is faster | of those, intervals apart | bins where other is faster"
+        " | of those, apart | tied (same mean, e.g. both empty) |"
+    )
+    print("|---|---|---|---|---|---|")
+    for other, (_, v) in data.items():
+        if other == args.method:
+            continue
+        o_mean, o_lo, o_hi = mean_ci(v[:, -1, :])
+        wins, losses = m_mean > o_mean, m_mean < o_mean
+        print(
+            f"| {other} | {wins.sum()} | {(wins & (m_lo > o_hi)).sum()} | {losses.sum()} | "
+            f"{(losses & (o_lo > m_hi)).sum()} | {(~wins & ~losses).sum()} |"
+        )
+    print()
+    marks = [e for e in (50, 100, 250, 500, 750) if e in set(evals) and e < evals[-1]]
+    marks.append(int(evals[-1]))
+    print("| method | " + " | ".join(f"aggregate @ {e}" for e in marks) + " |")
+    print("|---|" + "---|" * len(marks))
+    for method, (ev, v) in data.items():
+        mean, lo, hi = mean_ci(v.sum(axis=2))
+        cells = [
+            f"{mean[list(ev).index(e)]:.2f} ± {(hi - lo)[list(ev).index(e)] / 2:.2f}" for e in marks
+        ]
+        print(f"| {method} | " + " | ".join(cells) + " |")
+    best = np.array([v[:, -1, :].mean(axis=0) for _, v in data.values()])
+    print()
+    print(
+        f"bins where {args.method} has the highest final mean: {(best.argmax(axis=0) == list(data).index(args.method)).sum()} of {n_bins}"
+    )
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,123 @@
+"""Read committed `gaitplan compare` runs and rebuild their report (summary.md, compare.png, CSV).
+
+    python -m tools.experiments.comparison --robot snake7 --methods mc,knn,bo,boknn,map-elites \
+        --out /tmp/compare-snake7 tools/experiments/compare_snake7 [MORE_DIRS ...]
+
+A comparison's raw data are its per-pair series, `DIR/runs/<method>-t<k>/best_per_bin.csv`
+(best stable velocity per bin every 25 evaluations, written by the build). From them this writes
+OUT/summary.md and OUT/compare.png exactly as `gaitplan compare` does (same functions, same
+title), and with `--csv` the tidy best_per_bin.csv too. Several DIRs put the methods of several
+experiments of one robot into one report; `--methods` names them in the report's order (the
+order of the original `--methods`). The analysis scripts next to this one read runs through
+`read_runs`.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import re
+from pathlib import Path
+
+from gaitplan.compare import plot, summary_markdown, write_tidy_csv
+from gaitplan.errors import InputError
+from gaitplan.robots import get_robot
+
+SERIES_FILE = "best_per_bin.csv"  # a run's series, as `gaitplan compare` leaves it
+PAIR = re.compile(r"^(?P<method>.+)-t(?P<trial>\d+)$")
+# The order the project's commands list the methods in; analysis scripts print in this order.
+METHOD_ORDER = ("mc", "knn", "bo", "boknn", "map-elites", "boknn-transfer")
+
+
+def pairs_in(directory: Path) -> dict[str, list[int]]:
+    """method -> sorted trial numbers of the runs under `directory/runs/`."""
+    runs = Path(directory) / "runs"
+    if not runs.is_dir():
+        raise InputError(f"{runs}: no such folder (expected a `gaitplan compare` output)")
+    found: dict[str, list[int]] = {}
+    for run_dir in sorted(runs.iterdir()):
+        match = PAIR.match(run_dir.name)
+        if match and (run_dir / SERIES_FILE).exists():
+            found.setdefault(match["method"], []).append(int(match["trial"]))
+    if not found:
+        raise InputError(f"{runs}: no <method>-t<k>/{SERIES_FILE} series")
+    return {m: sorted(t) for m, t in found.items()}
+
+
+def default_order(methods) -> list[str]:
+    """`methods` in METHOD_ORDER, unknown ones after them alphabetically."""
+    known = [m for m in METHOD_ORDER if m in methods]
+    return known + sorted(set(methods) - set(known))
+
+
+def read_runs(directories: list[Path], methods: list[str] | None = None) -> list[dict]:
+    """Tidy rows (method, trial, evaluations, bin, best_velocity_m_s; '' = nothing yet).
+
+    Rows come trial by trial, each trial in the order of `methods` (default METHOD_ORDER),
+    as `gaitplan compare` lists them. A method found in two directories is an error.
+    """
+    where: dict[str, tuple[Path, list[int]]] = {}
+    for directory in directories:
+        for method, trials in pairs_in(directory).items():
+            if method in where:
+                raise InputError(f"{directory}: method {method!r} is also in {where[method][0]}")
+            where[method] = (Path(directory), trials)
+    methods = methods or default_order(where)
+    for method in methods:
+        if method not in where:
+            raise InputError(
+                f"--methods: no runs of {method!r} in {', '.join(map(str, directories))}"
+            )
+    rows = []
+    for trial in sorted({t for m in methods for t in where[m][1]}):
+        for method in methods:
+            directory, trials = where[method]
+            if trial not in trials:
+                continue
+            with (directory / "runs" / f"{method}-t{trial}" / SERIES_FILE).open() as f:
+                for record in csv.DictReader(f):
+                    for key, value in record.items():
+                        if key.startswith("bin_"):
+                            rows.append(
+                                {
+                                    "method": method,
+                                    "trial": trial,
+                                    "evaluations": int(record["evaluations"]),
+                                    "bin": int(key[4:]),
+                                    "best_velocity_m_s": value,
+                                }
+                            )
+    return rows
+
+
+def title_of(robot: str, rows: list[dict]) -> str:
+    """The heading `gaitplan compare` gives its summary and figure."""
+    methods = list(dict.fromkeys(r["method"] for r in rows))
+    trials = max(r["trial"] for r in rows) + 1
+    budget = max(r["evaluations"] for r in rows)
+    return f"{robot}: {', '.join(methods)}; {trials} trials x {budget} evaluations"
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--robot", required=True)
+    parser.add_argument("--methods", required=True, help="comma-separated, in report order")
+    parser.add_argument("--out", type=Path, required=True)
+    parser.add_argument("--csv", action="store_true", help="also write the tidy best_per_bin.csv")
+    parser.add_argument("--no-plot", action="store_true", help="skip compare.png")
+    parser.add_argument("sources", type=Path, nargs="+", help="`gaitplan compare` output folders")
+    args = parser.parse_args()
+    spec = get_robot(args.robot)
+    rows = read_runs(args.sources, [m.strip() for m in args.methods.split(",") if m.strip()])
+    title = title_of(spec.name, rows)
+    args.out.mkdir(parents=True, exist_ok=True)
+    if args.csv:
+        write_tidy_csv(rows, args.out / "best_per_bin.csv")
+    if not args.no_plot:
+        plot(rows, spec.n_bins, spec.yaw_rate_bin_edges_deg_s, args.out / "compare.png", title)
+    (args.out / "summary.md").write_text(summary_markdown(rows, spec.n_bins, title))
+    print(f"wrote {args.out}")
+
+
+if __name__ == "__main__":
+    main()

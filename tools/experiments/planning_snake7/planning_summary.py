@@ -1,0 +1,112 @@
+"""Tables of a `gaitplan benchmark` results.csv: per control set × planner × setting, and per goal.
+
+    python -m tools.experiments.planning_snake7.planning_summary \
+        tools/experiments/planning_snake7/results.csv [--table OUT/table.md] [--obstacle-nodes]
+
+Prints the summary (runs, executed success, mean nodes expanded, physics propagations, wall
+time per control set × planner × obstacles/free). `--table` also writes the per-goal table
+(cell: executed success rate · mean nodes expanded · mean wall time) laid out as the benchmark's
+own table.md, from the CSV alone: results.csv is the study's raw data (one row per run).
+`--obstacle-nodes` prints, per library and informed A*, the mean nodes expanded over the
+obstacle goals and the goals where each library expands fewer.
+"""
+
+from __future__ import annotations
+
+import argparse
+import collections
+import csv
+import statistics
+from pathlib import Path
+
+
+def read_results(path: Path) -> list[dict]:
+    with Path(path).open(newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def summary(rows: list[dict]) -> str:
+    groups = collections.defaultdict(list)
+    for r in rows:
+        groups[(r["control_set"], r["planner"], r["scenario"].startswith("free"))].append(r)
+    lines = [
+        "| control set | planner | setting | runs | executed success | mean nodes expanded | mean physics propagations | mean wall s |",
+        "|---|---|---|---|---|---|---|---|",
+    ]
+    for (control, planner, free), rs in sorted(groups.items()):
+        success = sum(r["reached_goal"] == "True" for r in rs)
+        nodes = [int(r["nodes_expanded"]) for r in rs if r["nodes_expanded"]]
+        props = [int(r["physics_propagations"]) for r in rs if r["physics_propagations"]]
+        wall = [float(r["wall_time_s"]) for r in rs]
+        lines.append(
+            f"| {control} | {planner} | {'free' if free else 'obstacles'} | {len(rs)} | {success}/{len(rs)} | "
+            f"{statistics.mean(nodes):.0f} | {statistics.mean(props):.0f} | {statistics.mean(wall):.1f} |"
+        )
+    return "\n".join(lines)
+
+
+def goal_table(rows: list[dict]) -> str:
+    """The benchmark's table.md: rows control set × planner, columns scenarios (free ones last)."""
+    scenarios = sorted({r["scenario"] for r in rows}, key=lambda s: (s.startswith("free-"), s))
+    groups = collections.defaultdict(lambda: collections.defaultdict(list))
+    for r in rows:
+        groups[(r["control_set"], r["planner"])][r["scenario"]].append(r)
+    lines = [
+        "| control set | planner | " + " | ".join(scenarios) + " |",
+        "|---|---|" + "---|" * len(scenarios),
+    ]
+    for (control, planner), by_scenario in sorted(groups.items()):
+        cells = []
+        for s in scenarios:
+            runs = by_scenario.get(s, [])
+            if not runs:
+                cells.append("–")
+                continue
+            success = 100.0 * sum(r["reached_goal"] == "True" for r in runs) / len(runs)
+            nodes = [int(r["nodes_expanded"]) for r in runs if r["nodes_expanded"] != ""]
+            walls = [float(r["wall_time_s"]) for r in runs]
+            mean_nodes = f"{sum(nodes) / len(nodes):.0f}" if nodes else "–"
+            cells.append(f"{success:.0f}% · {mean_nodes} · {sum(walls) / len(walls):.0f}s")
+        lines.append(f"| {control} | {planner} | " + " | ".join(cells) + " |")
+    lines += ["", "Cell: executed success rate · mean nodes expanded · mean wall time per run."]
+    return "\n".join(lines) + "\n"
+
+
+def obstacle_nodes(rows: list[dict], planner: str = "astar") -> str:
+    """Mean nodes expanded per library over the obstacle goals, and per-goal wins."""
+    nodes = collections.defaultdict(dict)
+    for r in rows:
+        if r["planner"] == planner and not r["scenario"].startswith("free") and r["nodes_expanded"]:
+            nodes[r["control_set"]][r["scenario"]] = int(r["nodes_expanded"])
+    sets = sorted(nodes)
+    lines = [f"{planner}, obstacle goals, nodes expanded:"]
+    for s in sets:
+        lines.append(f"  {s}: mean {statistics.mean(nodes[s].values()):.1f} over {len(nodes[s])}")
+    if len(sets) == 2:
+        a, b = sets
+        goals = sorted(set(nodes[a]) & set(nodes[b]))
+        lines.append(
+            f"  fewer with {a}: {sum(nodes[a][g] < nodes[b][g] for g in goals)}, "
+            f"fewer with {b}: {sum(nodes[b][g] < nodes[a][g] for g in goals)}, "
+            f"equal: {sum(nodes[a][g] == nodes[b][g] for g in goals)} of {len(goals)} goals"
+        )
+    return "\n".join(lines)
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("results", type=Path, help="a `gaitplan benchmark` results.csv")
+    parser.add_argument("--table", type=Path, help="write the per-goal table here")
+    parser.add_argument("--obstacle-nodes", action="store_true")
+    args = parser.parse_args()
+    rows = read_results(args.results)
+    print(summary(rows))
+    if args.table:
+        args.table.write_text(goal_table(rows))
+        print(f"wrote {args.table}")
+    if args.obstacle_nodes:
+        print(obstacle_nodes(rows))
+
+
+if __name__ == "__main__":
+    main()
