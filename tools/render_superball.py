@@ -1,6 +1,6 @@
 """Render the superball at rest and mid-gait, to check the geometry by eye.
 
-    MUJOCO_GL=egl python -m tools.experiments.superball_renders.render_superball [--out tools/experiments/superball_renders]
+    MUJOCO_GL=egl python tools/render_superball.py [--out runs/superball-renders]
 
 Writes rest.png (three views of the settled rest pose: side, front, top) and one strip per
 documented gait (the robot at 2, 6 and 10 s of the gait from start 0). Ring cables orange,
@@ -33,7 +33,7 @@ def camera(lookat, azimuth: float, elevation: float, distance: float = 3.6) -> m
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--out", type=Path, default=Path("tools/experiments/superball_renders"))
+    parser.add_argument("--out", type=Path, default=Path("runs/superball-renders"))
     args = parser.parse_args()
     args.out.mkdir(parents=True, exist_ok=True)
     spec = get_robot("superball")
