@@ -4,7 +4,11 @@
 
 Reads the runs' series (several DIRs: their methods together). For each other method: in how many bins the method's final mean best velocity is higher, and
 in how many of those the 90 % intervals do not overlap; also the aggregate at a few budgets.
-`--at N` compares at N evaluations instead of at the end (N a multiple of 25).
+`--at N` compares at N evaluations instead of at the end (N a multiple of 25); `--methods`
+picks and orders the methods; `--marks` sets the budgets of the aggregate table. `--leads`
+prints which method's mean aggregate is the highest over which evaluation ranges; `--bins`
+prints those bins' mean best velocity (± 90 % half-width) at the marks; `--gains` prints each
+method's mean aggregate gain (m/s and %) over the last quarter.
 """
 
 from __future__ import annotations
@@ -23,8 +27,13 @@ def main() -> None:
     parser.add_argument("dirs", type=Path, nargs="+", help="`gaitplan compare` output folders")
     parser.add_argument("--method", default="boknn")
     parser.add_argument("--at", type=int, default=None, help="evaluations (default: the last)")
+    parser.add_argument("--methods", default="", help="comma-separated (default: all)")
+    parser.add_argument("--marks", default="50,100,250,500,750", help="comma-separated budgets")
+    parser.add_argument("--leads", action="store_true", help="ranges where each method leads")
+    parser.add_argument("--bins", default="", help="comma-separated bins to tabulate")
+    parser.add_argument("--gains", action="store_true", help="last-quarter gains")
     args = parser.parse_args()
-    rows = read_runs(args.dirs)
+    rows = read_runs(args.dirs, [m for m in args.methods.split(",") if m] or None)
     if args.at is not None:
         if args.at not in {r["evaluations"] for r in rows}:
             raise SystemExit(f"--at: no series point at {args.at} evaluations in {args.dirs[0]}")
@@ -49,7 +58,8 @@ def main() -> None:
             f"{(losses & (o_lo > m_hi)).sum()} | {(~wins & ~losses).sum()} |"
         )
     print()
-    marks = [e for e in (50, 100, 250, 500, 750) if e in set(evals) and e < evals[-1]]
+    wanted = [int(e) for e in args.marks.split(",") if e]
+    marks = [e for e in wanted if e in set(evals) and e < evals[-1]]
     marks.append(int(evals[-1]))
     print("| method | " + " | ".join(f"aggregate @ {e}" for e in marks) + " |")
     print("|---|" + "---|" * len(marks))
@@ -64,6 +74,45 @@ def main() -> None:
     print(
         f"bins where {args.method} has the highest final mean: {(best.argmax(axis=0) == list(data).index(args.method)).sum()} of {n_bins}"
     )
+    if args.leads:
+        print()
+        print(leads(data))
+    for k in [int(b) for b in args.bins.split(",") if b]:
+        print()
+        print(f"| bin {k} | " + " | ".join(f"@ {e}" for e in marks) + " |")
+        print("|---|" + "---|" * len(marks))
+        for method, (ev, v) in data.items():
+            mean, lo, hi = mean_ci(v[:, :, k])
+            idx = [list(ev).index(e) for e in marks]
+            cells = [f"{mean[i]:.3f} ± {(hi - lo)[i] / 2:.3f}" for i in idx]
+            print(f"| {method} | " + " | ".join(cells) + " |")
+    if args.gains:
+        print()
+        for method, (ev, v) in data.items():
+            agg = v.sum(axis=2).mean(axis=0)
+            start = max(int(np.searchsorted(ev, 0.75 * ev[-1], side="right")) - 1, 0)
+            gain = agg[-1] - agg[start]
+            pct = f"{100 * gain / agg[start]:.1f} %" if agg[start] > 0 else "from 0"
+            print(
+                f"{method}: {ev[start]} -> {ev[-1]}: {agg[start]:.2f} -> {agg[-1]:.2f}, +{gain:.2f} ({pct})"
+            )
+
+
+def leads(data: dict) -> str:
+    """Evaluation ranges over which each method's mean aggregate is the highest (ties: none)."""
+    common = sorted(set.intersection(*(set(ev.tolist()) for ev, _ in data.values())))
+    means = {m: dict(zip(ev.tolist(), v.sum(axis=2).mean(axis=0))) for m, (ev, v) in data.items()}
+    segments: list[list] = []  # [leader, first evaluation, last evaluation]
+    for e in common:
+        values = {m: means[m][e] for m in data}
+        top = max(values.values())
+        leaders = [m for m, x in values.items() if x == top]
+        leader = leaders[0] if len(leaders) == 1 else "tie"
+        if segments and segments[-1][0] == leader:
+            segments[-1][2] = e
+        else:
+            segments.append([leader, e, e])
+    return "highest mean aggregate: " + "; ".join(f"{m} {a}-{b}" for m, a, b in segments)
 
 
 if __name__ == "__main__":

@@ -8,15 +8,19 @@ a fast one with the centre cable amplitude A_C near its upper bound and |Δφ| n
 how many runs the first in-bin gait is in the fast family, in how many any in-bin gait is, and
 at which evaluation each of those runs found its first fast in-bin gait (a run that started in
 the slow family and found the fast one later shows a late index there).
-Reads the run stores (`runs/METHOD-tK/run.sqlite`, not committed).
+Reads the run stores (`runs/METHOD-tK/run.sqlite`, not committed). `--libraries` reads the
+runs' final libraries instead (committed packed for compare_superball, see pack_libraries.py)
+and prints, per family, how many library gaits it holds, their velocity range and parameters.
 """
 
 from __future__ import annotations
 
 import argparse
+import statistics
 from pathlib import Path
 
 from tools.experiments.compare_superball.first_hits import read_run
+from tools.experiments.pack_libraries import read_libraries
 
 FAST_MIN_A_C = 0.19  # of the 0.25 bound
 FAST_MIN_ABS_DPHI_RAD = 1.9
@@ -33,11 +37,46 @@ def in_bin_params(store: Path, budget: int) -> list[tuple[int, list[float]]]:
     return [(i, params) for i, _, b, _, params in read_run(store, budget) if b is not None]
 
 
+def library_families(experiments: list[Path]) -> None:
+    """Print the families of every gait in the runs' final libraries (all runs pooled)."""
+    gaits = [
+        gait
+        for experiment in experiments
+        for library in read_libraries(experiment).values()
+        for gait in library["gaits"]
+    ]
+    fast = [g for g in gaits if is_fast_family(g["params"])]
+    slow = [g for g in gaits if not is_fast_family(g["params"])]
+    print(f"{len(gaits)} library gaits in {', '.join(map(str, experiments))}")
+    for name, family in (("fast", fast), ("slow", slow)):
+        if not family:
+            print(f"{name} family: none")
+            continue
+        v = [g["forward_velocity_m_s"] for g in family]
+        medians = [statistics.median(g["params"][k] for g in family) for k in range(5)]
+        print(
+            f"{name} family: {len(family)} gaits, {min(v):.2f}-{max(v):.2f} m/s; "
+            f"A_C {min(g['params'][3] for g in family):.3f}-{max(g['params'][3] for g in family):.3f}, "
+            f"|dphi| {min(abs(g['params'][1]) for g in family):.2f}-"
+            f"{max(abs(g['params'][1]) for g in family):.2f} rad; median (nu, dphi, A_L, A_C, A_R) "
+            + ", ".join(f"{m:.2f}" for m in medians)
+        )
+    at_least = [g for g in gaits if g["forward_velocity_m_s"] >= 0.45]
+    print(
+        f"gaits >= 0.45 m/s: {len(at_least)}, of them in the fast family: "
+        f"{sum(is_fast_family(g['params']) for g in at_least)}"
+    )
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("experiments", type=Path, nargs="+")
     parser.add_argument("--budget", type=int, default=10**9, help="default: every evaluation")
+    parser.add_argument("--libraries", action="store_true", help="read the final libraries")
     args = parser.parse_args()
+    if args.libraries:
+        library_families(args.experiments)
+        return
     print(
         "| experiment | method | runs with an in-bin gait | first in-bin gait fast | any fast "
         "| evaluation of each run's first fast in-bin gait |"
