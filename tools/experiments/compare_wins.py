@@ -8,7 +8,8 @@ in how many of those the 90 % intervals do not overlap; also the aggregate at a 
 picks and orders the methods; `--marks` sets the budgets of the aggregate table. `--leads`
 prints which method's mean aggregate is the highest over which evaluation ranges; `--bins`
 prints those bins' mean best velocity (± 90 % half-width) at the marks; `--gains` prints each
-method's mean aggregate gain (m/s and %) over the last quarter.
+method's mean aggregate gain (m/s and %) over the last quarter; `--per-trial E1,E2` each trial's
+aggregate at E1 and E2 evaluations, highest first.
 """
 
 from __future__ import annotations
@@ -32,6 +33,7 @@ def main() -> None:
     parser.add_argument("--leads", action="store_true", help="ranges where each method leads")
     parser.add_argument("--bins", default="", help="comma-separated bins to tabulate")
     parser.add_argument("--gains", action="store_true", help="last-quarter gains")
+    parser.add_argument("--per-trial", default="", help="E1,E2: each trial's aggregate at both")
     args = parser.parse_args()
     rows = read_runs(args.dirs, [m for m in args.methods.split(",") if m] or None)
     if args.at is not None:
@@ -86,6 +88,16 @@ def main() -> None:
             idx = [list(ev).index(e) for e in marks]
             cells = [f"{mean[i]:.3f} ± {(hi - lo)[i] / 2:.3f}" for i in idx]
             print(f"| {method} | " + " | ".join(cells) + " |")
+    if args.per_trial:
+        first, last = (int(e) for e in args.per_trial.split(","))
+        print()
+        for method, (ev, v) in data.items():
+            agg = v.sum(axis=2)
+            i, j = list(ev).index(first), list(ev).index(last)
+            cells = ", ".join(
+                f"{a:.2f} -> {b:.2f}" for a, b in sorted(zip(agg[:, i], agg[:, j]), reverse=True)
+            )
+            print(f"{method} ({first} -> {last}): {cells}")
     if args.gains:
         print()
         for method, (ev, v) in data.items():

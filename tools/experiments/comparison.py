@@ -8,7 +8,8 @@ A comparison's raw data are its per-pair series, `DIR/runs/<method>-t<k>/best_pe
 OUT/summary.md and OUT/compare.png exactly as `gaitplan compare` does (same functions, same
 title), and with `--csv` the tidy best_per_bin.csv too. Several DIRs put the methods of several
 experiments of one robot into one report; `--methods` names them in the report's order (the
-order of the original `--methods`). The analysis scripts next to this one read runs through
+order of the original `--methods`); `--at N` reports the experiment as it stood at N evaluations
+(an earlier stage of an extended run). The analysis scripts next to this one read runs through
 `read_runs`.
 """
 
@@ -105,10 +106,13 @@ def main() -> None:
     parser.add_argument("--out", type=Path, required=True)
     parser.add_argument("--csv", action="store_true", help="also write the tidy best_per_bin.csv")
     parser.add_argument("--no-plot", action="store_true", help="skip compare.png")
+    parser.add_argument("--at", type=int, help="cut the series at this many evaluations")
     parser.add_argument("sources", type=Path, nargs="+", help="`gaitplan compare` output folders")
     args = parser.parse_args()
     spec = get_robot(args.robot)
     rows = read_runs(args.sources, [m.strip() for m in args.methods.split(",") if m.strip()])
+    if args.at is not None:
+        rows = [r for r in rows if r["evaluations"] <= args.at]
     title = title_of(spec.name, rows)
     args.out.mkdir(parents=True, exist_ok=True)
     if args.csv:
