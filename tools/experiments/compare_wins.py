@@ -9,7 +9,7 @@ picks and orders the methods; `--marks` sets the budgets of the aggregate table.
 prints which method's mean aggregate is the highest over which evaluation ranges; `--bins`
 prints those bins' mean best velocity (± 90 % half-width) at the marks; `--gains` prints each
 method's mean aggregate gain (m/s and %) over the last quarter; `--per-trial E1,E2` each trial's
-aggregate at E1 and E2 evaluations, highest first.
+aggregate at E1 and E2 evaluations, in trial order.
 """
 
 from __future__ import annotations
@@ -95,7 +95,7 @@ def main() -> None:
             agg = v.sum(axis=2)
             i, j = list(ev).index(first), list(ev).index(last)
             cells = ", ".join(
-                f"{a:.2f} -> {b:.2f}" for a, b in sorted(zip(agg[:, i], agg[:, j]), reverse=True)
+                f"t{k} {a:.2f} -> {b:.2f}" for k, (a, b) in enumerate(zip(agg[:, i], agg[:, j]))
             )
             print(f"{method} ({first} -> {last}): {cells}")
     if args.gains:

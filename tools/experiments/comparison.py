@@ -20,7 +20,7 @@ import csv
 import re
 from pathlib import Path
 
-from gaitplan.compare import plot, summary_markdown, write_tidy_csv
+from gaitplan.compare import plot, read_tidy_csv, summary_markdown, write_tidy_csv
 from gaitplan.errors import InputError
 from gaitplan.robots import get_robot
 
@@ -55,8 +55,15 @@ def read_runs(directories: list[Path], methods: list[str] | None = None) -> list
     """Tidy rows (method, trial, evaluations, bin, best_velocity_m_s; '' = nothing yet).
 
     Rows come trial by trial, each trial in the order of `methods` (default METHOD_ORDER),
-    as `gaitplan compare` lists them. A method found in two directories is an error.
+    as `gaitplan compare` lists them. A method found in two directories is an error. A `.csv`
+    instead of a folder is read as a tidy CSV (what `gaitplan compare` wrote before; e.g. an
+    old commit's, `git show COMMIT:PATH > old.csv`), filtered to `methods`.
     """
+    if len(directories) == 1 and Path(directories[0]).suffix == ".csv":
+        rows = read_tidy_csv(directories[0])
+        keep = methods or default_order({r["method"] for r in rows})
+        rows = [r for r in rows if r["method"] in keep]
+        return sorted(rows, key=lambda r: (r["trial"], keep.index(r["method"])))
     where: dict[str, tuple[Path, list[int]]] = {}
     for directory in directories:
         for method, trials in pairs_in(directory).items():

@@ -50,7 +50,7 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--robot", default="snake7")
     parser.add_argument(
-        "--out", default=None, help="default tools/experiments/compare_ROBOT-variants"
+        "--out", default=None, help="default tools/experiments/compare_ROBOT_variants"
     )
     parser.add_argument("--trials", type=int, default=5)
     parser.add_argument("--budget", type=int, default=250)
@@ -66,7 +66,7 @@ def main() -> None:
     unknown = [n for n in names if n not in table]
     if unknown:
         raise SystemExit(f"--only: unknown variant(s) {unknown}; expected some of {list(table)}")
-    args.out = args.out or f"tools/experiments/compare_{args.robot}-variants"
+    args.out = args.out or f"tools/experiments/compare_{args.robot}_variants"
     args.baseline = args.baseline or f"tools/experiments/compare_{args.robot}"
     base_rows = [  # the main comparison's boknn, cut at this ablation's budget
         r for r in read_runs([Path(args.baseline)], ["boknn"]) if r["evaluations"] <= args.budget
@@ -74,6 +74,9 @@ def main() -> None:
     print(f"boknn of {args.baseline} at {args.budget} evaluations: {qd(base_rows, n_bins)}")
     for name in names:
         out = Path(args.out) / name
+        if args.report and not (out / "runs").is_dir():
+            print(f"boknn {name}: not run (no {out / 'runs'})")
+            continue
         if not args.report:
             run_experiment(
                 args.robot, ["boknn"], args.trials, args.budget, out, 2, 100, None, table[name]
