@@ -3,7 +3,8 @@
     python -m tools.experiments.astar_weight.astar_weight --library libraries/snake7_boknn.json --out tools/experiments/astar_weight
 
 For every scenario, planner (astar, astar-plain) and weight w in f = g + w·h: status, nodes
-expanded, physics propagations, wall time, plan length. Writes results.csv and prints a table.
+expanded, physics propagations, wall time, plan length. Writes results.csv and prints the
+means per planner × weight; `--report` prints those means from an existing results.csv.
 """
 
 from __future__ import annotations
@@ -11,9 +12,34 @@ from __future__ import annotations
 import argparse
 import csv
 import glob
+import statistics
+from collections import defaultdict
 from pathlib import Path
 
 from gaitplan.plan import library_controls, load_scenario, solve
+
+
+def means_table(rows: list[dict]) -> str:
+    """Means over the scenarios per planner × weight (the README's table)."""
+    groups = defaultdict(list)
+    for r in rows:
+        groups[(r["planner"], float(r["weight"]))].append(r)
+    lines = [
+        "| planner | weight | reached | mean nodes expanded | mean physics propagations "
+        "| mean wall s | mean plan gaits |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    for (planner, w), rs in sorted(groups.items()):
+        reached = sum(str(r["reached_goal"]) == "True" for r in rs)
+
+        def mean(key: str, rs=rs) -> float:
+            return statistics.mean(float(r[key]) for r in rs)
+
+        lines.append(
+            f"| {planner} | {w} | {reached}/{len(rs)} | {mean('nodes_expanded'):.1f} | "
+            f"{mean('physics_propagations'):.1f} | {mean('wall_time_s'):.2f} | {mean('plan_gaits'):.2f} |"
+        )
+    return "\n".join(lines)
 
 
 def main() -> None:
@@ -28,8 +54,13 @@ def main() -> None:
     parser.add_argument("--weights", default="1.0,1.5,2.0")
     parser.add_argument("--time-limit", type=float, default=300.0)
     parser.add_argument("--out", default="tools/experiments/astar_weight")
+    parser.add_argument("--report", action="store_true", help="print OUT/results.csv's means")
     args = parser.parse_args()
     out = Path(args.out)
+    if args.report:
+        with (out / "results.csv").open(newline="") as f:
+            print(means_table(list(csv.DictReader(f))))
+        return
     out.mkdir(parents=True, exist_ok=True)
     rows = []
     for path in args.scenarios:
@@ -50,6 +81,7 @@ def main() -> None:
         writer = csv.DictWriter(f, fieldnames=list(rows[0]))
         writer.writeheader()
         writer.writerows(rows)
+    print(means_table(rows))
 
 
 if __name__ == "__main__":
