@@ -246,35 +246,24 @@ def solve(
     from rich.console import Console
 
     from gaitplan.library import write_json_atomic
-    from gaitplan.plan import library_controls, load_scenario
-    from gaitplan.plan import solve as solve_scenario
+    from gaitplan.plan import get_planner, load_problem, solve_problem
     from gaitplan.viz import write_recording
 
-    scenario = load_scenario(scenario_path)
-    planner = planner or scenario.planner_name or "astar"
-    if control_set is not None:
-        from gaitplan.plan.controls import random_control_set
-        from gaitplan.robots import get_robot
-
-        controls = random_control_set(
-            get_robot(scenario.robot), control_set, control_count, control_seed
-        )
-    else:
-        controls = library_controls(scenario, library_path)
-    console = Console(stderr=True)
-    with console.status("planning") as status:
-        unit = "nodes expanded" if planner.startswith("astar") else "propagations"
+    problem = load_problem(scenario_path, library_path, control_set, control_count, control_seed)
+    scenario = problem.scenario
+    planner = planner or problem.default_planner
+    unit = get_planner(planner).progress_unit
+    with Console(stderr=True).status("planning") as status:
 
         def progress(count: int, best_m: float) -> None:
             status.update(f"{planner}: {count} {unit}, best distance to goal {best_m:.2f} m")
 
-        solution = solve_scenario(
-            scenario,
-            controls,
+        solution = solve_problem(
+            problem,
             planner,
-            time_limit_s,
-            seed,
-            progress,
+            time_limit_s=time_limit_s,
+            seed=seed,
+            progress=progress,
             heuristic_weight=heuristic_weight,
             propagation=propagation,
             max_propagations=max_propagations,

@@ -10,13 +10,16 @@ import numpy as np
 import pytest
 
 from gaitplan.plan import (
+    PhysicsPropagator,
+    PlannerOptions,
+    PlanningProblem,
     PlanningWorld,
-    gait_index,
+    get_planner,
     library_controls,
     load_scenario,
-    run_ompl,
     solve,
 )
+from gaitplan.plan.ompl.space import gait_index
 from gaitplan.viz import write_recording
 from gaitplan.viz.readback import read_recording
 
@@ -118,10 +121,11 @@ def test_sst_path_no_longer_than_rrt_at_equal_budget():
 
 def test_sst_same_seed_and_budget_same_plan(free_goal, snake7):
     scenario, controls = free_goal
+    options = PlannerOptions(propagation="expected", max_propagations=800, seed=4)
     plans = []
     for _ in range(2):
-        world = PlanningWorld(snake7, scenario, seed=4)
-        out = run_ompl("sst", world, controls, propagation="expected", max_propagations=800, seed=4)
+        world = PlanningWorld(PlanningProblem(scenario, snake7, controls), seed=4)
+        out = get_planner("sst").plan(PhysicsPropagator(world), options)
         plans.append([n.control for n in out.tree.lineage(out.goal_node)[1:]])
     assert plans[0] == plans[1] and plans[0]
 

@@ -10,7 +10,15 @@ from click.testing import CliRunner
 
 from gaitplan.cli import main
 from gaitplan.geometry import SE2
-from gaitplan.plan import PlanningWorld, library_controls, load_scenario, scenario_from_dict, solve
+from gaitplan.plan import (
+    PhysicsPropagator,
+    PlanningProblem,
+    PlanningWorld,
+    library_controls,
+    load_scenario,
+    scenario_from_dict,
+    solve,
+)
 from gaitplan.viz.readback import read_recording
 
 
@@ -147,18 +155,19 @@ def test_edges_continue_exactly_and_obstacles_are_physical(snake7):
         "goal": {"x": 3.0, "y": 0.0, "radius": 0.3},
         "bounds": {"xmin": -5.0, "xmax": 5.0, "ymin": -5.0, "ymax": 5.0},
     }
-    free = PlanningWorld(snake7, scenario_from_dict(base))
+    free = PlanningWorld(_problem(snake7, base))
+    physics = PhysicsPropagator(free)
     params = snake7.default_params
-    first = free.simulate(free.start_state, params, 1.0)
-    second = free.simulate(first.end_state, params, 1.0)
+    first = physics.simulate(free.start_state, params, 1.0)
+    second = physics.simulate(first.end_state, params, 1.0)
     assert first.valid and second.valid
     assert np.allclose(second.path_xy_m[0], first.path_xy_m[-1])
     assert second.end_pose.x > first.end_pose.x > 0.1  # it keeps slithering forward
     blocked = dict(
         base, obstacles=[{"type": "cylinder", "x": 0.75, "y": 0.0, "radius": 0.15, "height": 0.5}]
     )
-    world = PlanningWorld(snake7, scenario_from_dict(blocked))
-    edge = world.simulate(world.start_state, params, 1.5)
+    world = PlanningWorld(_problem(snake7, blocked))
+    edge = PhysicsPropagator(world).simulate(world.start_state, params, 1.5)
     assert not edge.valid and edge.reason == "collision"
     assert world.start_pose.distance_to(0.0, 0.0) < 0.02 and isinstance(world.start_pose, SE2)
 
@@ -171,8 +180,24 @@ def test_start_pose_is_placed_where_the_scenario_says(snake7):
         "goal": {"x": 3.0, "y": 0.0, "radius": 0.3},
         "bounds": {"xmin": -5.0, "xmax": 5.0, "ymin": -5.0, "ymax": 5.0},
     }
-    world = PlanningWorld(snake7, scenario_from_dict(base))
+    world = PlanningWorld(_problem(snake7, base))
     assert np.allclose(world.start_pose.as_array(), [1.0, -2.0, 2.0], atol=1e-6)
-    edge = world.simulate(world.start_state, snake7.default_params, 2.0)
+    edge = PhysicsPropagator(world).simulate(world.start_state, snake7.default_params, 2.0)
     moved = world.start_pose.relative(edge.end_pose)
     assert moved.x > 0.4 and abs(moved.y) < 0.2  # forward in its own (rotated) frame
+
+
+def _problem(spec, scenario: dict) -> PlanningProblem:
+    """A scenario without a library, planned with the shipped library's gaits."""
+    sc = scenario_from_dict(scenario)
+    return PlanningProblem(sc, spec, library_controls(sc, "libraries/snake7_boknn.json"))
+
+
+def test_goal8_gives_the_reference_plan_and_counts():
+    """Informed A* on goal8: the plan, 8 expansions and 45 physics propagations of the reference
+    implementation (a refactoring that changes them changed the planner's behaviour)."""
+    scenario = load_scenario("scenarios/goal8.yaml")
+    r = solve(scenario, library_controls(scenario, None)).result
+    assert r.plan == ((0, 1.0), (6, 1.0), (12, 1.0), (13, 1.0))
+    assert (r.nodes_expanded, r.physics_propagations) == (8, 45)
+    assert r.reached_goal

@@ -159,7 +159,7 @@ def main() -> None:
         "robot": spec.name,
         "model_hash": spec.model_hash(),
         "seeds": seeds,
-        "n_starts": int(spec.extra.get("n_starts", 1)),
+        "n_starts": spec.n_starts,
         "tolerance": {"velocity_rel": VELOCITY_REL_TOL, "yaw_rate_deg_s": YAW_TOL_DEG_S},
         "gaits": {},
     }

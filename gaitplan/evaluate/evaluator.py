@@ -6,7 +6,7 @@ Protocol: from the robot's settled rest state (cached by the simulator), run the
 different (equally valid) starts.
 
 Robust scoring: a robot whose motion is sensitive to its start (a flopping tensegrity) sets
-`extra["n_starts"]` = K > 1. Each evaluation then simulates K starts drawn from one seed's
+`n_starts` = K > 1. Each evaluation then simulates K starts drawn from one seed's
 generator and scores the gait by all of them: velocity and yaw rate are the medians over the
 starts; the yaw-rate spread is the largest departure of any window of any start from that
 median (so a gait whose turn depends on the start is not stable); it is stable only if every
@@ -46,7 +46,7 @@ class Evaluator:
         )
         self.n_settle_steps = self.simulator.steps(spec.settle_duration_s)
         self.n_measure_steps = self.simulator.steps(spec.measure_duration_s)
-        self.n_starts = int(spec.extra.get("n_starts", 1))
+        self.n_starts = spec.n_starts
 
     @property
     def horizon_steps(self) -> int:

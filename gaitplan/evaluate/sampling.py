@@ -201,7 +201,7 @@ def summarise(spec: RobotSpec, rows: list[dict]) -> dict:
         [float(r["start_yaw_rate_max_deg_s"]) - float(r["start_yaw_rate_min_deg_s"]) for r in rows]
     )
     n_stable_starts = np.array([int(r["stable_starts"]) for r in rows])
-    k = int(spec.extra.get("n_starts", 1))
+    k = spec.n_starts
     return {
         "robot": spec.name,
         "model_hash": spec.model_hash(),

@@ -16,17 +16,12 @@ import mujoco.rollout
 import numpy as np
 
 from gaitplan.cpg import make_cpg
-from gaitplan.errors import SimulationError
-from gaitplan.robots.spec import RobotSpec
+from gaitplan.geometry import SE2
+from gaitplan.robots.spec import HeadingKind, RobotSpec
 
 STATE_SPEC = mujoco.mjtState.mjSTATE_FULLPHYSICS
 TOUCH_SENSOR = "touch_obstacles"  # optional contact sensor: robot subtree vs the obstacles body
 MAX_SPEED = 1000.0  # any generalised velocity above this (m/s or rad/s) counts as divergence
-# How `Trace.heading_rad` is defined (`RobotSpec.extra["heading_kind"]`, default "body-axes"):
-# - "body-axes": direction of the summed x axes of the reference bodies (a snake's body line);
-# - "travel-direction": direction of the reference point's displacement over a centred window
-#   of `extra["heading_window_s"]` (a rolling robot has no body axis that stays forward).
-HEADING_KINDS = ("body-axes", "travel-direction")
 
 
 @dataclass(frozen=True)
@@ -70,15 +65,9 @@ class RobotSimulator:
         m = self.model
         self._actuator_ids = np.array([m.actuator(name).id for name in spec.actuators])
         self._ref_adr = [self._sensor_slice(f"com_{b}") for b in spec.reference_bodies]
-        self.heading_kind = spec.extra.get("heading_kind", "body-axes")
-        if self.heading_kind not in HEADING_KINDS:
-            raise SimulationError(
-                f"robot {spec.name}: extra.heading_kind must be one of "
-                f"{', '.join(HEADING_KINDS)}, got {self.heading_kind!r}"
-            )
         self._heading_adr = (
             [self._sensor_slice(f"xaxis_{b}") for b in spec.reference_bodies]
-            if self.heading_kind == "body-axes"
+            if spec.heading_kind is HeadingKind.BODY_AXES
             else []
         )
         self._up_adr = self._sensor_slice(f"up_{spec.reference_bodies[0]}")
@@ -106,7 +95,7 @@ class RobotSimulator:
         mujoco.mj_resetData(self.model, data)
         data.ctrl[:] = 0.0
         data.ctrl[self._actuator_ids] = self.cpg.rest_setpoints()
-        for _ in range(self.steps(self.spec.extra.get("rest_settle_s", 1.0))):
+        for _ in range(self.steps(self.spec.rest_settle_s)):
             mujoco.mj_step(self.model, data)
         data.time = 0.0
         state = np.empty(self.state_size)
@@ -185,7 +174,7 @@ class RobotSimulator:
     def _measure(self, sampled, diverged, touched, sample_dt_s) -> Trace:
         weights = self._ref_mass / self._ref_mass.sum()
         ref = sum(w * sampled[:, :, s][:, :, :2] for w, s in zip(weights, self._ref_adr))
-        if self.heading_kind == "body-axes":
+        if self.spec.heading_kind is HeadingKind.BODY_AXES:
             axes = sum(sampled[:, :, s][:, :, :2] for s in self._heading_adr)
         else:
             axes = self._travel_direction(ref, sample_dt_s)
@@ -199,6 +188,38 @@ class RobotSimulator:
         sensors = self._sensors_of(state)[:, None, :]
         return self._measure(sensors, np.zeros(len(state), dtype=bool), None, 0.0)
 
+    def pose_of(self, physics_state: np.ndarray) -> SE2:
+        """Reference point (m) and heading (rad) of the robot in one full physics state."""
+        trace = self.trace_of_state(physics_state)
+        return SE2(
+            trace.reference_xy_m[0, 0, 0], trace.reference_xy_m[0, 0, 1], trace.heading_rad[0, 0]
+        )
+
+    def placed_at(self, physics_state: np.ndarray, target: SE2) -> np.ndarray:
+        """`physics_state` with every free body moved/rotated rigidly about z so that the robot's
+        pose becomes `target`; velocities rotate with it."""
+        model = self.model
+        current = self.pose_of(physics_state)
+        delta = target.theta - current.theta
+        c, s = np.cos(delta), np.sin(delta)
+        rot = np.array([[c, -s], [s, c]])
+        qz = np.array([np.cos(delta / 2), 0.0, 0.0, np.sin(delta / 2)])
+        data = mujoco.MjData(model)
+        mujoco.mj_setState(model, data, physics_state, STATE_SPEC)
+        for j in range(model.njnt):
+            if model.jnt_type[j] != mujoco.mjtJoint.mjJNT_FREE:
+                continue
+            a, v = model.jnt_qposadr[j], model.jnt_dofadr[j]
+            p = data.qpos[a : a + 2] - [current.x, current.y]
+            data.qpos[a : a + 2] = rot @ p + [target.x, target.y]
+            quat = np.empty(4)
+            mujoco.mju_mulQuat(quat, qz, data.qpos[a + 3 : a + 7].copy())
+            data.qpos[a + 3 : a + 7] = quat
+            data.qvel[v : v + 2] = rot @ data.qvel[v : v + 2]
+        out = np.empty_like(physics_state)
+        mujoco.mj_getState(model, data, out, STATE_SPEC)
+        return out
+
     def _travel_direction(self, xy: np.ndarray, sample_dt_s: float) -> np.ndarray:
         """Displacement ``(B, n, 2)`` over a centred window (shortened at the ends of the trace).
 
@@ -206,7 +227,7 @@ class RobotSimulator:
         """
         if xy.shape[1] < 2:
             return np.zeros_like(xy)
-        half = max(1, int(round(0.5 * self.spec.extra["heading_window_s"] / sample_dt_s)))
+        half = max(1, int(round(0.5 * self.spec.heading_window_s / sample_dt_s)))
         k = np.arange(xy.shape[1])
         ahead = np.minimum(k + half, len(k) - 1)
         behind = np.maximum(k - half, 0)

@@ -1,11 +1,25 @@
-"""Planning with gait libraries: scenarios, physics edges, A*, OMPL planners, open-loop execution."""
+"""Planning with gait libraries: problem, validity, propagation, planners, execution, results."""
 
 from __future__ import annotations
 
-from gaitplan.plan.astar import GridSpec, SearchOutcome, run_astar
-from gaitplan.plan.controls import Control, ControlSet, controls_from_library
+from gaitplan.plan.astar import DEFAULT_HEURISTIC_WEIGHT, GridSpec, run_astar
+from gaitplan.plan.controls import Control, ControlSet, controls_from_library, random_control_set
+from gaitplan.plan.drive import Drive
 from gaitplan.plan.execute import Execution, execute_plan
-from gaitplan.plan.ompl_planners import OMPL_PLANNERS, PROPAGATIONS, gait_index, run_ompl
+from gaitplan.plan.planners import (
+    PLANNERS,
+    Planner,
+    PlannerOptions,
+    get_planner,
+    register_planner,
+)
+from gaitplan.plan.problem import PlanningProblem, library_controls, load_problem
+from gaitplan.plan.propagation import (
+    PROPAGATIONS,
+    Edge,
+    ExpectedPropagator,
+    PhysicsPropagator,
+)
 from gaitplan.plan.result import PlanResult
 from gaitplan.plan.scenario import (
     Bounds,
@@ -15,39 +29,51 @@ from gaitplan.plan.scenario import (
     load_scenario,
     scenario_from_dict,
 )
-from gaitplan.plan.solve import PLANNERS, PlannerOptions, Solution, library_controls, solve
+from gaitplan.plan.search import Progress, SearchOutcome
+from gaitplan.plan.solve import Solution, solve, solve_problem
 from gaitplan.plan.tree import Node, SearchTree
-from gaitplan.plan.world import Edge, PlanningWorld, SimState, world_mjcf
+from gaitplan.plan.validity import ValidityChecker
+from gaitplan.plan.world import PlanningWorld, SimState, world_mjcf
 
 __all__ = [
-    "OMPL_PLANNERS",
+    "DEFAULT_HEURISTIC_WEIGHT",
     "PLANNERS",
     "PROPAGATIONS",
     "Bounds",
     "Control",
     "ControlSet",
     "Cylinder",
+    "Drive",
     "Edge",
     "Execution",
+    "ExpectedPropagator",
     "Goal",
     "GridSpec",
     "Node",
+    "PhysicsPropagator",
     "PlanResult",
+    "Planner",
     "PlannerOptions",
+    "PlanningProblem",
     "PlanningWorld",
+    "Progress",
     "Scenario",
     "SearchOutcome",
     "SearchTree",
     "SimState",
     "Solution",
+    "ValidityChecker",
     "controls_from_library",
     "execute_plan",
-    "gait_index",
+    "get_planner",
     "library_controls",
+    "load_problem",
     "load_scenario",
+    "random_control_set",
+    "register_planner",
     "run_astar",
-    "run_ompl",
     "scenario_from_dict",
     "solve",
+    "solve_problem",
     "world_mjcf",
 ]

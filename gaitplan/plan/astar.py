@@ -5,6 +5,11 @@ f = g + h (g elapsed seconds, h = distance to the goal disc / top expected speed
 simulated only when its node is popped; the simulated pose replaces the expected one and the node
 goes back into the queue if its f grew. `astar-plain` simulates every child when generated — the
 only option for control sets without expectations. Duplicates are pruned on an SE(2) grid.
+
+Weighted A*: f = g + w·h with w = `DEFAULT_HEURISTIC_WEIGHT` unless told otherwise. Expected
+transitions are steady-state averages and so optimistic right after a gait switch; with w = 1
+(textbook A*) the informed search validates nearly every sibling before expanding. The study
+behind the default is in the astar-weight results.
 """
 
 from __future__ import annotations
@@ -13,16 +18,15 @@ import heapq
 import itertools
 import math
 import time
-from collections.abc import Callable
 from dataclasses import dataclass
 
 from gaitplan.errors import PlannerError
 from gaitplan.geometry import SE2
-from gaitplan.plan.controls import ControlSet
+from gaitplan.plan.propagation import PhysicsPropagator
+from gaitplan.plan.search import Progress, SearchOutcome
 from gaitplan.plan.tree import Node, SearchTree
-from gaitplan.plan.world import PlanningWorld
 
-Progress = Callable[[int, float], None]
+DEFAULT_HEURISTIC_WEIGHT = 1.5
 
 
 @dataclass(frozen=True)
@@ -40,32 +44,26 @@ class GridSpec:
         return (math.floor(pose.x / self.cell_m), math.floor(pose.y / self.cell_m), b)
 
 
-@dataclass
-class SearchOutcome:
-    status: str  # solved | failed | timeout
-    tree: SearchTree
-    goal_node: Node | None
-    nodes_expanded: int
-    wall_time_s: float
-
-
 def run_astar(
-    world: PlanningWorld,
-    controls: ControlSet,
+    physics: PhysicsPropagator,
     *,
     informed: bool = True,
     time_limit_s: float = 300.0,
     max_expansions: int | None = None,
     grid: GridSpec = GridSpec(),
     progress: Progress | None = None,
-    heuristic_weight: float = 1.0,
+    heuristic_weight: float = DEFAULT_HEURISTIC_WEIGHT,
 ) -> SearchOutcome:
+    """Search from the world's start state; every simulated edge goes through `physics`."""
+    world = physics.world
+    problem = world.problem
+    controls = problem.controls
     if informed and not controls.has_expectations:
         raise PlannerError(
             f"planner astar needs expected transitions; control set {controls.name!r} has none "
             f"(use astar-plain)"
         )
-    goal = world.scenario.goal
+    goal = problem.scenario.goal
     speed = controls.top_speed_m_s
 
     def h(pose: SE2) -> float:
@@ -88,9 +86,7 @@ def run_astar(
 
     def validate(node: Node) -> bool:
         parent = tree.nodes[node.parent]
-        edge = world.simulate(
-            parent.state, controls.controls[node.control].params, controls.duration_s
-        )
+        edge = physics.propagate(parent.pose, parent.state, controls.controls[node.control])
         node.path_xy_m = edge.path_xy_m
         if not edge.valid:
             node.invalid_reason = edge.reason
@@ -128,7 +124,7 @@ def run_astar(
             if informed:
                 delta = control.expected_delta
                 pose = node.pose.compose(delta)
-                if not world.scenario.bounds.contains(pose.x, pose.y) or grid.key(pose) in closed:
+                if not problem.validity.inside_bounds(pose.x, pose.y) or grid.key(pose) in closed:
                     continue
                 child = tree.add(parent=node.id, control=control.index, g_s=g, pose=pose)
                 child.f_s = g + h(pose)

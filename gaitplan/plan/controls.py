@@ -11,6 +11,7 @@ from gaitplan.errors import InputError
 from gaitplan.evaluate.outcome import Transition
 from gaitplan.geometry import SE2
 from gaitplan.library import GaitLibrary
+from gaitplan.plan.drive import Drive
 from gaitplan.robots.spec import RobotSpec
 
 
@@ -27,18 +28,14 @@ class Control:
         return None if t is None else SE2(t.dx_m, t.dy_m, t.dtheta_rad)
 
 
-DRIVES = ("cpg", "torque")
-
-
 @dataclass(frozen=True)
 class ControlSet:
-    """Controls of one kind: `drive` "cpg" (params are CPG parameters) or "torque" (params are
-    constant joint torques in N·m, applied with the position servos turned into motors)."""
+    """Controls of one kind; `drive` says what their parameter vectors mean."""
 
     name: str
     controls: tuple[Control, ...]
     duration_s: float
-    drive: str = "cpg"
+    drive: Drive = Drive.CPG
 
     @property
     def has_expectations(self) -> bool:
@@ -79,12 +76,12 @@ def random_control_set(spec: RobotSpec, kind: str, count: int, seed: int) -> Con
     rng = np.random.default_rng(seed)
     if kind == "random-cpg":
         vectors = rng.uniform(spec.lower_bounds, spec.upper_bounds, (count, spec.n_params))
-        drive = "cpg"
+        drive = Drive.CPG
     elif kind == "random-torque":
         vectors = rng.uniform(
             -MAX_RANDOM_TORQUE_NM, MAX_RANDOM_TORQUE_NM, (count, len(spec.actuators))
         )
-        drive = "torque"
+        drive = Drive.TORQUE
     else:
         raise InputError(
             f"unknown control set {kind!r}; expected one of {', '.join(RANDOM_CONTROL_SETS)} or a library"

@@ -13,7 +13,7 @@ import mujoco
 import numpy as np
 
 from gaitplan.evaluate.simulator import STATE_SPEC
-from gaitplan.plan.controls import ControlSet
+from gaitplan.plan.drive import actuator_values
 from gaitplan.plan.world import PlanningWorld
 
 SAMPLE_EVERY_STEPS = 4
@@ -43,11 +43,11 @@ class Execution:
         }
 
 
-def execute_plan(
-    world: PlanningWorld, controls: ControlSet, plan: list[tuple[int, float]]
-) -> Execution:
-    """Apply (control index, duration_s) segments in order from the scenario's start."""
+def execute_plan(world: PlanningWorld, plan: list[tuple[int, float]]) -> Execution:
+    """Apply (control index, duration_s) segments of the world's controls in order from the
+    scenario's start."""
     model, sim, spec = world.model, world.simulator, world.spec
+    controls = world.problem.controls
     data = mujoco.MjData(model)
     mujoco.mj_setState(model, data, world.start_state.physics, STATE_SPEC)
     data.qacc_warmstart[:] = 0.0
@@ -77,11 +77,7 @@ def execute_plan(
     for control_index, duration_s in plan:
         n = sim.steps(duration_s)
         params = controls.controls[control_index].params
-        if world.drive == "torque":
-            setpoints = np.broadcast_to(params, (1, n, len(params)))
-        else:
-            setpoints, cpg_state = sim.cpg.run(cpg_state, params, n, sim.dt_s)
-            cpg_state = cpg_state[0]
+        setpoints, cpg_state = actuator_values(controls.drive, sim, cpg_state, params, n)
         for k in range(n):
             data.ctrl[actuators] = setpoints[0, k]
             mujoco.mj_step(model, data)

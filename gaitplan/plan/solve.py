@@ -1,30 +1,21 @@
-"""One planning problem end to end: scenario -> world -> planner -> execution -> result."""
+"""One planning problem end to end: problem -> world -> planner -> execution -> result."""
 
 from __future__ import annotations
 
 import time
-from collections.abc import Callable
 from dataclasses import dataclass
-from pathlib import Path
 
-from gaitplan.errors import GaitplanError, PlannerError, ScenarioError
-from gaitplan.library import load_library
-from gaitplan.plan.astar import Progress, SearchOutcome, run_astar
-from gaitplan.plan.controls import ControlSet, controls_from_library
+from gaitplan.plan.astar import DEFAULT_HEURISTIC_WEIGHT
+from gaitplan.plan.controls import ControlSet
 from gaitplan.plan.execute import execute_plan
-from gaitplan.plan.ompl_planners import OMPL_PLANNERS, run_ompl
+from gaitplan.plan.planners import DEFAULT_TIME_LIMIT_S, PlannerOptions, get_planner
+from gaitplan.plan.problem import PlanningProblem
+from gaitplan.plan.propagation import PhysicsPropagator
 from gaitplan.plan.result import PlanResult
 from gaitplan.plan.scenario import Scenario
+from gaitplan.plan.search import Progress
 from gaitplan.plan.tree import Node, SearchTree
 from gaitplan.plan.world import PlanningWorld
-from gaitplan.robots import get_robot
-
-DEFAULT_TIME_LIMIT_S = 300.0
-# Weighted A*: f = g + 1.5 h. Expected transitions are steady-state averages and so optimistic
-# right after a gait switch; with weight 1 the informed search validates nearly every sibling
-# before expanding (free goal3: 199 expansions/571 propagations at 1.0, 14/32 at 1.5, same plan
-# length; all 16 goals: tools/results/astar-weight/). 1.0 restores f = g + h.
-DEFAULT_HEURISTIC_WEIGHT = 1.5
 
 
 @dataclass
@@ -38,80 +29,10 @@ class Solution:
     goal_node: Node | None = None  # the tree node the plan ends at
 
 
-def library_controls(scenario: Scenario, library_path: str | Path | None) -> ControlSet:
-    path = Path(library_path) if library_path is not None else scenario.library_path
-    if path is None:
-        raise ScenarioError(
-            f"{scenario.source}: library is missing (give it in the file or --library)"
-        )
-    spec = get_robot(scenario.robot)
-    try:
-        library = load_library(path, spec)
-    except GaitplanError as exc:
-        raise ScenarioError(f"{scenario.source}: library: {exc}") from None
-    if not library.gaits:
-        raise ScenarioError(f"{scenario.source}: library {path} holds no gaits")
-    return controls_from_library(library, name=path.stem)
-
-
-@dataclass(frozen=True)
-class PlannerOptions:
-    """Knobs every planner receives; each uses the ones that apply to it."""
-
-    time_limit_s: float = DEFAULT_TIME_LIMIT_S
-    max_expansions: int | None = None
-    seed: int = 0
-    progress: Progress | None = None
-    heuristic_weight: float = DEFAULT_HEURISTIC_WEIGHT
-    propagation: str = "physics"  # OMPL planners: physics | expected
-    max_propagations: int | None = None  # OMPL planners: non-time budget, reproducible runs
-
-
-PlannerFn = Callable[[PlanningWorld, ControlSet, PlannerOptions], SearchOutcome]
-
-
-def _astar(informed: bool) -> PlannerFn:
-    def plan(world: PlanningWorld, controls: ControlSet, options: PlannerOptions) -> SearchOutcome:
-        return run_astar(
-            world,
-            controls,
-            informed=informed,
-            time_limit_s=options.time_limit_s,
-            max_expansions=options.max_expansions,
-            progress=options.progress,
-            heuristic_weight=options.heuristic_weight,
-        )
-
-    return plan
-
-
-def _ompl(name: str) -> PlannerFn:
-    def plan(world: PlanningWorld, controls: ControlSet, options: PlannerOptions) -> SearchOutcome:
-        return run_ompl(
-            name,
-            world,
-            controls,
-            propagation=options.propagation,
-            time_limit_s=options.time_limit_s,
-            max_propagations=options.max_propagations,
-            seed=options.seed,
-            progress=options.progress,
-        )
-
-    return plan
-
-
-PLANNERS: dict[str, PlannerFn] = {
-    "astar": _astar(True),
-    "astar-plain": _astar(False),
-    **{name: _ompl(name) for name in OMPL_PLANNERS},
-}
-
-
 def solve(
     scenario: Scenario,
     controls: ControlSet,
-    planner: str = "astar",
+    planner: str | None = None,
     time_limit_s: float | None = None,
     seed: int | None = None,
     progress: Progress | None = None,
@@ -120,11 +41,37 @@ def solve(
     propagation: str = "physics",
     max_propagations: int | None = None,
 ) -> Solution:
-    """Plan with `planner`, then execute the plan open-loop in MuJoCo (the ground truth)."""
-    if planner not in PLANNERS:
-        raise PlannerError(
-            f"--planner: unknown planner {planner!r}; expected one of {', '.join(PLANNERS)}"
-        )
+    """Plan with `planner` (default: the scenario's, else astar), then execute the plan
+    open-loop in MuJoCo (the ground truth). Unset limits and seed come from the scenario."""
+    return solve_problem(
+        PlanningProblem.of(scenario, controls),
+        planner,
+        time_limit_s=time_limit_s,
+        seed=seed,
+        progress=progress,
+        max_expansions=max_expansions,
+        heuristic_weight=heuristic_weight,
+        propagation=propagation,
+        max_propagations=max_propagations,
+    )
+
+
+def solve_problem(
+    problem: PlanningProblem,
+    planner: str | None = None,
+    *,
+    time_limit_s: float | None = None,
+    seed: int | None = None,
+    progress: Progress | None = None,
+    max_expansions: int | None = None,
+    heuristic_weight: float | None = None,
+    propagation: str = "physics",
+    max_propagations: int | None = None,
+) -> Solution:
+    """`solve` for a resolved problem (see `load_problem`)."""
+    scenario, controls = problem.scenario, problem.controls
+    name = planner or problem.default_planner
+    chosen = get_planner(name)
     options = PlannerOptions(
         time_limit_s=time_limit_s or scenario.time_limit_s or DEFAULT_TIME_LIMIT_S,
         max_expansions=max_expansions,
@@ -134,25 +81,25 @@ def solve(
         propagation=propagation,
         max_propagations=max_propagations,
     )
-    spec = get_robot(scenario.robot)
-    world = PlanningWorld(spec, scenario, seed=options.seed, drive=controls.drive)
+    world = PlanningWorld(problem, seed=options.seed)
+    physics = PhysicsPropagator(world)
     t0 = time.perf_counter()
-    outcome = PLANNERS[planner](world, controls, options)
+    outcome = chosen.plan(physics, options)
     wall = time.perf_counter() - t0
     plan, waypoints, executed = (), (), None
     if outcome.goal_node is not None:
         chain = outcome.tree.lineage(outcome.goal_node)
         plan = tuple((n.control, controls.duration_s) for n in chain[1:])
         waypoints = tuple(tuple(float(v) for v in n.pose.as_array()) for n in chain)
-        executed = execute_plan(world, controls, list(plan))
+        executed = execute_plan(world, list(plan))
     result = PlanResult(
         scenario=scenario.name,
         status=outcome.status,
-        planner=planner,
+        planner=name,
         control_set=controls.name,
         nodes_expanded=outcome.nodes_expanded,
-        physics_propagations=world.physics_propagations,
-        sim_time_s=world.sim_time_s,
+        physics_propagations=physics.n_propagations,
+        sim_time_s=physics.sim_time_s,
         wall_time_s=wall,
         plan=plan,
         waypoints=waypoints,

@@ -4,7 +4,8 @@ from __future__ import annotations
 
 import hashlib
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, fields
+from enum import Enum, StrEnum
 from importlib import resources
 
 import mujoco
@@ -34,6 +35,15 @@ class StabilitySpec:
     min_up_z: float  # cosine of the largest tilt of the reference body before it counts as tipped
 
 
+class HeadingKind(StrEnum):
+    """How a robot's heading is read from a state (`Trace.heading_rad`)."""
+
+    BODY_AXES = "body-axes"  # direction of the summed x axes of the reference bodies
+    # direction of the reference point's displacement over a centred `heading_window_s` window
+    # (a rolling robot has no body axis that stays forward)
+    TRAVEL_DIRECTION = "travel-direction"
+
+
 @dataclass(frozen=True)
 class RobotSpec:
     """A registered robot: its MJCF (package data), CPG kind, parameters, bins and thresholds.
@@ -41,10 +51,9 @@ class RobotSpec:
     `yaw_rate_bin_edges_deg_s` has n_bins + 1 increasing edges; bin k holds stable gaits with
     edges[k] <= yaw rate < edges[k+1].
 
-    `extra` keys the evaluation reads (all optional): `rest_settle_s` (how long the cached rest
-    state settles, default 1 s), `heading_kind` ("body-axes", the default, or
-    "travel-direction"), `heading_window_s` (window of the travel direction) and `n_starts`
-    (starts per evaluation for robust scoring, default 1).
+    Evaluation settings with defaults: `rest_settle_s` (how long the cached rest state settles),
+    `heading_kind` and `heading_window_s` (the travel-direction window, required for that kind),
+    `n_starts` (starts per evaluation for robust scoring).
     """
 
     name: str
@@ -62,7 +71,22 @@ class RobotSpec:
     measure_duration_s: float
     primitive_duration_s: float
     footprint_radius_m: float
-    extra: dict = field(default_factory=dict)
+    rest_settle_s: float = 1.0
+    heading_kind: HeadingKind = HeadingKind.BODY_AXES
+    heading_window_s: float | None = None
+    n_starts: int = 1
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "heading_kind", HeadingKind(self.heading_kind))
+        if self.heading_kind is HeadingKind.TRAVEL_DIRECTION and not (
+            self.heading_window_s is not None and self.heading_window_s > 0
+        ):
+            raise InputError(
+                f"robot {self.name}: heading_kind travel-direction needs heading_window_s > 0, "
+                f"got {self.heading_window_s!r}"
+            )
+        if self.n_starts < 1:
+            raise InputError(f"robot {self.name}: n_starts must be >= 1, got {self.n_starts}")
 
     @property
     def param_names(self) -> tuple[str, ...]:
@@ -110,8 +134,21 @@ class RobotSpec:
             self.settle_duration_s,
             self.measure_duration_s,
             self.primitive_duration_s,
-            sorted(self.extra.items()),
+            self._evaluation_settings(),
         )
+
+    def _evaluation_settings(self) -> list[tuple[str, object]]:
+        """The evaluation settings that differ from their defaults, sorted by name.
+
+        Robots once kept these in an untyped `extra` dict holding only the non-default ones; the
+        hash keeps that form so model hashes (and the libraries that store them) stay valid.
+        """
+        settings = []
+        for f in sorted(fields(self), key=lambda f: f.name):
+            if f.name in _EVALUATION_SETTINGS and getattr(self, f.name) != f.default:
+                value = getattr(self, f.name)
+                settings.append((f.name, value.value if isinstance(value, Enum) else value))
+        return settings
 
     def bin_of(self, yaw_rate_deg_s: float) -> int | None:
         """Index of the yaw-rate bin holding this rate, or None outside all bins."""
@@ -183,3 +220,6 @@ class RobotSpec:
             "footprint_radius_m": self.footprint_radius_m,
             "model_hash": self.model_hash(),
         }
+
+
+_EVALUATION_SETTINGS = ("heading_kind", "heading_window_s", "n_starts", "rest_settle_s")

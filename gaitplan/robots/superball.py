@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import math
 
-from gaitplan.robots.spec import ParamSpec, RobotSpec, StabilitySpec
+from gaitplan.robots.spec import HeadingKind, ParamSpec, RobotSpec, StabilitySpec
 
 ROD_LENGTH_M = 1.6
 ROD_MASS_KG = 3.5
@@ -100,12 +100,10 @@ SUPERBALL = RobotSpec(
     measure_duration_s=12.0,
     primitive_duration_s=2.0,
     footprint_radius_m=0.9,
-    extra={
-        "rest_settle_s": 16.0,
-        "heading_kind": "travel-direction",
-        "heading_window_s": 4.0,
-        "n_starts": 3,
-    },
+    rest_settle_s=16.0,
+    heading_kind=HeadingKind.TRAVEL_DIRECTION,
+    heading_window_s=4.0,
+    n_starts=3,
 )
 
 # Documented gaits (nu, dphi, A_L, A_C, A_R); used by the tests and tools/timestep_study.py.

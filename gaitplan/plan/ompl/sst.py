@@ -16,13 +16,9 @@ planner is anytime: it runs until the termination condition and keeps the best p
 Distances are OMPL's SE(2) metric: ||Δxy|| + 0.5 |Δθ|.
 
 Radii default to the scale of one primitive (`default_radii`): δ_s = 0.8 x the median expected
-displacement, δ_bn = 2 δ_s (0.46 m and 0.93 m for the snake7 library). Measured on obstacle
-goals 2, 3, 5, 6 (expected propagation, 3000 propagations, seeds 0-2): total plan length 83
-primitives with δ_s/δ_bn = 0.5/1.0 m against 103 with 0.2/0.4 m, which needed 10000
-propagations to get to 81. With the shipped BOkNN library (about 1 m per primitive) the
-uncapped δ_s = 0.8 m witness discs are wider than the ring's 0.65 m gaps and SST found no path to
-goal7 in 3000 propagations, so δ_s is capped at 0.3 m: goal7/goal3/goal5 then take 4/4/7
-primitives (expected propagation, 3000 propagations) where RRT's first solution takes 12/4/10.
+displacement, δ_bn = 2 δ_s, with δ_s capped at `MAX_PRUNING_RADIUS_M` so that a witness disc
+is narrower than the gaps between the scenarios' obstacles (wider discs prune the only way
+through); both were chosen by measuring plan lengths on the obstacle goals.
 """
 
 from __future__ import annotations
@@ -34,6 +30,9 @@ from ompl import base as ob
 from ompl import control as oc
 
 from gaitplan.geometry import SE2, wrap_angle
+from gaitplan.plan.controls import ControlSet
+from gaitplan.plan.ompl.space import state_key, write_state
+from gaitplan.plan.propagation_log import PropagationLog
 
 GOAL_BIAS = 0.05
 MAX_PRUNING_RADIUS_M = 0.3  # about half the 0.65 m gaps of the scenarios' obstacle ring
@@ -45,7 +44,7 @@ def se2_distance(poses: np.ndarray, pose: np.ndarray) -> np.ndarray:
     return np.hypot(d[:, 0], d[:, 1]) + 0.5 * np.abs(wrap_angle(d[:, 2]))
 
 
-def default_radii(controls) -> tuple[float, float]:
+def default_radii(controls: ControlSet) -> tuple[float, float]:
     """(selection δ_bn, pruning δ_s) in metres from the control set's expected displacements."""
     steps = [
         math.hypot(c.transition.dx_m, c.transition.dy_m)
@@ -84,20 +83,21 @@ class _Nodes:
 
 
 class SST(ob.Planner):
-    """SST over an `EdgeTable`-backed compound state (SE(2) + key), gait-index controls."""
+    """SST over the compound state of `gaitplan.plan.ompl.space` (SE(2) + key into the run's
+    `PropagationLog`), gait-index controls."""
 
     def __init__(
         self,
         si,
-        table,
+        log: PropagationLog,
         rng: np.random.Generator,
         selection_radius: float | None = None,
         pruning_radius: float | None = None,
     ) -> None:
         super().__init__(si, "SST")
-        self._table = table
+        self._log = log
         self._rng = rng
-        default_selection, default_pruning = default_radii(table.controls)
+        default_selection, default_pruning = default_radii(log.problem.controls)
         self.selection_radius = selection_radius or default_selection
         self.pruning_radius = pruning_radius or default_pruning
         self._nodes = _Nodes()
@@ -110,16 +110,14 @@ class SST(ob.Planner):
         return sorted(set(alive.tolist()) | set(self._best_path))
 
     def solve(self, ptc):
-        from gaitplan.plan.ompl_planners import state_key, write_state
-
         si = self.getSpaceInformation()
         goal = self.getProblemDefinition().getGoal()
-        table, rng, nodes = self._table, self._rng, self._nodes
-        world = table.world
-        bounds, disc = world.scenario.bounds, world.scenario.goal
-        n_gaits, duration = len(table.controls), table.controls.duration_s
+        log, rng, nodes = self._log, self._rng, self._nodes
+        scenario, controls = log.problem.scenario, log.problem.controls
+        bounds, disc = scenario.bounds, scenario.goal
+        n_gaits, duration = len(controls), controls.duration_s
         start = self.getPlannerInputStates().nextStart()
-        root = table.records[state_key(start)]
+        root = log.records[state_key(start)]
         nodes.add(root.pose.as_array(), 0.0, -1, root.key, True)
         witnesses = [root.pose.as_array()]
         reps = [0]
@@ -155,7 +153,7 @@ class SST(ob.Planner):
             cost = nodes.cost[parent] + duration
             if cost >= best_cost:
                 continue
-            rec = table.records[state_key(dst)]
+            rec = log.records[state_key(dst)]
             pose = rec.pose.as_array()
             wd = se2_distance(np.asarray(witnesses), pose)
             w = int(np.argmin(wd))
@@ -179,7 +177,7 @@ class SST(ob.Planner):
             return ob.PlannerStatus(ob.PlannerStatus.TIMEOUT)
         path = oc.PathControl(si)
         for i, key in enumerate(self._best_path):
-            rec = table.records[key]
+            rec = log.records[key]
             state = si.allocState()
             write_state(state, rec.pose, key)
             if i == 0:

@@ -1,0 +1,120 @@
+"""The planners by name: informed and plain A*, OMPL's RRT, KPIECE1 and EST, and SST.
+
+A planner is a function of (physics propagator over a world, options) returning a
+`SearchOutcome`; `register_planner` adds one. OMPL is imported only when an OMPL planner runs.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+
+from gaitplan.errors import PlannerError
+from gaitplan.plan.astar import DEFAULT_HEURISTIC_WEIGHT, run_astar
+from gaitplan.plan.propagation import PhysicsPropagator
+from gaitplan.plan.search import Progress, SearchOutcome
+
+DEFAULT_TIME_LIMIT_S = 300.0
+
+
+@dataclass(frozen=True)
+class PlannerOptions:
+    """Knobs every planner receives; each uses the ones that apply to it."""
+
+    time_limit_s: float = DEFAULT_TIME_LIMIT_S
+    max_expansions: int | None = None  # A*: non-time budget
+    seed: int = 0
+    progress: Progress | None = None
+    heuristic_weight: float = DEFAULT_HEURISTIC_WEIGHT  # A*: f = g + w·h
+    propagation: str = "physics"  # OMPL planners: physics | expected
+    max_propagations: int | None = None  # OMPL planners: non-time budget, reproducible runs
+
+
+PlanFn = Callable[[PhysicsPropagator, PlannerOptions], SearchOutcome]
+
+
+@dataclass(frozen=True)
+class Planner:
+    name: str
+    plan: PlanFn
+    needs_expectations: bool  # only for control sets with expected transitions (a library)
+    progress_unit: str  # what its `Progress` count counts
+
+
+PLANNERS: dict[str, Planner] = {}
+
+
+def register_planner(planner: Planner) -> None:
+    PLANNERS[planner.name] = planner
+
+
+def get_planner(name: str) -> Planner:
+    try:
+        return PLANNERS[name]
+    except KeyError:
+        raise PlannerError(
+            f"--planner: unknown planner {name!r}; expected one of {', '.join(PLANNERS)}"
+        ) from None
+
+
+def _astar(informed: bool) -> PlanFn:
+    def plan(physics: PhysicsPropagator, options: PlannerOptions) -> SearchOutcome:
+        return run_astar(
+            physics,
+            informed=informed,
+            time_limit_s=options.time_limit_s,
+            max_expansions=options.max_expansions,
+            progress=options.progress,
+            heuristic_weight=options.heuristic_weight,
+        )
+
+    return plan
+
+
+def _ompl(make_planner: Callable) -> PlanFn:
+    """`make_planner(si, log, rng)` builds the OMPL planner for one run."""
+
+    def plan(physics: PhysicsPropagator, options: PlannerOptions) -> SearchOutcome:
+        from gaitplan.plan.ompl.run import run_ompl
+
+        return run_ompl(
+            make_planner,
+            physics,
+            propagation=options.propagation,
+            time_limit_s=options.time_limit_s,
+            max_propagations=options.max_propagations,
+            seed=options.seed,
+            progress=options.progress,
+        )
+
+    return plan
+
+
+def _rrt(si, log, rng):
+    from ompl import control as oc
+
+    return oc.RRT(si)
+
+
+def _kpiece(si, log, rng):
+    from ompl import control as oc
+
+    return oc.KPIECE1(si)
+
+
+def _est(si, log, rng):
+    from ompl import control as oc
+
+    return oc.EST(si)
+
+
+def _sst(si, log, rng):
+    from gaitplan.plan.ompl.sst import SST
+
+    return SST(si, log, rng)
+
+
+register_planner(Planner("astar", _astar(True), True, "nodes expanded"))
+register_planner(Planner("astar-plain", _astar(False), False, "nodes expanded"))
+for _name, _make in (("rrt", _rrt), ("kpiece", _kpiece), ("est", _est), ("sst", _sst)):
+    register_planner(Planner(_name, _ompl(_make), False, "propagations"))

@@ -1,0 +1,74 @@
+"""A planning problem resolved once: scenario, robot and control set, and where the robot may be."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import cached_property
+from pathlib import Path
+
+from gaitplan.errors import GaitplanError, ScenarioError
+from gaitplan.library import load_library
+from gaitplan.plan.controls import ControlSet, controls_from_library, random_control_set
+from gaitplan.plan.scenario import Scenario, load_scenario
+from gaitplan.plan.validity import ValidityChecker
+from gaitplan.robots import get_robot
+from gaitplan.robots.spec import RobotSpec
+
+DEFAULT_PLANNER = "astar"
+
+
+@dataclass(frozen=True)
+class PlanningProblem:
+    scenario: Scenario
+    robot: RobotSpec
+    controls: ControlSet
+
+    @classmethod
+    def of(cls, scenario: Scenario, controls: ControlSet) -> PlanningProblem:
+        return cls(scenario, get_robot(scenario.robot), controls)
+
+    @cached_property
+    def validity(self) -> ValidityChecker:
+        sc = self.scenario
+        return ValidityChecker(sc.bounds, sc.obstacles, self.robot.footprint_radius_m)
+
+    @property
+    def default_planner(self) -> str:
+        """The scenario's planner, else informed A*."""
+        return self.scenario.planner_name or DEFAULT_PLANNER
+
+
+def library_controls(scenario: Scenario, library_path: str | Path | None) -> ControlSet:
+    """The gaits of `library_path` (default: the scenario's library) as a control set."""
+    path = Path(library_path) if library_path is not None else scenario.library_path
+    if path is None:
+        raise ScenarioError(
+            f"{scenario.source}: library is missing (give it in the file or --library)"
+        )
+    spec = get_robot(scenario.robot)
+    try:
+        library = load_library(path, spec)
+    except GaitplanError as exc:
+        raise ScenarioError(f"{scenario.source}: library: {exc}") from None
+    if not library.gaits:
+        raise ScenarioError(f"{scenario.source}: library {path} holds no gaits")
+    return controls_from_library(library, name=path.stem)
+
+
+def load_problem(
+    scenario: str | Path | Scenario,
+    library_path: str | Path | None = None,
+    control_set: str | None = None,
+    control_count: int = 15,
+    control_seed: int = 0,
+) -> PlanningProblem:
+    """Scenario (a file or a loaded one) with its controls: a random set named by `control_set`
+    (`control_count` controls from `control_seed`), else `library_path` or the scenario's library."""
+    if not isinstance(scenario, Scenario):
+        scenario = load_scenario(scenario)
+    if control_set is not None:
+        robot = get_robot(scenario.robot)
+        return PlanningProblem(
+            scenario, robot, random_control_set(robot, control_set, control_count, control_seed)
+        )
+    return PlanningProblem.of(scenario, library_controls(scenario, library_path))
