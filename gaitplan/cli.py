@@ -336,31 +336,10 @@ def benchmark(scenarios, control_sets, planners, runs, time_limit_s, workers, ou
 
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TimeElapsedColumn
 
-    from gaitplan.bench import (
-        make_jobs,
-        markdown_table,
-        ompl_database,
-        ompl_logs,
-        run_jobs,
-        write_csv,
-    )
-    from gaitplan.plan import PLANNERS, load_scenario
-    from gaitplan.plan.controls import RANDOM_CONTROL_SETS
+    from gaitplan.bench import make_jobs, run_jobs, write_outputs
 
-    for s in scenarios:
-        load_scenario(s)
     sets = [c.strip() for c in control_sets.split(",") if c.strip()]
-    for c in sets:
-        if c not in RANDOM_CONTROL_SETS and not Path(c).is_file():
-            raise InputError(
-                f"--control-sets: {c!r} is neither {' nor '.join(RANDOM_CONTROL_SETS)} nor a library file"
-            )
     names = [p.strip() for p in planners.split(",") if p.strip()]
-    for p in names:
-        if p not in PLANNERS:
-            raise InputError(
-                f"--planners: unknown planner {p!r}; expected one of {', '.join(PLANNERS)}"
-            )
     out = Path(out_dir)
     jobs = make_jobs(scenarios, sets, names, runs, time_limit_s)
     with Progress(
@@ -373,11 +352,7 @@ def benchmark(scenarios, control_sets, planners, runs, time_limit_s, workers, ou
         records = run_jobs(
             jobs, out / "runs", workers or os.cpu_count() or 1, on_done=lambda r: bar.advance(task)
         )
-    write_csv(records, out / "results.csv")
-    table = markdown_table(records)
-    (out / "table.md").write_text(table + "\n")
-    (out / "ompl-logs").mkdir(parents=True, exist_ok=True)
-    ompl_database(ompl_logs(records, out / "ompl-logs", time_limit_s), out / "benchmark.db")
+    table = write_outputs(records, out, time_limit_s)
     failed = sum(not r.ok for r in records)
     click.echo(table)
     click.echo(

@@ -3,13 +3,15 @@
 from __future__ import annotations
 
 import csv
+import os
+import signal
 import sqlite3
-import sys
+import time
 
 import pytest
 from click.testing import CliRunner
 
-from gaitplan.bench import make_jobs, run_jobs
+from gaitplan.bench import make_jobs, run_jobs, run_planning_job
 from gaitplan.cli import main
 
 SCENARIOS = ["scenarios/free/goal3.yaml", "scenarios/free/goal1.yaml"]
@@ -46,25 +48,45 @@ def test_small_benchmark_writes_table_csv_and_ompl_database(tmp_path):
     assert {"time", "solved", "graph_states", "path_duration"} <= columns
 
 
+def _killed_in_run_1(job, out_dir):
+    """A real planning run, except that run 1's process dies by SIGKILL mid-run."""
+    if job.run == 1:
+        os.kill(os.getpid(), signal.SIGKILL)
+    return run_planning_job(job, out_dir)
+
+
+def _hangs(job, out_dir):
+    time.sleep(60)
+
+
+def _raises(job, out_dir):
+    raise ValueError("no such gait")
+
+
 @pytest.mark.slow
 def test_a_crashing_run_is_recorded_and_the_others_complete(tmp_path):
     jobs = make_jobs(SCENARIOS[:1], ["random-torque"], ["astar-plain"], 3, 5.0)
-    crash = jobs[1]
-
-    def command_for(job):
-        if job == crash:  # a real process killed by SIGKILL mid-run
-            return [sys.executable, "-c", "import os, signal; os.kill(os.getpid(), signal.SIGKILL)"]
-        return None
-
-    records = run_jobs(jobs, tmp_path, workers=2, command_for=command_for)
+    records = run_jobs(jobs, tmp_path, workers=2, run_job=_killed_in_run_1)
     assert [r.job for r in records] == jobs
-    assert not records[1].ok and "exit code -9" in records[1].failure
+    assert not records[1].ok and records[1].failure == "exit code -9"
     assert records[0].ok and records[2].ok
-    assert records[0].result["status"] in ("failed", "timeout")
+    assert records[0].result.status in ("failed", "timeout")
+    assert not (tmp_path / f"{jobs[1].key}.json").exists()
+    assert (tmp_path / f"{jobs[0].key}.json").exists() and (
+        tmp_path / f"{jobs[0].key}.rrd"
+    ).exists()
+    # re-running resumes: finished runs are read back, the crashed one runs again
+    again = run_jobs(jobs, tmp_path, workers=2, run_job=_killed_in_run_1)
+    assert [r.result for r in again] == [r.result for r in records]
 
 
 def test_a_hanging_run_is_killed_and_recorded(tmp_path):
     jobs = make_jobs(SCENARIOS[:1], ["random-cpg"], ["astar-plain"], 1, 0.5)
-    hang = [sys.executable, "-c", "import time; time.sleep(60)"]
-    (record,) = run_jobs(jobs, tmp_path, workers=1, grace_s=1.0, command_for=lambda job: hang)
+    (record,) = run_jobs(jobs, tmp_path, workers=1, grace_s=1.0, run_job=_hangs)
     assert not record.ok and record.failure.startswith("killed after 1.5 s")
+
+
+def test_an_error_in_a_run_is_recorded_with_its_message(tmp_path):
+    jobs = make_jobs(SCENARIOS[:1], ["random-cpg"], ["astar-plain"], 1, 0.5)
+    (record,) = run_jobs(jobs, tmp_path, workers=1, run_job=_raises)
+    assert not record.ok and record.failure == "ValueError: no such gait"

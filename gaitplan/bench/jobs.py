@@ -1,25 +1,27 @@
-"""Benchmark jobs: every (scenario, control set, planner, run) as an isolated `gaitplan solve`.
+"""Benchmark jobs: every (scenario, control set, planner, run) planned in a process of its own.
 
-Each run is its own process, so a crash, a hang or a blow-up costs that run only: it is
-recorded as failed and the rest complete. Finished runs keep their JSON in the output folder,
-so re-running the same command resumes.
+A job is planned by `run_planning_job`, which writes the run's result JSON (the `gaitplan solve
+--out` format) and recording into the output folder. Each run is its own process, so a crash, a
+hang or a blow-up costs that run only: it is recorded as failed and the rest complete. Finished
+runs keep their JSON, so re-running the same command resumes.
 """
 
 from __future__ import annotations
 
 import json
-import subprocess
-import sys
+import math
+import multiprocessing
 import time
 from collections.abc import Callable, Iterable
 from concurrent.futures import ThreadPoolExecutor, as_completed
 from dataclasses import dataclass
 from pathlib import Path
 
+from gaitplan.errors import InputError
+from gaitplan.library import write_json_atomic
+from gaitplan.plan import PLANNERS, get_planner, load_problem, load_scenario, solve_problem
 from gaitplan.plan.controls import RANDOM_CONTROL_SETS
-from gaitplan.plan.scenario import load_scenario
-
-INFORMED_PLANNERS = {"astar"}  # planners that need the control set's expected transitions
+from gaitplan.viz import write_recording
 
 
 @dataclass(frozen=True)
@@ -28,7 +30,7 @@ class Job:
     scenario_name: str  # the scenario file's `name`
     control_set: str  # random-cpg | random-torque | library path
     planner: str
-    run: int
+    run: int  # also the seed of a random control set
     time_limit_s: float
 
     @property
@@ -43,19 +45,40 @@ class Job:
     def key(self) -> str:
         return f"{self.scenario_name}__{self.control_name}__{self.planner}__run{self.run}"
 
-    def command(self, out_dir: Path) -> list[str]:
-        cmd = [
-            sys.executable, "-m", "gaitplan.cli", "solve", self.scenario,
-            "--planner", self.planner,
-            "--time-limit", str(self.time_limit_s),
-            "--out", str(out_dir / f"{self.key}.json"),
-            "--rrd", str(out_dir / f"{self.key}.rrd"),
-        ]  # fmt: skip
-        if self.control_set in RANDOM_CONTROL_SETS:
-            cmd += ["--control-set", self.control_set, "--control-seed", str(self.run)]
-        else:
-            cmd += ["--library", self.control_set]
-        return cmd
+
+@dataclass(frozen=True)
+class JobResult:
+    """What the tables need of one finished run (read from its result JSON)."""
+
+    status: str  # solved | failed | timeout
+    reached_goal: bool  # the executed plan reached the goal
+    collided: bool
+    nodes_expanded: int
+    physics_propagations: int
+    wall_time_s: float  # planning wall time
+    path_duration_s: float | None  # None without a plan
+    path_length_m: float | None  # along the plan's waypoints; None without a plan
+    final_distance_m: float | None  # of the execution; None without a plan
+
+    @classmethod
+    def from_result_dict(cls, d: dict) -> JobResult:
+        """From `PlanResult.to_dict()`, as written to the run's JSON."""
+        executed, plan, w = d["executed"], d["plan"], d["waypoints"]
+        return cls(
+            status=d["status"],
+            reached_goal=bool(executed["reached_goal"]),
+            collided=bool(executed.get("collided", False)),
+            nodes_expanded=d["nodes_expanded"],
+            physics_propagations=d["physics_propagations"],
+            wall_time_s=d["wall_time_s"],
+            path_duration_s=sum(p["duration_s"] for p in plan) if plan else None,
+            path_length_m=(
+                sum(math.hypot(b[0] - a[0], b[1] - a[1]) for a, b in zip(w, w[1:]))
+                if plan
+                else None
+            ),
+            final_distance_m=executed.get("final_distance_m"),
+        )
 
 
 @dataclass(frozen=True)
@@ -63,16 +86,16 @@ class RunRecord:
     job: Job
     ok: bool  # the run finished and wrote its result
     failure: str | None  # crash / timeout / error message when not ok
-    result: dict | None
-    wall_time_s: float
+    result: JobResult | None
+    wall_time_s: float  # of the whole run, process start-up included
 
     @property
     def solved(self) -> bool:
-        return bool(self.result) and self.result["status"] == "solved"
+        return self.result is not None and self.result.status == "solved"
 
     @property
     def reached_goal(self) -> bool:
-        return bool(self.result) and bool(self.result["executed"]["reached_goal"])
+        return self.result is not None and self.result.reached_goal
 
 
 def make_jobs(
@@ -84,14 +107,26 @@ def make_jobs(
 ) -> list[Job]:
     """Random control sets run `runs` times (seeds 0..runs-1); libraries once (deterministic).
 
-    Informed planners need expected transitions, which random sets lack: those pairs are skipped.
+    Planners that need expected transitions cannot use random sets: those pairs are skipped.
+    Every scenario, control set and planner is checked before any job exists.
     """
+    names = {scenario: load_scenario(scenario).name for scenario in scenarios}
+    control_sets, planners = list(control_sets), list(planners)
+    for c in control_sets:
+        if c not in RANDOM_CONTROL_SETS and not Path(c).is_file():
+            raise InputError(
+                f"--control-sets: {c!r} is neither {' nor '.join(RANDOM_CONTROL_SETS)} nor a library file"
+            )
+    for p in planners:
+        if p not in PLANNERS:
+            raise InputError(
+                f"--planners: unknown planner {p!r}; expected one of {', '.join(PLANNERS)}"
+            )
     jobs = []
-    for scenario in scenarios:
-        name = load_scenario(scenario).name
+    for scenario, name in names.items():
         for control in control_sets:
             for planner in planners:
-                if planner in INFORMED_PLANNERS and control in RANDOM_CONTROL_SETS:
+                if get_planner(planner).needs_expectations and control in RANDOM_CONTROL_SETS:
                     continue
                 repeats = runs if control in RANDOM_CONTROL_SETS else 1
                 jobs.extend(
@@ -100,29 +135,71 @@ def make_jobs(
     return jobs
 
 
-Runner = Callable[[Job, Path, float], RunRecord]
+def result_path(job: Job, out_dir: Path) -> Path:
+    return out_dir / f"{job.key}.json"
 
 
-def run_in_subprocess(
-    job: Job, out_dir: Path, hard_timeout_s: float, command: list[str] | None = None
-) -> RunRecord:
-    result_path = out_dir / f"{job.key}.json"
-    if result_path.exists():
-        return RunRecord(job, True, None, json.loads(result_path.read_text()), 0.0)
-    t0 = time.perf_counter()
-    try:
-        proc = subprocess.run(
-            command or job.command(out_dir), capture_output=True, text=True, timeout=hard_timeout_s
-        )
-    except subprocess.TimeoutExpired:
+def run_planning_job(job: Job, out_dir: Path) -> JobResult:
+    """Plan and execute one job as `gaitplan solve` would; write its JSON and recording."""
+    random_set = job.control_set in RANDOM_CONTROL_SETS
+    problem = load_problem(
+        job.scenario,
+        library_path=None if random_set else job.control_set,
+        control_set=job.control_set if random_set else None,
+        control_seed=job.run,
+    )
+    solution = solve_problem(problem, job.planner, time_limit_s=job.time_limit_s)
+    write_recording(solution, out_dir / f"{job.key}.rrd")
+    result = solution.result.to_dict()
+    write_json_atomic(result_path(job, out_dir), result)
+    return JobResult.from_result_dict(result)
+
+
+RunJob = Callable[[Job, Path], JobResult]
+
+
+def run_in_child(job: Job, out_dir: Path, hard_timeout_s: float, run_job: RunJob) -> RunRecord:
+    """`run_job(job, out_dir)` in a fresh process, killed after `hard_timeout_s`; a job whose
+    result JSON exists is not run again."""
+    path = result_path(job, out_dir)
+    if path.exists():
         return RunRecord(
-            job, False, f"killed after {hard_timeout_s:g} s", None, time.perf_counter() - t0
+            job, True, None, JobResult.from_result_dict(json.loads(path.read_text())), 0.0
         )
+    ctx = multiprocessing.get_context("spawn")
+    receive, send = ctx.Pipe(duplex=False)
+    t0 = time.perf_counter()
+    child = ctx.Process(target=_child_main, args=(run_job, job, out_dir, send))
+    child.start()
+    send.close()  # the child holds the only write end: its death ends `receive`
+    try:
+        if not receive.poll(hard_timeout_s):
+            child.kill()
+            child.join()
+            return RunRecord(
+                job, False, f"killed after {hard_timeout_s:g} s", None, time.perf_counter() - t0
+            )
+        try:
+            ok, value = receive.recv()
+        except EOFError:  # died without a word: a signal or os._exit
+            ok, value = False, None
+    finally:
+        receive.close()
+    child.join()
     wall = time.perf_counter() - t0
-    if proc.returncode in (0, 2) and result_path.exists():
-        return RunRecord(job, True, None, json.loads(result_path.read_text()), wall)
-    tail = (proc.stderr.strip().splitlines() or [f"exit code {proc.returncode}"])[-1]
-    return RunRecord(job, False, f"exit code {proc.returncode}: {tail[:200]}", None, wall)
+    if ok:
+        return RunRecord(job, True, None, value, wall)
+    failure = value[:200] if value else f"exit code {child.exitcode}"
+    return RunRecord(job, False, failure, None, wall)
+
+
+def _child_main(run_job: RunJob, job: Job, out_dir: Path, send) -> None:
+    try:
+        message = (True, run_job(job, out_dir))
+    except BaseException as exc:  # reported to the parent, which records the run as failed
+        message = (False, f"{type(exc).__name__}: {exc}")
+    send.send(message)
+    send.close()
 
 
 def run_jobs(
@@ -131,20 +208,15 @@ def run_jobs(
     workers: int,
     grace_s: float = 120.0,
     on_done: Callable[[RunRecord], None] | None = None,
-    command_for: Callable[[Job], list[str] | None] | None = None,
+    run_job: RunJob = run_planning_job,
 ) -> list[RunRecord]:
-    """Run all jobs on `workers` parallel processes; records come back in job order."""
+    """Run all jobs, `workers` at a time, each in its own process killed `grace_s` after its
+    time limit; records come back in job order. `run_job` must be importable by name."""
     out_dir.mkdir(parents=True, exist_ok=True)
     records: dict[Job, RunRecord] = {}
     with ThreadPoolExecutor(max_workers=workers) as pool:
         futures = {
-            pool.submit(
-                run_in_subprocess,
-                job,
-                out_dir,
-                job.time_limit_s + grace_s,
-                command_for(job) if command_for else None,
-            ): job
+            pool.submit(run_in_child, job, out_dir, job.time_limit_s + grace_s, run_job): job
             for job in jobs
         }
         for future in as_completed(futures):

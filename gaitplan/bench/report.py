@@ -4,7 +4,6 @@ OMPL benchmark logs turned into the SQLite database Planner Arena opens."""
 from __future__ import annotations
 
 import csv
-import math
 import platform
 import subprocess
 import sys
@@ -21,16 +20,31 @@ CSV_COLUMNS = (
 )  # fmt: skip
 
 
-def _path_length_m(result: dict | None) -> float:
-    if not result or not result["waypoints"]:
-        return math.nan
-    w = result["waypoints"]
-    return sum(math.hypot(b[0] - a[0], b[1] - a[1]) for a, b in zip(w, w[1:]))
-
-
 def row(record: RunRecord) -> dict:
-    r = record.result or {}
-    executed = r.get("executed", {})
+    """One CSV row; "" where a crashed run or a run without a plan has no value."""
+    r = record.result
+    if r is None:
+        return {
+            **_job_columns(record),
+            "status": "crashed", "reached_goal": False, "collided": False, "nodes_expanded": "",
+            "physics_propagations": "", "wall_time_s": record.wall_time_s, "path_duration_s": "",
+            "path_length_m": "", "final_distance_m": "",
+        }  # fmt: skip
+    return {
+        **_job_columns(record),
+        "status": r.status,
+        "reached_goal": r.reached_goal,
+        "collided": r.collided,
+        "nodes_expanded": r.nodes_expanded,
+        "physics_propagations": r.physics_propagations,
+        "wall_time_s": r.wall_time_s,
+        "path_duration_s": "" if r.path_duration_s is None else r.path_duration_s,
+        "path_length_m": "" if r.path_length_m is None else r.path_length_m,
+        "final_distance_m": r.final_distance_m,  # None (written "") without an execution
+    }
+
+
+def _job_columns(record: RunRecord) -> dict:
     return {
         "scenario": record.job.scenario_name,
         "control_set": record.job.control_name,
@@ -38,16 +52,17 @@ def row(record: RunRecord) -> dict:
         "run": record.job.run,
         "ok": record.ok,
         "failure": record.failure or "",
-        "status": r.get("status", "crashed"),
-        "reached_goal": record.reached_goal,
-        "collided": bool(executed.get("collided", False)),
-        "nodes_expanded": r.get("nodes_expanded", ""),
-        "physics_propagations": r.get("physics_propagations", ""),
-        "wall_time_s": r.get("wall_time_s", record.wall_time_s),
-        "path_duration_s": sum(p["duration_s"] for p in r.get("plan", [])) if r.get("plan") else "",
-        "path_length_m": _path_length_m(r) if r.get("plan") else "",
-        "final_distance_m": executed.get("final_distance_m", ""),
     }
+
+
+def write_outputs(records: list[RunRecord], out_dir: Path, time_limit_s: float) -> str:
+    """results.csv, table.md, ompl-logs/ and benchmark.db in `out_dir`; returns the table."""
+    write_csv(records, out_dir / "results.csv")
+    table = markdown_table(records)
+    (out_dir / "table.md").write_text(table + "\n")
+    (out_dir / "ompl-logs").mkdir(parents=True, exist_ok=True)
+    ompl_database(ompl_logs(records, out_dir / "ompl-logs", time_limit_s), out_dir / "benchmark.db")
+    return table
 
 
 def write_csv(records: list[RunRecord], path: Path) -> None:
@@ -78,8 +93,8 @@ def markdown_table(records: list[RunRecord]) -> str:
                 cells.append("–")
                 continue
             success = 100.0 * sum(r.reached_goal for r in runs) / len(runs)
-            nodes = [r.result["nodes_expanded"] for r in runs if r.result]
-            walls = [r.result["wall_time_s"] if r.result else r.wall_time_s for r in runs]
+            nodes = [r.result.nodes_expanded for r in runs if r.result]
+            walls = [r.result.wall_time_s if r.result else r.wall_time_s for r in runs]
             mean_nodes = f"{sum(nodes) / len(nodes):.0f}" if nodes else "–"
             cells.append(f"{success:.0f}% · {mean_nodes} · {sum(walls) / len(walls):.0f}s")
         lines.append(f"| {control} | {planner} | " + " | ".join(cells) + " |")
