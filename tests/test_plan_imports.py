@@ -1,0 +1,57 @@
+"""No import cycle inside gaitplan (tools/check_imports.py), and the check finds one when there is."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+TOOL = ROOT / "tools" / "check_imports.py"
+
+
+def check(*args: str) -> subprocess.CompletedProcess:
+    return subprocess.run(
+        [sys.executable, str(TOOL), *args], capture_output=True, text=True, timeout=60
+    )
+
+
+# gaitplan.learn.methods imports gaitplan.learn.qd inside make_method and qd imports methods:
+# a cycle in a stage another change owns (reported to the lead). Drop this once it is gone.
+KNOWN_ELSEWHERE = {
+    "import cycle: gaitplan.learn.methods -> gaitplan.learn.qd -> gaitplan.learn.methods"
+}
+
+
+def test_gaitplan_has_no_import_cycle():
+    proc = check()
+    cycles = set(proc.stdout.splitlines()) - {""}
+    assert proc.stderr == ""
+    if proc.returncode == 0:
+        assert proc.stdout.startswith("no import cycle in ")
+    else:
+        assert cycles <= KNOWN_ELSEWHERE, proc.stdout
+
+
+def test_a_cycle_through_a_function_level_import_and_a_package_init_is_found(tmp_path):
+    pkg = tmp_path / "pkg"
+    (pkg / "sub").mkdir(parents=True)
+    (pkg / "__init__.py").write_text("")
+    (pkg / "sub" / "__init__.py").write_text("from pkg.sub.inner import thing\n")
+    (pkg / "sub" / "inner.py").write_text("thing = 1\n")
+    (pkg / "a.py").write_text("from pkg.sub import thing\n")
+    (pkg / "sub" / "inner.py").write_text("def f():\n    from ..a import x\n\nthing = 1\n")
+    (pkg / "free.py").write_text("import pkg.a\n")
+    proc = check(str(pkg))
+    assert proc.returncode == 1
+    assert proc.stdout.strip() == "import cycle: pkg.a -> pkg.sub -> pkg.sub.inner -> pkg.a"
+
+
+def test_siblings_importing_each_other_through_their_package_are_no_cycle(tmp_path):
+    pkg = tmp_path / "pkg"
+    pkg.mkdir()
+    (pkg / "__init__.py").write_text("from pkg.a import x\nfrom pkg.b import y\n")
+    (pkg / "a.py").write_text("x = 1\n")
+    (pkg / "b.py").write_text("from pkg.a import x\ny = x\n")
+    proc = check(str(pkg))
+    assert proc.returncode == 0 and "in 3 modules" in proc.stdout
