@@ -246,7 +246,7 @@ def solve(
     from rich.console import Console
 
     from gaitplan.library import write_json_atomic
-    from gaitplan.plan import get_planner, load_problem, solve_problem
+    from gaitplan.plan import get_planner, load_problem, solve
     from gaitplan.viz import write_recording
 
     problem = load_problem(scenario_path, library_path, control_set, control_count, control_seed)
@@ -258,12 +258,13 @@ def solve(
         def progress(count: int, best_m: float) -> None:
             status.update(f"{planner}: {count} {unit}, best distance to goal {best_m:.2f} m")
 
-        solution = solve_problem(
-            problem,
+        solution = solve(
+            scenario,
+            problem.controls,
             planner,
-            time_limit_s=time_limit_s,
-            seed=seed,
-            progress=progress,
+            time_limit_s,
+            seed,
+            progress,
             heuristic_weight=heuristic_weight,
             propagation=propagation,
             max_propagations=max_propagations,

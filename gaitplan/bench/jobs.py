@@ -19,7 +19,7 @@ from pathlib import Path
 
 from gaitplan.errors import InputError
 from gaitplan.library import write_json_atomic
-from gaitplan.plan import PLANNERS, get_planner, load_problem, load_scenario, solve_problem
+from gaitplan.plan import PLANNERS, get_planner, load_problem, load_scenario, solve
 from gaitplan.plan.controls import RANDOM_CONTROL_SETS
 from gaitplan.viz import write_recording
 
@@ -148,7 +148,7 @@ def run_planning_job(job: Job, out_dir: Path) -> JobResult:
         control_set=job.control_set if random_set else None,
         control_seed=job.run,
     )
-    solution = solve_problem(problem, job.planner, time_limit_s=job.time_limit_s)
+    solution = solve(problem.scenario, problem.controls, job.planner, job.time_limit_s)
     write_recording(solution, out_dir / f"{job.key}.rrd")
     result = solution.result.to_dict()
     write_json_atomic(result_path(job, out_dir), result)

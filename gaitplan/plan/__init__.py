@@ -30,7 +30,7 @@ from gaitplan.plan.scenario import (
     scenario_from_dict,
 )
 from gaitplan.plan.search import Progress, SearchOutcome
-from gaitplan.plan.solve import Solution, solve, solve_problem
+from gaitplan.plan.solve import Solution, solve
 from gaitplan.plan.tree import Node, SearchTree
 from gaitplan.plan.validity import ValidityChecker
 from gaitplan.plan.world import PlanningWorld, SimState, world_mjcf
@@ -74,6 +74,5 @@ __all__ = [
     "run_astar",
     "scenario_from_dict",
     "solve",
-    "solve_problem",
     "world_mjcf",
 ]

@@ -33,14 +33,11 @@ class Execution:
     body_quat: np.ndarray  # (n, n_bodies, 4) wxyz
 
     def to_dict(self) -> dict:
-        return {
-            "reached_goal": self.reached_goal,
-            "collided": self.collided,
-            "tipped": self.tipped,
-            "final_distance_m": self.final_distance_m,
-            "min_distance_m": self.min_distance_m,
-            "trajectory": [[round(float(v), 5) for v in row] for row in self.trajectory],
-        }
+        """The outcome flags and distances, and the trajectory rounded to 10 µm / 10 µrad."""
+        summary = ("reached_goal", "collided", "tipped", "final_distance_m", "min_distance_m")
+        out = {name: getattr(self, name) for name in summary}
+        out["trajectory"] = [[round(float(v), 5) for v in row] for row in self.trajectory]
+        return out
 
 
 def execute_plan(world: PlanningWorld, plan: list[tuple[int, float]]) -> Execution:

@@ -49,12 +49,12 @@ def register_planner(planner: Planner) -> None:
 
 
 def get_planner(name: str) -> Planner:
-    try:
-        return PLANNERS[name]
-    except KeyError:
+    planner = PLANNERS.get(name)
+    if planner is None:
         raise PlannerError(
             f"--planner: unknown planner {name!r}; expected one of {', '.join(PLANNERS)}"
-        ) from None
+        )
+    return planner
 
 
 def _astar(informed: bool) -> PlanFn:

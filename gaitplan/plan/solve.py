@@ -42,34 +42,11 @@ def solve(
     max_propagations: int | None = None,
 ) -> Solution:
     """Plan with `planner` (default: the scenario's, else astar), then execute the plan
-    open-loop in MuJoCo (the ground truth). Unset limits and seed come from the scenario."""
-    return solve_problem(
-        PlanningProblem.of(scenario, controls),
-        planner,
-        time_limit_s=time_limit_s,
-        seed=seed,
-        progress=progress,
-        max_expansions=max_expansions,
-        heuristic_weight=heuristic_weight,
-        propagation=propagation,
-        max_propagations=max_propagations,
-    )
+    open-loop in MuJoCo (the ground truth). Unset limits and seed come from the scenario.
 
-
-def solve_problem(
-    problem: PlanningProblem,
-    planner: str | None = None,
-    *,
-    time_limit_s: float | None = None,
-    seed: int | None = None,
-    progress: Progress | None = None,
-    max_expansions: int | None = None,
-    heuristic_weight: float | None = None,
-    propagation: str = "physics",
-    max_propagations: int | None = None,
-) -> Solution:
-    """`solve` for a resolved problem (see `load_problem`)."""
-    scenario, controls = problem.scenario, problem.controls
+    `load_problem` resolves a scenario file and its control set for this call.
+    """
+    problem = PlanningProblem.of(scenario, controls)
     name = planner or problem.default_planner
     chosen = get_planner(name)
     options = PlannerOptions(
