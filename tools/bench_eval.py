@@ -4,7 +4,7 @@
 
 Times, for the same model, horizon and batch: the full evaluator (CPG + physics + measurement)
 and a bare `mujoco.rollout` of controls computed beforehand, each with 1 and 2 threads. A robot
-scored over several starts (`extra["n_starts"]`) is one rollout per start in both. Prints
+scored over several starts (`RobotSpec.n_starts`) is one rollout per start in both. Prints
 ratios; the last line is `eval/limit ratio: X.XX` at 1 worker (1.00 = no overhead at all).
 """
 

@@ -7,7 +7,7 @@ One row per planner x goal as it finishes: planner status, executed success (rea
 MuJoCo without collision), tree vertices, propagations, plan duration, wall time. Then a
 summary per planner. `--other-time-limit` caps every planner but rrt (sst always uses its whole
 limit: it is anytime). Runs one solve at a time; the OMPL seed is process-global and set once,
-so only the first solve of the process is seeded exactly (see gaitplan.plan.ompl_planners).
+so only the first solve of the process is seeded exactly (see gaitplan.plan.ompl.space.seed_ompl).
 """
 
 from __future__ import annotations
