@@ -86,6 +86,7 @@ def test_a_hanging_run_is_killed_and_recorded(tmp_path):
     assert not record.ok and record.failure.startswith("killed after 1.5 s")
 
 
+@pytest.mark.slow
 def test_an_error_in_a_run_is_recorded_with_its_message(tmp_path):
     jobs = make_jobs(SCENARIOS[:1], ["random-cpg"], ["astar-plain"], 1, 0.5)
     (record,) = run_jobs(jobs, tmp_path, workers=1, run_job=_raises)
