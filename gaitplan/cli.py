@@ -9,6 +9,7 @@ from __future__ import annotations
 import functools
 import json
 import math
+import re
 import sys
 import warnings
 
@@ -27,10 +28,34 @@ def _friendly_errors(fn):
             try:
                 return fn(*args, **kwargs)
             except GaitplanError as exc:
-                click.echo(f"error: {exc}", err=True)
+                click.echo(f"error: {_error_text(exc)}", err=True)
                 sys.exit(1)
 
     return wrapper
+
+
+def _error_text(exc: GaitplanError) -> str:
+    """The message, with the library parameter it names (`InputError.parameter`) as its flag."""
+    text = str(exc)
+    parameter = getattr(exc, "parameter", None)
+    if parameter is None:
+        return text
+    flag = _flag_of(parameter)
+    if re.match(rf"{re.escape(parameter)}\b", text):
+        return flag + text[len(parameter) :]
+    return f"{flag}: {text}"
+
+
+def _flag_of(parameter: str) -> str:
+    """The running command's option for a library parameter (``run_dir`` -> ``--run-dir``)."""
+    dashed = "--" + parameter.replace("_", "-")
+    context = click.get_current_context(silent=True)
+    for option in context.command.params if context else []:
+        if isinstance(option, click.Option) and (
+            option.name == parameter or dashed in option.opts or f"-{parameter}" in option.opts
+        ):
+            return option.opts[0]
+    return dashed
 
 
 def _show_warning(fallback):
@@ -396,7 +421,7 @@ def benchmark(scenarios, control_sets, planners, runs, time_limit_s, workers, ou
     )
 
 
-# ---------------------------------------------------------------- library building (issue 4)
+# ---------------------------------------------------------------- library building
 
 
 @main.command("build-library")
@@ -441,59 +466,39 @@ def build_library(
     quiet,
 ) -> None:
     """Build a gait library: one fastest stable gait per yaw-rate bin."""
-    import time
-
-    from gaitplan.learn import (
-        BuildSettings,
-        EvaluatorFactory,
-        RunStore,
-        make_executor,
-        resume_settings,
-        run_build,
-        start_run,
-    )
+    from gaitplan.learn import BuildSession
     from gaitplan.learn.progress import RichProgress
 
+    executor_options = dict(workers=workers, executor=executor, address=address)
     if resume_dir is not None:
         if run_dir is not None or out_path is not None:
             raise InputError("--resume continues a run in place; drop --run-dir/--out")
-        store = RunStore.open(resume_dir)
-        settings = resume_settings(store)
-        for flag, given, stored in (
-            ("--robot", robot_name, settings.robot),
-            ("--method", method, settings.method),
-            ("--seed", seed, settings.seed),
-        ):
-            if given is not None and given != stored:
-                raise InputError(f"{flag} {given} differs from the resumed run's {stored}")
+        session = BuildSession.resume(
+            resume_dir,
+            budget=budget,
+            robot=robot_name,
+            method=method,
+            seed=seed,
+            **executor_options,
+        )
     else:
         if method is None or budget is None:
             raise InputError("--method and --budget are required (or --resume RUN_DIR)")
-        robot_name, seed = robot_name or "snake7", 0 if seed is None else seed
-        run_dir = run_dir or f"runs/{robot_name}_{method}_s{seed}_{time.strftime('%Y%m%d-%H%M%S')}"
-        out_path = out_path or f"{run_dir}/library.json"
-        settings = BuildSettings(robot_name, method, budget, seed, out_path)
-    if resume_dir is not None and workers is None:
-        workers = store.meta().get("workers")  # a resumed run keeps its worker count
-    # The executor first: a run directory is only created once its workers exist.
-    pool = make_executor(executor, EvaluatorFactory(settings.robot), workers, address)
-    if resume_dir is None:
-        try:
-            store = start_run(settings, run_dir)
-        except BaseException:
-            pool.close()
-            raise
-    store.set_meta("workers", pool.n_workers)
-    try:
-        report = run_build(
-            store,
-            pool,
-            progress_factory=None if quiet else (lambda total, done: RichProgress(total, done)),
-            budget=budget if resume_dir is not None else None,
+        session = BuildSession.start(
+            robot_name or "snake7",
+            method,
+            budget,
+            seed=0 if seed is None else seed,
+            run_dir=run_dir,
+            out=out_path,
+            **executor_options,
         )
-    finally:
-        pool.close()
-        store.close()
+    with session:
+        if quiet:
+            report = session.run()
+        else:
+            with RichProgress(session.budget, session.n_stored) as bar:
+                report = session.run(bar.update)
     lib = report.library
     click.echo(
         f"wrote {report.out}: {len(lib.gaits)}/{lib.n_bins} bins, "
@@ -577,24 +582,14 @@ def _echo_library_table(lib) -> None:
 @_friendly_errors
 def compare(robot_name, methods, trials, budget, workers, seed, out_dir) -> None:
     """Compare library-building methods over trials (thesis Fig. 5.1): CSV, PNG, markdown."""
-    from pathlib import Path
-
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 
-    from gaitplan.compare import plot, read_series, run_experiment, summary_markdown, write_tidy_csv
-    from gaitplan.learn.methods import ALL_METHODS
+    from gaitplan.compare import check_methods, run_experiment, write_outputs
     from gaitplan.robots import get_robot
 
-    spec = get_robot(robot_name)
+    get_robot(robot_name)
     names = [m.strip() for m in methods.split(",") if m.strip()]
-    for m in names:
-        if m not in ALL_METHODS:
-            raise InputError(
-                f"--methods: unknown method {m!r}; expected one of {', '.join(ALL_METHODS)}"
-            )
-    if len(set(names)) != len(names):
-        raise InputError(f"--methods: {methods!r} names a method twice")
-    out = Path(out_dir)
+    check_methods(names)
     columns = (TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(),
                TextColumn("{task.fields[pair]} {task.fields[rate]:.1f} eval/s"), TimeElapsedColumn())  # fmt: skip
     with Progress(*columns) as progress:
@@ -603,14 +598,8 @@ def compare(robot_name, methods, trials, budget, workers, seed, out_dir) -> None
         def bar(done, pair, rate):
             progress.update(task, completed=done, pair=pair, rate=rate)
 
-        pairs = run_experiment(robot_name, names, trials, budget, out, workers, seed, bar)
-    rows = read_series(out, pairs)
-    write_tidy_csv(rows, out / "best_per_bin.csv")
-    title = f"{robot_name}: {', '.join(names)}; {trials} trials x {budget} evaluations"
-    plot(rows, spec.n_bins, spec.yaw_rate_bin_edges_deg_s, out / "compare.png", title)
-    summary = summary_markdown(rows, spec.n_bins, title)
-    (out / "summary.md").write_text(summary)
-    click.echo(summary)
+        pairs = run_experiment(robot_name, names, trials, budget, out_dir, workers, seed, bar)
+    click.echo(write_outputs(robot_name, names, trials, budget, out_dir, pairs))
 
 
 # ---------------------------------------------------------------- sparsity study
@@ -634,8 +623,6 @@ def sample(robot_name: str, n_samples: int, seed: int, out_dir: str, workers: in
 
     spec = get_robot(robot_name)
     check_n_samples(n_samples)
-    if workers < 1:
-        raise InputError(f"--workers: need at least 1, got {workers}")
     out = Path(out_dir)
     with Progress() as bar:
         task = bar.add_task(f"{spec.name} samples", total=n_samples)

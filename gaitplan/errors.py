@@ -18,7 +18,16 @@ class GaitplanError(Exception):
 
 
 class InputError(GaitplanError):
-    """A bad argument, parameter name or value given by the user."""
+    """A bad argument, parameter name or value given by the user.
+
+    `parameter` names the argument at fault in the library's own terms (``budget``, ``run_dir``);
+    the message is written in those terms too (``budget must be >= 1, got 0``), and the CLI
+    renders the parameter as its flag (``--budget must be >= 1, got 0``).
+    """
+
+    def __init__(self, message: str, parameter: str | None = None):
+        super().__init__(message)
+        self.parameter = parameter
 
 
 class ScenarioError(GaitplanError):

@@ -88,7 +88,7 @@ def test_experiment_extends_to_a_larger_budget_and_keeps_its_method_options(tmp_
     extended = read_series(out, pairs)
     assert {r["evaluations"] for r in extended} == {25, 50}
     assert [r for r in extended if r["evaluations"] == 25] == first  # same prefix
-    with pytest.raises(InputError, match="not lower it to 25"):
+    with pytest.raises(InputError, match="budget 25 is below the 50 of the run in"):
         run_experiment("snake7", ["boknn"], 1, 25, out, 2, 0, None, options)
     with pytest.raises(InputError, match="other method options"):
         run_experiment("snake7", ["boknn"], 1, 50, out, 2, 0, None, MethodOptions())

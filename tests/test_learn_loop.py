@@ -24,6 +24,7 @@ from gaitplan.learn import (
     start_run,
 )
 from gaitplan.library import load_library
+from gaitplan.source import source_hash
 
 REPO = Path(__file__).resolve().parents[1]
 
@@ -57,6 +58,7 @@ def test_cli_builds_a_valid_library(tmp_path, snake7, method):
     assert result.exit_code == 0, result.output
     library = load_library(out, snake7)
     assert library.provenance.method == method and library.provenance.evaluations_used == 30
+    assert library.provenance.source_hash == source_hash()  # the code that built it
     assert len(library.gaits) >= 3
     for g in library.gaits:  # each bin's gait is the fastest stable evaluation that landed there
         assert snake7.bin_of(g.yaw_rate_deg_s) == g.bin
@@ -176,6 +178,13 @@ def test_resume_refuses_mismatched_settings_and_finished_store_is_a_noop(tmp_pat
     )
     assert clash.exit_code == 1
     assert clash.output.strip() == "error: --method bo differs from the resumed run's mc"
+    fallen = CliRunner().invoke(main, ["build-library", "--resume", str(run_dir), "--budget", "3"])
+    assert fallen.exit_code == 1  # the session's one budget rule: keep or raise, never lower
+    assert fallen.output.strip() == (
+        f"error: --budget 3 is below the 4 of the run in {run_dir}; "
+        "a resumed run can keep or raise its budget, not lower it"
+    )
+    assert len(rows(run_dir)) == 4
     taken = CliRunner().invoke(
         main, ["build-library", "--method", "mc", "--budget", "4", "--run-dir", str(run_dir)]
     )
@@ -184,8 +193,6 @@ def test_resume_refuses_mismatched_settings_and_finished_store_is_a_noop(tmp_pat
 
 @pytest.mark.slow
 def test_a_store_records_when_other_code_continues_it(tmp_path, snake7):
-    from gaitplan.source import source_hash
-
     run_dir = tmp_path / "run"
     build = ["build-library", "--method", "mc", "--workers", "1", "--quiet"]
     first = CliRunner().invoke(main, build + ["--budget", "4", "--run-dir", str(run_dir)])
@@ -213,6 +220,26 @@ def test_a_store_records_when_other_code_continues_it(tmp_path, snake7):
         again = CliRunner().invoke(main, resume + [budget])
         assert again.exit_code == 0 and "warning" not in again.output
     assert len(meta("code_changes")) == 1
+
+
+@pytest.mark.parametrize(
+    "args, message",
+    [
+        (["build-library", "--method", "mc", "--budget", "0"], "--budget must be >= 1, got 0"),
+        (["build-library", "--method", "mc", "--budget", "4", "--seed", "-1"], "--seed must be >= 0, got -1"),
+        (["build-library", "--method", "nope", "--budget", "4"], "--method 'nope' is unknown; expected one of mc, knn, bo, boknn, boknn-transfer, map-elites"),
+        (["build-library", "--method", "mc", "--budget", "4", "--workers", "0"], "--workers must be >= 1, got 0"),
+        (["build-library", "--method", "mc", "--budget", "4", "--address", "x:1"], "--address only applies to the ray executor"),
+        (["sample", "--robot", "snake7", "-n", "0", "--out", "unused"], "-n must be >= 1 sample, got 0"),
+        (["compare", "--methods", "mc,mc", "--budget", "25", "--out", "unused"], "--methods: 'mc,mc' names a method twice"),
+    ],
+)  # fmt: skip
+def test_library_errors_name_the_flag_of_their_parameter(tmp_path, monkeypatch, args, message):
+    monkeypatch.chdir(tmp_path)  # nothing may be created before the arguments are checked
+    result = CliRunner().invoke(main, args)
+    assert result.exit_code == 1
+    assert result.output.strip() == f"error: {message}"
+    assert list(tmp_path.iterdir()) == []
 
 
 @pytest.fixture(scope="module")

@@ -48,12 +48,12 @@ def landscape(spec, x_unit):
     return 0.2 + 0.5 * x_unit[2], int(min(x_unit[0] * spec.n_bins, spec.n_bins - 1))
 
 
-def tell_uniform(stepper, spec, n, seed=0):
+def tell_uniform(optimizer, spec, n, seed=0):
     rng = np.random.default_rng(seed)
     for x in uniform_candidates(rng, n, spec.n_params):
         velocity, b = landscape(spec, x)
-        params = stepper.box.from_unit(x)
-        stepper.tell(params, synthetic_outcome(params, velocity, b))
+        params = optimizer.box.from_unit(x)
+        optimizer.tell(params, synthetic_outcome(params, velocity, b))
 
 
 def test_channels_publish_to_bin_or_negative(snake7):
@@ -67,54 +67,54 @@ def test_channels_publish_to_bin_or_negative(snake7):
 
 
 def test_rejection_sampler_candidates_are_predicted_in_bin(snake7):
-    stepper = KNNBiased(snake7)
-    tell_uniform(stepper, snake7, 600)
+    optimizer = KNNBiased(snake7)
+    tell_uniform(optimizer, snake7, 600)
     rng = np.random.default_rng(1)
     for k in (2, 7, 12):
-        candidates = stepper.biased_candidates(k, rng, 32)
+        candidates = optimizer.biased_candidates(k, rng, 32)
         assert 1 <= len(candidates) <= 32 and candidates.shape[1] == snake7.n_params
-        assert stepper.classifiers[k].predict(candidates).all()
+        assert optimizer.classifiers[k].predict(candidates).all()
         # ... which biases sampling: uniform draws land in bin k with probability 1/30 here
         truth = [landscape(snake7, x)[1] == k for x in candidates]
         assert np.mean(truth) > 4 / 30
     # the classifiers read every channel, positives and negatives alike
-    assert all(stepper.classifiers[k].n_samples_ == 600 for k in range(snake7.n_bins))
+    assert all(optimizer.classifiers[k].n_samples_ == 600 for k in range(snake7.n_bins))
     # a knn ask is a point of its own node's predicted region
-    params = stepper.ask(7, rng)
-    assert stepper.classifiers[7].predict(stepper.box.to_unit(params)[None])[0]
+    params = optimizer.ask(7, rng)
+    assert optimizer.classifiers[7].predict(optimizer.box.to_unit(params)[None])[0]
 
 
 def test_rejection_sampler_falls_back_when_nothing_is_predicted(snake7):
-    stepper = KNNBiased(snake7)
+    optimizer = KNNBiased(snake7)
     rng = np.random.default_rng(0)
     for x in uniform_candidates(rng, 50, snake7.n_params):  # only negatives so far
-        params = stepper.box.from_unit(x)
-        stepper.tell(params, synthetic_outcome(params, 0.0, None))
-    candidates = stepper.biased_candidates(4, rng, 8)
+        params = optimizer.box.from_unit(x)
+        optimizer.tell(params, synthetic_outcome(params, 0.0, None))
+    candidates = optimizer.biased_candidates(4, rng, 8)
     assert candidates.shape == (8, snake7.n_params)
-    assert not stepper.classifiers[4].predict(candidates).any()
+    assert not optimizer.classifiers[4].predict(candidates).any()
     assert ((candidates >= 0) & (candidates <= 1)).all()
 
 
 @pytest.mark.parametrize("method", ["bo", "boknn"])
 def test_bo_node_trains_only_on_its_channel(snake7, method):
-    stepper = make_method(method, snake7)
-    tell_uniform(stepper, snake7, 300)
+    optimizer = make_method(method, snake7)
+    tell_uniform(optimizer, snake7, 300)
     k = 5
-    gp = stepper.nodes[k].model().gp_
-    X_k, _ = stepper.channels.subscribe(k)
+    gp = optimizer.nodes[k].model().gp_
+    X_k, _ = optimizer.channels.subscribe(k)
     assert len(X_k) >= 3
     assert np.array_equal(np.sort(gp.X_train_, axis=0), np.sort(X_k, axis=0))
     # a sample published to any other channel leaves node k's model untouched
-    model_before = stepper.nodes[k].model()
+    model_before = optimizer.nodes[k].model()
     x = np.full(snake7.n_params, 0.25)
-    other = synthetic_outcome(stepper.box.from_unit(x), 0.9, 6)
-    stepper.tell(stepper.box.from_unit(x), other)
-    stepper.tell(stepper.box.from_unit(x), synthetic_outcome(x, 0.0, None))
-    assert stepper.nodes[k].model() is model_before
+    other = synthetic_outcome(optimizer.box.from_unit(x), 0.9, 6)
+    optimizer.tell(optimizer.box.from_unit(x), other)
+    optimizer.tell(optimizer.box.from_unit(x), synthetic_outcome(x, 0.0, None))
+    assert optimizer.nodes[k].model() is model_before
     # ... while one on channel k is trained on
-    stepper.tell(stepper.box.from_unit(x), synthetic_outcome(x, 0.9, k))
-    assert len(stepper.nodes[k].model().gp_.X_train_) == len(X_k) + 1
+    optimizer.tell(optimizer.box.from_unit(x), synthetic_outcome(x, 0.9, k))
+    assert len(optimizer.nodes[k].model().gp_.X_train_) == len(X_k) + 1
 
 
 def test_channels_subscribe_several_in_publication_order(snake7):
@@ -130,28 +130,28 @@ def test_channels_subscribe_several_in_publication_order(snake7):
 
 
 def test_gp_transfer_trains_node_on_neighbouring_bins(snake7):
-    stepper = make_method("boknn", snake7, MethodOptions(gp_transfer_bins=1))
-    tell_uniform(stepper, snake7, 300)
+    optimizer = make_method("boknn", snake7, MethodOptions(gp_transfer_bins=1))
+    tell_uniform(optimizer, snake7, 300)
     k = 5
-    X_near, _ = stepper.channels.subscribe((4, 5, 6))
-    gp = stepper.nodes[k].model().gp_
-    assert len(gp.X_train_) == len(X_near) > stepper.channels.count(k)
+    X_near, _ = optimizer.channels.subscribe((4, 5, 6))
+    gp = optimizer.nodes[k].model().gp_
+    assert len(gp.X_train_) == len(X_near) > optimizer.channels.count(k)
     # a sample two bins away is not trained on; one in a neighbouring bin is
-    model_before = stepper.nodes[k].model()
+    model_before = optimizer.nodes[k].model()
     x = np.full(snake7.n_params, 0.25)
-    stepper.tell(stepper.box.from_unit(x), synthetic_outcome(x, 0.9, 7))
-    assert stepper.nodes[k].model() is model_before
-    stepper.tell(stepper.box.from_unit(x), synthetic_outcome(x, 0.9, 6))
-    assert len(stepper.nodes[k].model().gp_.X_train_) == len(X_near) + 1
+    optimizer.tell(optimizer.box.from_unit(x), synthetic_outcome(x, 0.9, 7))
+    assert optimizer.nodes[k].model() is model_before
+    optimizer.tell(optimizer.box.from_unit(x), synthetic_outcome(x, 0.9, 6))
+    assert len(optimizer.nodes[k].model().gp_.X_train_) == len(X_near) + 1
 
 
 def test_anchor_transfer_proposes_near_neighbouring_bins_before_the_bin_is_reached(snake7):
     """With no sample in bin k yet, transfer steps from bin k±1's samples instead of uniform."""
     options = MethodOptions(anchor_transfer_bins=1, uniform_share=0.0, local_scale=0.01)
-    stepper = KNNBiased(snake7, options)
+    optimizer = KNNBiased(snake7, options)
     anchor = np.full(snake7.n_params, 0.3)
-    stepper.tell(stepper.box.from_unit(anchor), synthetic_outcome(anchor, 0.5, 8))
-    candidates = stepper.biased_candidates(7, np.random.default_rng(0), 8)
+    optimizer.tell(optimizer.box.from_unit(anchor), synthetic_outcome(anchor, 0.5, 8))
+    candidates = optimizer.biased_candidates(7, np.random.default_rng(0), 8)
     assert np.abs(candidates - anchor).max() < 0.1
     thesis = KNNBiased(snake7, MethodOptions(uniform_share=0.0, local_scale=0.01))
     thesis.tell(thesis.box.from_unit(anchor), synthetic_outcome(anchor, 0.5, 8))
@@ -159,12 +159,12 @@ def test_anchor_transfer_proposes_near_neighbouring_bins_before_the_bin_is_reach
 
 
 def test_boknn_asks_inside_the_predicted_bin(snake7):
-    stepper = make_method("boknn", snake7)
-    tell_uniform(stepper, snake7, 400)
+    optimizer = make_method("boknn", snake7)
+    tell_uniform(optimizer, snake7, 400)
     rng = np.random.default_rng(3)
     for k in (3, 9):
-        x = stepper.box.to_unit(stepper.ask(k, rng))
-        assert stepper.classifiers[k].predict(x[None])[0]
+        x = optimizer.box.to_unit(optimizer.ask(k, rng))
+        assert optimizer.classifiers[k].predict(x[None])[0]
 
 
 def smooth(x: np.ndarray) -> float:
@@ -200,9 +200,9 @@ def test_steppers_are_replayable(snake7):
     """Same tells + same per-ask generators => same asks (what --resume relies on)."""
     asks = []
     for _ in range(2):
-        stepper = BayesOpt(snake7)
-        tell_uniform(stepper, snake7, 120)
-        asks.append([stepper.ask(k, np.random.default_rng(k)) for k in range(snake7.n_bins)])
+        optimizer = BayesOpt(snake7)
+        tell_uniform(optimizer, snake7, 120)
+        asks.append([optimizer.ask(k, np.random.default_rng(k)) for k in range(snake7.n_bins)])
     assert np.array_equal(np.array(asks[0]), np.array(asks[1]))
 
 
@@ -224,9 +224,9 @@ def test_replay_reproduces_asks_whatever_sizes_the_nodes_were_asked_at(snake7):
 
 
 def test_boknn_transfer_gps_see_every_stable_sample(snake7):
-    stepper = make_method("boknn-transfer", snake7)
+    optimizer = make_method("boknn-transfer", snake7)
     every_bin = tuple(range(snake7.n_bins))  # not the negative channel
-    assert all(node.subscribed == every_bin for node in stepper.nodes)
+    assert all(node.subscribed == every_bin for node in optimizer.nodes)
     assert make_method("boknn", snake7).nodes[5].subscribed == (5,)
     assert make_method("boknn-transfer", snake7, MethodOptions(gp_transfer_bins=1)).nodes[
         5
@@ -239,8 +239,8 @@ def test_boknn_transfer_gps_see_every_stable_sample(snake7):
     per_bin.nodes = [
         BONode(every_bin, per_bin.channels, per_bin.options) for _ in range(snake7.n_bins)
     ]
-    for stepper in (shared, per_bin):
-        tell_uniform(stepper, snake7, 200)
+    for optimizer in (shared, per_bin):
+        tell_uniform(optimizer, snake7, 200)
     for k in (0, 3, 3, 9, 14):
         assert np.array_equal(
             shared.ask(k, np.random.default_rng(k)), per_bin.ask(k, np.random.default_rng(k))

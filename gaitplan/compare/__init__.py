@@ -9,10 +9,18 @@ from gaitplan.compare.report import (
     summary_markdown,
     write_tidy_csv,
 )
-from gaitplan.compare.runner import Pair, make_pairs, read_series, run_experiment
+from gaitplan.compare.runner import (
+    Pair,
+    check_methods,
+    make_pairs,
+    read_series,
+    run_experiment,
+    write_outputs,
+)
 
 __all__ = [
     "Pair",
+    "check_methods",
     "make_pairs",
     "mean_ci",
     "plot",
@@ -20,5 +28,6 @@ __all__ = [
     "run_experiment",
     "summary_markdown",
     "read_tidy_csv",
+    "write_outputs",
     "write_tidy_csv",
 ]

@@ -1,8 +1,10 @@
 """Optimizer comparison (thesis §5.1, Fig. 5.1): every (method, trial) as a resumable build.
 
-Each pair is an ordinary library build with its own run store under ``DIR/runs/<method>-t<k>``,
+Each pair is an ordinary `BuildSession` with its own run store under ``DIR/runs/<method>-t<k>``,
 so an interrupted experiment resumes where it stopped (finished pairs are skipped, a half-done
-pair continues from its store), and rerunning with a larger budget extends every pair. Seeds are distinct per pair: seed + trial·n_methods + m.
+pair continues from its store), and rerunning with a larger budget extends every pair (the
+session's budget rule: never lower). Seeds are distinct per pair: seed + trial·n_methods + m.
+`write_outputs` turns the pairs' series into the tidy CSV, the figure and the summary.
 """
 
 from __future__ import annotations
@@ -11,20 +13,14 @@ import csv
 from dataclasses import dataclass
 from pathlib import Path
 
+from gaitplan.compare.report import plot, summary_markdown, write_tidy_csv
 from gaitplan.errors import InputError
-from gaitplan.learn import (
-    BuildSettings,
-    EvaluatorFactory,
-    RunStore,
-    make_executor,
-    resume_settings,
-    run_build,
-    start_run,
-)
+from gaitplan.files import write_atomic
+from gaitplan.learn import BuildSession, EvaluatorFactory, make_executor
 from gaitplan.learn.loop import SERIES_FILE
-from gaitplan.learn.methods import MethodOptions
-from gaitplan.learn.store import DB_NAME
+from gaitplan.learn.methods import METHODS, MethodOptions
 from gaitplan.library import load_library
+from gaitplan.robots import get_robot
 
 
 @dataclass(frozen=True)
@@ -46,21 +42,18 @@ def make_pairs(methods: list[str], trials: int, seed: int) -> list[Pair]:
     ]
 
 
-class _PairProgress:
-    """Adapter: a build's progress callbacks -> one bar over the whole experiment."""
-
-    def __init__(self, bar, base: int, pair: Pair):
-        self.bar, self.base, self.pair = bar, base, pair
-
-    def __enter__(self):
-        return self
-
-    def __exit__(self, *exc) -> None:
-        pass
-
-    def update(self, done: int, rate: float, velocities) -> None:
-        if self.bar is not None:
-            self.bar(self.base + done, self.pair.name, rate)
+def check_methods(methods: list[str]) -> None:
+    """InputError (parameter `methods`) for an unknown or repeated method."""
+    for m in methods:
+        if m not in METHODS:
+            raise InputError(
+                f"methods: unknown method {m!r}; expected one of {', '.join(METHODS)}",
+                parameter="methods",
+            )
+    if len(set(methods)) != len(methods):
+        raise InputError(
+            f"methods: {','.join(methods)!r} names a method twice", parameter="methods"
+        )
 
 
 def run_experiment(
@@ -78,48 +71,49 @@ def run_experiment(
 
     `options` overrides the methods' defaults (for ablations, e.g. tools/boknn_variants.py).
     """
-    options = options or MethodOptions()
+    check_methods(methods)
+    get_robot(robot)
+    out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     pairs = make_pairs(methods, trials, seed)
-    executor = make_executor("local", EvaluatorFactory(robot), workers)
-    try:
+    with make_executor("local", EvaluatorFactory(robot), workers) as executor:
         for i, pair in enumerate(pairs):
             run_dir = out_dir / "runs" / pair.name
-            library = run_dir / "library.json"
-            if (run_dir / DB_NAME).exists():
-                store = RunStore.open(run_dir)
-                stored = resume_settings(store)
-                if stored.budget > budget:
-                    store.close()
-                    raise InputError(
-                        f"{run_dir}: this experiment was run with --budget {stored.budget}; "
-                        f"a resumed experiment can keep or raise it, not lower it to {budget}"
-                    )
-                if stored.options != options:
-                    store.close()
-                    raise InputError(
-                        f"{run_dir}: this pair was run with other method options "
-                        f"({stored.options}); use another --out for a variant"
-                    )
-                if store.count() >= budget and library.exists():
-                    store.close()
-                    continue
-            else:
-                settings = BuildSettings(
-                    robot, pair.method, budget, pair.seed, str(library), options
-                )
-                store = start_run(settings, run_dir)
-            base = i * budget
-            run_build(
-                store,
-                executor,
-                progress_factory=lambda total, done, b=base, p=pair: _PairProgress(bar, b, p),
-                budget=budget,
-            )
-            store.close()
-    finally:
-        executor.close()
+            with BuildSession.open(
+                run_dir,
+                robot,
+                pair.method,
+                budget,
+                seed=pair.seed,
+                out=run_dir / "library.json",
+                options=options,
+                executor=executor,
+            ) as session:
+                if not session.finished:
+                    session.run(_pair_progress(bar, i * budget, pair))
     return pairs
+
+
+def _pair_progress(bar, base: int, pair: Pair):
+    """A build's progress callback -> `bar(done, pair, rate)` over the whole experiment."""
+    if bar is None:
+        return None
+    return lambda done, rate, best: bar(base + done, pair.name, rate)
+
+
+def write_outputs(
+    robot: str, methods: list[str], trials: int, budget: int, out_dir: Path, pairs: list[Pair]
+) -> str:
+    """best_per_bin.csv, compare.png and summary.md in `out_dir`; returns the summary."""
+    spec = get_robot(robot)
+    out_dir = Path(out_dir)
+    rows = read_series(out_dir, pairs)
+    write_tidy_csv(rows, out_dir / "best_per_bin.csv")
+    title = f"{robot}: {', '.join(methods)}; {trials} trials x {budget} evaluations"
+    plot(rows, spec.n_bins, spec.yaw_rate_bin_edges_deg_s, out_dir / "compare.png", title)
+    summary = summary_markdown(rows, spec.n_bins, title)
+    write_atomic(out_dir / "summary.md", summary)
+    return summary
 
 
 def read_series(out_dir: Path, pairs: list[Pair]) -> list[dict]:

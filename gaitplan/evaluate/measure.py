@@ -54,11 +54,3 @@ def transition_from_windows(rel: np.ndarray, duration_s: float) -> Transition:
         float(duration_s),
         tuple(tuple(float(v) for v in row) for row in cov),
     )
-
-
-def expected_transition(
-    xy: np.ndarray, heading: np.ndarray, dt_s: float, duration_s: float, stride_s: float = 0.25
-) -> Transition:
-    """Mean and covariance of the relative pose over every window of `duration_s` (stride 0.25 s)."""
-    rel = window_relative_poses(xy, heading, dt_s, duration_s, stride_s)
-    return transition_from_windows(rel, duration_s)

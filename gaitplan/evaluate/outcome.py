@@ -4,8 +4,6 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-import numpy as np
-
 
 @dataclass(frozen=True)
 class Transition:
@@ -70,7 +68,3 @@ class GaitOutcome:
             "tipped": self.tipped,
             "transition": self.transition.to_dict(),
         }
-
-    @property
-    def params_array(self) -> np.ndarray:
-        return np.array(self.params)

@@ -1,6 +1,6 @@
 """Uniform random sampling of a robot's CPG box (thesis §4.3, Fig. 4.1): how sparse are gaits?
 
-`run_sampling` evaluates N uniform random parameter vectors in worker processes and appends
+`run_sampling` evaluates N uniform random parameter vectors on a `gaitplan.workers` pool and appends
 each finished chunk to `samples.csv` in the output folder, so an interrupted run resumes where
 it stopped (`run.json` pins the robot model, N and seed it belongs to). `summarise` and
 `plot_scatter` turn the CSV into the study's summary and its Fig. 4.1-style scatter.
@@ -11,7 +11,7 @@ from __future__ import annotations
 import csv
 import json
 from collections.abc import Callable
-from concurrent.futures import ProcessPoolExecutor, as_completed
+from functools import partial
 from pathlib import Path
 
 import numpy as np
@@ -19,6 +19,7 @@ import numpy as np
 from gaitplan.errors import InputError
 from gaitplan.evaluate.evaluator import Evaluator, combine_starts, start_is_stable
 from gaitplan.robots import RobotSpec, get_robot
+from gaitplan.workers import LocalPool
 
 OUTCOME_COLUMNS = (
     "forward_velocity_m_s",
@@ -38,12 +39,10 @@ OUTCOME_COLUMNS = (
     "start0_stable",
 )
 
-_worker_evaluator: Evaluator | None = None
-
 
 def check_n_samples(n: int) -> None:
     if n < 1:
-        raise InputError(f"-n: need at least 1 sample, got {n}")
+        raise InputError(f"n must be >= 1 sample, got {n}", parameter="n")
 
 
 def sample_plan(spec: RobotSpec, n: int, seed: int) -> tuple[np.ndarray, np.ndarray]:
@@ -54,13 +53,14 @@ def sample_plan(spec: RobotSpec, n: int, seed: int) -> tuple[np.ndarray, np.ndar
     return params, rng.integers(0, 2**31 - 1, n)
 
 
-def _init_worker(robot: str) -> None:
-    global _worker_evaluator
-    _worker_evaluator = Evaluator(get_robot(robot))
+def _robot_evaluator(robot: str) -> Evaluator:
+    """A worker's evaluator (the pool's setup)."""
+    return Evaluator(get_robot(robot))
 
 
-def _evaluate_chunk(indices: np.ndarray, params: np.ndarray, seeds: np.ndarray) -> list[list]:
-    evaluator = _worker_evaluator
+def _evaluate_chunk(
+    evaluator: Evaluator, indices: np.ndarray, params: np.ndarray, seeds: np.ndarray
+) -> list[list]:
     spec = evaluator.spec
     starts = evaluator.evaluate_starts(params, seeds)
     rows = []
@@ -92,7 +92,8 @@ def _check_run_file(out: Path, run: dict) -> None:
         if previous != run:
             raise InputError(
                 f"{path}: this folder holds a different study ({previous}); "
-                "use another --out or delete it"
+                "use another out folder or delete it",
+                parameter="out",
             )
     else:
         path.write_text(json.dumps(run, indent=2) + "\n")
@@ -133,20 +134,20 @@ def run_sampling(
         progress(len(done), n)
     chunks = [todo[k : k + chunk] for k in range(0, len(todo), chunk)]
     with (
-        ProcessPoolExecutor(workers, initializer=_init_worker, initargs=(spec.name,)) as pool,
+        LocalPool(workers, partial(_robot_evaluator, spec.name)) as pool,
         open(csv_path, "a", newline="") as f,
     ):
         writer = csv.writer(f)
-        futures = [pool.submit(_evaluate_chunk, c, params[c], seeds[c]) for c in chunks]
-        for future in as_completed(futures):
-            if future.exception() is not None:
-                pool.shutdown(cancel_futures=True)
-            rows = future.result()
-            writer.writerows(rows)
-            f.flush()
-            done.update(r[0] for r in rows)
-            if progress:
-                progress(len(done), n)
+        for c in chunks:
+            pool.submit(_evaluate_chunk, c, params[c], seeds[c])
+        while pool.n_pending:
+            for result in pool.wait_any():
+                rows = result.value()  # a failed chunk stops the study; finished ones are kept
+                writer.writerows(rows)
+                f.flush()
+                done.update(r[0] for r in rows)
+                if progress:
+                    progress(len(done), n)
     return csv_path
 
 

@@ -1,5 +1,6 @@
-"""Library building (thesis ch. 4): four methods on one ask/tell interface, an asynchronous loop
-over W workers, N + 1 publish channels, and an SQLite run store that survives kill -9."""
+"""Library building (thesis ch. 4): six methods as ask/tell optimisers, an asynchronous loop
+over W workers, N + 1 publish channels, an SQLite run store that survives kill -9, and the
+`BuildSession` that starts, resumes and extends a run."""
 
 from __future__ import annotations
 
@@ -9,6 +10,7 @@ from gaitplan.learn.candidates import mixture_proposal, rejection_sample, unifor
 from gaitplan.learn.channels import Channels
 from gaitplan.learn.executors import (
     EvaluatorFactory,
+    Executor,
     Finished,
     Job,
     LocalExecutor,
@@ -25,7 +27,6 @@ from gaitplan.learn.loop import (
     start_run,
 )
 from gaitplan.learn.methods import (
-    ALL_METHODS,
     METHODS,
     BayesOpt,
     BOkNN,
@@ -33,15 +34,16 @@ from gaitplan.learn.methods import (
     KNNBiased,
     MethodOptions,
     MonteCarlo,
-    Stepper,
+    Optimizer,
+    check_method,
     make_method,
 )
+from gaitplan.learn.session import BuildSession
 from gaitplan.learn.space import UnitBox
 from gaitplan.learn.store import EvaluationRecord, RunStore
 from gaitplan.learn.surrogates import BinClassifier, GPSurrogate, rbf_kernel
 
 __all__ = [
-    "ALL_METHODS",
     "METHODS",
     "BONode",
     "BOkNN",
@@ -49,10 +51,12 @@ __all__ = [
     "BestPerBin",
     "BinClassifier",
     "BuildReport",
+    "BuildSession",
     "BuildSettings",
     "Channels",
     "EvaluationRecord",
     "EvaluatorFactory",
+    "Executor",
     "Finished",
     "GPSurrogate",
     "Job",
@@ -62,9 +66,10 @@ __all__ = [
     "MonteCarlo",
     "RayExecutor",
     "RunStore",
-    "Stepper",
+    "Optimizer",
     "UnitBox",
     "ask_rng",
+    "check_method",
     "evaluation_seed",
     "make_executor",
     "make_method",

@@ -33,10 +33,6 @@ class BestPerBin:
         """Best forward velocity per bin (m/s), None where nothing stable landed yet."""
         return [None if o is None else o.forward_velocity_m_s for o in self.best]
 
-    @property
-    def n_filled(self) -> int:
-        return sum(o is not None for o in self.best)
-
     def gaits(self) -> list[Gait]:
         return [
             Gait(

@@ -14,10 +14,6 @@ def uniform_candidates(rng: np.random.Generator, n: int, dim: int) -> np.ndarray
     return rng.random((n, dim))
 
 
-def uniform_proposal(dim: int) -> Proposal:
-    return lambda rng, n: uniform_candidates(rng, n, dim)
-
-
 def mixture_proposal(anchors: np.ndarray, scale: float, uniform_share: float = 0.5) -> Proposal:
     """Half uniform points, half Gaussian steps (σ = `scale`) from random `anchors` ``(m, dim)``.
 

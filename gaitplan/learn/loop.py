@@ -3,7 +3,7 @@
 The loop owns scheduling, the budget, the run store, the progress display and the best-per-bin
 series; the methods only ask and tell. Node k of evaluation i is ``i mod n_nodes`` and all of
 evaluation i's randomness comes from (seed, i), so with one worker a run's asks are a function
-of (seed, budget) alone — and a resumed run replays the stored evaluations into a fresh stepper
+of (seed, budget) alone — and a resumed run replays the stored evaluations into a fresh optimizer
 before asking again, which reproduces exactly the state the killed run had.
 """
 
@@ -14,7 +14,8 @@ import io
 import time
 import warnings
 from collections import deque
-from dataclasses import asdict, dataclass, field, replace
+from collections.abc import Callable
+from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
 import numpy as np
@@ -26,8 +27,7 @@ from gaitplan.errors import GaitplanWarning, InputError
 from gaitplan.files import write_atomic
 from gaitplan.learn.best import BestPerBin
 from gaitplan.learn.executors import Finished, Job
-from gaitplan.learn.methods import ALL_METHODS, MethodOptions, make_method
-from gaitplan.learn.progress import NullProgress
+from gaitplan.learn.methods import MethodOptions, check_method, make_method
 from gaitplan.learn.store import EvaluationRecord, RunStore
 from gaitplan.library.format import GaitLibrary, Provenance
 from gaitplan.robots import get_robot
@@ -50,14 +50,11 @@ class BuildSettings:
 
     def __post_init__(self) -> None:
         get_robot(self.robot)
-        if self.method not in ALL_METHODS:
-            raise InputError(
-                f"unknown method {self.method!r}; expected one of {', '.join(ALL_METHODS)}"
-            )
+        check_method(self.method)
         if self.budget < 1:
-            raise InputError(f"--budget must be >= 1, got {self.budget}")
+            raise InputError(f"budget must be >= 1, got {self.budget}", parameter="budget")
         if self.seed < 0:
-            raise InputError(f"--seed must be >= 0, got {self.seed}")
+            raise InputError(f"seed must be >= 0, got {self.seed}", parameter="seed")
 
 
 @dataclass
@@ -101,8 +98,8 @@ def start_run(settings: BuildSettings, run_dir: str | Path) -> RunStore:
     return RunStore.create(run_dir, meta)
 
 
-def resume_settings(store: RunStore, budget: int | None = None) -> BuildSettings:
-    """The stored settings of a run; `budget` may raise (never lower) its budget."""
+def resume_settings(store: RunStore) -> BuildSettings:
+    """The stored settings of a run (InputError if its robot model has changed since)."""
     meta = store.meta()
     settings = BuildSettings(
         meta["robot"],
@@ -118,33 +115,24 @@ def resume_settings(store: RunStore, budget: int | None = None) -> BuildSettings
             f"{store.run_dir}: run was made for another {spec.name} model "
             f"({meta['model_hash']}, now {spec.model_hash()}); start a new run"
         )
-    if budget is not None and budget != settings.budget:
-        if budget < store.count():
-            raise InputError(
-                f"--budget {budget} is below the {store.count()} evaluations already stored"
-            )
-        store.set_meta("budget", budget)
-        settings = replace(settings, budget=budget)
     return settings
 
 
-def run_build(
-    store: RunStore,
-    executor,
-    progress_factory=None,
-    budget: int | None = None,
-) -> BuildReport:
-    """Run (or continue) the build in `store` on `executor` until its budget is spent.
+Progress = Callable[[int, float, list], None]
+"""``progress(done, rate_eval_s, best_velocity_m_s_per_bin)``, called after every wait."""
+
+
+def run_build(store: RunStore, executor, progress: Progress | None = None) -> BuildReport:
+    """Run (or continue) the build in `store` on `executor` until its stored budget is spent.
 
     The method runs with the options stored with the run (`BuildSettings.options`), so a
-    resumed ablation continues as the variant it started as.
-
-    `progress_factory(total, done)` makes the progress display (default: none).
+    resumed ablation continues as the variant it started as. `BuildSession` is the usual
+    caller: it starts, resumes and extends runs.
     """
-    settings = resume_settings(store, budget)
+    settings = resume_settings(store)
     meta = store.meta()
     spec = get_robot(settings.robot)
-    stepper = make_method(settings.method, spec, settings.options)
+    optimizer = make_method(settings.method, spec, settings.options)
     best = BestPerBin(spec.n_bins)
     series: list[list] = []
     created_at = meta["created_at"]
@@ -156,7 +144,7 @@ def run_build(
 
     records = store.records()
     for n, record in enumerate(records, start=1):
-        stepper.tell(record.params, record.outcome)
+        optimizer.tell(record.params, record.outcome)
         account(record.outcome, record.finished_at, n)
     done = len(records)
     stored = {r.eval_index for r in records}
@@ -167,13 +155,12 @@ def run_build(
     optimizer_s = simulation_s = 0.0
     in_flight: list[int] = []
     start = time.perf_counter()
-    progress = (progress_factory or (lambda total, done: NullProgress()))(settings.budget, done)
 
     def submit(index: int) -> None:
         nonlocal optimizer_s
         t = time.perf_counter()
-        node = index % stepper.n_nodes
-        params = stepper.ask(node, ask_rng(settings.seed, index))
+        node = index % optimizer.n_nodes
+        params = optimizer.ask(node, ask_rng(settings.seed, index))
         optimizer_s += time.perf_counter() - t
         executor.submit(
             Job(index, node, params, evaluation_seed(settings.seed, index), time.time())
@@ -195,7 +182,7 @@ def run_build(
             )
         )
         t = time.perf_counter()
-        stepper.tell(f.job.params, f.outcome)
+        optimizer.tell(f.job.params, f.outcome)
         optimizer_s += time.perf_counter() - t
         simulation_s += f.finished_at - f.started_at
         done += 1
@@ -208,7 +195,7 @@ def run_build(
     # The driver is one thread beside W busy workers: BLAS/OpenMP pools would only contend.
     # Its models only ever see finite unit-cube arrays it made itself: skip sklearn's checks.
     quick = sklearn.config_context(assume_finite=True, skip_parameter_validation=True)
-    with threadpool_limits(1), quick, progress:
+    with threadpool_limits(1), quick:
         while todo and executor.n_pending < executor.n_workers:
             submit(todo.popleft())
         while executor.n_pending:
@@ -221,8 +208,9 @@ def run_build(
                 receive(f)
             while todo and executor.n_pending < executor.n_workers:
                 submit(todo.popleft())
-            elapsed = time.perf_counter() - start
-            progress.update(done, (done - len(records)) / max(elapsed, 1e-9), best.velocities())
+            if progress is not None:
+                rate = (done - len(records)) / max(time.perf_counter() - start, 1e-9)
+                progress(done, rate, best.velocities())
     wall = time.perf_counter() - start
     # Everything the driver did while not blocked on the workers and not asking/telling.
     scheduling_s = max(wall - waiting_s - optimizer_s, 0.0)
@@ -240,6 +228,7 @@ def run_build(
             evaluations_used=done,
             wall_time_s=round(elapsed_total, 3),
             gaitplan_version=gaitplan.__version__,
+            source_hash=source_hash(),
         ),
     )
     out = Path(settings.out)

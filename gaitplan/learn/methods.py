@@ -1,9 +1,9 @@
-"""The four library-building methods as steppers on one ask/tell interface (thesis ch. 4–5).
+"""The library-building methods as optimisers on one ask/tell interface (thesis ch. 4–5).
 
-A stepper has `n_nodes` nodes (one per yaw-rate bin: node k works on objective k);
+An optimiser has `n_nodes` nodes (one per yaw-rate bin: node k works on objective k);
 `ask(node, rng)` returns the parameters node k wants evaluated next, given whatever has been
 told so far; `tell(params, outcome)` publishes a finished evaluation to its channel. Models are
-refitted lazily inside `ask`, and everything a stepper decides is a function of the ordered
+refitted lazily inside `ask`, and everything an optimiser decides is a function of the ordered
 samples told so far and the `rng` it is handed, so replaying the same tells reproduces it.
 
 - `mc`: uniform random parameters.
@@ -11,11 +11,13 @@ samples told so far and the `rng` it is handed, so replaying the same tells repr
 - `bo`: node k maximises GP-UCB (GP on channel k only) over uniform random candidates.
 - `boknn`: node k maximises GP-UCB over candidates classifier k predicts in bin k.
 - `boknn-transfer`: boknn whose GPs train on every bin's stable samples (ours, not the thesis').
+- `map-elites`: MAP-Elites on a pyribs archive (`gaitplan.learn.qd`, needs gaitplan[qd]).
 """
 
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -51,8 +53,9 @@ class MethodOptions:
     anchor_transfer_bins: int = 0  # knn/boknn: proposal steps also start from bins k-r..k+r
 
 
-class Stepper:
-    """Common state: the unit box and the N + 1 channels every method publishes to."""
+class Optimizer:
+    """Base of the ask/tell optimisers: the unit box and the N + 1 channels every method
+    publishes to."""
 
     name = ""
 
@@ -176,7 +179,7 @@ def bo_nodes(channels: Channels, options: MethodOptions) -> list[BONode]:
     return nodes
 
 
-class MonteCarlo(Stepper):
+class MonteCarlo(Optimizer):
     """Uniform random parameters; the node index only labels the evaluation."""
 
     name = "mc"
@@ -185,7 +188,7 @@ class MonteCarlo(Stepper):
         return uniform_candidates(rng, 1, self.box.dim)[0]
 
 
-class KNNBiased(Stepper):
+class KNNBiased(Optimizer):
     """Node k samples where kNN classifier k predicts bin k (rejection sampling, §4.4)."""
 
     name = "knn"
@@ -210,7 +213,7 @@ class KNNBiased(Stepper):
         return self.biased_candidates(node, rng, 1)[0]
 
 
-class BayesOpt(Stepper):
+class BayesOpt(Optimizer):
     """N GP-UCB nodes over uniform random candidates; node k trains on channel k only."""
 
     name = "bo"
@@ -260,20 +263,29 @@ class BOkNNTransfer(BOkNN):
         super().__init__(spec, options)
 
 
-METHODS: dict[str, type[Stepper]] = {
-    cls.name: cls for cls in (MonteCarlo, KNNBiased, BayesOpt, BOkNN, BOkNNTransfer)
+def _map_elites(spec: RobotSpec, options: MethodOptions | None = None) -> Optimizer:
+    from gaitplan.learn.qd import MapElites  # pyribs is optional: import it only when asked
+
+    return MapElites(spec, options)
+
+
+METHODS: dict[str, Callable[[RobotSpec, MethodOptions | None], Optimizer]] = {
+    **{cls.name: cls for cls in (MonteCarlo, KNNBiased, BayesOpt, BOkNN, BOkNNTransfer)},
+    "map-elites": _map_elites,
 }
+"""Every method by name: a constructor ``(spec, options) -> Optimizer``."""
 
 
-def make_method(name: str, spec: RobotSpec, options: MethodOptions | None = None) -> Stepper:
-    """A fresh stepper for method `name` (one of `METHODS`, or `map-elites` with gaitplan[qd])."""
-    if name == "map-elites":
-        from gaitplan.learn.qd import MapElites
-
-        return MapElites(spec, options)
+def check_method(name: str) -> None:
+    """InputError (parameter `method`) unless `name` is one of `METHODS`."""
     if name not in METHODS:
-        raise InputError(f"unknown method {name!r}; expected one of {', '.join(ALL_METHODS)}")
+        raise InputError(
+            f"method {name!r} is unknown; expected one of {', '.join(METHODS)}",
+            parameter="method",
+        )
+
+
+def make_method(name: str, spec: RobotSpec, options: MethodOptions | None = None) -> Optimizer:
+    """A fresh optimiser for method `name` (one of `METHODS`)."""
+    check_method(name)
     return METHODS[name](spec, options)
-
-
-ALL_METHODS = (*METHODS, "map-elites")

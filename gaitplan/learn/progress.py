@@ -13,19 +13,8 @@ def format_best(velocities: list[float | None]) -> str:
     return " ".join("-" if v is None else f"{v:.2f}" for v in velocities)
 
 
-class NullProgress:
-    def __enter__(self):
-        return self
-
-    def __exit__(self, *exc) -> None:
-        pass
-
-    def update(self, done: int, rate: float, velocities: list[float | None]) -> None:
-        pass
-
-
-class RichProgress(NullProgress):
-    """A rich progress bar on stderr."""
+class RichProgress:
+    """A rich progress bar on stderr; `update` is a build's progress callback."""
 
     def __init__(self, total: int, done: int = 0, description: str = "build"):
         self.total = total

@@ -22,13 +22,13 @@ import numpy as np
 from gaitplan.errors import InputError
 from gaitplan.evaluate.outcome import GaitOutcome
 from gaitplan.learn.candidates import uniform_candidates
-from gaitplan.learn.methods import MethodOptions, Stepper
+from gaitplan.learn.methods import MethodOptions, Optimizer
 from gaitplan.robots.spec import RobotSpec
 
 MUTATION_SIGMA = 0.1  # of the unit cube
 
 
-class MapElites(Stepper):
+class MapElites(Optimizer):
     name = "map-elites"
 
     def __init__(self, spec: RobotSpec, options: MethodOptions | None = None):

@@ -93,8 +93,8 @@ class RunStore:
         run_dir = Path(run_dir)
         if (run_dir / DB_NAME).exists():
             raise InputError(
-                f"{run_dir}: already holds a run; continue it with --resume {run_dir} "
-                "or choose another --run-dir"
+                f"run_dir {run_dir} already holds a run; resume it or choose another run_dir",
+                parameter="run_dir",
             )
         run_dir.mkdir(parents=True, exist_ok=True)
         store = cls(run_dir, _connect(run_dir / DB_NAME))

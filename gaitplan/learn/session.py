@@ -1,0 +1,217 @@
+"""One owner of a build's life: start a run, resume it, extend its budget.
+
+`BuildSession.start` names the run directory and creates its store, `BuildSession.resume`
+reopens one and checks the given settings against the stored ones, and `BuildSession.open`
+does whichever the directory calls for. Either way the executor is made before a new store (a
+run directory exists only once its workers do), a resumed run keeps its stored worker count
+unless told otherwise, and the session owns the store — and the executor, unless it was handed
+one to share — as a context manager. `gaitplan build-library` and `gaitplan compare` both run
+their builds through it.
+
+The budget rule, the same for every caller: a resumed run keeps its stored budget unless given
+another; a budget below the stored one is refused (InputError, parameter ``budget``); an equal
+one continues an interrupted run, or, when every evaluation is stored, does nothing but write
+the library again; a larger one extends the run.
+"""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+
+from gaitplan.errors import InputError
+from gaitplan.learn.executors import EvaluatorFactory, Executor, make_executor
+from gaitplan.learn.loop import (
+    BuildReport,
+    BuildSettings,
+    Progress,
+    resume_settings,
+    run_build,
+    start_run,
+)
+from gaitplan.learn.methods import MethodOptions
+from gaitplan.learn.store import DB_NAME, RunStore
+from gaitplan.robots.spec import RobotSpec
+
+
+class BuildSession:
+    """A run store and the executor that evaluates its jobs, for one session of a build."""
+
+    def __init__(self, store: RunStore, executor: Executor, owns_executor: bool = True):
+        self.store = store
+        self.executor = executor
+        self._owns_executor = owns_executor
+        self.settings = resume_settings(store)
+        store.set_meta("workers", executor.n_workers)  # what a later resume keeps
+
+    @classmethod
+    def start(
+        cls,
+        robot: str | RobotSpec,
+        method: str,
+        budget: int,
+        *,
+        seed: int = 0,
+        run_dir: str | Path | None = None,
+        out: str | Path | None = None,
+        options: MethodOptions | None = None,
+        workers: int | None = None,
+        executor: str | Executor = "local",
+        address: str | None = None,
+    ) -> BuildSession:
+        """A new run of `method` on a registered `robot` with `budget` evaluations.
+
+        `run_dir` defaults to ``runs/ROBOT_METHOD_sSEED_TIME``, `out` (the library JSON) to
+        ``RUN_DIR/library.json``; `workers` (default: cores) and `address` configure the
+        `executor` kind (``local`` or ``ray``) unless an `Executor` to share is given.
+        """
+        robot = robot if isinstance(robot, str) else robot.name
+        stamp = time.strftime("%Y%m%d-%H%M%S")
+        run_dir = Path(run_dir or f"runs/{robot}_{method}_s{seed}_{stamp}")
+        out = out or run_dir / "library.json"
+        settings = BuildSettings(robot, method, budget, seed, str(out), options or MethodOptions())
+        pool, owned = _executor(executor, robot, workers, address)
+        try:
+            store = start_run(settings, run_dir)
+        except BaseException:
+            if owned:
+                pool.close()
+            raise
+        return cls(store, pool, owned)
+
+    @classmethod
+    def resume(
+        cls,
+        run_dir: str | Path,
+        *,
+        budget: int | None = None,
+        robot: str | RobotSpec | None = None,
+        method: str | None = None,
+        seed: int | None = None,
+        options: MethodOptions | None = None,
+        workers: int | None = None,
+        executor: str | Executor = "local",
+        address: str | None = None,
+    ) -> BuildSession:
+        """Continue the run in `run_dir` (see the module's budget rule).
+
+        `robot`, `method`, `seed` and `options`, when given, must equal the stored ones;
+        `workers` defaults to the run's own worker count.
+        """
+        store = RunStore.open(run_dir)
+        try:
+            stored = resume_settings(store)
+            robot = robot if robot is None or isinstance(robot, str) else robot.name
+            for parameter, given, kept in (
+                ("robot", robot, stored.robot),
+                ("method", method, stored.method),
+                ("seed", seed, stored.seed),
+            ):
+                if given is not None and given != kept:
+                    raise InputError(
+                        f"{parameter} {given} differs from the resumed run's {kept}",
+                        parameter=parameter,
+                    )
+            if options is not None and options != stored.options:
+                raise InputError(
+                    f"{store.run_dir}: the run was made with other method options "
+                    f"({stored.options}); use another directory for a variant"
+                )
+            if budget is not None and budget < stored.budget:
+                raise InputError(
+                    f"budget {budget} is below the {stored.budget} of the run in "
+                    f"{store.run_dir}; a resumed run can keep or raise its budget, not lower it",
+                    parameter="budget",
+                )
+            if workers is None:
+                workers = store.meta().get("workers")
+            pool, owned = _executor(executor, stored.robot, workers, address)
+        except BaseException:
+            store.close()
+            raise
+        if budget is not None and budget != stored.budget:
+            store.set_meta("budget", budget)
+        return cls(store, pool, owned)
+
+    @classmethod
+    def open(
+        cls,
+        run_dir: str | Path,
+        robot: str | RobotSpec,
+        method: str,
+        budget: int,
+        *,
+        seed: int = 0,
+        out: str | Path | None = None,
+        options: MethodOptions | None = None,
+        workers: int | None = None,
+        executor: str | Executor = "local",
+        address: str | None = None,
+    ) -> BuildSession:
+        """Resume the run in `run_dir` if it holds one (its settings must match), else start it."""
+        if (Path(run_dir) / DB_NAME).exists():
+            return cls.resume(
+                run_dir,
+                budget=budget,
+                robot=robot,
+                method=method,
+                seed=seed,
+                options=options or MethodOptions(),
+                workers=workers,
+                executor=executor,
+                address=address,
+            )
+        return cls.start(
+            robot,
+            method,
+            budget,
+            seed=seed,
+            run_dir=run_dir,
+            out=out,
+            options=options,
+            workers=workers,
+            executor=executor,
+            address=address,
+        )
+
+    @property
+    def budget(self) -> int:
+        return self.settings.budget
+
+    @property
+    def n_stored(self) -> int:
+        """Evaluations already in the store (replayed, not repeated, by `run`)."""
+        return self.store.count()
+
+    @property
+    def finished(self) -> bool:
+        """Every evaluation of the budget is stored and the library has been written."""
+        return self.n_stored >= self.budget and Path(self.settings.out).exists()
+
+    def run(self, progress: Progress | None = None) -> BuildReport:
+        """Evaluate what the budget still allows and write the library (`BuildReport.out`).
+
+        `progress(done, rate_eval_s, best_velocity_m_s_per_bin)` is called after every wait.
+        """
+        return run_build(self.store, self.executor, progress)
+
+    def close(self) -> None:
+        """Close the store, and the executor if this session made it."""
+        self.store.close()
+        if self._owns_executor:
+            self.executor.close()
+
+    def __enter__(self) -> BuildSession:
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+
+def _executor(
+    executor: str | Executor, robot: str, workers: int | None, address: str | None
+) -> tuple[Executor, bool]:
+    """(the executor to use, whether the session owns it)."""
+    if isinstance(executor, Executor):
+        return executor, False
+    return make_executor(executor, EvaluatorFactory(robot), workers, address), True

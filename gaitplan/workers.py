@@ -1,0 +1,367 @@
+"""One worker-pool abstraction for every stage: run picklable calls on W workers, hand back
+whichever finish first.
+
+A pool's workers each build their state once (`setup()`: an evaluator, say) and then run one
+call at a time as ``fn(state, *args)``. `submit` queues a call and returns its task id;
+`wait_any(timeout_s)` blocks until at least one call has finished (or the timeout passed: then it
+returns nothing) and returns a `TaskResult` per finished call. A call's exception travels in its
+result (`TaskResult.error`, raised by `TaskResult.value()`), so the caller decides what a failure
+means. A worker that dies (killed, out of memory) is replaced and the calls it was running are
+queued again, at most `max_retries` times each; after that the call's result carries
+`WorkerLost`. Backends: `LocalPool` (spawned processes on this machine) and `RayPool` (Ray
+actors, on a cluster or a private local instance).
+"""
+
+from __future__ import annotations
+
+import ctypes
+import multiprocessing
+import os
+import signal
+import socket
+import sys
+import time
+from collections import deque
+from collections.abc import Callable
+from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
+from concurrent.futures.process import BrokenProcessPool
+from dataclasses import dataclass
+from typing import Any
+
+from gaitplan.errors import InputError
+
+__all__ = [
+    "LocalPool",
+    "RayPool",
+    "TaskResult",
+    "WorkerLost",
+    "WorkerPool",
+    "make_pool",
+    "worker_name",
+]
+
+MAX_RETRIES = 2  # a call whose worker died is queued again this many times, then WorkerLost
+
+
+class WorkerLost(RuntimeError):
+    """The worker running a call died more often than the pool retries a call."""
+
+
+@dataclass(frozen=True)
+class TaskResult:
+    """A finished call: its task id, its return value or exception, and how often it was tried."""
+
+    task_id: int
+    result: Any
+    error: BaseException | None
+    attempts: int
+
+    def value(self) -> Any:
+        """The call's return value; re-raises its exception."""
+        if self.error is not None:
+            raise self.error
+        return self.result
+
+
+@dataclass
+class _Task:
+    task_id: int
+    fn: Callable
+    args: tuple
+    attempts: int = 0
+
+
+# ---------------------------------------------------------------- inside a worker
+
+_worker_state: Any = None
+_worker_name = ""
+
+
+def worker_name() -> str:
+    """Name of the worker this runs in (``host:pid``, ``ray:i@host:pid``); '' in the driver."""
+    return _worker_name
+
+
+def _die_with_parent() -> None:
+    """Linux: have the kernel SIGTERM this worker when the driver dies (even by kill -9)."""
+    if sys.platform.startswith("linux"):
+        try:
+            ctypes.CDLL("libc.so.6", use_errno=True).prctl(1, signal.SIGTERM)  # PR_SET_PDEATHSIG
+        except OSError:
+            pass
+
+
+def _init_worker(setup: Callable[[], Any] | None, name: str) -> None:
+    global _worker_state, _worker_name
+    from threadpoolctl import threadpool_limits
+
+    threadpool_limits(1)  # the workers own the cores; no BLAS/OpenMP threads on top
+    _worker_name = name
+    _worker_state = setup() if setup is not None else None
+
+
+def _init_local_worker(setup: Callable[[], Any] | None) -> None:
+    _die_with_parent()
+    _init_worker(setup, f"{socket.gethostname()}:{os.getpid()}")
+
+
+def _call_in_worker(fn: Callable, args: tuple) -> Any:
+    return fn(_worker_state, *args)
+
+
+# ---------------------------------------------------------------- the driver's side
+
+
+class WorkerPool:
+    """Common interface and bookkeeping; backends implement `_start`, `_wait` and `_shutdown`."""
+
+    def __init__(self, workers: int, max_retries: int = MAX_RETRIES):
+        if workers < 1:
+            raise InputError(f"workers must be >= 1, got {workers}", parameter="workers")
+        self.n_workers = workers
+        self.max_retries = max_retries
+        self._next_id = 0
+        self._queued: deque[_Task] = deque()  # submitted, not handed to a worker yet
+        self._running: dict[Any, _Task] = {}  # backend handle -> task
+
+    @property
+    def n_pending(self) -> int:
+        """Calls submitted and not yet returned by `wait_any`."""
+        return len(self._queued) + len(self._running)
+
+    def submit(self, fn: Callable, *args) -> int:
+        """Queue ``fn(state, *args)`` (fn and args picklable); returns the task id."""
+        task = _Task(self._next_id, fn, args)
+        self._next_id += 1
+        self._queued.append(task)
+        self._dispatch()
+        return task.task_id
+
+    def wait_any(self, timeout_s: float | None = None) -> list[TaskResult]:
+        """Results of the calls that finished, at least one unless `timeout_s` passed first."""
+        deadline = None if timeout_s is None else time.monotonic() + timeout_s
+        while self._running:
+            left = None if deadline is None else max(deadline - time.monotonic(), 0.0)
+            finished, lost = self._wait(left)
+            results = [self._finish(h, r, e) for h, r, e in finished]
+            for handle in lost:
+                task = self._running.pop(handle)
+                if task.attempts > self.max_retries:
+                    error = WorkerLost(
+                        f"worker died {task.attempts} times running task {task.task_id}"
+                    )
+                    results.append(TaskResult(task.task_id, None, error, task.attempts))
+                else:
+                    self._queued.appendleft(task)
+            self._dispatch()
+            if results or (deadline is not None and time.monotonic() >= deadline):
+                return results
+        return []
+
+    def _finish(self, handle, result, error) -> TaskResult:
+        task = self._running.pop(handle)
+        return TaskResult(task.task_id, result, error, task.attempts)
+
+    def _dispatch(self) -> None:
+        while self._queued and len(self._running) < self._capacity():
+            task = self._queued.popleft()
+            task.attempts += 1
+            self._running[self._start(task)] = task
+
+    def close(self) -> None:
+        """Drop the queued calls, stop the workers."""
+        self._queued.clear()
+        self._shutdown()
+        self._running.clear()
+
+    def __enter__(self) -> WorkerPool:
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+    # backends
+    def _capacity(self) -> int:
+        raise NotImplementedError
+
+    def _start(self, task: _Task):
+        raise NotImplementedError
+
+    def _wait(self, timeout_s: float | None) -> tuple[list[tuple], list]:
+        """(finished (handle, result, error) triples, handles whose worker died)."""
+        raise NotImplementedError
+
+    def _shutdown(self) -> None:
+        raise NotImplementedError
+
+
+class LocalPool(WorkerPool):
+    """`workers` processes on this machine, spawned (no inherited threads or locks)."""
+
+    def __init__(
+        self,
+        workers: int,
+        setup: Callable[[], Any] | None = None,
+        max_retries: int = MAX_RETRIES,
+    ):
+        super().__init__(workers, max_retries)
+        self._setup = setup
+        self._pool = self._new_pool()
+
+    def _new_pool(self) -> ProcessPoolExecutor:
+        return ProcessPoolExecutor(
+            max_workers=self.n_workers,
+            mp_context=multiprocessing.get_context("spawn"),
+            initializer=_init_local_worker,
+            initargs=(self._setup,),
+        )
+
+    def _capacity(self) -> int:
+        return self.n_workers  # the pool's own queue would hide which calls a dead worker ran
+
+    def _start(self, task: _Task) -> Future:
+        return self._pool.submit(_call_in_worker, task.fn, task.args)
+
+    def _wait(self, timeout_s):
+        done, _ = wait(list(self._running), timeout=timeout_s, return_when=FIRST_COMPLETED)
+        finished, lost = [], []
+        for future in done:
+            error = future.exception()
+            if isinstance(error, BrokenProcessPool):
+                lost.append(future)
+            else:
+                finished.append((future, None if error else future.result(), error))
+        if lost:
+            # A broken pool fails every call it held: replace it; the caller's loop requeues.
+            lost += [f for f in self._running if f not in done]
+            self._pool.shutdown(wait=True, cancel_futures=True)
+            self._pool = self._new_pool()
+        return finished, lost
+
+    def _shutdown(self) -> None:
+        self._pool.shutdown(wait=True, cancel_futures=True)
+
+
+class _RayWorker:
+    """Body of a Ray actor: the worker's state, built once."""
+
+    def __init__(self, setup, index: int):
+        _init_worker(setup, f"ray:{index}@{socket.gethostname()}:{os.getpid()}")
+
+    def run(self, fn, args):
+        return _call_in_worker(fn, args)
+
+
+class RayPool(WorkerPool):
+    """`workers` Ray actors, on a cluster at `address` or a private local instance.
+
+    `address=None` starts a local Ray (``ray.init(address="local")``) and shuts it down on
+    `close`; otherwise it connects to a running head (``"auto"``, ``"HOST:PORT"``, ``"ray://…"``).
+    `init_kwargs` go to ``ray.init`` (e.g. ``_temp_dir``, ``num_cpus``).
+    """
+
+    def __init__(
+        self,
+        workers: int,
+        setup: Callable[[], Any] | None = None,
+        address: str | None = None,
+        max_retries: int = MAX_RETRIES,
+        **init_kwargs,
+    ):
+        try:
+            import ray
+        except ImportError:
+            raise InputError(
+                "executor ray needs Ray: pip install 'gaitplan[ray]'", parameter="executor"
+            ) from None
+        super().__init__(workers, max_retries)
+        self._ray = ray
+        self._owns_ray = False
+        if not ray.is_initialized():
+            if address is not None:
+                _check_reachable(address)
+            os.environ.setdefault("RAY_USAGE_STATS_ENABLED", "0")
+            init_kwargs.setdefault("include_dashboard", False)
+            init_kwargs.setdefault("log_to_driver", False)
+            try:
+                ray.init(address=address or "local", **init_kwargs)
+            except (ConnectionError, RuntimeError, ValueError) as exc:
+                text = str(exc).strip()
+                first_line = text.splitlines()[0] if text else type(exc).__name__
+                raise InputError(
+                    f"address {address}: cannot start/connect Ray ({first_line})",
+                    parameter="address",
+                ) from None
+            self._owns_ray = True
+        self._setup = setup
+        self._actor_class = ray.remote(num_cpus=1)(_RayWorker)
+        self._actors = [self._actor_class.remote(setup, i) for i in range(workers)]
+        self._idle = list(range(workers))
+        self._actor_of: dict = {}  # object ref -> actor index
+
+    def _capacity(self) -> int:
+        return self.n_workers
+
+    def _start(self, task: _Task):
+        i = self._idle.pop(0)
+        ref = self._actors[i].run.remote(task.fn, task.args)
+        self._actor_of[ref] = i
+        return ref
+
+    def _wait(self, timeout_s):
+        from ray.exceptions import RayActorError, RayTaskError
+
+        done, _ = self._ray.wait(list(self._running), num_returns=1, timeout=timeout_s)
+        finished, lost = [], []
+        for ref in done:
+            i = self._actor_of.pop(ref)
+            try:
+                finished.append((ref, self._ray.get(ref), None))
+            except RayActorError:
+                self._actors[i] = self._actor_class.remote(self._setup, i)
+                lost.append(ref)
+            except RayTaskError as exc:
+                finished.append((ref, None, exc.as_instanceof_cause()))
+            self._idle.append(i)
+        return finished, lost
+
+    def _shutdown(self) -> None:
+        for a in self._actors:
+            self._ray.kill(a)
+        if self._owns_ray:
+            self._ray.shutdown()
+            self._owns_ray = False
+
+
+def _check_reachable(address: str, timeout_s: float = 5.0) -> None:
+    """Fail fast on a HOST:PORT (or ray://HOST:PORT) nobody listens on; Ray itself retries
+    for minutes before giving up."""
+    hostport = address.removeprefix("ray://")
+    host, sep, port = hostport.rpartition(":")
+    if not sep or not port.isdigit():
+        return  # "auto", "local" and the like: Ray resolves those itself
+    try:
+        socket.create_connection((host, int(port)), timeout=timeout_s).close()
+    except OSError as exc:
+        raise InputError(
+            f"address {address}: no Ray head reachable ({exc.strerror or exc})",
+            parameter="address",
+        ) from None
+
+
+def make_pool(
+    kind: str,
+    workers: int | None = None,
+    setup: Callable[[], Any] | None = None,
+    address: str | None = None,
+    **ray_kwargs,
+) -> WorkerPool:
+    """`local` (process pool; default W = number of cores) or `ray`."""
+    workers = workers if workers is not None else (os.cpu_count() or 1)
+    if kind == "local":
+        if address is not None:
+            raise InputError("address only applies to the ray executor", parameter="address")
+        return LocalPool(workers, setup)
+    if kind == "ray":
+        return RayPool(workers, setup, address, **ray_kwargs)
+    raise InputError(f"executor {kind!r} is unknown; expected local or ray", parameter="executor")
