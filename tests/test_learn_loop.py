@@ -286,3 +286,33 @@ def _set(text: str, key: str, value) -> str:
     d = json.loads(text)
     d[key] = value
     return json.dumps(d)
+
+
+@pytest.mark.slow
+def test_a_worker_killed_mid_build_is_replaced_and_nothing_is_lost_or_repeated(tmp_path, snake7):
+    """kill -9 of a worker (not the driver): its job is queued again on a fresh worker."""
+    from gaitplan.learn import BuildSession
+
+    def build(name: str, kill_after: int | None):
+        killed = []
+        with BuildSession.start(
+            "snake7", "boknn", 14, seed=2, run_dir=tmp_path / name, workers=1
+        ) as session:
+
+            def progress(done, rate, best):
+                if kill_after is not None and done >= kill_after and not killed:
+                    pid = int(session.store.records()[-1].worker.rpartition(":")[2])
+                    os.kill(pid, signal.SIGKILL)  # the worker is busy with the next job now
+                    killed.append(pid)
+
+            report = session.run(progress)
+        return report, killed
+
+    report, killed = build("killed", kill_after=6)
+    assert killed
+    stored = rows(tmp_path / "killed")
+    assert sorted(r[0] for r in stored) == list(range(14))  # every evaluation exactly once
+    workers = [r[2] for r in stored]
+    assert len(set(workers)) == 2 and workers.index(workers[-1]) == 6  # a new worker redid job 6
+    straight, _ = build("straight", kill_after=None)
+    assert report.library.gaits == straight.library.gaits  # one worker: the same asks, same gaits
