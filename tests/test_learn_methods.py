@@ -183,7 +183,6 @@ def test_gp_ucb_node_beats_random_search_at_equal_budget():
         for _ in range(budget):
             candidates = uniform_candidates(rng, 1000, dim)
             x = node.best_candidate(candidates)
-            x = candidates[0] if x is None else x
             channels.publish(x, synthetic_outcome(x, smooth(x), 0))
         bo = channels.subscribe(0)[1].max()
         rs = max(

@@ -85,7 +85,6 @@ def run_experiment(
                 pair.method,
                 budget,
                 seed=pair.seed,
-                out=run_dir / "library.json",
                 options=options,
                 executor=executor,
             ) as session:

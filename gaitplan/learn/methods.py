@@ -155,10 +155,12 @@ class BONode:
         self._model_at = n
         return self._model
 
-    def best_candidate(self, candidates: np.ndarray) -> np.ndarray | None:
+    def best_candidate(self, candidates: np.ndarray) -> np.ndarray:
+        """The GP-UCB maximiser among `candidates` ``(n, dim)``; the first (a random draw) while
+        the node has too few samples for a GP."""
         model = self.model()
         if model is None:
-            return None
+            return candidates[0]
         scores = upper_confidence_bound(candidates, model, self.options.kappa)
         return candidates[int(np.argmax(scores))]
 
@@ -222,25 +224,21 @@ class BayesOpt(Optimizer):
         super().__init__(spec, options)
         self.nodes = bo_nodes(self.channels, self.options)
 
+    def candidates(self, node: int, rng: np.random.Generator) -> np.ndarray:
+        """``(n, dim)`` unit points node `node` scores."""
+        return uniform_candidates(rng, self.options.n_candidates, self.box.dim)
+
     def _ask_unit(self, node, rng):
-        candidates = uniform_candidates(rng, self.options.n_candidates, self.box.dim)
-        best = self.nodes[node].best_candidate(candidates)
-        return candidates[0] if best is None else best
+        return self.nodes[node].best_candidate(self.candidates(node, rng))
 
 
-class BOkNN(KNNBiased):
+class BOkNN(BayesOpt, KNNBiased):
     """The thesis method: BO node k maximises GP-UCB over candidates classifier k puts in bin k."""
 
     name = "boknn"
 
-    def __init__(self, spec, options=None):
-        super().__init__(spec, options)
-        self.nodes = bo_nodes(self.channels, self.options)
-
-    def _ask_unit(self, node, rng):
-        candidates = self.biased_candidates(node, rng, self.options.n_biased_candidates)
-        best = self.nodes[node].best_candidate(candidates)
-        return candidates[0] if best is None else best
+    def candidates(self, node, rng):
+        return self.biased_candidates(node, rng, self.options.n_biased_candidates)
 
 
 class BOkNNTransfer(BOkNN):

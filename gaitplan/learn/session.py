@@ -142,37 +142,15 @@ class BuildSession:
         budget: int,
         *,
         seed: int = 0,
-        out: str | Path | None = None,
         options: MethodOptions | None = None,
-        workers: int | None = None,
         executor: str | Executor = "local",
-        address: str | None = None,
     ) -> BuildSession:
-        """Resume the run in `run_dir` if it holds one (its settings must match), else start it."""
+        """Resume the run in `run_dir` if it holds one (its settings must match), else start it
+        (library at ``RUN_DIR/library.json``)."""
+        given = dict(seed=seed, options=options or MethodOptions(), executor=executor)
         if (Path(run_dir) / DB_NAME).exists():
-            return cls.resume(
-                run_dir,
-                budget=budget,
-                robot=robot,
-                method=method,
-                seed=seed,
-                options=options or MethodOptions(),
-                workers=workers,
-                executor=executor,
-                address=address,
-            )
-        return cls.start(
-            robot,
-            method,
-            budget,
-            seed=seed,
-            run_dir=run_dir,
-            out=out,
-            options=options,
-            workers=workers,
-            executor=executor,
-            address=address,
-        )
+            return cls.resume(run_dir, budget=budget, robot=robot, method=method, **given)
+        return cls.start(robot, method, budget, run_dir=run_dir, **given)
 
     @property
     def budget(self) -> int:
