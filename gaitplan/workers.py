@@ -8,7 +8,8 @@ returns nothing) and returns a `TaskResult` per finished call. A call's exceptio
 result (`TaskResult.error`, raised by `TaskResult.value()`), so the caller decides what a failure
 means. A worker that dies (killed, out of memory) is replaced and the calls it was running are
 queued again, at most `max_retries` times each; after that the call's result carries
-`WorkerLost`. Backends: `LocalPool` (spawned processes on this machine) and `RayPool` (Ray
+`WorkerLost`. `cancel` forgets a call, stopping its worker if it runs: with `wait_any`'s timeout
+that is all a caller needs for a per-call time limit. Backends: `LocalPool` (spawned processes on this machine) and `RayPool` (Ray
 actors, on a cluster or a private local instance).
 """
 
@@ -158,6 +159,20 @@ class WorkerPool:
                 return results
         return []
 
+    def cancel(self, task_id: int) -> None:
+        """Forget a call: dropped if still queued, its worker stopped and replaced if it runs
+        (the local backend restarts every worker and queues their other calls again, uncharged)."""
+        for task in self._queued:
+            if task.task_id == task_id:
+                self._queued.remove(task)
+                return
+        for handle, task in list(self._running.items()):
+            if task.task_id == task_id:
+                del self._running[handle]
+                self._stop(handle)
+                self._dispatch()
+                return
+
     def _finish(self, handle, result, error) -> TaskResult:
         task = self._running.pop(handle)
         return TaskResult(task.task_id, result, error, task.attempts)
@@ -189,6 +204,10 @@ class WorkerPool:
 
     def _wait(self, timeout_s: float | None) -> tuple[list[tuple], list]:
         """(finished (handle, result, error) triples, handles whose worker died)."""
+        raise NotImplementedError
+
+    def _stop(self, handle) -> None:
+        """Stop the worker running `handle` (no longer in `_running`) and replace it."""
         raise NotImplementedError
 
     def _shutdown(self) -> None:
@@ -237,6 +256,17 @@ class LocalPool(WorkerPool):
             self._pool.shutdown(wait=True, cancel_futures=True)
             self._pool = self._new_pool()
         return finished, lost
+
+    def _stop(self, handle) -> None:
+        # A process pool cannot stop one call: stop every worker, requeue the others' calls.
+        for process in list(getattr(self._pool, "_processes", {}).values()):
+            process.terminate()
+        self._pool.shutdown(wait=True, cancel_futures=True)
+        self._pool = self._new_pool()
+        for future in list(self._running):
+            task = self._running.pop(future)
+            task.attempts -= 1  # not this call's fault
+            self._queued.appendleft(task)
 
     def _shutdown(self) -> None:
         self._pool.shutdown(wait=True, cancel_futures=True)
@@ -324,6 +354,12 @@ class RayPool(WorkerPool):
                 finished.append((ref, None, exc.as_instanceof_cause()))
             self._idle.append(i)
         return finished, lost
+
+    def _stop(self, handle) -> None:
+        i = self._actor_of.pop(handle)
+        self._ray.kill(self._actors[i])
+        self._actors[i] = self._actor_class.remote(self._setup, i)
+        self._idle.append(i)
 
     def _shutdown(self) -> None:
         for a in self._actors:

@@ -74,6 +74,7 @@ def test_a_calls_exception_travels_in_its_result():
     assert results[good].value()[0] == 1004
 
 
+@pytest.mark.slow
 def test_a_killed_worker_is_replaced_and_its_call_queued_again(tmp_path):
     marker = str(tmp_path / "died")
     with LocalPool(2, offset_setup) as pool:
@@ -85,6 +86,7 @@ def test_a_killed_worker_is_replaced_and_its_call_queued_again(tmp_path):
     assert max(r.attempts for r in results.values()) == 2
 
 
+@pytest.mark.slow
 def test_a_call_that_always_kills_its_worker_ends_in_worker_lost():
     with LocalPool(1, offset_setup, max_retries=1) as pool:
         doomed = pool.submit(always_die)
@@ -94,6 +96,7 @@ def test_a_call_that_always_kills_its_worker_ends_in_worker_lost():
     assert results[fine].value()[0] == 1001
 
 
+@pytest.mark.slow
 def test_wait_any_returns_nothing_when_its_timeout_passes_first():
     with LocalPool(1, offset_setup) as pool:
         pool.submit(nap, 0.2)
@@ -111,3 +114,21 @@ def test_bad_pool_arguments_name_their_parameter():
     with pytest.raises(InputError, match="address only applies") as info:
         make_pool("local", 1, address="localhost:6379")
     assert info.value.parameter == "address"
+
+
+@pytest.mark.slow
+def test_a_cancelled_call_is_forgotten_and_its_worker_stopped():
+    with LocalPool(2, offset_setup) as pool:
+        pool.submit(nap, 0.1)
+        pool.wait_any()  # workers up
+        hung, quick = pool.submit(nap, 60.0), pool.submit(nap, 0.5)
+        queued = pool.submit(add_offset, 7)
+        pool.cancel(queued)  # not started yet: dropped
+        assert pool.wait_any(timeout_s=0.2) == []
+        t = time.monotonic()
+        pool.cancel(hung)  # running: its worker is stopped
+        results = drain(pool)
+        assert time.monotonic() - t < 20  # nobody waited for the 60 s call
+        assert set(results) == {quick} and results[quick].value() == 0.5
+        assert results[quick].attempts == 1  # restarted with the pool, not charged
+        assert pool.submit(add_offset, 1) is not None and drain(pool)  # the pool still works
