@@ -99,6 +99,19 @@ def _check_run_file(out: Path, run: dict) -> None:
         path.write_text(json.dumps(run, indent=2) + "\n")
 
 
+def _open_study(spec: RobotSpec, n: int, seed: int, out: Path) -> Path:
+    """`out/samples.csv` of this study (created with its header); InputError for another study."""
+    out.mkdir(parents=True, exist_ok=True)
+    _check_run_file(
+        out, {"robot": spec.name, "model_hash": spec.model_hash(), "n": n, "seed": seed}
+    )
+    csv_path = out / "samples.csv"
+    if not csv_path.exists():
+        with open(csv_path, "w", newline="") as f:
+            csv.writer(f).writerow(["index", "seed", *spec.param_names, *OUTCOME_COLUMNS])
+    return csv_path
+
+
 def read_samples(path: Path) -> list[dict]:
     with open(path, newline="") as f:
         return list(csv.DictReader(f))
@@ -117,37 +130,26 @@ def run_sampling(
 
     `progress(done, total)` is called after every finished chunk.
     """
-    out.mkdir(parents=True, exist_ok=True)
     params, seeds = sample_plan(spec, n, seed)
-    run = {"robot": spec.name, "model_hash": spec.model_hash(), "n": n, "seed": seed}
-    _check_run_file(out, run)
-    csv_path = out / "samples.csv"
-    header = ["index", "seed", *spec.param_names, *OUTCOME_COLUMNS]
-    done: set[int] = set()
-    if csv_path.exists():
+    with LocalPool(workers, partial(_robot_evaluator, spec.name)) as pool:  # before any write
+        csv_path = _open_study(spec, n, seed, out)
         done = {int(r["index"]) for r in read_samples(csv_path)}
-    else:
-        with open(csv_path, "w", newline="") as f:
-            csv.writer(f).writerow(header)
-    todo = np.array([i for i in range(n) if i not in done], dtype=int)
-    if progress:
-        progress(len(done), n)
-    chunks = [todo[k : k + chunk] for k in range(0, len(todo), chunk)]
-    with (
-        LocalPool(workers, partial(_robot_evaluator, spec.name)) as pool,
-        open(csv_path, "a", newline="") as f,
-    ):
-        writer = csv.writer(f)
-        for c in chunks:
+        todo = np.array([i for i in range(n) if i not in done], dtype=int)
+        if progress:
+            progress(len(done), n)
+        for k in range(0, len(todo), chunk):
+            c = todo[k : k + chunk]
             pool.submit(_evaluate_chunk, c, params[c], seeds[c])
-        while pool.n_pending:
-            for result in pool.wait_any():
-                rows = result.value()  # a failed chunk stops the study; finished ones are kept
-                writer.writerows(rows)
-                f.flush()
-                done.update(r[0] for r in rows)
-                if progress:
-                    progress(len(done), n)
+        with open(csv_path, "a", newline="") as f:
+            writer = csv.writer(f)
+            while pool.n_pending:
+                for result in pool.wait_any():
+                    rows = result.value()  # a failed chunk stops the study; finished ones stay
+                    writer.writerows(rows)
+                    f.flush()
+                    done.update(r[0] for r in rows)
+                    if progress:
+                        progress(len(done), n)
     return csv_path
 
 
