@@ -239,7 +239,8 @@ def test_library_errors_name_the_flag_of_their_parameter(tmp_path, monkeypatch, 
     monkeypatch.chdir(tmp_path)  # nothing may be created before the arguments are checked
     result = CliRunner().invoke(main, args)
     assert result.exit_code == 1
-    assert result.output.strip() == f"error: {message}"
+    assert result.output.strip().splitlines()[-1] == f"error: {message}"  # after any bar
+    assert result.output.count("error") == 1
     assert list(tmp_path.iterdir()) == []
 
 
