@@ -114,7 +114,8 @@ def _call_in_worker(fn: Callable, args: tuple) -> Any:
 
 
 class WorkerPool:
-    """Common interface and bookkeeping; backends implement `_start`, `_wait` and `_shutdown`."""
+    """Common interface and bookkeeping; backends implement `_start`, `_wait`, `_stop` and
+    `_shutdown`."""
 
     def __init__(self, workers: int, max_retries: int = MAX_RETRIES):
         if workers < 1:
@@ -178,7 +179,9 @@ class WorkerPool:
         return TaskResult(task.task_id, result, error, task.attempts)
 
     def _dispatch(self) -> None:
-        while self._queued and len(self._running) < self._capacity():
+        # At most one call per worker in flight: a backend's own queue would hide which calls
+        # a dead worker was running.
+        while self._queued and len(self._running) < self.n_workers:
             task = self._queued.popleft()
             task.attempts += 1
             self._running[self._start(task)] = task
@@ -196,9 +199,6 @@ class WorkerPool:
         self.close()
 
     # backends
-    def _capacity(self) -> int:
-        raise NotImplementedError
-
     def _start(self, task: _Task):
         raise NotImplementedError
 
@@ -234,9 +234,6 @@ class LocalPool(WorkerPool):
             initializer=_init_local_worker,
             initargs=(self._setup,),
         )
-
-    def _capacity(self) -> int:
-        return self.n_workers  # the pool's own queue would hide which calls a dead worker ran
 
     def _start(self, task: _Task) -> Future:
         return self._pool.submit(_call_in_worker, task.fn, task.args)
@@ -328,9 +325,6 @@ class RayPool(WorkerPool):
         self._actors = [self._actor_class.remote(setup, i) for i in range(workers)]
         self._idle = list(range(workers))
         self._actor_of: dict = {}  # object ref -> actor index
-
-    def _capacity(self) -> int:
-        return self.n_workers
 
     def _start(self, task: _Task):
         i = self._idle.pop(0)

@@ -230,7 +230,7 @@ def test_a_store_records_when_other_code_continues_it(tmp_path, snake7):
         (["build-library", "--method", "nope", "--budget", "4"], "--method 'nope' is unknown; expected one of mc, knn, bo, boknn, boknn-transfer, map-elites"),
         (["build-library", "--method", "mc", "--budget", "4", "--workers", "0"], "--workers must be >= 1, got 0"),
         (["build-library", "--method", "mc", "--budget", "4", "--address", "x:1"], "--address only applies to the ray executor"),
-        (["sample", "--robot", "snake7", "-n", "0", "--out", "unused"], "-n must be >= 1 sample, got 0"),
+        (["sample", "--robot", "snake7", "-n", "0", "--out", "unused"], "-n: need at least 1 sample, got 0"),
         (["sample", "--robot", "snake7", "-n", "4", "--workers", "0", "--out", "unused"], "--workers must be >= 1, got 0"),
         (["compare", "--methods", "mc,mc", "--budget", "25", "--out", "unused"], "--methods: 'mc,mc' names a method twice"),
     ],

@@ -42,7 +42,7 @@ OUTCOME_COLUMNS = (
 
 def check_n_samples(n: int) -> None:
     if n < 1:
-        raise InputError(f"n must be >= 1 sample, got {n}", parameter="n")
+        raise InputError(f"n: need at least 1 sample, got {n}", parameter="n")
 
 
 def sample_plan(spec: RobotSpec, n: int, seed: int) -> tuple[np.ndarray, np.ndarray]:
