@@ -22,7 +22,7 @@ import numpy as np
 from gaitplan.errors import InputError
 from gaitplan.evaluate.outcome import GaitOutcome
 from gaitplan.learn.candidates import uniform_candidates
-from gaitplan.learn.methods import MethodOptions, Optimizer
+from gaitplan.learn.optimizer import MethodOptions, Optimizer
 from gaitplan.robots.spec import RobotSpec
 
 MUTATION_SIGMA = 0.1  # of the unit cube

@@ -16,21 +16,10 @@ def check(*args: str) -> subprocess.CompletedProcess:
     )
 
 
-# gaitplan.learn.methods imports gaitplan.learn.qd inside make_method and qd imports methods:
-# a cycle in a stage another change owns (reported to the lead). Drop this once it is gone.
-KNOWN_ELSEWHERE = {
-    "import cycle: gaitplan.learn.methods -> gaitplan.learn.qd -> gaitplan.learn.methods"
-}
-
-
 def test_gaitplan_has_no_import_cycle():
     proc = check()
-    cycles = set(proc.stdout.splitlines()) - {""}
     assert proc.stderr == ""
-    if proc.returncode == 0:
-        assert proc.stdout.startswith("no import cycle in ")
-    else:
-        assert cycles <= KNOWN_ELSEWHERE, proc.stdout
+    assert proc.returncode == 0 and proc.stdout.startswith("no import cycle in "), proc.stdout
 
 
 def test_a_cycle_through_a_function_level_import_and_a_package_init_is_found(tmp_path):
