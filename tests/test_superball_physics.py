@@ -2,8 +2,7 @@
 
 from __future__ import annotations
 
-import importlib.util
-from pathlib import Path
+from importlib import resources
 
 import mujoco
 import numpy as np
@@ -13,9 +12,9 @@ from scipy.spatial import ConvexHull
 from gaitplan.evaluate import RobotSimulator
 from gaitplan.evaluate.measure import forward_velocity_m_s
 from gaitplan.robots.superball import DOCUMENTED_GAITS
+from gaitplan.robots.superball_mjcf import mjcf
 
 STATE = mujoco.mjtState.mjSTATE_FULLPHYSICS
-ROOT = Path(__file__).resolve().parents[1]
 
 
 @pytest.fixture(scope="module")
@@ -50,11 +49,7 @@ def rod_overlap_m(model, data) -> float:
 
 
 def test_mjcf_is_what_the_generator_writes():
-    path = ROOT / "tools" / "make_superball_mjcf.py"
-    spec = importlib.util.spec_from_file_location("make_superball_mjcf", path)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    assert module.mjcf() == (ROOT / "gaitplan" / "robots" / "superball.xml").read_text()
+    assert mjcf() == resources.files("gaitplan.robots").joinpath("superball.xml").read_text()
 
 
 def test_six_bar_icosahedral_pattern(superball, sim):

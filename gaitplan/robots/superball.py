@@ -1,7 +1,7 @@
 """superball: the thesis' 6-bar spherical tensegrity (§3.2) with its 5-parameter CPG.
 
 The MJCF (superball.xml) is generated from the design numbers below by
-tools/make_superball_mjcf.py, which also documents the geometry and the cable pattern.
+gaitplan/robots/superball_mjcf.py, which also documents the geometry and the cable pattern.
 
 Thresholds (thesis §4.3). Stable: after the settle, the direction of travel turns at a rate that
 no 4 s window (nor any of the 3 starts) departs from by more than 5 °/s, and every start's CoM
