@@ -83,7 +83,11 @@ SUPERBALL = RobotSpec(
     name="superball",
     description=(
         f"6-bar tensegrity: {ROD_LENGTH_M} m {ROD_MASS_KG} kg rods, 24 tension-only cables "
-        f"(k = {CABLE_STIFFNESS_N_M:g} N/m), 12 actuated: a ring of 6 and two triangles"
+        f"(k = {CABLE_STIFFNESS_N_M:g} N/m), 12 actuated: a ring of 6 and two triangles. "
+        "Chiral on the floor (the robot, not a bug): no face it can rest on has a vertical "
+        "mirror symmetry, so left and right turns are not mirror images and from its rest face "
+        "most gaits turn left; its mirror image turns exactly the other way "
+        "(tools/experiments/superball-mirror)"
     ),
     mjcf_file="superball.xml",
     cpg="superball-ring-and-sides",
