@@ -20,7 +20,11 @@ population of which 95.5 % turn left), with their seeds. Each gait is scored by 
   relabelling (reflection = inversion x half-turn), so this is the mirror image of the gait's
   *signals*; its yaw is -original only if the robot resting on its face were mirror-symmetric.
 - flipped: the same relabelled signals on the original turned over (half-turn about the y
-  axis) so that it rests on its opposite face, as the mirror model does: expected -original.
+  axis) so that it rests on its opposite face, as the mirror model does: expected -original
+  up to the gait's sensitivity to its start (the two start about 1e-6 m apart, the MJCF's
+  6-decimal rounding).
+- perturbed: the gait on the original with rod0 placed 1 um off before the rest settle: how
+  far a 1e-6 m difference in the start moves each gait's measured yaw (chaotic flopping).
 
 Writes results.csv (one row per gait and set-up) and summary.json (the deciding numbers).
 """
@@ -42,7 +46,19 @@ from gaitplan.robots import RobotSpec, get_robot
 from gaitplan.robots.superball import DOCUMENTED_GAITS
 from gaitplan.robots.superball_mjcf import mjcf, world_nodes
 
-SETUPS = ("original", "mirror", "swapped", "swapped-reversed", "inverted-signals", "flipped")
+SETUPS = (
+    "original",
+    "mirror",
+    "swapped",
+    "swapped-reversed",
+    "inverted-signals",
+    "flipped",
+    "perturbed",
+)
+# yaw expected as a multiple of the original's if the set-up were an exact mirror (-1) or copy
+EXPECTED_SIGN = {"perturbed": 1.0}
+PERTURBATION_M = 1e-6  # "perturbed": rod0 starts this far off along x, the size of the MJCF's
+# 6-decimal rounding by which "flipped" and "mirror" start apart
 # the inversion of the actuated structure (symmetry.json: the element of kind "inversion")
 INVERSION = {
     **{f"ring{k}": f"ring{(k + 3) % 6}" for k in range(6)},
@@ -69,6 +85,13 @@ def flipped_model(spec: RobotSpec) -> mujoco.MjModel:
     return model
 
 
+def perturbed_model(spec: RobotSpec) -> mujoco.MjModel:
+    """superball.xml with rod0 starting `PERTURBATION_M` further along x."""
+    model = spec.load_model()
+    model.qpos0[int(model.jnt_qposadr[model.joint("rod0").id])] += PERTURBATION_M
+    return model
+
+
 def evaluators(spec: RobotSpec) -> dict[str, Evaluator]:
     """One evaluator per model/actuator wiring the six set-ups need."""
     inverted = replace(spec, actuators=tuple(INVERSION[a] for a in spec.actuators))
@@ -78,6 +101,7 @@ def evaluators(spec: RobotSpec) -> dict[str, Evaluator]:
         "mirror": Evaluator(spec, simulator=RobotSimulator(spec, model=mirror)),
         "inverted-signals": Evaluator(inverted),
         "flipped": Evaluator(inverted, simulator=RobotSimulator(inverted, flipped_model(spec))),
+        "perturbed": Evaluator(spec, simulator=RobotSimulator(spec, perturbed_model(spec))),
     }
 
 
@@ -136,7 +160,7 @@ def run(n: int, seed: int, stable_from: Path | None = None) -> list[dict]:
 
 
 def summarise(rows: list[dict]) -> dict:
-    """Per set-up: how far its yaw is from -original (sum = 0 means exact mirror)."""
+    """Per set-up: how far its yaw is from -original (from +original for "perturbed")."""
     yaw = {(r["gait"], r["setup"]): r["yaw_rate_deg_s"] for r in rows}
     ok = {r["gait"] for r in rows if not r["diverged"]}
     ok -= {r["gait"] for r in rows if r["diverged"]}
@@ -157,14 +181,16 @@ def summarise(rows: list[dict]) -> dict:
         "samples_original_abs_yaw_median_deg_s": round(float(np.median(np.abs(original))), 3),
     }
     for s in SETUPS[1:]:
-        residual = np.array([yaw[(g, s)] + yaw[(g, "original")] for g in gaits])
-        out[f"{s}_plus_original"] = {
+        sign = EXPECTED_SIGN.get(s, -1.0)
+        residual = np.array([yaw[(g, s)] - sign * yaw[(g, "original")] for g in gaits])
+        key = f"{s}_minus_original" if sign > 0 else f"{s}_plus_original"
+        out[key] = {
             "max_abs_deg_s": round(float(np.abs(residual).max()), 6),
             "median_abs_deg_s": round(float(np.median(np.abs(residual))), 6),
             "within_0.01_deg_s": int((np.abs(residual) <= 0.01).sum()),
             "within_1_deg_s": int((np.abs(residual) <= 1.0).sum()),
-            "opposite_sign_fraction": round(
-                float(np.mean([yaw[(g, s)] * yaw[(g, "original")] < 0 for g in gaits])), 3
+            "expected_sign_fraction": round(
+                float(np.mean([yaw[(g, s)] * yaw[(g, "original")] * sign > 0 for g in gaits])), 3
             ),
         }
     return out

@@ -63,11 +63,12 @@ def kind(matrix: np.ndarray) -> str:
     det = np.linalg.det(matrix)
     proper = matrix if det > 0 else -matrix
     angle = np.degrees(np.arccos(np.clip((np.trace(proper) - 1) / 2, -1, 1)))
+    tol = 1e-3  # degrees: arccos near +-1 keeps only ~1e-6 degree of the matrix's precision
     if det > 0:
-        return "identity" if angle < 1e-6 else f"C{round(360 / angle)} rotation"
-    if angle < 1e-6:
+        return "identity" if angle < tol else f"C{round(360 / angle)} rotation"
+    if angle < tol:
         return "inversion"
-    if abs(angle - 180) < 1e-6:
+    if abs(angle - 180) < tol:
         return "mirror"
     # -R(angle) is a rotoreflection S_n with 360/n = 180 - angle
     return f"S{round(360 / (180 - angle))} rotoreflection"
