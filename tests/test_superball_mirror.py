@@ -2,7 +2,7 @@
 mirror-equivariant; the robot itself is not mirror-symmetric on the face it rests on, so the
 mirror image of a gait's signals on the *same* robot does not turn the other way.
 
-The study with 50 sampled gaits: tools/experiments/superball-mirror.
+The study with 50 sampled gaits: tools/experiments/superball_mirror.
 """
 
 from __future__ import annotations

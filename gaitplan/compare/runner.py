@@ -69,7 +69,7 @@ def run_experiment(
 ) -> list[Pair]:
     """Run (or resume) every pair on one local executor; `bar(done, pair, rate)` shows progress.
 
-    `options` overrides the methods' defaults (for ablations, e.g. tools/boknn_variants.py).
+    `options` overrides the methods' defaults (for ablations, e.g. tools/experiments/compare_snake7_variants/boknn_variants.py).
     """
     check_methods(methods)
     get_robot(robot)

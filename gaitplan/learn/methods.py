@@ -198,7 +198,7 @@ class BOkNNTransfer(BOkNN):
     and the fastest gaits of all bins share one region of the box (they differ mainly in the
     steering parameters). So node k's GP trains on every bin's channel, and the kNN
     classifier still keeps its candidates in bin k. Same as boknn with `gp_transfer_bins` at
-    least the number of bins (tools/results/compare-snake7-variants: r = 1 helps, all helps
+    least the number of bins (tools/experiments/compare_snake7_variants: r = 1 helps, all helps
     more).
     """
 

@@ -7,7 +7,7 @@ pyribs `GaussianEmitter` proposes mutations of its elites, clipped to the box. W
 is empty it samples uniformly, like the other methods and Mouret & Clune's random initial
 solutions. (An earlier version used the emitter's N(centre, 0.5) there, clipped: a third of
 each coordinate's draws sat on a bound, and on superball that is where the fast gaits are;
-tools/results/compare-superball/README.md.) Unstable gaits are not inserted (feasibility by
+tools/experiments/compare_superball/README.md.) Unstable gaits are not inserted (feasibility by
 rejection).
 
 Replay-safe like the other methods: the archive is a function of the tells, and every ask builds

@@ -27,7 +27,7 @@ CABLE_DAMPING_N_S_M = 30.0
 CABLE_REST_LENGTH_M = 0.9
 CABLE_MAX_TENSION_N = 1500.0
 MIN_REST_LENGTH_M = 0.4
-# Integration (tools/results/superball-timestep, variants.txt: medians over 4 seeds). Crawling
+# Integration (tools/experiments/superball_timestep, variants.txt: medians over 4 seeds). Crawling
 # gaits slide and twist the rods over the floor, and MuJoCo's first-order integrators converge
 # slowly on them (cause not pinned down): "crawl-fast" turned 16.4 / 21.6 / 27.5 / 31.0 deg/s
 # at 5 / 2.5 / 1.25 / 0.625 ms with implicitfast and 45.4 / 41.0 / 37.1 / 35.2 deg/s with
@@ -87,7 +87,7 @@ SUPERBALL = RobotSpec(
         "Chiral on the floor (the robot, not a bug): no face it can rest on has a vertical "
         "mirror symmetry, so left and right turns are not mirror images and from its rest face "
         "most gaits turn left; its mirror image turns exactly the other way "
-        "(tools/experiments/superball-mirror)"
+        "(tools/experiments/superball_mirror)"
     ),
     mjcf_file="superball.xml",
     cpg="superball-ring-and-sides",
@@ -110,8 +110,8 @@ SUPERBALL = RobotSpec(
     n_starts=3,
 )
 
-# Documented gaits (nu, dphi, A_L, A_C, A_R); used by the tests and tools/timestep_study.py.
-# Figures: medians over seeds 0-3 at the model's RK4 10 ms (tools/results/superball-timestep).
+# Documented gaits (nu, dphi, A_L, A_C, A_R); used by the tests and tools/experiments/superball_timestep/timestep_study.py.
+# Figures: medians over seeds 0-3 at the model's RK4 10 ms (tools/experiments/superball_timestep).
 # - "roll": the spec default, one travelling contraction wave round the ring. It shuffles and
 #   rocks over the ring cable on the ground at ~0.30 m/s, curving a few deg/s to a side that
 #   depends on the start, so robust scoring calls it unstable.

@@ -22,7 +22,7 @@ control gain). `--check` exits 1 if the committed XML differs from what this scr
 `mjcf(mirror=True)` writes the same robot reflected through the vertical xz plane (world
 y -> -y after the body is placed): every cable keeps its name on its mirror image, so driving
 it with a gait's setpoints is the mirror image of that gait on the original (the mirror test,
-tests/test_superball_mirror.py and tools/experiments/superball-mirror).
+tests/test_superball_mirror.py and tools/experiments/superball_mirror).
 """
 
 from __future__ import annotations

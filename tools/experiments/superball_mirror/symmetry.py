@@ -1,6 +1,6 @@
 """Symmetry group of superball's actuated structure, and of it resting on each face type.
 
-    python tools/experiments/superball-mirror/symmetry.py [--out symmetry.json]
+    python tools/experiments/superball_mirror/symmetry.py [--out symmetry.json]
 
 Everything comes from the generator's geometry (gaitplan.robots.superball_mjcf): the 12 end
 nodes, the 24 cables and their roles. A symmetry is a permutation of the nodes that keeps every

@@ -1,6 +1,6 @@
 """Mirror test of superball (issue 24): is its left turn the robot or a bug?
 
-    python tools/experiments/superball-mirror/mirror_study.py [--n 50] [--seed 0] [--out DIR]
+    python tools/experiments/superball_mirror/mirror_study.py [--n 50] [--seed 0] [--out DIR]
 
 Gaits: the four documented ones (evaluation seed 0) and the first `--n` gaits of the sparsity
 study's uniform plan (`gaitplan.evaluate.sampling.sample_plan`, seed `--seed`: the same
