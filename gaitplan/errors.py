@@ -42,7 +42,7 @@ class SimulationError(GaitplanError):
     """MuJoCo could not be set up (divergence during a rollout is an outcome, not this error)."""
 
 
-class PlannerError(GaitplanError):
+class PlannerError(InputError):
     """A planner was misconfigured (failing to find a path is a status, not this error)."""
 
 

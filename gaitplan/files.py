@@ -9,6 +9,7 @@ replaces a FIFO, device or directory, and leaves the usual permissions (0666 min
 from __future__ import annotations
 
 import errno
+import functools
 import json
 import os
 import stat
@@ -26,6 +27,7 @@ __all__ = [
     "check_output_path",
     "load_json",
     "load_yaml",
+    "read_bytes",
     "read_text",
     "short",
     "write_atomic",
@@ -77,13 +79,13 @@ def _check_path_text(path: str | Path, error: type[Exception]) -> str:
     return text
 
 
-def read_text(
+def read_bytes(
     path: str | Path,
     *,
     error: type[Exception] = InputError,
     max_bytes: int = MAX_INPUT_BYTES,
-) -> str:
-    """The UTF-8 text of a regular file of at most `max_bytes`, or `error` with one line."""
+) -> bytes:
+    """The first `max_bytes` + 1 bytes of a regular file, or `error` with one line."""
     text_path = _check_path_text(path, error)
     try:
         fd = os.open(text_path, os.O_RDONLY | os.O_NONBLOCK)
@@ -93,20 +95,30 @@ def read_text(
         info = os.fstat(fd)
         if not stat.S_ISREG(info.st_mode):
             raise error(f"{text_path}: expected a regular file, got {_kind(info.st_mode)}")
-        if info.st_size > max_bytes:
-            raise error(f"{text_path}: {info.st_size} bytes is over the limit of {max_bytes}")
         with os.fdopen(fd, "rb", closefd=False) as f:
-            raw = f.read(max_bytes + 1)
+            return f.read(max_bytes + 1)
     except OSError as exc:
         raise error(_describe_os_error(text_path, exc)) from None
     finally:
         os.close(fd)
+
+
+def read_text(
+    path: str | Path,
+    *,
+    error: type[Exception] = InputError,
+    max_bytes: int = MAX_INPUT_BYTES,
+) -> str:
+    """The UTF-8 text of a regular file of at most `max_bytes`, or `error` with one line."""
+    raw = read_bytes(path, error=error, max_bytes=max_bytes)
     if len(raw) > max_bytes:
-        raise error(f"{text_path}: over the limit of {max_bytes} bytes")
+        raise error(f"{os.fspath(path)}: over the limit of {max_bytes} bytes")
     try:
         return raw.decode("utf-8-sig")
     except UnicodeDecodeError as exc:
-        raise error(f"{text_path}: not UTF-8 text (invalid byte at offset {exc.start})") from None
+        raise error(
+            f"{os.fspath(path)}: not UTF-8 text (invalid byte at offset {exc.start})"
+        ) from None
 
 
 # ---------------------------------------------------------------- YAML
@@ -203,9 +215,12 @@ def check_output_path(
 ) -> Path:
     """Refuse an output that would replace an input, a special file or a directory; return it.
 
-    Call before any work starts, so a bad `--out` costs nothing. The parent folder is created
-    later by `write_atomic`; here it must be creatable (no parent is a file).
+    Call before any work starts, so a bad `--out` costs nothing: `inputs` are the command's
+    input files and its other outputs (the same file twice is refused even before it exists),
+    and the nearest existing folder must accept a new file (probed with a temporary one).
     """
+    if issubclass(error, InputError) and not flag.startswith("-"):
+        error = functools.partial(InputError, parameter=flag)  # the CLI shows it as its flag
     text = _check_path_text(path, error)
     target = Path(text)
     try:
@@ -214,27 +229,25 @@ def check_output_path(
         info = None
     except OSError as exc:
         raise error(f"{flag} {_describe_os_error(text, exc)}") from None
-    if info is not None:
-        if not stat.S_ISREG(info.st_mode):
-            raise error(
-                f"{flag} {text}: expected a regular file to write, got {_kind(info.st_mode)}"
-            )
-        for source in inputs:
-            try:
-                same = os.path.samefile(target, source)
-            except OSError:
-                same = False
-            if same:
-                raise error(f"{flag} {text}: is an input of this command; refusing to overwrite it")
+    if info is not None and not stat.S_ISREG(info.st_mode):
+        raise error(f"{flag} {text}: expected a regular file to write, got {_kind(info.st_mode)}")
+    for source in inputs:
+        try:
+            same = os.path.samefile(target, source)
+        except OSError:
+            same = os.path.realpath(target) == os.path.realpath(source)
+        if same:
+            raise error(f"{flag} {text}: is an input or another output of this command")
     parent = target.parent
-    while not parent.exists():
-        if parent == parent.parent:
-            break
+    while not parent.exists() and parent != parent.parent:
         parent = parent.parent
-    if parent.exists() and not parent.is_dir():
+    if not parent.is_dir():
         raise error(f"{flag} {text}: {parent} is not a directory")
-    if parent.exists() and not os.access(parent, os.W_OK | os.X_OK):
-        raise error(f"{flag} {text}: {parent} is not writable")
+    try:
+        with tempfile.TemporaryFile(dir=parent):
+            pass
+    except OSError as exc:
+        raise error(f"{flag} {text}: cannot create files in {parent} ({exc.strerror})") from None
     return target
 
 

@@ -50,7 +50,7 @@ def test_evaluate_json_keys_and_determinism():
         (["--robot", "nosuch"], "unknown robot 'nosuch'"),
         (["--params", "speed=1"], "unknown parameter 'speed'"),
         (["--params", "nu=9"], "nu = 9 is outside its bounds"),
-        (["--params", "nu=fast"], "nu must be a number"),
+        (["--params", "nu=fast"], "nu must be a finite number"),
         (["--params", "nu=nan"], "nu must be a finite number"),
         (["--params", "nu"], "expected name=value"),
     ],

@@ -103,7 +103,7 @@ def test_an_output_aimed_at_an_input_is_refused(tmp_path):
     link = tmp_path / "link.yaml"
     link.symlink_to(source)
     for target in (source, link):
-        with pytest.raises(InputError, match="--out .* input of this command"):
+        with pytest.raises(InputError, match="--out .* input or another output"):
             check_output_path(target, inputs=[source], flag="--out")
     assert source.read_text() == "name: x\n"
     blocker = tmp_path / "file"

@@ -14,9 +14,9 @@ def format_best(velocities: list[float | None]) -> str:
 
 
 class RichProgress:
-    """A rich progress bar on stderr; `update` is a build's progress callback."""
+    """A rich progress bar on stderr; `update(done, total, rate, best)` follows a build."""
 
-    def __init__(self, total: int, done: int = 0, description: str = "build"):
+    def __init__(self, total: int | None = None, done: int = 0, description: str = "build"):
         self.total = total
         self._progress = Progress(
             TextColumn("{task.description}"),
@@ -32,11 +32,13 @@ class RichProgress:
         )
 
     def __enter__(self):
-        self._progress.start()
-        return self
+        return self  # the bar appears with the first update, after the inputs were checked
 
     def __exit__(self, *exc) -> None:
         self._progress.stop()
 
-    def update(self, done: int, rate: float, velocities: list[float | None]) -> None:
-        self._progress.update(self._task, completed=done, rate=rate, best=format_best(velocities))
+    def update(self, done: int, total: int, rate: float, velocities: list[float | None]) -> None:
+        self._progress.start()
+        self._progress.update(
+            self._task, completed=done, total=total, rate=rate, best=format_best(velocities)
+        )

@@ -52,7 +52,8 @@ def get_planner(name: str) -> Planner:
     planner = PLANNERS.get(name)
     if planner is None:
         raise PlannerError(
-            f"--planner: unknown planner {name!r}; expected one of {', '.join(PLANNERS)}"
+            f"planner: unknown planner {name!r}; expected one of {', '.join(PLANNERS)}",
+            parameter="planner",
         )
     return planner
 

@@ -141,6 +141,15 @@ class _ScenarioFile(FileModel):
             raise ValueError(f"must be a non-empty line of printable text, got {short(value)}")
         return value
 
+    @field_validator("name")
+    @classmethod
+    def _folder_name(cls, value: str) -> str:
+        if "/" in value or "\\" in value or value.startswith("."):
+            raise ValueError(
+                f"names the run folder: no / or \\ and no leading dot, got {short(value)}"
+            )
+        return value
+
 
 def load_scenario(path: str | Path) -> Scenario:
     """Read and validate a scenario file (robot registered, start/goal free and in bounds)."""

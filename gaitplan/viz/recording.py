@@ -18,9 +18,13 @@ import numpy as np
 import rerun as rr
 import rerun.blueprint as rrb
 
+from gaitplan.errors import GaitplanError, InputError
+from gaitplan.files import read_bytes
 from gaitplan.geometry import arc_points
 from gaitplan.plan.execute import Execution
 from gaitplan.plan.solve import Solution
+
+RRD_MAGIC = b"RRF2"  # the first bytes of every .rrd file rerun-sdk 0.41 writes
 
 Z = 0.02  # draw planar things slightly above the floor
 
@@ -231,8 +235,23 @@ def _log_body_shape(rec: rr.RecordingStream, model: mujoco.MjModel, body: str, e
 
 
 def view(path: str | Path) -> None:
-    """Open a saved recording in the viewer that ships with rerun-sdk."""
+    """Open a saved recording in the viewer that ships with rerun-sdk, listening on localhost
+    only. InputError unless `path` is a readable .rrd file; GaitplanError if the viewer fails."""
     import subprocess
     import sys
 
-    subprocess.run([sys.executable, "-m", "rerun", str(path)], check=False)
+    head = read_bytes(path, max_bytes=16)
+    if Path(path).suffix != ".rrd":
+        raise InputError(f"{path}: expected a Rerun recording (.rrd)", "rrd_path")
+    if not head.startswith(RRD_MAGIC):
+        raise InputError(
+            f"{path}: not a Rerun recording (no {RRD_MAGIC.decode()} header)", "rrd_path"
+        )
+    viewer = subprocess.run(
+        [sys.executable, "-m", "rerun", "--bind", "127.0.0.1", str(path)], check=False
+    )
+    if viewer.returncode != 0:
+        raise GaitplanError(
+            f"the Rerun viewer could not open {path} (exit code {viewer.returncode}); "
+            "without a display, render it with tools/render_rrd.py"
+        )

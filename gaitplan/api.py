@@ -1,0 +1,396 @@
+"""The public Python API: what every `gaitplan` command does, as functions (the CLI is their shell).
+
+Every function checks its arguments before any work starts and raises the project's typed errors
+(`InputError`, `ScenarioError`, `LibraryFormatError`, …) with the same one-line messages the CLI
+prints. Imports of the heavy stages happen inside the functions, so ``import gaitplan`` stays fast.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from gaitplan import checks
+from gaitplan.errors import InputError
+from gaitplan.files import check_output_path
+
+if TYPE_CHECKING:
+    import pandas
+
+    from gaitplan.evaluate.outcome import GaitOutcome
+    from gaitplan.learn.loop import BuildReport
+    from gaitplan.library.format import GaitLibrary
+    from gaitplan.plan.scenario import Scenario
+    from gaitplan.plan.solve import Solution
+    from gaitplan.robots.spec import RobotSpec
+
+__all__ = [
+    "benchmark",
+    "build_library",
+    "compare",
+    "evaluate",
+    "evaluate_batch",
+    "library_frame",
+    "load_robot",
+    "make_scenario",
+    "sample",
+    "solve",
+    "write_recording",
+]
+
+BuildProgress = Callable[[int, int, float, list], None]
+
+
+def load_robot(robot: str | RobotSpec) -> RobotSpec:
+    """A registered robot by name (e.g. ``"snake7"``), or a `RobotSpec` as given."""
+    from gaitplan.robots import get_robot
+    from gaitplan.robots.spec import RobotSpec
+
+    return robot if isinstance(robot, RobotSpec) else get_robot(robot)
+
+
+def evaluate(
+    robot: str | RobotSpec,
+    params: Sequence[float] | dict[str, float] | None = None,
+    *,
+    seed: int = 0,
+) -> GaitOutcome:
+    """Simulate one gait (settle, then measure) and return its steady-state outcome.
+
+    `params` is a full vector ``(n_params,)`` in the robot's units, or a mapping of overrides of
+    its defaults (``{"nu": 1.2}``), or None for the default gait. The outcome has the forward
+    velocity (m/s), yaw rate (°/s), stability, bin and expected SE(2) transition per primitive.
+    """
+    spec = load_robot(robot)
+    return evaluate_batch(spec, np.atleast_2d(_params(spec, params)), [seed])[0]
+
+
+def evaluate_batch(
+    robot: str | RobotSpec, params: np.ndarray, seeds: Sequence[int]
+) -> list[GaitOutcome]:
+    """Outcomes of many gaits at once: `params` ``(n, n_params)``, one seed per row."""
+    from gaitplan.evaluate import Evaluator
+
+    spec = load_robot(robot)
+    params = np.atleast_2d(np.asarray(params, dtype=float))
+    if params.ndim != 2 or params.shape[1] != spec.n_params:
+        raise InputError(
+            f"params must have shape (n, {spec.n_params}) for {spec.name}, got {params.shape}",
+            parameter="params",
+        )
+    seeds = [checks.seed(s) for s in seeds]
+    if len(seeds) != len(params):
+        raise InputError(f"seeds: need one per row ({len(params)}), got {len(seeds)}", "seeds")
+    for row in params:
+        spec.check_params(row, "params")
+    return Evaluator(spec).evaluate_batch(params, seeds)
+
+
+def _params(spec: RobotSpec, params) -> np.ndarray:
+    if params is None:
+        return np.asarray(spec.default_params, dtype=float)
+    if isinstance(params, dict):
+        return np.asarray(spec.params_from_mapping(params), dtype=float)
+    return np.asarray(params, dtype=float)
+
+
+def sample(
+    robot: str | RobotSpec,
+    n_samples: int,
+    out_dir: str | Path,
+    *,
+    seed: int = 0,
+    workers: int = 2,
+    progress: Callable[[int, int], None] | None = None,
+) -> dict:
+    """The sparsity study: `n_samples` uniform random gaits, resumable in `out_dir`.
+
+    Writes ``samples.csv``, ``summary.json``/``summary.md`` and ``scatter.png``; returns the
+    summary (unstable share, count per bin).
+    """
+    from gaitplan.evaluate.sampling import run_sampling, write_report
+
+    spec = load_robot(robot)
+    checks.count(n_samples, "n", high=checks.MAX_BUDGET)
+    checks.seed(seed)
+    checks.count(workers, "workers", high=checks.MAX_WORKERS)
+    out = _output_dir(out_dir, "out")
+    run_sampling(spec, n_samples, seed, out, workers, progress=progress)
+    return write_report(spec, out)
+
+
+def build_library(
+    robot: str | RobotSpec = "snake7",
+    method: str | None = None,
+    budget: int | None = None,
+    *,
+    seed: int | None = None,
+    run_dir: str | Path | None = None,
+    out: str | Path | None = None,
+    resume: str | Path | None = None,
+    workers: int | None = None,
+    executor: str = "local",
+    address: str | None = None,
+    progress: BuildProgress | None = None,
+) -> BuildReport:
+    """Build (or, with `resume`, continue) a gait library: one fastest stable gait per bin.
+
+    A new build needs `method` (mc, knn, bo, boknn, boknn-transfer, map-elites) and `budget`
+    (evaluations). Every evaluation is stored in ``RUN_DIR/run.sqlite``, so a killed build
+    resumes; a larger `budget` extends a finished one. A dead worker is replaced and its call
+    replaced: `progress(done, budget, evals_per_s, best_m_s_per_bin)` is called as evaluations
+    finish. Returns the report (library, paths, wall time, workers).
+    """
+    from gaitplan.learn import BuildSession
+
+    if budget is not None:
+        checks.count(budget, "budget", high=checks.MAX_BUDGET)
+    if seed is not None:
+        checks.seed(seed)
+    if workers is not None:
+        checks.count(workers, "workers", high=checks.MAX_WORKERS)
+    checks.one_of(executor, "executor", ("local", "ray"))
+    pool = dict(workers=workers, executor=executor, address=address)
+    if resume is not None:
+        if run_dir is not None or out is not None:
+            raise InputError("resume continues a run in place; drop run_dir/out", "resume")
+        resume_dir = Path(resume)
+        if not (resume_dir / "run.sqlite").is_file():
+            raise InputError(f"resume {resume}: no run store (run.sqlite) there", "resume")
+        name = None if robot == "snake7" else load_robot(robot).name
+        session = BuildSession.resume(
+            resume_dir, budget=budget, robot=name, method=method, seed=seed, **pool
+        )
+    else:
+        if method is None or budget is None:
+            raise InputError("method and budget are required (or resume RUN_DIR)", "method")
+        if run_dir is not None and Path(run_dir).exists() and not Path(run_dir).is_dir():
+            raise InputError(f"run_dir {run_dir}: exists and is not a directory", "run_dir")
+        if out is not None:
+            check_output_path(out, flag="out")
+        session = BuildSession.start(
+            load_robot(robot), method, budget, seed=seed or 0, run_dir=run_dir, out=out, **pool
+        )
+    with session:
+        if progress is None:
+            return session.run()
+        return session.run(lambda done, rate, best: progress(done, session.budget, rate, best))
+
+
+def library_frame(library: GaitLibrary | str | Path) -> pandas.DataFrame:
+    """A library as a pandas DataFrame, one row per gait: bin, yaw range, velocity (m/s), yaw
+    rate (°/s), expected transition (m, rad) and one column per CPG parameter (needs the
+    ``gaitplan[frames]`` extra)."""
+    from gaitplan.library import load_library
+
+    try:
+        import pandas as pd
+    except ImportError:
+        raise InputError("library_frame needs pandas: pip install 'gaitplan[frames]'") from None
+    lib = library if not isinstance(library, str | Path) else load_library(library)
+    rows = []
+    for g in lib.gaits:
+        t = g.transition
+        rows.append(
+            {
+                "bin": g.bin,
+                "yaw_low_deg_s": lib.bin_edges_deg_s[g.bin],
+                "yaw_high_deg_s": lib.bin_edges_deg_s[g.bin + 1],
+                "forward_velocity_m_s": g.forward_velocity_m_s,
+                "yaw_rate_deg_s": g.yaw_rate_deg_s,
+                "dx_m": t.dx_m,
+                "dy_m": t.dy_m,
+                "dtheta_rad": t.dtheta_rad,
+                "n_evaluations": g.n_evaluations,
+                **dict(zip(lib.param_names, g.params)),
+            }
+        )
+    return pd.DataFrame(rows)
+
+
+def make_scenario(
+    *,
+    name: str,
+    robot: str,
+    start: tuple[float, float, float],
+    goal: tuple[float, float, float],
+    bounds: tuple[float, float, float, float],
+    obstacles: Sequence[tuple[float, float, float, float]] = (),
+    library: str | Path | None = None,
+    seed: int = 0,
+) -> Scenario:
+    """A scenario in code, validated like a file: `start` (x m, y m, θ rad), `goal` (x, y,
+    radius m), `bounds` (xmin, xmax, ymin, ymax m), `obstacles` cylinders (x, y, radius, height m)."""
+    from gaitplan.plan.scenario import scenario_from_dict
+
+    raw = {
+        "name": name,
+        "robot": robot,
+        "start": dict(zip(("x", "y", "theta"), map(float, start))),
+        "goal": dict(zip(("x", "y", "radius"), map(float, goal))),
+        "bounds": dict(zip(("xmin", "xmax", "ymin", "ymax"), map(float, bounds))),
+        "obstacles": [
+            {"type": "cylinder", **dict(zip(("x", "y", "radius", "height"), map(float, o)))}
+            for o in obstacles
+        ],
+        "seed": seed,
+    }
+    if library is not None:
+        raw["library"] = str(library)
+    return scenario_from_dict(raw, f"scenario {name!r}")
+
+
+def solve(
+    scenario: str | Path | Scenario,
+    *,
+    library: str | Path | None = None,
+    planner: str | None = None,
+    time_limit_s: float | None = None,
+    seed: int | None = None,
+    heuristic_weight: float | None = None,
+    propagation: str = "physics",
+    max_propagations: int | None = None,
+    control_set: str | None = None,
+    control_count: int = 15,
+    control_seed: int = 0,
+    progress: Callable[[int, float], None] | None = None,
+) -> Solution:
+    """Plan a gait sequence to the scenario's goal and execute it open-loop in MuJoCo.
+
+    Returns a `Solution`: ``.result`` (status, counts, the plan as (gait, duration s) pairs and
+    ``.executed``, the ground truth: ``reached_goal``, ``collided``, ``trajectory`` ``(n, 3)``
+    x m, y m, heading rad), ``.tree`` (the search tree) and what a recording needs. "No plan"
+    is a status, not an exception.
+    """
+    from gaitplan.plan import PLANNERS, get_planner, load_problem
+    from gaitplan.plan import solve as plan_and_execute
+    from gaitplan.plan.controls import RANDOM_CONTROL_SETS
+
+    if planner is not None:
+        checks.one_of(planner, "planner", PLANNERS)
+    if time_limit_s is not None:
+        checks.finite(
+            time_limit_s, "time_limit_s", low=0, high=checks.MAX_TIME_LIMIT_S, low_open=True
+        )
+    if seed is not None:
+        checks.seed(seed)
+    if heuristic_weight is not None:
+        checks.finite(heuristic_weight, "heuristic_weight", low=1.0, high=100.0)
+    checks.one_of(propagation, "propagation", ("physics", "expected"))
+    if max_propagations is not None:
+        checks.count(max_propagations, "max_propagations", high=checks.MAX_BUDGET)
+    if control_set is not None:
+        checks.one_of(control_set, "control_set", RANDOM_CONTROL_SETS)
+        checks.count(control_count, "control_count", high=10_000)
+        checks.seed(control_seed, "control_seed")
+    problem = load_problem(scenario, library, control_set, control_count, control_seed)
+    name = planner or problem.default_planner
+    get_planner(name)
+    return plan_and_execute(
+        problem.scenario,
+        problem.controls,
+        name,
+        time_limit_s,
+        seed,
+        progress,
+        heuristic_weight=heuristic_weight,
+        propagation=propagation,
+        max_propagations=max_propagations,
+    )
+
+
+def write_recording(solution: Solution, path: str | Path, *, spawn: bool = False) -> Path:
+    """Save a solve as a Rerun recording (.rrd): obstacles, start/goal, the search tree in
+    expansion order, the plan and the executed robot motion."""
+    from gaitplan.viz import write_recording as record
+
+    return record(solution, path, spawn=spawn)
+
+
+def compare(
+    robot: str | RobotSpec,
+    methods: Sequence[str] | str,
+    trials: int,
+    budget: int,
+    out_dir: str | Path,
+    *,
+    workers: int | None = None,
+    seed: int = 0,
+    progress: Callable[[int, int, str, float], None] | None = None,
+) -> str:
+    """The thesis' Fig. 5.1 on a robot: every (method, trial) build with its own run store
+    (re-run to resume, a larger `budget` extends), then ``best_per_bin.csv``, ``compare.png``
+    and ``summary.md`` in `out_dir`; `progress(done, total, pair, evals_per_s)` follows all
+    pairs' evaluations. Returns the summary (markdown)."""
+    from gaitplan.compare import check_methods, run_experiment, write_outputs
+
+    spec = load_robot(robot)
+    names = checks.names(methods, "methods")
+    check_methods(names)
+    checks.count(trials, "trials", high=1000)
+    checks.count(budget, "budget", low=25, high=checks.MAX_BUDGET)
+    checks.seed(seed)
+    if workers is not None:
+        checks.count(workers, "workers", high=checks.MAX_WORKERS)
+    out = _output_dir(out_dir, "out")
+    total = len(names) * trials * budget
+    bar = None if progress is None else (lambda done, pair, rate: progress(done, total, pair, rate))
+    pairs = run_experiment(spec.name, names, trials, budget, out, workers, seed, bar)
+    return write_outputs(spec.name, names, trials, budget, out, pairs)
+
+
+def benchmark(
+    scenarios: Sequence[str | Path],
+    control_sets: Sequence[str] | str,
+    planners: Sequence[str] | str,
+    out_dir: str | Path,
+    *,
+    runs: int = 3,
+    time_limit_s: float = 300.0,
+    workers: int | None = None,
+    on_done: Callable[[object, int, int], None] | None = None,
+) -> list:
+    """Every scenario × control set × planner (× runs for random sets), each run isolated in its
+    own process; writes ``results.csv``, ``table.md`` (thesis Table 5.1) and ``benchmark.db``
+    (OMPL's database for Planner Arena) in `out_dir`; `on_done(record, done, total)` follows the
+    runs. Returns the typed run records."""
+    import os
+
+    from gaitplan.bench import make_jobs, run_jobs, write_outputs
+
+    if not scenarios:
+        raise InputError("scenarios: give at least one scenario file", "scenarios")
+    sets = checks.names(control_sets, "control_sets")
+    names = checks.names(planners, "planners")
+    checks.count(runs, "runs", high=10_000)
+    checks.finite(time_limit_s, "time_limit_s", low=0, high=checks.MAX_TIME_LIMIT_S, low_open=True)
+    if workers is not None:
+        checks.count(workers, "workers", high=checks.MAX_WORKERS)
+    out = _output_dir(out_dir, "out")
+    jobs = make_jobs([str(s) for s in scenarios], sets, names, runs, time_limit_s)
+    finished = []
+
+    def done(record) -> None:
+        finished.append(record)
+        if on_done is not None:
+            on_done(record, len(finished), len(jobs))
+
+    records = run_jobs(jobs, out / "runs", workers or os.cpu_count() or 1, on_done=done)
+    write_outputs(records, out, time_limit_s)
+    return records
+
+
+def _output_dir(path: str | Path, parameter: str) -> Path:
+    """An output folder: may exist (to resume), must not be a file; created later."""
+    out = Path(path)
+    if out.exists() and not out.is_dir():
+        raise InputError(f"{parameter} {path}: exists and is not a directory", parameter)
+    for parent in out.parents:
+        if parent.exists():
+            if not parent.is_dir():
+                raise InputError(f"{parameter} {path}: {parent} is not a directory", parameter)
+            break
+    return out

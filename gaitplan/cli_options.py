@@ -1,0 +1,181 @@
+"""The CLI's shared parts: one error policy for every command and the option factories.
+
+Every bad input — click's own usage errors, a `GaitplanError`, a path the OS refuses — becomes
+one line on stderr and exit code 1; a `GaitplanWarning` one line on stderr. Exit 2 is left to
+the commands for "no plan / goal missed". Range checks live in `gaitplan.checks` and run in the
+API functions, so the CLI and Python callers get the same messages; an error's parameter
+(``time_limit_s``) is printed as the running command's flag (``--time-limit``).
+"""
+
+from __future__ import annotations
+
+import math
+import re
+import sys
+import warnings
+
+import click
+
+from gaitplan.errors import GaitplanError, GaitplanWarning
+from gaitplan.files import short
+
+__all__ = [
+    "GaitplanGroup",
+    "LazyProgress",
+    "ParamOverrides",
+    "executor_options",
+    "out_dir_option",
+    "robot_option",
+    "seed_option",
+    "workers_option",
+]
+
+
+def _flag_of(ctx: click.Context, parameter: str) -> str:
+    """The command's option for a library parameter (``run_dir`` -> ``--run-dir``)."""
+    dashed = "--" + parameter.replace("_", "-")
+    for option in ctx.command.params:
+        if isinstance(option, click.Option) and (
+            option.name == parameter or dashed in option.opts or f"-{parameter}" in option.opts
+        ):
+            return option.opts[0]
+        if isinstance(option, click.Argument) and option.name == parameter:
+            return option.human_readable_name
+    return dashed
+
+
+def error_text(ctx: click.Context, exc: GaitplanError) -> str:
+    """The message, with the parameter it names (`InputError.parameter`) as the flag."""
+    text = str(exc)
+    parameter = getattr(exc, "parameter", None)
+    if parameter is None:
+        return text
+    flag = _flag_of(ctx, parameter)
+    if re.match(rf"{re.escape(parameter)}\b", text):
+        return flag + text[len(parameter) :]
+    return f"{flag}: {text}"
+
+
+def _fail(text: str) -> None:
+    click.echo(f"error: {' '.join(text.split())}", err=True)
+    sys.exit(1)
+
+
+class GaitplanCommand(click.Command):
+    """A command whose errors are one line and exit 1, and whose warnings are one line."""
+
+    def invoke(self, ctx: click.Context):
+        with warnings.catch_warnings():
+            warnings.simplefilter("always", GaitplanWarning)
+            previous = warnings.showwarning
+            warnings.showwarning = _show_warning(previous)
+            try:
+                return super().invoke(ctx)
+            except GaitplanError as exc:
+                _fail(error_text(ctx, exc))
+            except OSError as exc:  # a path the checks at the door could not foresee
+                where = f"{exc.filename}: " if exc.filename else ""
+                _fail(f"{where}{exc.strerror or exc}")
+
+
+class GaitplanGroup(click.Group):
+    """The `gaitplan` group: usage errors are input errors too (one line, exit 1)."""
+
+    command_class = GaitplanCommand
+
+    def main(self, args=None, prog_name=None, complete_var=None, standalone_mode=True, **extra):
+        try:
+            value = super().main(args, prog_name, complete_var, standalone_mode=False, **extra)
+        except click.UsageError as exc:
+            where = exc.ctx.command_path if exc.ctx is not None else "gaitplan"
+            _fail(f"{where}: {exc.format_message()} (see {where} --help)")
+        except click.Abort:
+            _fail("aborted")
+        sys.exit(value if isinstance(value, int) else 0)
+
+
+class LazyProgress:
+    """A rich progress bar on stderr that appears with its first update, so a bad input's
+    one-line error is never preceded by an empty bar."""
+
+    def __init__(self, *columns, **fields):
+        from rich.console import Console
+        from rich.progress import Progress
+
+        self._progress = Progress(*columns, console=Console(file=sys.stderr))
+        self._task = self._progress.add_task("", total=None, **fields)
+
+    def __enter__(self) -> LazyProgress:
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self._progress.stop()
+
+    def update(self, **fields) -> None:
+        self._progress.start()
+        self._progress.update(self._task, **fields)
+
+
+def _show_warning(fallback):
+    def show(message, category, filename, lineno, file=None, line=None):
+        if issubclass(category, GaitplanWarning):
+            click.echo(f"warning: {message}", err=True)
+        else:
+            fallback(message, category, filename, lineno, file, line)
+
+    return show
+
+
+class ParamOverrides(click.ParamType):
+    """``nu=1.2,dphi=-0.5`` -> ``{"nu": 1.2, "dphi": -0.5}`` (finite numbers)."""
+
+    name = "NAME=VALUE,..."
+
+    def convert(self, value, param, ctx):
+        if isinstance(value, dict):
+            return value
+        values: dict[str, float] = {}
+        for item in value.split(","):
+            name, sep, raw = (part.strip() for part in item.partition("="))
+            if not sep or not name:
+                self.fail(f"expected name=value, got {short(item)}", param, ctx)
+            try:
+                number = float(raw)
+            except ValueError:
+                number = math.nan
+            if not math.isfinite(number):
+                self.fail(f"{name} must be a finite number, got {short(raw)}", param, ctx)
+            values[name] = number
+        return values
+
+
+def robot_option(default: str | None = "snake7", required: bool = False):
+    return click.option(
+        "--robot", "robot_name", default=default, required=required, show_default=default is not None,
+        help="Registered robot.",
+    )  # fmt: skip
+
+
+def seed_option(default: int | None = 0, help: str = "Seed."):
+    return click.option(
+        "--seed", type=int, default=default, show_default=default is not None, help=help
+    )
+
+
+def workers_option(default: int | None = None, help: str = "Parallel workers [default: cores]."):
+    return click.option(
+        "--workers", type=int, default=default, show_default=default is not None, help=help
+    )
+
+
+def out_dir_option(help: str):
+    return click.option("--out", "out_dir", required=True, help=help)
+
+
+def executor_options(fn):
+    fn = click.option("--address", default=None, help="Ray cluster address (with --executor ray).")(
+        fn
+    )
+    return click.option(
+        "--executor", type=click.Choice(["local", "ray"]), default="local", show_default=True
+    )(fn)

@@ -1,0 +1,37 @@
+"""A library as the table `gaitplan show` and `gaitplan build-library` print, one row per bin."""
+
+from __future__ import annotations
+
+from gaitplan.library.format import GaitLibrary
+
+
+def library_header(lib: GaitLibrary, source: str) -> str:
+    """One line: robot, model, bins filled and how the library was made."""
+    p = lib.provenance
+    return (
+        f"{source}: robot {lib.robot} (model {lib.model_hash}), {len(lib.gaits)}/{lib.n_bins} "
+        f"bins; method {p.method}, seed {p.seed}, {p.evaluations_used}/{p.budget} evaluations, "
+        f"{p.wall_time_s:.0f} s, gaitplan {p.gaitplan_version}"
+    )
+
+
+def library_table(lib: GaitLibrary) -> str:
+    """Bin, yaw range, velocity, yaw rate, expected transition, evaluations and parameters."""
+    gaits = {g.bin: g for g in lib.gaits}
+    lines = [
+        f"{'bin':>3} {'yaw range deg/s':>16} {'v m/s':>6} {'yaw deg/s':>9} {'dx m':>6} "
+        f"{'dy m':>6} {'dth rad':>7} {'evals':>5}  params ({', '.join(lib.param_names)})"
+    ]
+    for k in range(lib.n_bins):
+        lo, hi = lib.bin_edges_deg_s[k], lib.bin_edges_deg_s[k + 1]
+        g = gaits.get(k)
+        if g is None:
+            lines.append(f"{k:>3} {f'[{lo:g}, {hi:g})':>16} {'-':>6}")
+            continue
+        t = g.transition
+        lines.append(
+            f"{k:>3} {f'[{lo:g}, {hi:g})':>16} {g.forward_velocity_m_s:6.3f} "
+            f"{g.yaw_rate_deg_s:9.2f} {t.dx_m:6.3f} {t.dy_m:6.3f} {t.dtheta_rad:7.3f} "
+            f"{g.n_evaluations:5d}  {' '.join(f'{v:.3g}' for v in g.params)}"
+        )
+    return "\n".join(lines)

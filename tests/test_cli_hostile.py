@@ -1,0 +1,330 @@
+"""A hostile user's corpus: every bad input is one line on stderr and exit 1, quickly, no traceback,
+and no input file is touched. Exit 2 stays reserved for "no plan / goal missed"."""
+
+from __future__ import annotations
+
+import hashlib
+import os
+import signal
+from pathlib import Path
+
+import pytest
+from click.testing import CliRunner
+
+from gaitplan.cli import main
+
+ROOT = Path(__file__).resolve().parents[1]
+SECONDS_PER_CASE = 20
+# copies of the shipped scenario and library, so a broken promise cannot damage the repository
+SCENARIO = "{d}/goal8.yaml"
+LIBRARY = "{d}/snake7_boknn.json"
+
+
+@pytest.fixture(scope="module")
+def files(tmp_path_factory):
+    """Hostile files, by name."""
+    d = tmp_path_factory.mktemp("hostile")
+    (d / "snake7_boknn.json").write_bytes((ROOT / "libraries" / "snake7_boknn.json").read_bytes())
+    scenario = (ROOT / "scenarios" / "goal8.yaml").read_text()
+    (d / "goal8.yaml").write_text(
+        scenario.replace("../libraries/snake7_boknn.json", "snake7_boknn.json")
+    )
+    (d / "utf16.yaml").write_bytes("name: goal8\n".encode("utf-16"))
+    (d / "latin1.yaml").write_bytes(b"name: caf\xe9\n")
+    (d / "deep.json").write_text("[" * 100_000 + "]" * 100_000)
+    (d / "deep.yaml").write_text("a: " + "[" * 5000 + "]" * 5000 + "\n")
+    (d / "bomb.yaml").write_text(
+        "a: &a [x, x, x, x, x, x, x, x, x]\nb: &b [*a, *a, *a, *a, *a, *a, *a, *a, *a]\n"
+        "c: &c [*b, *b, *b, *b, *b, *b, *b, *b, *b]\nd: [*c, *c, *c, *c, *c, *c, *c, *c, *c]\n"
+    )
+    (d / "dupkeys.yaml").write_text((d / "goal8.yaml").read_text() + "seed: 3\nseed: 4\n")
+    (d / "empty.json").write_text("")
+    (d / "list.yaml").write_text("- 1\n- 2\n")
+    text = (d / "goal8.yaml").read_text()
+    (d / "escape.yaml").write_text(text.replace("name: goal8", "name: ../../../etc/x"))
+    (d / "nul.yaml").write_text(text.replace("name: goal8", 'name: "a\\0b"'))
+    (d / "long.yaml").write_text(text.replace("name: goal8", "name: " + "n" * 5000))
+    lib = (d / "snake7_boknn.json").read_text()
+    (d / "v-true.json").write_text(lib.replace('"schema_version": 1', '"schema_version": true'))
+    (d / "v-float.json").write_text(lib.replace('"schema_version": 1', '"schema_version": 1.0'))
+    os.mkfifo(d / "fifo")
+    (d / "a-file").write_text("x")
+    (d / "dir").mkdir()
+    (d / "loop1").symlink_to(d / "loop2")
+    (d / "loop2").symlink_to(d / "loop1")
+    (d / "not-rrd.rrd").write_text("hello")
+    return d
+
+
+def _cases():
+    """(id, argv with {d} for the hostile folder, expected fragment of the one-line message)."""
+    s, lib = SCENARIO, LIBRARY
+    return [
+        # usage errors are input errors: exit 1, one line
+        ("unknown-command", ["fly"], "no such command"),
+        ("unknown-option", ["robots", "--colour"], "no such option"),
+        ("extra-argument", ["robots", "extra"], "unexpected extra argument"),
+        ("missing-argument", ["solve"], "missing argument"),
+        # evaluate
+        ("eval-robot", ["evaluate", "--robot", "snake9"], "snake9"),
+        ("eval-robot-empty", ["evaluate", "--robot", ""], "robot"),
+        ("eval-params-text", ["evaluate", "--params", "nu=abc"], "--params"),
+        ("eval-params-name", ["evaluate", "--params", "zz=1"], "zz"),
+        ("eval-params-nan", ["evaluate", "--params", "nu=nan"], "finite"),
+        ("eval-params-bounds", ["evaluate", "--params", "nu=1e300"], "nu"),
+        ("eval-params-empty-item", ["evaluate", "--params", "nu=1,,"], "--params"),
+        ("eval-seed-negative", ["evaluate", "--seed", "-1"], "--seed"),
+        ("eval-seed-huge", ["evaluate", "--seed", str(2**63)], "--seed"),
+        ("eval-seed-text", ["evaluate", "--seed", "abc"], "--seed"),
+        # solve: paths
+        ("solve-empty-path", ["solve", ""], "empty path"),
+        ("solve-directory", ["solve", "{d}/dir"], "directory"),
+        ("solve-missing", ["solve", "{d}/missing.yaml"], "no such file"),
+        ("solve-fifo", ["solve", "{d}/fifo"], "FIFO"),
+        ("solve-dev-zero", ["solve", "/dev/zero"], "device"),
+        ("solve-symlink-loop", ["solve", "{d}/loop1"], "symbolic links"),
+        ("solve-utf16", ["solve", "{d}/utf16.yaml"], "UTF-8"),
+        ("solve-latin1", ["solve", "{d}/latin1.yaml"], "UTF-8"),
+        ("solve-deep-yaml", ["solve", "{d}/deep.yaml"], "nested"),
+        ("solve-alias-bomb", ["solve", "{d}/bomb.yaml"], "aliases"),
+        ("solve-duplicate-keys", ["solve", "{d}/dupkeys.yaml"], "duplicate key"),
+        ("solve-list", ["solve", "{d}/list.yaml"], "mapping"),
+        ("solve-name-escape", ["solve", "{d}/escape.yaml"], "name"),
+        ("solve-name-nul", ["solve", "{d}/nul.yaml"], "name"),
+        ("solve-name-long", ["solve", "{d}/long.yaml"], "name"),
+        # solve: numbers
+        ("solve-time-nan", ["solve", s, "--time-limit", "nan"], "--time-limit"),
+        ("solve-time-inf", ["solve", s, "--time-limit", "inf"], "--time-limit"),
+        ("solve-time-huge", ["solve", s, "--time-limit", "1e308"], "--time-limit"),
+        ("solve-time-zero", ["solve", s, "--time-limit", "0"], "--time-limit"),
+        ("solve-weight-nan", ["solve", s, "--heuristic-weight", "nan"], "--heuristic-weight"),
+        ("solve-weight-small", ["solve", s, "--heuristic-weight", "0.5"], "--heuristic-weight"),
+        ("solve-seed-huge", ["solve", s, "--seed", str(2**64)], "--seed"),
+        (
+            "solve-control-count",
+            ["solve", s, "--control-set", "random-cpg", "--control-count", "99999999999"],
+            "--control-count",
+        ),
+        ("solve-control-set-empty", ["solve", s, "--control-set", ""], "--control-set"),
+        ("solve-control-set-bogus", ["solve", s, "--control-set", "bogus"], "--control-set"),
+        ("solve-planner-empty", ["solve", s, "--planner", ""], "--planner"),
+        ("solve-planner-bogus", ["solve", s, "--planner", "dijkstra"], "--planner"),
+        ("solve-propagations", ["solve", s, "--max-propagations", "0"], "--max-propagations"),
+        ("solve-propagation-kind", ["solve", s, "--propagation", "magic"], "--propagation"),
+        # solve: outputs aimed at inputs or special files
+        ("solve-out-is-library", ["solve", s, "--library", lib, "--out", lib], "input"),
+        ("solve-rrd-is-library", ["solve", s, "--library", lib, "--rrd", lib], "input"),
+        ("solve-out-is-scenario", ["solve", s, "--out", s], "input"),
+        ("solve-out-is-rrd", ["solve", s, "--out", "{d}/x.json", "--rrd", "{d}/x.json"], "--rrd"),
+        ("solve-out-fifo", ["solve", s, "--out", "{d}/fifo"], "FIFO"),
+        ("solve-out-dev-null", ["solve", s, "--out", "/dev/null"], "device"),
+        ("solve-out-directory", ["solve", s, "--out", "{d}/dir"], "directory"),
+        ("solve-out-parent-file", ["solve", s, "--out", "{d}/a-file/x.json"], "not a directory"),
+        ("solve-rrd-proc", ["solve", s, "--rrd", "/proc/gaitplan.rrd"], "--rrd"),
+        ("solve-library-missing", ["solve", s, "--library", "{d}/missing.json"], "no such file"),
+        ("solve-library-dir", ["solve", s, "--library", "{d}/dir"], "directory"),
+        ("solve-library-empty", ["solve", s, "--library", "{d}/empty.json"], "JSON"),
+        ("solve-library-deep", ["solve", s, "--library", "{d}/deep.json"], "nested"),
+        ("solve-library-v-true", ["solve", s, "--library", "{d}/v-true.json"], "schema_version"),
+        ("solve-library-v-float", ["solve", s, "--library", "{d}/v-float.json"], "schema_version"),
+        # show
+        ("show-missing", ["show", "{d}/missing.json"], "no such file"),
+        ("show-fifo", ["show", "{d}/fifo"], "FIFO"),
+        ("show-scenario", ["show", s], "JSON"),
+        # view
+        ("view-missing", ["view", "{d}/missing.rrd"], "no such file"),
+        ("view-not-rrd-suffix", ["view", s], ".rrd"),
+        ("view-not-rrd-content", ["view", "{d}/not-rrd.rrd"], "recording"),
+        ("view-directory", ["view", "{d}/dir"], "directory"),
+        # build-library
+        ("build-method", ["build-library", "--method", "sgd", "--budget", "5"], "--method"),
+        ("build-budget-zero", ["build-library", "--method", "mc", "--budget", "0"], "--budget"),
+        (
+            "build-budget-huge",
+            ["build-library", "--method", "mc", "--budget", str(10**12)],
+            "--budget",
+        ),
+        (
+            "build-budget-float",
+            ["build-library", "--method", "mc", "--budget", "1e308"],
+            "--budget",
+        ),
+        (
+            "build-workers-zero",
+            ["build-library", "--method", "mc", "--budget", "5", "--workers", "0"],
+            "--workers",
+        ),
+        (
+            "build-workers-huge",
+            ["build-library", "--method", "mc", "--budget", "5", "--workers", "100000"],
+            "--workers",
+        ),
+        (
+            "build-seed-negative",
+            ["build-library", "--method", "mc", "--budget", "5", "--seed", "-1"],
+            "--seed",
+        ),
+        ("build-resume-missing", ["build-library", "--resume", "{d}/missing"], "--resume"),
+        ("build-resume-file", ["build-library", "--resume", "{d}/a-file"], "--resume"),
+        (
+            "build-run-dir-file",
+            ["build-library", "--method", "mc", "--budget", "5", "--run-dir", "{d}/a-file"],
+            "--run-dir",
+        ),
+        (
+            "build-out-is-library",
+            [
+                "build-library",
+                "--method",
+                "mc",
+                "--budget",
+                "5",
+                "--run-dir",
+                "{d}/r1",
+                "--out",
+                "{d}/dir",
+            ],
+            "--out",
+        ),
+        (
+            "build-executor",
+            ["build-library", "--method", "mc", "--budget", "5", "--executor", "slurm"],
+            "--executor",
+        ),
+        (
+            "build-address-without-ray",
+            ["build-library", "--method", "mc", "--budget", "5", "--address", "10.0.0.1:6379"],
+            "--address",
+        ),
+        (
+            "build-robot",
+            ["build-library", "--robot", "snake9", "--method", "mc", "--budget", "5"],
+            "snake9",
+        ),
+        # compare
+        (
+            "compare-methods-empty",
+            ["compare", "--robot", "snake7", "--budget", "50", "--methods", "", "--out", "{d}/c"],
+            "--methods",
+        ),
+        (
+            "compare-methods-bogus",
+            ["compare", "--robot", "snake7", "--budget", "50", "--methods", "mc,sgd", "--out", "{d}/c"],
+            "sgd",
+        ),
+        (
+            "compare-trials-zero",
+            ["compare", "--robot", "snake7", "--budget", "50", "--trials", "0", "--out", "{d}/c"],
+            "--trials",
+        ),
+        (
+            "compare-budget-huge",
+            ["compare", "--robot", "snake7", "--budget", str(10**12), "--out", "{d}/c"],
+            "--budget",
+        ),
+        (
+            "compare-out-file",
+            ["compare", "--robot", "snake7", "--budget", "50", "--methods", "mc", "--out", "{d}/a-file"],
+            "--out",
+        ),
+        # sample
+        ("sample-n-zero", ["sample", "--robot", "snake7", "-n", "0", "--out", "{d}/s"], "-n"),
+        (
+            "sample-n-huge",
+            ["sample", "--robot", "snake7", "-n", str(10**12), "--out", "{d}/s"],
+            "-n",
+        ),
+        ("sample-n-text", ["sample", "--robot", "snake7", "-n", "many", "--out", "{d}/s"], "-n"),
+        (
+            "sample-workers-zero",
+            ["sample", "--robot", "snake7", "-n", "5", "--workers", "0", "--out", "{d}/s"],
+            "--workers",
+        ),
+        (
+            "sample-out-file",
+            ["sample", "--robot", "snake7", "-n", "5", "--out", "{d}/a-file"],
+            "--out",
+        ),
+        # benchmark
+        (
+            "bench-no-scenarios",
+            ["benchmark", "--control-sets", lib, "--out", "{d}/b"],
+            "missing argument",
+        ),
+        (
+            "bench-sets-empty",
+            ["benchmark", s, "--control-sets", "", "--out", "{d}/b"],
+            "--control-sets",
+        ),
+        (
+            "bench-planners-empty",
+            ["benchmark", s, "--control-sets", lib, "--planners", "", "--out", "{d}/b"],
+            "--planners",
+        ),
+        (
+            "bench-planners-bogus",
+            ["benchmark", s, "--control-sets", lib, "--planners", "x", "--out", "{d}/b"],
+            "--planners",
+        ),
+        (
+            "bench-runs-huge",
+            [
+                "benchmark",
+                s,
+                "--control-sets",
+                "random-cpg",
+                "--runs",
+                str(10**9),
+                "--out",
+                "{d}/b",
+            ],
+            "--runs",
+        ),
+        (
+            "bench-time-nan",
+            ["benchmark", s, "--control-sets", lib, "--time-limit", "nan", "--out", "{d}/b"],
+            "--time-limit",
+        ),
+        ("bench-out-file", ["benchmark", s, "--control-sets", lib, "--out", "{d}/a-file"], "--out"),
+        (
+            "bench-scenario-missing",
+            ["benchmark", "{d}/missing.yaml", "--control-sets", lib, "--out", "{d}/b"],
+            "no such file",
+        ),
+    ]
+
+
+def _digest(paths) -> dict[str, str]:
+    return {p: hashlib.sha256(Path(p).read_bytes()).hexdigest() for p in paths}
+
+
+class _Timeout(Exception):
+    pass
+
+
+def _alarm(signum, frame):
+    raise _Timeout
+
+
+@pytest.mark.parametrize("argv, fragment", [c[1:] for c in _cases()], ids=[c[0] for c in _cases()])
+def test_hostile_input_is_one_line_and_exit_1(files, argv, fragment):
+    argv = [a.replace("{d}", str(files)) for a in argv]
+    shipped = (ROOT / "libraries" / "snake7_boknn.json").read_bytes()
+    (files / "snake7_boknn.json").write_bytes(shipped)  # fresh copy: one case cannot break the next
+    inputs = [str(files / "goal8.yaml"), str(files / "snake7_boknn.json")]
+    before = _digest(inputs)
+    previous = signal.signal(signal.SIGALRM, _alarm)
+    signal.alarm(SECONDS_PER_CASE)
+    try:
+        result = CliRunner().invoke(main, argv)
+    finally:
+        signal.alarm(0)
+        signal.signal(signal.SIGALRM, previous)
+    assert not isinstance(result.exception, _Timeout), f"took over {SECONDS_PER_CASE} s"
+    lines = result.stderr.strip().splitlines()
+    assert result.exit_code == 1, (result.exit_code, result.output, result.exception)
+    assert len(lines) == 1, lines
+    assert lines[0].startswith("error: ") and "Traceback" not in result.output
+    assert fragment.lower() in lines[0].lower(), lines[0]
+    assert _digest(inputs) == before
+    assert (files / "fifo").exists() and not (files / "fifo").is_file()
