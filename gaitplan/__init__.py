@@ -3,14 +3,14 @@
 The public API, the same as the CLI's commands (each command is a few lines over one of these):
 
 - robots: `load_robot` -> `RobotSpec`; worlds: `load_world` -> `World`
-- gaits: `evaluate`, `evaluate_batch` -> `GaitOutcome` (velocity m/s, yaw rate °/s, bin,
+- gaits: `evaluate_gait`, `evaluate_gaits` -> `GaitOutcome` (velocity m/s, yaw rate °/s, bin,
   expected `Transition` per primitive); `sample` (the sparsity study)
 - libraries: `build_library` (start/resume, progress callback, local or Ray executor) ->
   `BuildReport`; `load_library` -> `GaitLibrary` (`.save(path)`); `library_frame` (pandas)
 - planning: `load_scenario` / `make_scenario` -> `Scenario`; `solve` -> `Solution` (plan, tree,
   `.result.executed`: the MuJoCo ground truth with its trajectory ``(n, 3)``);
   `write_recording` (Rerun .rrd)
-- experiments: `compare` (optimizer comparison), `benchmark` (planning benchmark)
+- experiments: `compare_methods` (optimizer comparison), `benchmark` (planning benchmark)
 - errors: `GaitplanError` and its children, each one line naming the file, key or argument.
 
 Names load on first use, so ``import gaitplan`` stays fast; everything not in `__all__` is
@@ -36,9 +36,9 @@ __version__ = "0.1.0"
 _LAZY = {
     "benchmark": "gaitplan.api",
     "build_library": "gaitplan.api",
-    "compare": "gaitplan.api",
-    "evaluate": "gaitplan.api",
-    "evaluate_batch": "gaitplan.api",
+    "compare_methods": "gaitplan.api",
+    "evaluate_gait": "gaitplan.api",
+    "evaluate_gaits": "gaitplan.api",
     "library_frame": "gaitplan.api",
     "load_robot": "gaitplan.api",
     "make_scenario": "gaitplan.api",

@@ -30,9 +30,9 @@ if TYPE_CHECKING:
 __all__ = [
     "benchmark",
     "build_library",
-    "compare",
-    "evaluate",
-    "evaluate_batch",
+    "compare_methods",
+    "evaluate_gait",
+    "evaluate_gaits",
     "library_frame",
     "load_robot",
     "make_scenario",
@@ -52,7 +52,7 @@ def load_robot(robot: str | RobotSpec) -> RobotSpec:
     return robot if isinstance(robot, RobotSpec) else get_robot(robot)
 
 
-def evaluate(
+def evaluate_gait(
     robot: str | RobotSpec,
     params: Sequence[float] | dict[str, float] | None = None,
     *,
@@ -65,10 +65,10 @@ def evaluate(
     velocity (m/s), yaw rate (°/s), stability, bin and expected SE(2) transition per primitive.
     """
     spec = load_robot(robot)
-    return evaluate_batch(spec, np.atleast_2d(_params(spec, params)), [seed])[0]
+    return evaluate_gaits(spec, np.atleast_2d(_params(spec, params)), [seed])[0]
 
 
-def evaluate_batch(
+def evaluate_gaits(
     robot: str | RobotSpec, params: np.ndarray, seeds: Sequence[int]
 ) -> list[GaitOutcome]:
     """Outcomes of many gaits at once: `params` ``(n, n_params)``, one seed per row."""
@@ -265,12 +265,12 @@ def solve(
     x m, y m, heading rad), ``.tree`` (the search tree) and what a recording needs. "No plan"
     is a status, not an exception.
     """
-    from gaitplan.plan import PLANNERS, get_planner, load_problem
+    from gaitplan.plan import get_planner, load_problem
     from gaitplan.plan import solve as plan_and_execute
     from gaitplan.plan.controls import RANDOM_CONTROL_SETS
 
     if planner is not None:
-        checks.one_of(planner, "planner", PLANNERS)
+        get_planner(planner)
     if time_limit_s is not None:
         checks.finite(
             time_limit_s, "time_limit_s", low=0, high=checks.MAX_TIME_LIMIT_S, low_open=True
@@ -310,7 +310,7 @@ def write_recording(solution: Solution, path: str | Path, *, spawn: bool = False
     return record(solution, path, spawn=spawn)
 
 
-def compare(
+def compare_methods(
     robot: str | RobotSpec,
     methods: Sequence[str] | str,
     trials: int,

@@ -58,7 +58,7 @@ def evaluate(robot_name: str, params: dict | None, seed: int, as_json: bool) -> 
     """Simulate one gait and print its steady-state motion."""
     from gaitplan.evaluate.report import outcome_text
 
-    outcome = api.evaluate(robot_name, params or {}, seed=seed)
+    outcome = api.evaluate_gait(robot_name, params or {}, seed=seed)
     spec = api.load_robot(robot_name)
     click.echo(json.dumps(outcome.to_dict()) if as_json else outcome_text(spec, outcome))
 
@@ -115,7 +115,6 @@ def solve(scenario_path, library_path, rrd_path, out_path, spawn, **options) -> 
     scenario = load_scenario(scenario_path)
     planner = options.pop("planner")
     planner = (scenario.planner_name or "astar") if planner is None else planner
-    unit = get_planner(planner).progress_unit
     inputs = [scenario_path, *[p for p in (library_path or scenario.library_path,) if p]]
     if out_path is not None:
         check_output_path(out_path, inputs=inputs, flag="--out")
@@ -124,6 +123,7 @@ def solve(scenario_path, library_path, rrd_path, out_path, spawn, **options) -> 
     with Console(stderr=True).status("planning") as status:
 
         def progress(count: int, best_m: float) -> None:
+            unit = get_planner(planner).progress_unit  # planner checked by api.solve by now
             status.update(f"{planner}: {count} {unit}, best distance to goal {best_m:.2f} m")
 
         solution = api.solve(
@@ -256,7 +256,7 @@ def compare(robot_name, methods, trials, budget, out_dir, **options) -> None:
     columns = (TextColumn("compare"), BarColumn(), MofNCompleteColumn(),
                TextColumn("{task.fields[pair]} {task.fields[rate]:.1f} eval/s"), TimeElapsedColumn())  # fmt: skip
     with LazyProgress(*columns, pair="", rate=0.0) as bar:
-        summary = api.compare(
+        summary = api.compare_methods(
             robot_name, methods, trials, budget, out_dir,
             progress=lambda done, total, pair, rate: bar.update(completed=done, total=total, pair=pair, rate=rate),
             **options,

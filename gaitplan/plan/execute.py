@@ -21,6 +21,11 @@ SAMPLE_EVERY_STEPS = 4
 
 @dataclass(frozen=True)
 class Execution:
+    """The MuJoCo ground truth of a plan run open-loop: goal reached, collided, tipped, final
+    and closest distance to the goal disc (m), and the motion: `time_s` ``(n,)``, `trajectory`
+    ``(n, 3)`` reference x m, y m, heading rad, `body_pos` ``(n, n_bodies, 3)`` m and
+    `body_quat` ``(n, n_bodies, 4)`` wxyz of the bodies named in `body_names`."""
+
     reached_goal: bool
     collided: bool
     tipped: bool

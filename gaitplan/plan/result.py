@@ -9,6 +9,10 @@ from gaitplan.plan.execute import Execution
 
 @dataclass(frozen=True)
 class PlanResult:
+    """What a solve reports: planner status (solved / failed / timeout), nodes expanded, physics
+    propagations, simulated and wall time (s), the plan as (gait index, duration s) pairs, its
+    waypoints (x m, y m, θ rad) and `executed`, the MuJoCo ground truth (None without a plan)."""
+
     scenario: str
     status: str  # solved | failed | timeout
     planner: str

@@ -61,6 +61,9 @@ class Bounds:
 
 @dataclass(frozen=True)
 class Scenario:
+    """A planning problem: robot, library, start pose (m, rad), goal disc (m), bounds (m),
+    cylinder obstacles (m), planner defaults and seed; `source` names its file in errors."""
+
     name: str
     robot: str
     library_path: Path | None
