@@ -13,7 +13,6 @@ import csv
 import io
 import time
 import warnings
-from collections import deque
 from collections.abc import Callable
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
@@ -72,6 +71,22 @@ class BuildReport:
     scheduling_time_s: float  # store writes, executor hand-off, progress, series file
     simulation_time_s: float  # summed over workers
     in_flight_at_wait: list[int] = field(default_factory=list)  # pending jobs at each wait
+
+
+class _Indices:
+    """Evaluation indices below `budget` not yet stored, in order, made one at a time (a large
+    budget costs no memory up front)."""
+
+    def __init__(self, budget: int, stored: set[int]):
+        self._left = (i for i in range(budget) if i not in stored)
+        self._next = next(self._left, None)
+
+    def __bool__(self) -> bool:
+        return self._next is not None
+
+    def popleft(self) -> int:
+        index, self._next = self._next, next(self._left, None)
+        return index
 
 
 def evaluation_seed(run_seed: int, index: int) -> int:
@@ -148,7 +163,7 @@ def run_build(store: RunStore, executor, progress: Progress | None = None) -> Bu
         account(record.outcome, record.finished_at, n)
     done = len(records)
     stored = {r.eval_index for r in records}
-    todo = deque(i for i in range(settings.budget) if i not in stored)
+    todo = _Indices(settings.budget, stored)
     if todo:
         _record_code_change(store, meta, done)
 

@@ -3,11 +3,19 @@
 Rows are committed one at a time (WAL journal), so a run killed at any moment — kill -9
 included — keeps every evaluation that had finished, and `eval_index` is UNIQUE, so a resumed
 run can neither lose nor repeat one. The `meta` table holds the run's settings as JSON.
+
+A store holds an exclusive lock on ``RUN_DIR/run.lock`` while open (a second build on the same
+directory gets one line naming the holder), and `open` checks the file is a run store with its
+tables and settings before anything reads it; a damaged row is one line naming its index.
 """
 
 from __future__ import annotations
 
+import fcntl
 import json
+import math
+import os
+import socket
 import sqlite3
 from dataclasses import dataclass
 from pathlib import Path
@@ -18,6 +26,8 @@ from gaitplan.errors import InputError
 from gaitplan.evaluate.outcome import GaitOutcome, Transition
 
 DB_NAME = "run.sqlite"
+LOCK_NAME = "run.lock"
+REQUIRED_META = ("robot", "method", "budget", "seed", "out", "model_hash")
 
 SCHEMA = """
 CREATE TABLE IF NOT EXISTS meta (key TEXT PRIMARY KEY, value TEXT NOT NULL);
@@ -80,9 +90,10 @@ def outcome_from_dict(params, seed: int, d: dict) -> GaitOutcome:
 class RunStore:
     """The run directory's database. `create` for a new run, `open` to resume one."""
 
-    def __init__(self, run_dir: Path, connection: sqlite3.Connection):
+    def __init__(self, run_dir: Path, connection: sqlite3.Connection, lock_fd: int):
         self.run_dir = run_dir
         self._db = connection
+        self._lock_fd = lock_fd
 
     @property
     def path(self) -> Path:
@@ -97,7 +108,8 @@ class RunStore:
                 parameter="run_dir",
             )
         run_dir.mkdir(parents=True, exist_ok=True)
-        store = cls(run_dir, _connect(run_dir / DB_NAME))
+        lock_fd = _lock(run_dir)
+        store = cls(run_dir, _connect(run_dir / DB_NAME, create=True), lock_fd)
         with store._db:
             store._db.executemany(
                 "INSERT INTO meta (key, value) VALUES (?, ?)",
@@ -110,10 +122,25 @@ class RunStore:
         run_dir = Path(run_dir)
         if not (run_dir / DB_NAME).is_file():
             raise InputError(f"{run_dir}: no run to resume (no {DB_NAME} in it)")
-        return cls(run_dir, _connect(run_dir / DB_NAME))
+        lock_fd = _lock(run_dir)
+        try:
+            store = cls(run_dir, _connect(run_dir / DB_NAME, create=False), lock_fd)
+            missing = [k for k in REQUIRED_META if k not in store.meta()]
+        except BaseException:
+            os.close(lock_fd)
+            raise
+        if missing:
+            store.close()
+            raise InputError(
+                f"{run_dir / DB_NAME}: not a complete run store (meta lacks {missing[0]})"
+            )
+        return store
 
     def meta(self) -> dict:
-        return {k: json.loads(v) for k, v in self._db.execute("SELECT key, value FROM meta")}
+        try:
+            return {k: json.loads(v) for k, v in self._db.execute("SELECT key, value FROM meta")}
+        except (sqlite3.DatabaseError, ValueError) as exc:
+            raise InputError(f"{self.path}: damaged run store meta ({exc})") from None
 
     def set_meta(self, key: str, value) -> None:
         with self._db:
@@ -155,31 +182,74 @@ class RunStore:
             "SELECT eval_index, node, worker, method, run_seed, eval_seed, params, outcome, "
             "submitted_at, started_at, finished_at FROM evaluations ORDER BY row"
         )
-        return [
-            EvaluationRecord(
-                eval_index=r[0],
-                node=r[1],
-                worker=r[2],
-                method=r[3],
-                run_seed=r[4],
-                outcome=outcome_from_dict(json.loads(r[6]), r[5], json.loads(r[7])),
-                submitted_at=r[8],
-                started_at=r[9],
-                finished_at=r[10],
-            )
-            for r in rows
-        ]
+        return [self._record(r) for r in rows]
+
+    def _record(self, r: tuple) -> EvaluationRecord:
+        try:
+            params = json.loads(r[6])
+            outcome = outcome_from_dict(params, r[5], json.loads(r[7]))
+            numbers = [*outcome.params, outcome.forward_velocity_m_s, outcome.yaw_rate_deg_s]
+            if not all(math.isfinite(v) for v in numbers):
+                raise ValueError("a non-finite number")
+        except (ValueError, TypeError, KeyError) as exc:
+            raise InputError(f"{self.path}: evaluation {r[0]} is damaged ({exc})") from None
+        return EvaluationRecord(
+            eval_index=r[0],
+            node=r[1],
+            worker=r[2],
+            method=r[3],
+            run_seed=r[4],
+            outcome=outcome,
+            submitted_at=r[8],
+            started_at=r[9],
+            finished_at=r[10],
+        )
 
     def count(self) -> int:
         return self._db.execute("SELECT COUNT(*) FROM evaluations").fetchone()[0]
 
     def close(self) -> None:
         self._db.close()
+        if self._lock_fd >= 0:
+            os.close(self._lock_fd)  # releases the lock
+            self._lock_fd = -1
 
 
-def _connect(path: Path) -> sqlite3.Connection:
-    db = sqlite3.connect(path)
-    db.execute("PRAGMA journal_mode=WAL")
-    db.execute("PRAGMA synchronous=NORMAL")
-    db.executescript(SCHEMA)
+def _lock(run_dir: Path) -> int:
+    """An exclusive lock on the run directory, or InputError naming the process that holds it."""
+    fd = os.open(run_dir / LOCK_NAME, os.O_RDWR | os.O_CREAT, 0o644)
+    try:
+        fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except BlockingIOError:
+        holder = os.pread(fd, 200, 0).decode(errors="replace").strip() or "another process"
+        os.close(fd)
+        raise InputError(
+            f"run_dir {run_dir} is in use by {holder}; wait for it or use another run_dir",
+            parameter="run_dir",
+        ) from None
+    os.ftruncate(fd, 0)
+    os.pwrite(fd, f"process {os.getpid()} on {socket.gethostname()}\n".encode(), 0)
+    return fd
+
+
+def _connect(path: Path, create: bool) -> sqlite3.Connection:
+    """The database, with its tables made (`create`) or checked (InputError if not a store)."""
+    try:
+        db = sqlite3.connect(path)
+        if not create:
+            tables = {r[0] for r in db.execute("SELECT name FROM sqlite_master WHERE type='table'")}
+            missing = sorted({"meta", "evaluations"} - tables)
+            if missing:
+                db.close()
+                raise InputError(f"{path}: not a gaitplan run store (no {missing[0]} table)")
+            columns = {r[1] for r in db.execute("PRAGMA table_info(evaluations)")}
+            if not {"eval_index", "params", "outcome", "finished_at"} <= columns:
+                db.close()
+                raise InputError(f"{path}: not a gaitplan run store (evaluations lacks columns)")
+        db.execute("PRAGMA journal_mode=WAL")
+        db.execute("PRAGMA synchronous=NORMAL")
+        if create:
+            db.executescript(SCHEMA)
+    except sqlite3.DatabaseError as exc:
+        raise InputError(f"{path}: not a gaitplan run store ({exc})") from None
     return db
