@@ -15,6 +15,7 @@ from hypothesis import strategies as st
 from gaitplan.errors import GaitplanError
 from gaitplan.library import load_library
 from gaitplan.plan import load_scenario
+from gaitplan.worlds import load_world
 
 ROOT = Path(__file__).resolve().parents[1]
 SCENARIO = yaml.safe_load((ROOT / "scenarios" / "goal8.yaml").read_text())
@@ -84,10 +85,11 @@ def _loads_or_input_error(load, path: Path) -> None:
 @FUZZ
 @given(st.binary(max_size=300))
 def test_random_bytes_never_crash_the_loaders(tmp_path, raw):
-    path = tmp_path / "input"
+    path = tmp_path / "input.yaml"
     path.write_bytes(raw)
     _loads_or_input_error(load_scenario, path)
     _loads_or_input_error(load_library, path)
+    _loads_or_input_error(load_world, path)
 
 
 @FUZZ
@@ -97,6 +99,7 @@ def test_random_documents_never_crash_the_loaders(tmp_path, value):
     (tmp_path / "l.json").write_text(json.dumps(value))
     _loads_or_input_error(load_scenario, tmp_path / "s.yaml")
     _loads_or_input_error(load_library, tmp_path / "l.json")
+    _loads_or_input_error(load_world, tmp_path / "s.yaml")
 
 
 @FUZZ
@@ -107,6 +110,21 @@ def test_mutated_scenarios_load_or_fail_in_one_line(tmp_path, data):
     path = tmp_path / "s.yaml"
     path.write_text(yaml.safe_dump(doc))
     _loads_or_input_error(load_scenario, path)
+
+
+WORLD = {
+    "gravity": "moon",
+    "friction": {"sliding": 0.8, "torsional": 0.005, "rolling": 0.0001},
+    "terrain": {"amplitude_m": 0.05, "wavelength_m": 1.0, "seed": 0, "size_m": 4.0},
+}
+
+
+@FUZZ
+@given(st.data())
+def test_mutated_worlds_load_or_fail_in_one_line(tmp_path, data):
+    path = tmp_path / "w.yaml"
+    path.write_text(yaml.safe_dump(_mutated(WORLD, data)))
+    _loads_or_input_error(load_world, path)
 
 
 @FUZZ

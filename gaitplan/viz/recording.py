@@ -248,10 +248,15 @@ def view(path: str | Path) -> None:
             f"{path}: not a Rerun recording (no {RRD_MAGIC.decode()} header)", "rrd_path"
         )
     viewer = subprocess.run(
-        [sys.executable, "-m", "rerun", "--bind", "127.0.0.1", str(path)], check=False
+        [sys.executable, "-m", "rerun", "--bind", "127.0.0.1", str(path)],
+        check=False,
+        stderr=subprocess.PIPE,
+        text=True,
     )
     if viewer.returncode != 0:
+        said = [line for line in viewer.stderr.splitlines() if line.strip()]
+        reason = said[-1].strip()[-200:] if said else f"exit code {viewer.returncode}"
         raise GaitplanError(
-            f"the Rerun viewer could not open {path} (exit code {viewer.returncode}); "
+            f"the Rerun viewer could not open {path} ({reason}); "
             "without a display, render it with tools/render_rrd.py"
         )
