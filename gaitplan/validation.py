@@ -32,12 +32,14 @@ def validate(model: type[M], raw: object, source: str, error: type[Exception]) -
         return model.model_validate(raw)
     except ValidationError as exc:
         first = exc.errors(include_url=False)[0]
-        raise error(f"{source}: {_describe(model, first)}") from None
+        raise error(f"{source}: {' '.join(_describe(model, first).split())}") from None
 
 
 def _key(loc: tuple) -> str:
     text = ""
     for part in loc:
+        if not isinstance(part, int):
+            part = part if str(part).isprintable() else repr(part)  # a key may hold a newline
         text += f"[{part}]" if isinstance(part, int) else (f".{part}" if text else str(part))
     return text or "the top level"
 
