@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from gaitplan.cpg import SuperballCPG, make_cpg
+from gaitplan.robots import get_robot
 
 DT = 0.01
 
@@ -40,7 +41,7 @@ def test_limit_cycle_is_the_documented_rest_length_law():
 
 
 def test_rest_lengths_stay_in_the_actuated_range():
-    cpg = make_cpg("superball-ring-and-sides")
+    cpg = make_cpg(get_robot("superball"))
     rng = np.random.default_rng(0)
     p = np.column_stack(
         [

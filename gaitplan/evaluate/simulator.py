@@ -58,7 +58,7 @@ class RobotSimulator:
     def __init__(self, spec: RobotSpec, model: mujoco.MjModel | None = None, n_threads: int = 1):
         self.spec = spec
         self.model = model if model is not None else spec.load_model()
-        self.cpg = make_cpg(spec.cpg)
+        self.cpg = make_cpg(spec)
         self.n_threads = n_threads
         self._datas = [mujoco.MjData(self.model) for _ in range(n_threads)]
         self.dt_s = float(self.model.opt.timestep)

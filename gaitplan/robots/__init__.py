@@ -1,23 +1,113 @@
-"""Registered robots: MJCF package data plus a `RobotSpec` each."""
+"""Robots: every robot is a robot definition file (`file.py`) read into a `RobotSpec`.
+
+Three sources, in the order `get_robot` looks: the built-in files shipped in this package
+(snake7, superball), robots registered by installed packages in the entry-point group
+``gaitplan.robots`` (the entry point's object is a `RobotSpec`, a robot file's path, or a callable
+returning either), and any robot file named by its path (``--robot scenarios/ant/robot.yaml``).
+A file robot is registered under its name once read, so a library that names it resolves.
+"""
 
 from __future__ import annotations
 
+import os
+from functools import cache
+from importlib.metadata import entry_points
+from pathlib import Path
+
 from gaitplan.errors import InputError
-from gaitplan.robots.snake7 import SNAKE7
+from gaitplan.robots.file import load_robot_file
 from gaitplan.robots.spec import ParamSpec, RobotSpec, StabilitySpec
-from gaitplan.robots.superball import SUPERBALL
 
-ROBOTS: dict[str, RobotSpec] = {SNAKE7.name: SNAKE7, SUPERBALL.name: SUPERBALL}
+ROBOT_ENTRY_POINT_GROUP = "gaitplan.robots"
+BUILT_IN_FILES = ("snake7.yaml", "superball.yaml")
+_HERE = Path(__file__).parent
+
+ROBOTS: dict[str, RobotSpec] = {}
+for _file in BUILT_IN_FILES:
+    _spec = load_robot_file(_HERE / _file, source="built-in")
+    ROBOTS[_spec.name] = _spec
 
 
-def get_robot(name: str) -> RobotSpec:
-    """The registered robot called `name`; InputError naming the choices otherwise."""
+def is_robot_path(ref: str) -> bool:
+    """Whether `--robot` / a scenario's `robot:` names a file rather than a registered robot."""
+    return ref.endswith((".yaml", ".yml")) or os.sep in ref or "/" in ref
+
+
+def _register(spec: RobotSpec, where: str) -> RobotSpec:
+    known = ROBOTS.get(spec.name)
+    if known is not None and known.definition_file != spec.definition_file:
+        raise InputError(
+            f"{where}: robot name {spec.name!r} is taken by the {known.source} robot "
+            f"from {known.definition_file}; give the robot another name"
+        )
+    ROBOTS[spec.name] = spec
+    return spec
+
+
+@cache
+def load_plugins() -> tuple[str, ...]:
+    """Register the robots of the ``gaitplan.robots`` entry points (once); their names."""
+    names = []
+    for ep in entry_points(group=ROBOT_ENTRY_POINT_GROUP):
+        where = f"robot plugin {ep.name} ({ep.value})"
+        try:
+            obj = ep.load()
+            obj = obj() if callable(obj) and not isinstance(obj, RobotSpec) else obj
+        except Exception as exc:
+            raise InputError(f"{where} does not load: {exc}") from None
+        if isinstance(obj, str | os.PathLike):
+            obj = load_robot_file(obj, source="plugin")
+        if not isinstance(obj, RobotSpec):
+            raise InputError(f"{where}: expected a RobotSpec or a robot file path, got {type(obj).__name__}")
+        names.append(_register(obj, where).name)
+    return tuple(names)
+
+
+def all_robots() -> dict[str, RobotSpec]:
+    """Every registered robot (built-in, plugin, files read so far) by name."""
+    load_plugins()
+    return dict(ROBOTS)
+
+
+def get_robot(ref: str, base_dir: str | Path | None = None) -> RobotSpec:
+    """The robot `ref` names: a registered name, or a robot file's path (relative to `base_dir`,
+    default the working directory); InputError naming the choices otherwise."""
+    if ref in ROBOTS:
+        return ROBOTS[ref]
+    if is_robot_path(ref):
+        path = Path(ref)
+        if base_dir is not None and not path.is_absolute():
+            path = Path(base_dir) / path
+        resolved = str(path.resolve())
+        for spec in ROBOTS.values():
+            if spec.definition_file == resolved:
+                return spec
+        return _register(load_robot_file(path), ref)
+    load_plugins()
     try:
-        return ROBOTS[name]
+        return ROBOTS[ref]
     except KeyError:
         raise InputError(
-            f"unknown robot {name!r}; expected one of {', '.join(sorted(ROBOTS))}"
+            f"unknown robot {ref!r}; expected one of {', '.join(sorted(ROBOTS))} "
+            f"or a robot file's path"
         ) from None
 
 
-__all__ = ["ROBOTS", "ParamSpec", "RobotSpec", "StabilitySpec", "get_robot"]
+def robot_reference(ref: str) -> str:
+    """`ref` as something another process resolves the same way: a name, or an absolute path."""
+    spec = get_robot(ref)
+    return str(Path(ref).resolve()) if is_robot_path(ref) and spec.source == "file" else ref
+
+
+__all__ = [
+    "ROBOTS",
+    "ROBOT_ENTRY_POINT_GROUP",
+    "ParamSpec",
+    "RobotSpec",
+    "StabilitySpec",
+    "all_robots",
+    "get_robot",
+    "is_robot_path",
+    "load_plugins",
+    "robot_reference",
+]

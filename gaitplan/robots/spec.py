@@ -7,11 +7,13 @@ import math
 from dataclasses import dataclass, fields
 from enum import Enum, StrEnum
 from importlib import resources
+from pathlib import Path
 
 import mujoco
 import numpy as np
 
 from gaitplan.errors import InputError
+from gaitplan.robots.network import ModelEdits, NetworkSpec
 
 
 @dataclass(frozen=True)
@@ -75,6 +77,12 @@ class RobotSpec:
     heading_kind: HeadingKind = HeadingKind.BODY_AXES
     heading_window_s: float | None = None
     n_starts: int = 1
+    # where the MJCF lives: a resource of this package, or (None) `mjcf_file` is a file path
+    mjcf_package: str | None = "gaitplan.robots"
+    cpg_network: NetworkSpec | None = None  # the phase-oscillator-network kind's description
+    model_edits: ModelEdits | None = None  # MjSpec edits stated in the robot file
+    source: str = "built-in"  # built-in, file or plugin (what `gaitplan robots` shows)
+    definition_file: str | None = None  # the robot file this spec was read from
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "heading_kind", HeadingKind(self.heading_kind))
@@ -112,19 +120,40 @@ class RobotSpec:
     def default_params(self) -> np.ndarray:
         return np.array([p.default for p in self.params])
 
+    def mjcf_path(self) -> Path:
+        """The MJCF file as given (before the model edits)."""
+        if self.mjcf_package is None:
+            return Path(self.mjcf_file)
+        return Path(str(resources.files(self.mjcf_package).joinpath(self.mjcf_file)))
+
+    def source_mjcf_text(self) -> str:
+        """The MJCF file's text, unedited."""
+        return self.mjcf_path().read_text()
+
     def mjcf_text(self) -> str:
-        return resources.files("gaitplan.robots").joinpath(self.mjcf_file).read_text()
+        """The robot's MJCF: the file itself, or MjSpec's XML of it after the model edits."""
+        if self.model_edits is None:
+            return self.source_mjcf_text()
+        from gaitplan.robots.edits import edited_mjcf
+
+        return edited_mjcf(self)
 
     def load_model(self) -> mujoco.MjModel:
         return mujoco.MjModel.from_xml_string(self.mjcf_text())
 
     def model_hash(self) -> str:
-        """sha256 over the MJCF text and everything in the spec that changes an outcome."""
-        h = hashlib.sha256(self.mjcf_text().encode())
+        """sha256 over the MJCF file's text and everything in the spec that changes an outcome
+        (for a robot file: every key but name-independent documentation, model edits included)."""
+        h = hashlib.sha256(self.source_mjcf_text().encode())
         h.update(repr(self._outcome_fields()).encode())
         return h.hexdigest()[:16]
 
     def _outcome_fields(self) -> tuple:
+        # the built-in robots' hashes predate the robot files (their shipped libraries store
+        # them), so the fields added with the files join only for the other robots
+        added = ()
+        if self.source != "built-in" or self.cpg_network or self.model_edits:
+            added = (self.actuators, self.reference_bodies, self.cpg_network, self.model_edits)
         return (
             self.name,
             self.cpg,
@@ -135,7 +164,7 @@ class RobotSpec:
             self.measure_duration_s,
             self.primitive_duration_s,
             self._evaluation_settings(),
-        )
+        ) + added
 
     def _evaluation_settings(self) -> list[tuple[str, object]]:
         """The evaluation settings that differ from their defaults, sorted by name.
@@ -192,6 +221,8 @@ class RobotSpec:
         return {
             "name": self.name,
             "description": self.description,
+            "source": self.source,
+            "definition_file": self.definition_file,
             "cpg": self.cpg,
             "actuators": list(self.actuators),
             "reference_point": self.reference_point,

@@ -1,4 +1,6 @@
-"""superball: the thesis' 6-bar spherical tensegrity (§3.2) with its 5-parameter CPG.
+"""superball's design numbers and documented gaits; the robot itself is `superball.yaml`.
+
+The thesis' 6-bar spherical tensegrity (§3.2) with its 5-parameter CPG.
 
 The MJCF (superball.xml) is generated from the design numbers below by
 tools/make_superball_mjcf.py, which also documents the geometry and the cable pattern.
@@ -16,7 +18,6 @@ from __future__ import annotations
 
 import math
 
-from gaitplan.robots.spec import HeadingKind, ParamSpec, RobotSpec, StabilitySpec
 
 ROD_LENGTH_M = 1.6
 ROD_MASS_KG = 3.5
@@ -36,76 +37,6 @@ MIN_REST_LENGTH_M = 0.4
 INTEGRATOR = "RK4"
 TIMESTEP_S = 0.01
 
-RODS = tuple(f"rod{k}" for k in range(6))
-ACTUATED = (
-    *(f"ring{k}" for k in range(6)),
-    *(f"left{k}" for k in range(3)),
-    *(f"right{k}" for k in range(3)),
-)
-
-PARAMS = (
-    ParamSpec("nu", "Hz", 0.1, 1.0, 0.5, "ring frequency; the side triangles run at 3·nu"),
-    ParamSpec(
-        "dphi",
-        "rad",
-        -math.pi,
-        math.pi,
-        math.pi / 3,
-        "phase lag between neighbouring ring cables (ring0 → ring5); ±π/3 is one travelling wave",
-    ),
-    ParamSpec(
-        "A_L",
-        "m",
-        0.0,
-        0.25,
-        0.0,
-        "left triangle (+y at rest) contraction amplitude: shortens by up to 2·A_L at 3·nu",
-    ),
-    ParamSpec(
-        "A_C",
-        "m",
-        0.0,
-        0.25,
-        0.25,
-        "ring contraction amplitude: each ring cable shortens by up to 2·A_C",
-    ),
-    ParamSpec(
-        "A_R",
-        "m",
-        0.0,
-        0.25,
-        0.0,
-        "right triangle (−y at rest) contraction amplitude, anti-phase to the left one",
-    ),
-)
-
-SUPERBALL = RobotSpec(
-    name="superball",
-    description=(
-        f"6-bar tensegrity: {ROD_LENGTH_M} m {ROD_MASS_KG} kg rods, 24 tension-only cables "
-        f"(k = {CABLE_STIFFNESS_N_M:g} N/m), 12 actuated: a ring of 6 and two triangles"
-    ),
-    mjcf_file="superball.xml",
-    cpg="superball-ring-and-sides",
-    actuators=ACTUATED,
-    reference_bodies=RODS,
-    reference_point="centre of mass of the 6 rods",
-    heading="direction of travel: of the CoM's displacement over a centred 4 s window",
-    params=PARAMS,
-    yaw_rate_bin_edges_deg_s=(-10.0, -5.0, -3.0, -1.5, -0.5, 0.5, 1.5, 3.0, 5.0, 10.0),
-    stability=StabilitySpec(
-        min_forward_velocity_m_s=0.1, max_yaw_rate_deviation_deg_s=5.0, min_up_z=-1.0
-    ),
-    settle_duration_s=4.0,
-    measure_duration_s=12.0,
-    primitive_duration_s=2.0,
-    footprint_radius_m=0.9,
-    rest_settle_s=16.0,
-    heading_kind=HeadingKind.TRAVEL_DIRECTION,
-    heading_window_s=4.0,
-    n_starts=3,
-)
-
 # Documented gaits (nu, dphi, A_L, A_C, A_R); used by the tests and tools/timestep_study.py.
 # Figures: medians over seeds 0-3 at the model's RK4 10 ms (tools/results/superball-timestep).
 # - "roll": the spec default, one travelling contraction wave round the ring. It shuffles and
@@ -121,7 +52,7 @@ SUPERBALL = RobotSpec(
 # - "crawl-straight": the same mechanism nearly straight, in bin 5 ([0.5, 1.5) deg/s) at
 #   ~0.25 m/s from every start (sample 1282 of seed 0 in the RK4 study, rounded).
 DOCUMENTED_GAITS = {
-    "roll": tuple(p.default for p in PARAMS),
+    "roll": (0.5, math.pi / 3, 0.0, 0.25, 0.0),  # superball.yaml's defaults
     "crawl": (0.782, 2.429, 0.113, 0.012, 0.009),
     "crawl-fast": (0.716, -0.912, 0.198, 0.002, 0.041),
     "crawl-straight": (0.672, 2.562, 0.12, 0.025, 0.004),

@@ -1,0 +1,116 @@
+"""The MjSpec edits a robot file states (`ModelEdits`), applied to its MJCF: never silent.
+
+Each edit is one function here; `edited_mjcf` applies them in a fixed order and returns MjSpec's
+XML, which is what the simulator and the planner's world both compile.
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+import mujoco
+import numpy as np
+
+from gaitplan.errors import InputError
+
+if TYPE_CHECKING:
+    from gaitplan.robots.spec import RobotSpec
+
+__all__ = ["edited_mjcf", "mjcf_error_line"]
+
+INTEGRATORS = {
+    "Euler": mujoco.mjtIntegrator.mjINT_EULER,
+    "RK4": mujoco.mjtIntegrator.mjINT_RK4,
+    "implicit": mujoco.mjtIntegrator.mjINT_IMPLICIT,
+    "implicitfast": mujoco.mjtIntegrator.mjINT_IMPLICITFAST,
+}
+
+
+def mjcf_error_line(exc: Exception) -> str:
+    """MuJoCo's error message on one line."""
+    return " ".join(str(exc).split())
+
+
+def load_mjspec(spec: RobotSpec, source: str) -> mujoco.MjSpec:
+    """The robot's MJCF as an MjSpec (from its file, so relative assets resolve)."""
+    try:
+        return mujoco.MjSpec.from_file(str(spec.mjcf_path()))
+    except Exception as exc:  # MuJoCo raises ValueError with a multi-line message
+        raise InputError(f"{source}: mjcf does not load: {mjcf_error_line(exc)}") from None
+
+
+def edited_mjcf(spec: RobotSpec) -> str:
+    """The robot's MJCF after its model edits, as XML."""
+    edits = spec.model_edits
+    source = spec.definition_file or spec.name
+    mj = load_mjspec(spec, source)
+    if edits is not None:
+        if edits.name_actuators_after_joints:
+            _name_actuators_after_joints(mj)
+        if edits.pd_servos is not None:
+            _pd_servos(mj, spec, source)
+        if edits.add_reference_sensors:
+            for body in spec.reference_bodies:
+                _add_frame_sensor(mj, mujoco.mjtSensor.mjSENS_FRAMEPOS, f"com_{body}", body)
+                _add_frame_sensor(mj, mujoco.mjtSensor.mjSENS_FRAMEXAXIS, f"xaxis_{body}", body)
+                _add_frame_sensor(mj, mujoco.mjtSensor.mjSENS_FRAMEZAXIS, f"up_{body}", body)
+        if edits.timestep_s is not None:
+            mj.option.timestep = edits.timestep_s
+        if edits.integrator is not None:
+            mj.option.integrator = INTEGRATORS[edits.integrator]
+    try:
+        mj.compile()
+    except Exception as exc:
+        raise InputError(f"{source}: mjcf does not compile: {mjcf_error_line(exc)}") from None
+    return mj.to_xml()
+
+
+def _name_actuators_after_joints(mj: mujoco.MjSpec) -> None:
+    """Give every unnamed joint actuator its joint's name (Gymnasium's Ant names none)."""
+    for act in mj.actuators:
+        if not act.name and act.trntype == mujoco.mjtTrn.mjTRN_JOINT:
+            act.name = act.target
+
+
+def _pd_servos(mj: mujoco.MjSpec, spec: RobotSpec, source: str) -> None:
+    """Turn the spec's actuators (torque motors on hinge joints) into PD position servos."""
+    pd = spec.model_edits.pd_servos
+    by_name = {a.name: a for a in mj.actuators}
+    joints = {j.name: j for j in mj.joints}
+    for name in spec.actuators:
+        act = by_name.get(name)
+        if act is None or act.trntype != mujoco.mjtTrn.mjTRN_JOINT or act.target not in joints:
+            raise InputError(f"{source}: model_edits.pd_servos: actuator {name!r} is not a joint actuator")
+        limit = pd.torque_limit_N_m
+        if limit is None:
+            limit = abs(float(act.gear[0])) * float(np.max(np.abs(act.ctrlrange)))
+        joint = joints[act.target]
+        act.gear[0] = 1.0
+        act.gaintype = mujoco.mjtGain.mjGAIN_FIXED
+        act.gainprm[:3] = [pd.kp_N_m_rad, 0.0, 0.0]
+        act.biastype = mujoco.mjtBias.mjBIAS_AFFINE
+        act.biasprm[:3] = [0.0, -pd.kp_N_m_rad, -pd.kd_N_m_s_rad]
+        act.dyntype = mujoco.mjtDyn.mjDYN_NONE
+        act.forcelimited = mujoco.mjtLimited.mjLIMITED_TRUE
+        act.forcerange = [-limit, limit]
+        if joint.range[0] < joint.range[1]:
+            act.ctrllimited = mujoco.mjtLimited.mjLIMITED_TRUE
+            act.ctrlrange = _joint_range_rad(mj, joint)
+        else:
+            act.ctrllimited = mujoco.mjtLimited.mjLIMITED_FALSE
+
+
+def _joint_range_rad(mj: mujoco.MjSpec, joint) -> list[float]:
+    low, high = float(joint.range[0]), float(joint.range[1])
+    if mj.compiler.degree:
+        low, high = np.deg2rad(low), np.deg2rad(high)
+    return [low, high]
+
+
+def _add_frame_sensor(mj: mujoco.MjSpec, kind: mujoco.mjtSensor, name: str, body: str) -> None:
+    mj.add_sensor(
+        name=name,
+        type=kind,
+        objtype=mujoco.mjtObj.mjOBJ_BODY if kind == mujoco.mjtSensor.mjSENS_FRAMEPOS else mujoco.mjtObj.mjOBJ_XBODY,
+        objname=body,
+    )

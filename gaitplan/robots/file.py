@@ -1,0 +1,400 @@
+"""Robot definition files (YAML): the one way a robot enters gaitplan.
+
+`load_robot_file(path)` reads a file with `gaitplan.files.load_yaml`, validates it with the one
+validator (`gaitplan.validation`), checks its names against the compiled MJCF and returns the
+in-memory `RobotSpec`. Every failure is one line naming the file and the key. The format is
+documented in the README's "Robots" section; `scenarios/ant/robot.yaml` is a worked example.
+"""
+
+from __future__ import annotations
+
+import importlib.util
+import math
+from importlib import resources
+from pathlib import Path
+from typing import Annotated, Literal
+
+import mujoco
+from pydantic import Field, StringConstraints, field_validator, model_validator
+
+from gaitplan.errors import InputError
+from gaitplan.files import load_yaml
+from gaitplan.robots.edits import INTEGRATORS, load_mjspec, mjcf_error_line
+from gaitplan.robots.expressions import parse_expression
+from gaitplan.robots.network import (
+    CouplingSpec,
+    ModelEdits,
+    NetworkSpec,
+    OscillatorSpec,
+    OutputSpec,
+    PDServos,
+)
+from gaitplan.robots.spec import HeadingKind, ParamSpec, RobotSpec, StabilitySpec
+from gaitplan.validation import FileModel, validate
+
+__all__ = ["NETWORK_KIND", "load_robot_file"]
+
+NETWORK_KIND = "phase-oscillator-network"
+
+Name = Annotated[str, StringConstraints(min_length=1, max_length=64, pattern=r"^[A-Za-z0-9_.-]+$")]
+Text = Annotated[str, StringConstraints(min_length=1, max_length=2000)]
+Duration = Annotated[float, Field(gt=0, le=3600)]
+Gain = Annotated[float, Field(ge=0, le=1e9)]
+ExpressionText = str | float | int
+
+
+class _Resource(FileModel):
+    package: Name
+    resource: Annotated[str, StringConstraints(min_length=1, max_length=1000)]
+
+
+class _Param(FileModel):
+    name: Name
+    unit: Annotated[str, StringConstraints(min_length=1, max_length=20)]
+    low: float
+    high: float
+    default: float
+    doc: Text
+
+    @model_validator(mode="after")
+    def _bounds(self) -> _Param:
+        if not self.low < self.high:
+            raise ValueError(f"low {self.low:g} must be below high {self.high:g}")
+        if not self.low <= self.default <= self.high:
+            raise ValueError(
+                f"default {self.default:g} is outside the bounds [{self.low:g}, {self.high:g}]"
+            )
+        return self
+
+
+class _Stability(FileModel):
+    min_forward_velocity_m_s: float
+    max_yaw_rate_deviation_deg_s: Annotated[float, Field(gt=0)]
+    min_up_z: Annotated[float, Field(ge=-1, le=1)]
+
+
+class _Drive(FileModel):
+    kind: Literal["position-servos", "pd-on-torque-motors"]
+    kp_N_m_rad: Gain | None = None
+    kd_N_m_s_rad: Gain | None = None
+    torque_limit_N_m: Annotated[float, Field(gt=0)] | None = None
+
+    @model_validator(mode="after")
+    def _gains(self) -> _Drive:
+        pd = self.kind == "pd-on-torque-motors"
+        for key in ("kp_N_m_rad", "kd_N_m_s_rad"):
+            if pd and getattr(self, key) is None:
+                raise ValueError(f"kind pd-on-torque-motors needs {key}")
+        if not pd and any(
+            v is not None for v in (self.kp_N_m_rad, self.kd_N_m_s_rad, self.torque_limit_N_m)
+        ):
+            raise ValueError("gains are for kind pd-on-torque-motors; position servos keep the MJCF's")
+        return self
+
+
+class _ModelEdits(FileModel):
+    name_actuators_after_joints: bool = False
+    add_reference_sensors: bool = False
+    timestep_s: Annotated[float, Field(gt=0, le=0.1)] | None = None
+    integrator: Literal[tuple(INTEGRATORS)] | None = None  # type: ignore[valid-type]
+
+
+class _Oscillator(FileModel):
+    name: Name
+    frequency_hz: ExpressionText
+    amplitude: ExpressionText
+    initial_phase_rad: Annotated[float, Field(ge=-100, le=100)] = 0.0
+
+
+class _Coupling(FileModel):
+    a: Name
+    b: Name
+    phase_bias_rad: ExpressionText
+
+
+class _Output(FileModel):
+    actuator: Name
+    oscillator: Name
+    offset: ExpressionText = 0.0
+    gain: Annotated[float, Field(ge=-1e6, le=1e6)] = 1.0
+
+
+class _Network(FileModel):
+    oscillators: Annotated[list[_Oscillator], Field(min_length=1, max_length=1000)]
+    couplings: Annotated[list[_Coupling], Field(max_length=100_000)] = []
+    outputs: Annotated[list[_Output], Field(min_length=1, max_length=1000)]
+    coupling_weight_per_s: Annotated[float, Field(gt=0, le=1e4)] = 10.0
+    amplitude_rate_per_s: Annotated[float, Field(gt=0, le=1e4)] = 20.0
+    initial_phase_noise_rad: Annotated[float, Field(ge=0, le=10)] = 0.1
+
+
+class _Cpg(FileModel):
+    kind: Name
+    network: _Network | None = None
+
+
+class _RobotFile(FileModel):
+    name: Name
+    description: Text
+    mjcf: Annotated[str, StringConstraints(min_length=1, max_length=4096)] | _Resource
+    actuators: Annotated[list[Name], Field(min_length=1, max_length=1000)]
+    drive: _Drive
+    model_edits: _ModelEdits = _ModelEdits()
+    reference_bodies: Annotated[list[Name], Field(min_length=1, max_length=1000)]
+    reference_point: Text
+    heading: Text
+    heading_kind: Literal["body-axes", "travel-direction"] = "body-axes"
+    heading_window_s: Duration | None = None
+    cpg: _Cpg
+    params: Annotated[list[_Param], Field(min_length=1, max_length=100)]
+    yaw_rate_bin_edges_deg_s: Annotated[list[float], Field(min_length=2, max_length=1000)]
+    stability: _Stability
+    settle_duration_s: Duration
+    measure_duration_s: Duration
+    primitive_duration_s: Duration
+    rest_settle_s: Duration = 1.0
+    n_starts: Annotated[int, Field(ge=1, le=100)] = 1
+    footprint_radius_m: Annotated[float, Field(gt=0, le=1000)]
+    integrator: Literal[tuple(INTEGRATORS)]  # type: ignore[valid-type]
+    timestep_s: Annotated[float, Field(gt=0, le=0.1)]
+
+    @field_validator("yaw_rate_bin_edges_deg_s")
+    @classmethod
+    def _increasing(cls, edges: list[float]) -> list[float]:
+        if any(b <= a for a, b in zip(edges, edges[1:])):
+            raise ValueError("must be strictly increasing")
+        return edges
+
+    @model_validator(mode="after")
+    def _unique(self) -> _RobotFile:
+        for key, names in (
+            ("params", [p.name for p in self.params]),
+            ("actuators", self.actuators),
+        ):
+            dup = {n for n in names if names.count(n) > 1}
+            if dup:
+                raise ValueError(f"{key} names must be unique, {sorted(dup)[0]!r} repeats")
+        if self.heading_kind == "travel-direction" and self.heading_window_s is None:
+            raise ValueError("heading_kind travel-direction needs heading_window_s")
+        return self
+
+
+def load_robot_file(path: str | Path, source: str = "file") -> RobotSpec:
+    """The RobotSpec a robot file describes; InputError naming the file and key otherwise.
+
+    `source` is what `gaitplan robots` shows: built-in, file or plugin.
+    """
+    path = Path(path)
+    where = str(path)
+    f = validate(_RobotFile, load_yaml(path, error=InputError), where, InputError)
+    mjcf_package, mjcf_file = _mjcf_location(f.mjcf, path.resolve().parent, where)
+    param_names = [p.name for p in f.params]
+    spec = RobotSpec(
+        name=f.name,
+        description=f.description,
+        mjcf_file=mjcf_file,
+        mjcf_package=mjcf_package,
+        cpg=f.cpg.kind,
+        actuators=tuple(f.actuators),
+        reference_bodies=tuple(f.reference_bodies),
+        reference_point=f.reference_point,
+        heading=f.heading,
+        params=tuple(ParamSpec(p.name, p.unit, p.low, p.high, p.default, p.doc) for p in f.params),
+        yaw_rate_bin_edges_deg_s=tuple(float(e) for e in f.yaw_rate_bin_edges_deg_s),
+        stability=StabilitySpec(
+            min_forward_velocity_m_s=f.stability.min_forward_velocity_m_s,
+            max_yaw_rate_deviation_deg_s=f.stability.max_yaw_rate_deviation_deg_s,
+            min_up_z=f.stability.min_up_z,
+        ),
+        settle_duration_s=f.settle_duration_s,
+        measure_duration_s=f.measure_duration_s,
+        primitive_duration_s=f.primitive_duration_s,
+        footprint_radius_m=f.footprint_radius_m,
+        rest_settle_s=f.rest_settle_s,
+        heading_kind=HeadingKind(f.heading_kind),
+        heading_window_s=f.heading_window_s,
+        n_starts=f.n_starts,
+        cpg_network=_network(f, param_names, where),
+        model_edits=_model_edits(f),
+        source=source,
+        definition_file=str(path.resolve()),
+    )
+    model = _compile(spec, where)
+    _check_names(spec, model, f, where)
+    _check_cpg(spec, where)
+    return spec
+
+
+def _mjcf_location(mjcf, base: Path, where: str) -> tuple[str | None, str]:
+    """(package, resource) or (None, absolute path) of the MJCF; InputError if it is missing."""
+    if isinstance(mjcf, _Resource):
+        if importlib.util.find_spec(mjcf.package) is None:
+            raise InputError(
+                f"{where}: mjcf.package {mjcf.package!r} is not installed "
+                f"(for Gymnasium's robots: pip install 'gaitplan[ant]')"
+            )
+        if not resources.files(mjcf.package).joinpath(mjcf.resource).is_file():
+            raise InputError(
+                f"{where}: mjcf.resource {mjcf.resource!r} is not a file of package {mjcf.package}"
+            )
+        return mjcf.package, mjcf.resource
+    file = Path(mjcf)
+    file = file if file.is_absolute() else base / file
+    if not file.is_file():
+        raise InputError(f"{where}: mjcf {mjcf!r} is not a file (paths are relative to the robot file)")
+    return None, str(file)
+
+
+def _model_edits(f: _RobotFile) -> ModelEdits | None:
+    e = f.model_edits
+    pd = None
+    if f.drive.kind == "pd-on-torque-motors":
+        pd = PDServos(f.drive.kp_N_m_rad, f.drive.kd_N_m_s_rad, f.drive.torque_limit_N_m)
+    edits = ModelEdits(
+        name_actuators_after_joints=e.name_actuators_after_joints,
+        pd_servos=pd,
+        add_reference_sensors=e.add_reference_sensors,
+        timestep_s=e.timestep_s,
+        integrator=e.integrator,
+    )
+    return None if edits == ModelEdits() else edits
+
+
+def _network(f: _RobotFile, names: list[str], where: str) -> NetworkSpec | None:
+    from gaitplan.cpg import cpg_kinds
+
+    kinds = cpg_kinds()
+    if f.cpg.kind not in kinds:
+        raise InputError(
+            f"{where}: cpg.kind {f.cpg.kind!r} is not a known CPG kind; "
+            f"expected one of {', '.join(sorted(kinds))}"
+        )
+    n = f.cpg.network
+    if f.cpg.kind != NETWORK_KIND:
+        if n is not None:
+            raise InputError(f"{where}: cpg.network is only for cpg.kind {NETWORK_KIND}")
+        return None
+    if n is None:
+        raise InputError(f"{where}: cpg.network is missing (cpg.kind {NETWORK_KIND} needs it)")
+
+    def expr(value, key: str):
+        try:
+            return parse_expression(value, names)
+        except ValueError as exc:
+            raise InputError(f"{where}: cpg.network.{key} {exc}") from None
+
+    oscillators = tuple(
+        OscillatorSpec(
+            o.name,
+            expr(o.frequency_hz, f"oscillators[{i}].frequency_hz"),
+            expr(o.amplitude, f"oscillators[{i}].amplitude"),
+            o.initial_phase_rad,
+        )
+        for i, o in enumerate(n.oscillators)
+    )
+    known = [o.name for o in oscillators]
+    if len(set(known)) != len(known):
+        raise InputError(f"{where}: cpg.network.oscillators names must be unique")
+
+    def oscillator(name: str, key: str) -> str:
+        if name not in known:
+            raise InputError(
+                f"{where}: cpg.network.{key} {name!r} is not an oscillator; "
+                f"expected one of {', '.join(known)}"
+            )
+        return name
+
+    couplings = tuple(
+        CouplingSpec(
+            oscillator(c.a, f"couplings[{i}].a"),
+            oscillator(c.b, f"couplings[{i}].b"),
+            expr(c.phase_bias_rad, f"couplings[{i}].phase_bias_rad"),
+        )
+        for i, c in enumerate(n.couplings)
+    )
+    outputs = tuple(
+        OutputSpec(
+            o.actuator,
+            oscillator(o.oscillator, f"outputs[{i}].oscillator"),
+            expr(o.offset, f"outputs[{i}].offset"),
+            o.gain,
+        )
+        for i, o in enumerate(n.outputs)
+    )
+    if [o.actuator for o in outputs] != list(f.actuators):
+        raise InputError(
+            f"{where}: cpg.network.outputs must name the actuators in order "
+            f"({', '.join(f.actuators)}), got {', '.join(o.actuator for o in outputs)}"
+        )
+    return NetworkSpec(
+        oscillators,
+        couplings,
+        outputs,
+        n.coupling_weight_per_s,
+        n.amplitude_rate_per_s,
+        n.initial_phase_noise_rad,
+    )
+
+
+def _compile(spec: RobotSpec, where: str) -> mujoco.MjModel:
+    if spec.model_edits is None:
+        load_mjspec(spec, where)  # a file that does not parse gets MuJoCo's message
+        try:
+            return mujoco.MjModel.from_xml_string(spec.mjcf_text())
+        except Exception as exc:
+            raise InputError(f"{where}: mjcf does not compile: {mjcf_error_line(exc)}") from None
+    return mujoco.MjModel.from_xml_string(spec.mjcf_text())
+
+
+def _check_names(spec: RobotSpec, model: mujoco.MjModel, f: _RobotFile, where: str) -> None:
+    def exists(kind: mujoco.mjtObj, name: str) -> bool:
+        return mujoco.mj_name2id(model, kind, name) >= 0
+
+    for i, name in enumerate(spec.actuators):
+        if not exists(mujoco.mjtObj.mjOBJ_ACTUATOR, name):
+            raise InputError(
+                f"{where}: actuators[{i}] {name!r} is not an actuator of the MJCF"
+                + ("" if f.model_edits.name_actuators_after_joints else
+                   " (unnamed actuators: model_edits.name_actuators_after_joints: true)")
+            )
+    for i, name in enumerate(spec.reference_bodies):
+        if not exists(mujoco.mjtObj.mjOBJ_BODY, name):
+            raise InputError(f"{where}: reference_bodies[{i}] {name!r} is not a body of the MJCF")
+        for prefix in ("com_", "xaxis_", "up_"):
+            if prefix == "xaxis_" and spec.heading_kind is not HeadingKind.BODY_AXES:
+                continue
+            if prefix == "up_" and i > 0:  # the tilt is read from the first reference body
+                continue
+            if not exists(mujoco.mjtObj.mjOBJ_SENSOR, prefix + name):
+                raise InputError(
+                    f"{where}: reference_bodies[{i}]: the MJCF has no sensor {prefix + name!r} "
+                    f"(model_edits.add_reference_sensors: true adds them)"
+                )
+    runs = {int(v): k for k, v in INTEGRATORS.items()}.get(int(model.opt.integrator), "another")
+    if runs != f.integrator:
+        raise InputError(
+            f"{where}: integrator: the model runs {runs}, "
+            f"the file says {f.integrator} (model_edits.integrator changes the model's)"
+        )
+    if not math.isclose(model.opt.timestep, f.timestep_s, rel_tol=1e-9):
+        raise InputError(
+            f"{where}: timestep_s: the model steps {model.opt.timestep:g} s, the file says "
+            f"{f.timestep_s:g} s (model_edits.timestep_s changes the model's)"
+        )
+
+
+def _check_cpg(spec: RobotSpec, where: str) -> None:
+    from gaitplan.cpg import make_cpg
+
+    cpg = make_cpg(spec)
+    names = getattr(cpg, "param_names", None)
+    if names is not None and tuple(names) != spec.param_names:
+        raise InputError(
+            f"{where}: params: cpg.kind {spec.cpg} takes {', '.join(names)}, "
+            f"got {', '.join(spec.param_names)}"
+        )
+    if cpg.n_outputs != len(spec.actuators):
+        raise InputError(
+            f"{where}: actuators: cpg.kind {spec.cpg} drives {cpg.n_outputs} actuators, "
+            f"got {len(spec.actuators)}"
+        )
