@@ -72,8 +72,12 @@ class NetworkCPG:
         params = np.atleast_2d(params)
         values, batch = self._values(params), params.shape[0]
         n = self.network.n_oscillators
-        frequency = np.stack([o.frequency_hz.evaluate(values, batch) for o in self.spec.oscillators], 1)
-        amplitude = np.stack([o.amplitude.evaluate(values, batch) for o in self.spec.oscillators], 1)
+        frequency = np.stack(
+            [o.frequency_hz.evaluate(values, batch) for o in self.spec.oscillators], 1
+        )
+        amplitude = np.stack(
+            [o.amplitude.evaluate(values, batch) for o in self.spec.oscillators], 1
+        )
         bias = np.zeros((batch, n, n))
         for a, b, expression in self._pairs:
             value = expression.evaluate(values, batch)

@@ -12,10 +12,10 @@ from typing import Annotated, Literal
 
 from pydantic import Field, StringConstraints, field_validator, model_validator
 
-from gaitplan.errors import ScenarioError
+from gaitplan.errors import InputError, ScenarioError
 from gaitplan.files import load_yaml, short
 from gaitplan.geometry import SE2
-from gaitplan.robots import ROBOTS
+from gaitplan.robots import ROBOTS, all_robots, get_robot, is_robot_path
 from gaitplan.validation import FileModel, validate
 
 
@@ -151,11 +151,15 @@ def load_scenario(path: str | Path) -> Scenario:
 def scenario_from_dict(raw, source: str = "<scenario>", base_dir: Path | None = None) -> Scenario:
     """Validate a parsed scenario (see the README's Scenarios section for the keys)."""
     f = validate(_ScenarioFile, raw, source, ScenarioError)
-    if f.robot not in ROBOTS:
+    if not is_robot_path(f.robot) and f.robot not in all_robots():
         raise ScenarioError(
             f"{source}: robot {f.robot!r} is not a registered robot; "
-            f"expected one of {sorted(ROBOTS)}"
+            f"expected one of {sorted(ROBOTS)} or a robot file's path"
         )
+    try:  # a registered name, or a robot file's path relative to the scenario
+        robot = get_robot(f.robot, base_dir=base_dir).name
+    except InputError as exc:
+        raise ScenarioError(f"{source}: robot: {exc}") from None
     library = None
     if f.library is not None:
         library = Path(f.library)
@@ -164,7 +168,7 @@ def scenario_from_dict(raw, source: str = "<scenario>", base_dir: Path | None = 
     planner = f.planner or _Planner()
     scenario = Scenario(
         name=f.name,
-        robot=f.robot,
+        robot=robot,
         library_path=library,
         start=SE2(f.start.x, f.start.y, f.start.theta),
         goal=Goal(f.goal.x, f.goal.y, f.goal.radius),

@@ -58,7 +58,9 @@ def load_plugins() -> tuple[str, ...]:
         if isinstance(obj, str | os.PathLike):
             obj = load_robot_file(obj, source="plugin")
         if not isinstance(obj, RobotSpec):
-            raise InputError(f"{where}: expected a RobotSpec or a robot file path, got {type(obj).__name__}")
+            raise InputError(
+                f"{where}: expected a RobotSpec or a robot file path, got {type(obj).__name__}"
+            )
         names.append(_register(obj, where).name)
     return tuple(names)
 

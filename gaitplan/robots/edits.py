@@ -80,7 +80,9 @@ def _pd_servos(mj: mujoco.MjSpec, spec: RobotSpec, source: str) -> None:
     for name in spec.actuators:
         act = by_name.get(name)
         if act is None or act.trntype != mujoco.mjtTrn.mjTRN_JOINT or act.target not in joints:
-            raise InputError(f"{source}: model_edits.pd_servos: actuator {name!r} is not a joint actuator")
+            raise InputError(
+                f"{source}: model_edits.pd_servos: actuator {name!r} is not a joint actuator"
+            )
         limit = pd.torque_limit_N_m
         if limit is None:
             limit = abs(float(act.gear[0])) * float(np.max(np.abs(act.ctrlrange)))
@@ -111,6 +113,8 @@ def _add_frame_sensor(mj: mujoco.MjSpec, kind: mujoco.mjtSensor, name: str, body
     mj.add_sensor(
         name=name,
         type=kind,
-        objtype=mujoco.mjtObj.mjOBJ_BODY if kind == mujoco.mjtSensor.mjSENS_FRAMEPOS else mujoco.mjtObj.mjOBJ_XBODY,
+        objtype=mujoco.mjtObj.mjOBJ_BODY
+        if kind == mujoco.mjtSensor.mjSENS_FRAMEPOS
+        else mujoco.mjtObj.mjOBJ_XBODY,
         objname=body,
     )

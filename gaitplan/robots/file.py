@@ -88,7 +88,9 @@ class _Drive(FileModel):
         if not pd and any(
             v is not None for v in (self.kp_N_m_rad, self.kd_N_m_s_rad, self.torque_limit_N_m)
         ):
-            raise ValueError("gains are for kind pd-on-torque-motors; position servos keep the MJCF's")
+            raise ValueError(
+                "gains are for kind pd-on-torque-motors; position servos keep the MJCF's"
+            )
         return self
 
 
@@ -241,7 +243,9 @@ def _mjcf_location(mjcf, base: Path, where: str) -> tuple[str | None, str]:
     file = Path(mjcf)
     file = file if file.is_absolute() else base / file
     if not file.is_file():
-        raise InputError(f"{where}: mjcf {mjcf!r} is not a file (paths are relative to the robot file)")
+        raise InputError(
+            f"{where}: mjcf {mjcf!r} is not a file (paths are relative to the robot file)"
+        )
     return None, str(file)
 
 
@@ -354,8 +358,11 @@ def _check_names(spec: RobotSpec, model: mujoco.MjModel, f: _RobotFile, where: s
         if not exists(mujoco.mjtObj.mjOBJ_ACTUATOR, name):
             raise InputError(
                 f"{where}: actuators[{i}] {name!r} is not an actuator of the MJCF"
-                + ("" if f.model_edits.name_actuators_after_joints else
-                   " (unnamed actuators: model_edits.name_actuators_after_joints: true)")
+                + (
+                    ""
+                    if f.model_edits.name_actuators_after_joints
+                    else " (unnamed actuators: model_edits.name_actuators_after_joints: true)"
+                )
             )
     for i, name in enumerate(spec.reference_bodies):
         if not exists(mujoco.mjtObj.mjOBJ_BODY, name):

@@ -18,7 +18,6 @@ from __future__ import annotations
 
 import math
 
-
 ROD_LENGTH_M = 1.6
 ROD_MASS_KG = 3.5
 ROD_RADIUS_M = 0.025
