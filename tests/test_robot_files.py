@@ -162,3 +162,45 @@ def test_ant_steer_turns_it_the_way_its_doc_says():
     left = evaluator.evaluate(spec.params_from_mapping({"steer": -0.8}), seed=0)
     right = evaluator.evaluate(spec.params_from_mapping({"steer": 0.8}), seed=0)
     assert left.yaw_rate_deg_s > 5.0 and right.yaw_rate_deg_s < -5.0
+
+
+def test_a_library_for_another_robot_file_is_refused(tmp_path):
+    from gaitplan.errors import LibraryFormatError
+    from gaitplan.library import load_library
+
+    library = ROOT / "libraries" / "ant_boknn.json"
+    assert load_library(library, spec=get_robot(str(ANT))).robot == "ant"
+    raw = yaml.safe_load(ANT.read_text())
+    raw["drive"]["kp_N_m_rad"] = 80.0
+    other = tmp_path / "robot.yaml"
+    other.write_text(yaml.safe_dump(raw))
+    with pytest.raises(LibraryFormatError, match="model_hash"):
+        load_library(library, spec=load_robot_file(other))
+
+
+def test_a_second_file_may_not_take_a_registered_name(tmp_path):
+    raw = yaml.safe_load(ANT.read_text())
+    other = tmp_path / "robot.yaml"
+    other.write_text(yaml.safe_dump(raw))
+    get_robot(str(ANT))
+    with pytest.raises(InputError, match="robot name 'ant' is taken"):
+        get_robot(str(other))
+
+
+@pytest.mark.slow
+def test_the_ant_solves_its_goal_scenario_in_mujoco(tmp_path):
+    out = tmp_path / "result.json"
+    result = CliRunner().invoke(
+        main,
+        [
+            "solve",
+            str(ANT.parent / "goal.yaml"),
+            "--rrd",
+            str(tmp_path / "a.rrd"),
+            "--out",
+            str(out),
+        ],
+    )
+    assert result.exit_code == 0, result.output
+    executed = json.loads(out.read_text())["executed"]
+    assert executed["reached_goal"] and not executed["collided"]
