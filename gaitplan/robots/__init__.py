@@ -15,6 +15,7 @@ from importlib.metadata import entry_points
 from pathlib import Path
 
 from gaitplan.errors import InputError
+from gaitplan.files import short
 from gaitplan.robots.file import load_robot_file
 from gaitplan.robots.spec import ParamSpec, RobotSpec, StabilitySpec
 
@@ -80,7 +81,10 @@ def get_robot(ref: str, base_dir: str | Path | None = None) -> RobotSpec:
         path = Path(ref)
         if base_dir is not None and not path.is_absolute():
             path = Path(base_dir) / path
-        resolved = str(path.resolve())
+        try:
+            resolved = str(path.resolve())
+        except (OSError, ValueError) as exc:  # NUL characters, names too long, loops
+            raise InputError(f"{short(ref)}: not a readable robot file ({exc})") from None
         for spec in ROBOTS.values():
             if spec.definition_file == resolved:
                 return spec
