@@ -97,6 +97,12 @@ class RobotSpec:
             raise InputError(f"robot {self.name}: n_starts must be >= 1, got {self.n_starts}")
 
     @property
+    def reference(self) -> str:
+        """What another process passes to `get_robot` for this robot: the name of a built-in or
+        plugin robot, the robot file's absolute path otherwise."""
+        return self.definition_file if self.source == "file" else self.name
+
+    @property
     def param_names(self) -> tuple[str, ...]:
         return tuple(p.name for p in self.params)
 

@@ -3,7 +3,7 @@
 The thesis' 6-bar spherical tensegrity (§3.2) with its 5-parameter CPG.
 
 The MJCF (superball.xml) is generated from the design numbers below by
-tools/make_superball_mjcf.py, which also documents the geometry and the cable pattern.
+gaitplan/robots/superball_mjcf.py, which also documents the geometry and the cable pattern.
 
 Thresholds (thesis §4.3). Stable: after the settle, the direction of travel turns at a rate that
 no 4 s window (nor any of the 3 starts) departs from by more than 5 °/s, and every start's CoM
@@ -27,7 +27,7 @@ CABLE_DAMPING_N_S_M = 30.0
 CABLE_REST_LENGTH_M = 0.9
 CABLE_MAX_TENSION_N = 1500.0
 MIN_REST_LENGTH_M = 0.4
-# Integration (tools/results/superball-timestep, variants.txt: medians over 4 seeds). Crawling
+# Integration (tools/experiments/superball_timestep, variants.txt: medians over 4 seeds). Crawling
 # gaits slide and twist the rods over the floor, and MuJoCo's first-order integrators converge
 # slowly on them (cause not pinned down): "crawl-fast" turned 16.4 / 21.6 / 27.5 / 31.0 deg/s
 # at 5 / 2.5 / 1.25 / 0.625 ms with implicitfast and 45.4 / 41.0 / 37.1 / 35.2 deg/s with
@@ -36,8 +36,8 @@ MIN_REST_LENGTH_M = 0.4
 INTEGRATOR = "RK4"
 TIMESTEP_S = 0.01
 
-# Documented gaits (nu, dphi, A_L, A_C, A_R); used by the tests and tools/timestep_study.py.
-# Figures: medians over seeds 0-3 at the model's RK4 10 ms (tools/results/superball-timestep).
+# Documented gaits (nu, dphi, A_L, A_C, A_R); used by the tests and tools/experiments/superball_timestep/timestep_study.py.
+# Figures: medians over seeds 0-3 at the model's RK4 10 ms (tools/experiments/superball_timestep).
 # - "roll": the spec default, one travelling contraction wave round the ring. It shuffles and
 #   rocks over the ring cable on the ground at ~0.30 m/s, curving a few deg/s to a side that
 #   depends on the start, so robust scoring calls it unstable.
