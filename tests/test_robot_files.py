@@ -73,7 +73,6 @@ BAD = [
     (_set("integrator", "RK4"), "integrator: the model runs implicitfast, the file says RK4"),
     (_set("yaw_rate_bin_edges_deg_s", [0.0, -1.0]), "yaw_rate_bin_edges_deg_s must be strictly"),
     (_set("params", 0, "name", "dphi"), "params names must be unique"),
-    (_set("params", 0, "name", "freq"), "cpg.kind snake-double-chain takes nu, dphi"),
 ]
 
 
@@ -86,6 +85,22 @@ def test_bad_robot_files_get_one_line_naming_file_and_key(tmp_path, edit, expect
     assert message.startswith(str(path)), message
     assert expected in message, message
     assert "\n" not in message
+
+
+@pytest.mark.parametrize(
+    ("edit", "expected"),
+    [
+        (_set("params", 0, "name", "freq"), "params: cpg.kind snake-double-chain takes nu, dphi"),
+        (_set("actuators", ["j1", "j2"]), "actuators: cpg.kind snake-double-chain drives 6"),
+    ],
+)
+def test_a_cpg_kind_refuses_other_parameters_naming_file_and_key(tmp_path, edit, expected):
+    from gaitplan.cpg import make_cpg
+
+    path = _snake_file(tmp_path, edit)
+    with pytest.raises(InputError) as exc:
+        make_cpg(load_robot_file(path))
+    assert str(exc.value).startswith(str(path.resolve())) and expected in str(exc.value)
 
 
 def test_an_mjcf_that_does_not_compile_keeps_mujocos_message_on_one_line(tmp_path):

@@ -12,18 +12,14 @@ from __future__ import annotations
 from collections.abc import Callable
 from functools import cache
 from importlib.metadata import entry_points
-from typing import TYPE_CHECKING
 
 from gaitplan.cpg.network import NetworkCPG
 from gaitplan.cpg.oscillators import OscillatorDrive, OscillatorNetwork, oscillator_output
 from gaitplan.cpg.snake import SnakeCPG
 from gaitplan.cpg.superball import SuperballCPG
 from gaitplan.errors import InputError
-
-if TYPE_CHECKING:  # the robots package reads its files with this registry: no import cycle
-    from gaitplan.robots.spec import RobotSpec
-
-CPG_ENTRY_POINT_GROUP = "gaitplan.cpgs"
+from gaitplan.robots.file import BUILT_IN_CPG_KINDS, CPG_ENTRY_POINT_GROUP
+from gaitplan.robots.spec import RobotSpec
 
 BUILT_IN_KINDS: dict[str, Callable[[RobotSpec], object]] = {
     "snake-double-chain": lambda spec: SnakeCPG(),
@@ -32,6 +28,9 @@ BUILT_IN_KINDS: dict[str, Callable[[RobotSpec], object]] = {
         spec.cpg_network, spec.param_names, spec.default_params
     ),
 }
+
+
+assert tuple(BUILT_IN_KINDS) == BUILT_IN_CPG_KINDS  # the robot files' kinds, implemented here
 
 
 @cache
@@ -53,15 +52,30 @@ def cpg_kinds() -> dict[str, Callable[[RobotSpec], object]]:
 
 
 def make_cpg(spec: RobotSpec):
-    """The CPG of a robot (its kind `RobotSpec.cpg`, from the registry)."""
+    """The CPG of a robot (its kind `RobotSpec.cpg`, from the registry); InputError naming the
+    robot file and key if the kind is unknown or takes other parameters or actuators."""
+    where = spec.definition_file or spec.name
     kinds = cpg_kinds()
     try:
         factory = kinds[spec.cpg]
     except KeyError:
         raise InputError(
-            f"unknown CPG kind {spec.cpg!r}; expected one of {', '.join(sorted(kinds))}"
+            f"{where}: cpg.kind {spec.cpg!r} is not a known CPG kind; "
+            f"expected one of {', '.join(sorted(kinds))}"
         ) from None
-    return factory(spec)
+    cpg = factory(spec)
+    names = tuple(getattr(cpg, "param_names", spec.param_names))
+    if names != spec.param_names:
+        raise InputError(
+            f"{where}: params: cpg.kind {spec.cpg} takes {', '.join(names)}, "
+            f"got {', '.join(spec.param_names)}"
+        )
+    if cpg.n_outputs != len(spec.actuators):
+        raise InputError(
+            f"{where}: actuators: cpg.kind {spec.cpg} drives {cpg.n_outputs} actuators, "
+            f"got {len(spec.actuators)}"
+        )
+    return cpg
 
 
 __all__ = [

@@ -9,14 +9,10 @@ So a new robot usually needs no Python: its file names the oscillators, coupling
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
-
 import numpy as np
 
 from gaitplan.cpg.oscillators import OscillatorDrive, OscillatorNetwork
-
-if TYPE_CHECKING:  # the robots package reads its files with this registry: no import cycle
-    from gaitplan.robots.network import NetworkSpec
+from gaitplan.robots.network import NetworkSpec
 
 
 class NetworkCPG:

@@ -22,6 +22,7 @@ from __future__ import annotations
 import numpy as np
 
 from gaitplan.cpg.oscillators import OscillatorDrive, OscillatorNetwork, oscillator_output
+from gaitplan.robots.superball import CABLE_REST_LENGTH_M
 
 N_RING = 6
 N_SIDE = 2
@@ -48,10 +49,8 @@ class SuperballCPG:
     n_outputs = N_RING + 2 * CABLES_PER_TRIANGLE
     param_names = PARAM_NAMES
 
-    def __init__(self, rest_length_m: float | None = None) -> None:
-        from gaitplan.robots.superball import CABLE_REST_LENGTH_M  # lazily: no import cycle
-
-        self.rest_length_m = CABLE_REST_LENGTH_M if rest_length_m is None else rest_length_m
+    def __init__(self, rest_length_m: float = CABLE_REST_LENGTH_M) -> None:
+        self.rest_length_m = rest_length_m
         self.network = OscillatorNetwork(_coupling_matrix())
 
     @property

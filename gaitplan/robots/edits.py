@@ -6,15 +6,14 @@ XML, which is what the simulator and the planner's world both compile.
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
+from collections.abc import Sequence
+from pathlib import Path
 
 import mujoco
 import numpy as np
 
 from gaitplan.errors import InputError
-
-if TYPE_CHECKING:
-    from gaitplan.robots.spec import RobotSpec
+from gaitplan.robots.network import ModelEdits, PDServos
 
 __all__ = ["edited_mjcf", "mjcf_error_line"]
 
@@ -31,26 +30,30 @@ def mjcf_error_line(exc: Exception) -> str:
     return " ".join(str(exc).split())
 
 
-def load_mjspec(spec: RobotSpec, source: str) -> mujoco.MjSpec:
+def load_mjspec(mjcf_path: Path, source: str) -> mujoco.MjSpec:
     """The robot's MJCF as an MjSpec (from its file, so relative assets resolve)."""
     try:
-        return mujoco.MjSpec.from_file(str(spec.mjcf_path()))
+        return mujoco.MjSpec.from_file(str(mjcf_path))
     except Exception as exc:  # MuJoCo raises ValueError with a multi-line message
         raise InputError(f"{source}: mjcf does not load: {mjcf_error_line(exc)}") from None
 
 
-def edited_mjcf(spec: RobotSpec) -> str:
-    """The robot's MJCF after its model edits, as XML."""
-    edits = spec.model_edits
-    source = spec.definition_file or spec.name
-    mj = load_mjspec(spec, source)
+def edited_mjcf(
+    mjcf_path: Path,
+    edits: ModelEdits,
+    actuators: Sequence[str],
+    reference_bodies: Sequence[str],
+    source: str,
+) -> str:
+    """The MJCF at `mjcf_path` after `edits` (on the robot's actuators and bodies), as XML."""
+    mj = load_mjspec(mjcf_path, source)
     if edits is not None:
         if edits.name_actuators_after_joints:
             _name_actuators_after_joints(mj)
         if edits.pd_servos is not None:
-            _pd_servos(mj, spec, source)
+            _pd_servos(mj, edits.pd_servos, actuators, source)
         if edits.add_reference_sensors:
-            for body in spec.reference_bodies:
+            for body in reference_bodies:
                 _add_frame_sensor(mj, mujoco.mjtSensor.mjSENS_FRAMEPOS, f"com_{body}", body)
                 _add_frame_sensor(mj, mujoco.mjtSensor.mjSENS_FRAMEXAXIS, f"xaxis_{body}", body)
                 _add_frame_sensor(mj, mujoco.mjtSensor.mjSENS_FRAMEZAXIS, f"up_{body}", body)
@@ -72,12 +75,11 @@ def _name_actuators_after_joints(mj: mujoco.MjSpec) -> None:
             act.name = act.target
 
 
-def _pd_servos(mj: mujoco.MjSpec, spec: RobotSpec, source: str) -> None:
-    """Turn the spec's actuators (torque motors on hinge joints) into PD position servos."""
-    pd = spec.model_edits.pd_servos
+def _pd_servos(mj: mujoco.MjSpec, pd: PDServos, actuators: Sequence[str], source: str) -> None:
+    """Turn the robot's actuators (torque motors on hinge joints) into PD position servos."""
     by_name = {a.name: a for a in mj.actuators}
     joints = {j.name: j for j in mj.joints}
-    for name in spec.actuators:
+    for name in actuators:
         act = by_name.get(name)
         if act is None or act.trntype != mujoco.mjtTrn.mjTRN_JOINT or act.target not in joints:
             raise InputError(

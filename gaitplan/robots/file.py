@@ -11,6 +11,7 @@ from __future__ import annotations
 import importlib.util
 import math
 from importlib import resources
+from importlib.metadata import entry_points
 from pathlib import Path
 from typing import Annotated, Literal
 
@@ -32,9 +33,13 @@ from gaitplan.robots.network import (
 from gaitplan.robots.spec import HeadingKind, ParamSpec, RobotSpec, StabilitySpec
 from gaitplan.validation import FileModel, validate
 
-__all__ = ["NETWORK_KIND", "load_robot_file"]
+__all__ = ["BUILT_IN_CPG_KINDS", "CPG_ENTRY_POINT_GROUP", "NETWORK_KIND", "load_robot_file"]
 
 NETWORK_KIND = "phase-oscillator-network"
+# the kinds gaitplan.cpg implements (it checks it implements exactly these), and the group
+# through which installed packages add more
+BUILT_IN_CPG_KINDS = ("snake-double-chain", "superball-ring-and-sides", NETWORK_KIND)
+CPG_ENTRY_POINT_GROUP = "gaitplan.cpgs"
 
 Name = Annotated[str, StringConstraints(min_length=1, max_length=64, pattern=r"^[A-Za-z0-9_.-]+$")]
 Text = Annotated[str, StringConstraints(min_length=1, max_length=2000)]
@@ -223,7 +228,6 @@ def load_robot_file(path: str | Path, source: str = "file") -> RobotSpec:
     )
     model = _compile(spec, where)
     _check_names(spec, model, f, where)
-    _check_cpg(spec, where)
     return spec
 
 
@@ -264,10 +268,14 @@ def _model_edits(f: _RobotFile) -> ModelEdits | None:
     return None if edits == ModelEdits() else edits
 
 
-def _network(f: _RobotFile, names: list[str], where: str) -> NetworkSpec | None:
-    from gaitplan.cpg import cpg_kinds
+def cpg_kind_names() -> tuple[str, ...]:
+    """The built-in CPG kinds and those installed packages register (names only)."""
+    plugins = tuple(ep.name for ep in entry_points(group=CPG_ENTRY_POINT_GROUP))
+    return BUILT_IN_CPG_KINDS + plugins
 
-    kinds = cpg_kinds()
+
+def _network(f: _RobotFile, names: list[str], where: str) -> NetworkSpec | None:
+    kinds = cpg_kind_names()
     if f.cpg.kind not in kinds:
         raise InputError(
             f"{where}: cpg.kind {f.cpg.kind!r} is not a known CPG kind; "
@@ -342,7 +350,7 @@ def _network(f: _RobotFile, names: list[str], where: str) -> NetworkSpec | None:
 
 def _compile(spec: RobotSpec, where: str) -> mujoco.MjModel:
     if spec.model_edits is None:
-        load_mjspec(spec, where)  # a file that does not parse gets MuJoCo's message
+        load_mjspec(spec.mjcf_path(), where)  # a file that does not parse: MuJoCo's message
         try:
             return mujoco.MjModel.from_xml_string(spec.mjcf_text())
         except Exception as exc:
@@ -387,21 +395,4 @@ def _check_names(spec: RobotSpec, model: mujoco.MjModel, f: _RobotFile, where: s
         raise InputError(
             f"{where}: timestep_s: the model steps {model.opt.timestep:g} s, the file says "
             f"{f.timestep_s:g} s (model_edits.timestep_s changes the model's)"
-        )
-
-
-def _check_cpg(spec: RobotSpec, where: str) -> None:
-    from gaitplan.cpg import make_cpg
-
-    cpg = make_cpg(spec)
-    names = getattr(cpg, "param_names", None)
-    if names is not None and tuple(names) != spec.param_names:
-        raise InputError(
-            f"{where}: params: cpg.kind {spec.cpg} takes {', '.join(names)}, "
-            f"got {', '.join(spec.param_names)}"
-        )
-    if cpg.n_outputs != len(spec.actuators):
-        raise InputError(
-            f"{where}: actuators: cpg.kind {spec.cpg} drives {cpg.n_outputs} actuators, "
-            f"got {len(spec.actuators)}"
         )

@@ -13,6 +13,7 @@ import mujoco
 import numpy as np
 
 from gaitplan.errors import InputError
+from gaitplan.robots.edits import edited_mjcf
 from gaitplan.robots.network import ModelEdits, NetworkSpec
 
 
@@ -140,9 +141,10 @@ class RobotSpec:
         """The robot's MJCF: the file itself, or MjSpec's XML of it after the model edits."""
         if self.model_edits is None:
             return self.source_mjcf_text()
-        from gaitplan.robots.edits import edited_mjcf
-
-        return edited_mjcf(self)
+        source = self.definition_file or self.name
+        return edited_mjcf(
+            self.mjcf_path(), self.model_edits, self.actuators, self.reference_bodies, source
+        )
 
     def load_model(self) -> mujoco.MjModel:
         return mujoco.MjModel.from_xml_string(self.mjcf_text())
