@@ -68,6 +68,25 @@ def _cases():
         # evaluate
         ("eval-robot", ["evaluate", "--robot", "snake9"], "snake9"),
         ("eval-robot-empty", ["evaluate", "--robot", ""], "robot"),
+        # --robot PATH: a robot file that is not there, not a file, not YAML, not a robot file
+        ("robot-file-missing", ["evaluate", "--robot", "{d}/none.yaml"], "no such file"),
+        ("robot-file-dir", ["evaluate", "--robot", "{d}/dir/"], "directory"),
+        ("robot-file-fifo", ["evaluate", "--robot", "{d}/fifo"], "FIFO"),
+        ("robot-file-loop", ["evaluate", "--robot", "{d}/loop1"], "symbolic links"),
+        ("robot-file-bomb", ["evaluate", "--robot", "{d}/bomb.yaml"], "alias"),
+        ("robot-file-list", ["evaluate", "--robot", "{d}/list.yaml"], "mapping"),
+        ("robot-file-scenario", ["evaluate", "--robot", s], "description is missing"),
+        (
+            "robot-file-utf16",
+            ["sample", "--robot", "{d}/utf16.yaml", "-n", "5", "--out", "{d}/s"],
+            "UTF-8",
+        ),
+        (
+            "robot-file-build",
+            ["build-library", "--robot", "{d}/deep.yaml", "--method", "mc", "--budget", "5"],
+            "deep",
+        ),
+        ("show-robot-file", ["show", lib, "--robot", "{d}/none.yaml"], "no such file"),
         ("eval-params-text", ["evaluate", "--params", "nu=abc"], "--params"),
         ("eval-params-name", ["evaluate", "--params", "zz=1"], "zz"),
         ("eval-params-nan", ["evaluate", "--params", "nu=nan"], "finite"),

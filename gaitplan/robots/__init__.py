@@ -15,7 +15,6 @@ from importlib.metadata import entry_points
 from pathlib import Path
 
 from gaitplan.errors import InputError
-from gaitplan.files import short
 from gaitplan.robots.file import load_robot_file
 from gaitplan.robots.spec import ParamSpec, RobotSpec, StabilitySpec
 
@@ -81,10 +80,7 @@ def get_robot(ref: str, base_dir: str | Path | None = None) -> RobotSpec:
         path = Path(ref)
         if base_dir is not None and not path.is_absolute():
             path = Path(base_dir) / path
-        try:
-            resolved = str(path.resolve())
-        except (OSError, ValueError) as exc:  # NUL characters, names too long, loops
-            raise InputError(f"{short(ref)}: not a readable robot file ({exc})") from None
+        resolved = os.path.abspath(path)  # no file system access: the reader reports problems
         for spec in ROBOTS.values():
             if spec.definition_file == resolved:
                 return spec
@@ -99,12 +95,6 @@ def get_robot(ref: str, base_dir: str | Path | None = None) -> RobotSpec:
         ) from None
 
 
-def robot_reference(ref: str) -> str:
-    """`ref` as something another process resolves the same way: a name, or an absolute path."""
-    spec = get_robot(ref)
-    return str(Path(ref).resolve()) if is_robot_path(ref) and spec.source == "file" else ref
-
-
 __all__ = [
     "ROBOTS",
     "ROBOT_ENTRY_POINT_GROUP",
@@ -115,5 +105,4 @@ __all__ = [
     "get_robot",
     "is_robot_path",
     "load_plugins",
-    "robot_reference",
 ]

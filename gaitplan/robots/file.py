@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import importlib.util
 import math
+import os
 from importlib import resources
 from importlib.metadata import entry_points
 from pathlib import Path
@@ -194,7 +195,8 @@ def load_robot_file(path: str | Path, source: str = "file") -> RobotSpec:
     path = Path(path)
     where = str(path)
     f = validate(_RobotFile, load_yaml(path, error=InputError), where, InputError)
-    mjcf_package, mjcf_file = _mjcf_location(f.mjcf, path.resolve().parent, where)
+    absolute = Path(os.path.abspath(path))
+    mjcf_package, mjcf_file = _mjcf_location(f.mjcf, absolute.parent, where)
     param_names = [p.name for p in f.params]
     spec = RobotSpec(
         name=f.name,
@@ -224,7 +226,7 @@ def load_robot_file(path: str | Path, source: str = "file") -> RobotSpec:
         cpg_network=_network(f, param_names, where),
         model_edits=_model_edits(f),
         source=source,
-        definition_file=str(path.resolve()),
+        definition_file=str(absolute),
     )
     model = _compile(spec, where)
     _check_names(spec, model, f, where)
