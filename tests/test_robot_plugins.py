@@ -1,4 +1,4 @@
-"""A package defined here registers a robot through the `gaitplan.robots` entry-point group."""
+"""A package defined here registers a robot (`gaitplan.robots`) and its CPG kind (`gaitplan.cpgs`)."""
 
 from __future__ import annotations
 
@@ -11,7 +11,7 @@ import pytest
 import yaml
 from click.testing import CliRunner
 
-from gaitplan import robots
+from gaitplan import cpg, robots
 from gaitplan.cli import main
 
 SNAKE_FILE = Path(robots.__file__).parent / "snake7.yaml"
@@ -29,25 +29,30 @@ def plugin_package(tmp_path, monkeypatch):
         settle_duration_s=0.5,
         measure_duration_s=1.0,
         primitive_duration_s=0.5,
+        cpg={"kind": "plugin-double-chain"},  # the CPG kind the same package registers
     )
     package = tmp_path / "plugin_robots"
     package.mkdir()
     (package / "robot.yaml").write_text(yaml.safe_dump(raw))
     (package / "__init__.py").write_text(
         "from pathlib import Path\n\n\ndef robot():\n    return Path(__file__).parent / 'robot.yaml'\n"
+        "\n\ndef cpg(spec):\n    from gaitplan.cpg import SnakeCPG\n\n    return SnakeCPG()\n"
     )
     info = tmp_path / "plugin_robots-0.1.dist-info"
     info.mkdir()
     (info / "METADATA").write_text("Metadata-Version: 2.1\nName: plugin-robots\nVersion: 0.1\n")
     (info / "entry_points.txt").write_text(
-        "[gaitplan.robots]\nplugin-snake = plugin_robots:robot\n"
+        "[gaitplan.robots]\nplugin-snake = plugin_robots:robot\n\n"
+        "[gaitplan.cpgs]\nplugin-double-chain = plugin_robots:cpg\n"
     )
     monkeypatch.syspath_prepend(str(tmp_path))
     robots.load_plugins.cache_clear()
+    cpg._plugin_kinds.cache_clear()
     assert any(ep.name == "plugin-snake" for ep in metadata.entry_points(group="gaitplan.robots"))
     yield
     robots.ROBOTS.pop("plugin-snake", None)
     robots.load_plugins.cache_clear()
+    cpg._plugin_kinds.cache_clear()
     sys.modules.pop("plugin_robots", None)
 
 
@@ -57,6 +62,7 @@ def test_a_plugin_robot_is_listed_with_its_source_and_evaluated(plugin_package):
     sources = {s["name"]: s["source"] for s in json.loads(result.output)}
     assert sources["plugin-snake"] == "plugin"
     assert sources["snake7"] == sources["superball"] == "built-in"
+    assert robots.get_robot("plugin-snake").cpg == "plugin-double-chain"
 
     result = CliRunner().invoke(main, ["evaluate", "--robot", "plugin-snake", "--json"])
     assert result.exit_code == 0, result.output
