@@ -152,7 +152,7 @@ class ParamOverrides(click.ParamType):
 def robot_option(default: str | None = "snake7", required: bool = False):
     return click.option(
         "--robot", "robot_name", default=default, required=required, show_default=default is not None,
-        help="Registered robot.",
+        help="A robot's name (gaitplan robots) or a robot file's path.",
     )  # fmt: skip
 
 

@@ -72,7 +72,7 @@ def run_experiment(
     `options` overrides the methods' defaults (for ablations, e.g. tools/experiments/compare_snake7_variants/boknn_variants.py).
     """
     check_methods(methods)
-    get_robot(robot)
+    robot = get_robot(robot).reference  # a file robot's path: what the workers resolve
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     pairs = make_pairs(methods, trials, seed)

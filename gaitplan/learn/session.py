@@ -31,6 +31,7 @@ from gaitplan.learn.loop import (
 )
 from gaitplan.learn.methods import MethodOptions
 from gaitplan.learn.store import DB_NAME, RunStore
+from gaitplan.robots import get_robot
 from gaitplan.robots.spec import RobotSpec
 
 
@@ -65,9 +66,10 @@ class BuildSession:
         ``RUN_DIR/library.json``; `workers` (default: cores) and `address` configure the
         `executor` kind (``local`` or ``ray``) unless an `Executor` to share is given.
         """
-        robot = robot if isinstance(robot, str) else robot.name
+        spec = robot if isinstance(robot, RobotSpec) else get_robot(robot)
+        robot = spec.reference  # a name, or a file robot's path: what a worker resolves
         stamp = time.strftime("%Y%m%d-%H%M%S")
-        run_dir = Path(run_dir or f"runs/{robot}_{method}_s{seed}_{stamp}")
+        run_dir = Path(run_dir or f"runs/{spec.name}_{method}_s{seed}_{stamp}")
         out = out or run_dir / "library.json"
         settings = BuildSettings(robot, method, budget, seed, str(out), options or MethodOptions())
         pool, owned = _executor(executor, robot, workers, address)
@@ -101,7 +103,8 @@ class BuildSession:
         store = RunStore.open(run_dir)
         try:
             stored = resume_settings(store)
-            robot = robot if robot is None or isinstance(robot, str) else robot.name
+            if robot is not None:
+                robot = (robot if isinstance(robot, RobotSpec) else get_robot(robot)).reference
             for parameter, given, kept in (
                 ("robot", robot, stored.robot),
                 ("method", method, stored.method),
