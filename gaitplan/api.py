@@ -104,21 +104,28 @@ def sample(
     *,
     seed: int = 0,
     workers: int = 2,
+    executor: str = "local",
+    address: str | None = None,
     progress: Callable[[int, int], None] | None = None,
 ) -> dict:
-    """The sparsity study: `n_samples` uniform random gaits, resumable in `out_dir`.
+    """The sparsity study: `n_samples` uniform random gaits, resumable in `out_dir`, on `workers`
+    workers of the `executor` (``local``, or ``ray`` at `address`; the same rows either way).
 
     Writes ``samples.csv``, ``summary.json``/``summary.md`` and ``scatter.png``; returns the
     summary (unstable share, count per bin).
     """
     from gaitplan.evaluate.sampling import run_sampling, write_report
+    from gaitplan.workers import check_executor
 
     spec = load_robot(robot)
     checks.count(n_samples, "n", high=checks.MAX_BUDGET)
     checks.seed(seed)
     checks.count(workers, "workers", high=checks.MAX_WORKERS)
+    check_executor(executor, address)
     out = _output_dir(out_dir, "out")
-    run_sampling(spec, n_samples, seed, out, workers, progress=progress)
+    run_sampling(
+        spec, n_samples, seed, out, workers, progress=progress, executor=executor, address=address
+    )
     return write_report(spec, out)
 
 
@@ -319,13 +326,19 @@ def compare(
     *,
     workers: int | None = None,
     seed: int = 0,
+    executor: str = "local",
+    address: str | None = None,
     progress: Callable[[int, int, str, float], None] | None = None,
 ) -> str:
     """The thesis' Fig. 5.1 on a robot: every (method, trial) build with its own run store
-    (re-run to resume, a larger `budget` extends), then ``best_per_bin.csv``, ``compare.png``
+    (re-run to resume, a larger `budget` extends), the pairs running concurrently on `workers`
+    workers (default: every core / CPU) of the `executor` (``local``, or ``ray`` at `address`),
+    each on its own share of them; then ``best_per_bin.csv``, ``compare.png``
     and ``summary.md`` in `out_dir`; `progress(done, total, pair, evals_per_s)` follows all
-    pairs' evaluations. Returns the summary (markdown)."""
+    pairs' evaluations (`pair`: the last to report, ``name done/budget``; the rate: of all
+    running pairs). Returns the summary (markdown)."""
     from gaitplan.compare import check_methods, run_experiment, write_outputs
+    from gaitplan.workers import check_executor
 
     spec = load_robot(robot)
     names = checks.names(methods, "methods")
@@ -335,10 +348,14 @@ def compare(
     checks.seed(seed)
     if workers is not None:
         checks.count(workers, "workers", high=checks.MAX_WORKERS)
+    check_executor(executor, address)
     out = _output_dir(out_dir, "out")
     total = len(names) * trials * budget
     bar = None if progress is None else (lambda done, pair, rate: progress(done, total, pair, rate))
-    pairs = run_experiment(spec.name, names, trials, budget, out, workers, seed, bar)
+    pairs = run_experiment(
+        spec.name, names, trials, budget, out, workers, seed, bar,
+        executor=executor, address=address,
+    )  # fmt: skip
     return write_outputs(spec.name, names, trials, budget, out, pairs)
 
 
@@ -351,15 +368,17 @@ def benchmark(
     runs: int = 3,
     time_limit_s: float = 300.0,
     workers: int | None = None,
+    executor: str = "local",
+    address: str | None = None,
     on_done: Callable[[object, int, int], None] | None = None,
 ) -> list:
     """Every scenario × control set × planner (× runs for random sets), each run isolated in its
-    own process; writes ``results.csv``, ``table.md`` (thesis Table 5.1) and ``benchmark.db``
+    own process, on `workers` workers of the `executor` (``local``, or ``ray`` at `address`: the
+    output folder must then be shared by every node; default: every core / CPU); writes ``results.csv``, ``table.md`` (thesis Table 5.1) and ``benchmark.db``
     (OMPL's database for Planner Arena) in `out_dir`; `on_done(record, done, total)` follows the
     runs. Returns the typed run records."""
-    import os
-
     from gaitplan.bench import make_jobs, run_jobs, write_outputs
+    from gaitplan.workers import check_executor
 
     if not scenarios:
         raise InputError("scenarios: give at least one scenario file", "scenarios")
@@ -369,6 +388,7 @@ def benchmark(
     checks.finite(time_limit_s, "time_limit_s", low=0, high=checks.MAX_TIME_LIMIT_S, low_open=True)
     if workers is not None:
         checks.count(workers, "workers", high=checks.MAX_WORKERS)
+    check_executor(executor, address)
     out = _output_dir(out_dir, "out")
     jobs = make_jobs([str(s) for s in scenarios], sets, names, runs, time_limit_s)
     finished = []
@@ -378,7 +398,9 @@ def benchmark(
         if on_done is not None:
             on_done(record, len(finished), len(jobs))
 
-    records = run_jobs(jobs, out / "runs", workers or os.cpu_count() or 1, on_done=done)
+    records = run_jobs(
+        jobs, out / "runs", workers, on_done=done, executor=executor, address=address
+    )
     write_outputs(records, out, time_limit_s)
     return records
 

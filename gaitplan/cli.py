@@ -169,6 +169,7 @@ def view(rrd_path) -> None:
     "--time-limit", "time_limit_s", type=float, default=300.0, show_default=True, help="Per run, s."
 )
 @workers_option(help="Parallel runs [default: cores].")
+@executor_options
 @out_dir_option("Output folder.")
 def benchmark(scenarios, control_sets, planners, out_dir, **options) -> None:
     """Run every scenario × control set × planner (× runs) and write Table 5.1 + an OMPL database."""
@@ -246,15 +247,23 @@ def show(library_path: str) -> None:
 @click.option(
     "--budget", type=int, required=True, help="Evaluations per (method, trial); larger extends."
 )
-@workers_option(help="Parallel evaluations [default: cores].")
+@workers_option(help="Parallel evaluations, shared by concurrent pairs [default: cores].")
+@executor_options
 @seed_option()
 @out_dir_option("Output folder (re-run to resume).")
 def compare(robot_name, methods, trials, budget, out_dir, **options) -> None:
     """Compare library-building methods over trials (thesis Fig. 5.1): CSV, PNG, markdown."""
-    from rich.progress import BarColumn, MofNCompleteColumn, TextColumn, TimeElapsedColumn
+    from rich.progress import (
+        BarColumn,
+        MofNCompleteColumn,
+        TextColumn,
+        TimeElapsedColumn,
+        TimeRemainingColumn,
+    )
 
     columns = (TextColumn("compare"), BarColumn(), MofNCompleteColumn(),
-               TextColumn("{task.fields[pair]} {task.fields[rate]:.1f} eval/s"), TimeElapsedColumn())  # fmt: skip
+               TextColumn("{task.fields[pair]} {task.fields[rate]:.1f} eval/s"), TimeElapsedColumn(),
+               TextColumn("ETA"), TimeRemainingColumn())  # fmt: skip
     with LazyProgress(*columns, pair="", rate=0.0) as bar:
         summary = api.compare(
             robot_name, methods, trials, budget, out_dir,
@@ -270,14 +279,15 @@ def compare(robot_name, methods, trials, budget, out_dir, **options) -> None:
 @seed_option(help="Seed of the sample set.")
 @out_dir_option("Folder.")
 @workers_option(default=2, help="Worker processes.")
-def sample(robot_name: str, n_samples: int, seed: int, out_dir: str, workers: int) -> None:
+@executor_options
+def sample(robot_name: str, n_samples: int, seed: int, out_dir: str, **options) -> None:
     """Evaluate N uniform random gaits (resumable); write CSV, summary and scatter plot."""
     from rich.progress import BarColumn, MofNCompleteColumn, TimeElapsedColumn
 
     with LazyProgress(BarColumn(), MofNCompleteColumn(), TimeElapsedColumn()) as bar:
         summary = api.sample(
-            robot_name, n_samples, out_dir, seed=seed, workers=workers,
-            progress=lambda done, total: bar.update(completed=done, total=total),
+            robot_name, n_samples, out_dir, seed=seed,
+            progress=lambda done, total: bar.update(completed=done, total=total), **options,
         )  # fmt: skip
     click.echo(
         f"{summary['n_samples']} samples: {100 * summary['unstable_fraction']:.1f} % unstable; "

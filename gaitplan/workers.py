@@ -8,9 +8,11 @@ returns nothing) and returns a `TaskResult` per finished call. A call's exceptio
 result (`TaskResult.error`, raised by `TaskResult.value()`), so the caller decides what a failure
 means. A worker that dies (killed, out of memory) is replaced and the calls it was running are
 queued again, at most `max_retries` times each; after that the call's result carries
-`WorkerLost`. `cancel` forgets a call, stopping its worker if it runs: with `wait_any`'s timeout
+`WorkerLost`; `n_retried` counts those re-queued calls, for the caller to record. `cancel` forgets a call, stopping its worker if it runs: with `wait_any`'s timeout
 that is all a caller needs for a per-call time limit. Backends: `LocalPool` (spawned processes on this machine) and `RayPool` (Ray
-actors, on a cluster or a private local instance).
+actors, on a cluster or a private local instance). `check_executor` refuses a bad executor choice
+before any work; `ray_session` holds one Ray connection for every pool a job makes (a comparison's
+concurrent builds share it).
 """
 
 from __future__ import annotations
@@ -23,9 +25,10 @@ import socket
 import sys
 import time
 from collections import deque
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from concurrent.futures.process import BrokenProcessPool
+from contextlib import contextmanager
 from dataclasses import dataclass
 from typing import Any
 
@@ -37,7 +40,9 @@ __all__ = [
     "TaskResult",
     "WorkerLost",
     "WorkerPool",
+    "check_executor",
     "make_pool",
+    "ray_session",
     "worker_name",
 ]
 
@@ -123,6 +128,7 @@ class WorkerPool:
         self.n_workers = workers
         self.max_retries = max_retries
         self._next_id = 0
+        self.n_retried = 0  # calls re-queued because their worker died
         self._queued: deque[_Task] = deque()  # submitted, not handed to a worker yet
         self._running: dict[Any, _Task] = {}  # backend handle -> task
 
@@ -154,6 +160,7 @@ class WorkerPool:
                     )
                     results.append(TaskResult(task.task_id, None, error, task.attempts))
                 else:
+                    self.n_retried += 1
                     self._queued.appendleft(task)
             self._dispatch()
             if results or (deadline is not None and time.monotonic() >= deadline):
@@ -284,42 +291,27 @@ class RayPool(WorkerPool):
 
     `address=None` starts a local Ray (``ray.init(address="local")``) and shuts it down on
     `close`; otherwise it connects to a running head (``"auto"``, ``"HOST:PORT"``, ``"ray://…"``).
-    `init_kwargs` go to ``ray.init`` (e.g. ``_temp_dir``, ``num_cpus``).
+    `init_kwargs` go to ``ray.init`` (e.g. ``_temp_dir``, ``num_cpus``); `workers=None` means
+    one per CPU of the cluster.
     """
 
     def __init__(
         self,
-        workers: int,
+        workers: int | None,
         setup: Callable[[], Any] | None = None,
         address: str | None = None,
         max_retries: int = MAX_RETRIES,
         **init_kwargs,
     ):
+        ray = _import_ray()
+        self._owns_ray = _connect_ray(address, init_kwargs)
+        workers = workers if workers is not None else ray_cpus()
         try:
-            import ray
-        except ImportError:
-            raise InputError(
-                "executor ray needs Ray: pip install 'gaitplan[ray]'", parameter="executor"
-            ) from None
-        super().__init__(workers, max_retries)
+            super().__init__(workers, max_retries)
+        except InputError:
+            self._shutdown_ray()
+            raise
         self._ray = ray
-        self._owns_ray = False
-        if not ray.is_initialized():
-            if address is not None:
-                _check_reachable(address)
-            os.environ.setdefault("RAY_USAGE_STATS_ENABLED", "0")
-            init_kwargs.setdefault("include_dashboard", False)
-            init_kwargs.setdefault("log_to_driver", False)
-            try:
-                ray.init(address=address or "local", **init_kwargs)
-            except (ConnectionError, RuntimeError, ValueError) as exc:
-                text = str(exc).strip()
-                first_line = text.splitlines()[0] if text else type(exc).__name__
-                raise InputError(
-                    f"address {address}: cannot start/connect Ray ({first_line})",
-                    parameter="address",
-                ) from None
-            self._owns_ray = True
         self._setup = setup
         self._actor_class = ray.remote(num_cpus=1)(_RayWorker)
         self._actors = [self._actor_class.remote(setup, i) for i in range(workers)]
@@ -358,9 +350,80 @@ class RayPool(WorkerPool):
     def _shutdown(self) -> None:
         for a in self._actors:
             self._ray.kill(a)
+        self._shutdown_ray()
+
+    def _shutdown_ray(self) -> None:
         if self._owns_ray:
-            self._ray.shutdown()
+            _import_ray().shutdown()
             self._owns_ray = False
+
+
+def _import_ray():
+    try:
+        import ray
+    except ImportError:
+        raise InputError(
+            "executor ray needs Ray: pip install 'gaitplan[ray]'", parameter="executor"
+        ) from None
+    return ray
+
+
+def _connect_ray(address: str | None, init_kwargs: dict) -> bool:
+    """Connect to (or, without `address`, start) Ray unless connected; True if this started it."""
+    ray = _import_ray()
+    if ray.is_initialized():
+        return False
+    if address is not None:
+        _check_reachable(address)
+    os.environ.setdefault("RAY_USAGE_STATS_ENABLED", "0")
+    init_kwargs.setdefault("include_dashboard", False)
+    init_kwargs.setdefault("log_to_driver", False)
+    try:
+        ray.init(address=address or "local", **init_kwargs)
+    except (ConnectionError, RuntimeError, ValueError) as exc:
+        text = str(exc).strip()
+        first_line = text.splitlines()[0] if text else type(exc).__name__
+        raise InputError(
+            f"address {address}: cannot start/connect Ray ({first_line})", parameter="address"
+        ) from None
+    return True
+
+
+def check_executor(kind: str, address: str | None = None) -> None:
+    """InputError, before any work, for an unknown executor, `address` without ``ray``, Ray
+    not installed, or a HOST:PORT address nobody listens on."""
+    if kind not in ("local", "ray"):
+        raise InputError(
+            f"executor {kind!r} is unknown; expected local or ray", parameter="executor"
+        )
+    if kind == "local":
+        if address is not None:
+            raise InputError(
+                "address only applies to the ray executor (add --executor ray)",
+                parameter="address",
+            )
+        return
+    ray = _import_ray()
+    if address is not None and not ray.is_initialized():
+        _check_reachable(address)
+
+
+@contextmanager
+def ray_session(kind: str, address: str | None = None, **init_kwargs) -> Iterator[None]:
+    """For ``ray``: one Ray connection (started or joined here, shut down after if started here)
+    that every pool made inside shares; for ``local``: nothing."""
+    check_executor(kind, address)
+    owned = kind == "ray" and _connect_ray(address, init_kwargs)
+    try:
+        yield
+    finally:
+        if owned:
+            _import_ray().shutdown()
+
+
+def ray_cpus() -> int:
+    """CPUs of the connected Ray cluster (every node's)."""
+    return max(int(_import_ray().cluster_resources().get("CPU", 1)), 1)
 
 
 def _check_reachable(address: str, timeout_s: float = 5.0) -> None:
@@ -386,12 +449,9 @@ def make_pool(
     address: str | None = None,
     **ray_kwargs,
 ) -> WorkerPool:
-    """`local` (process pool; default W = number of cores) or `ray`."""
-    workers = workers if workers is not None else (os.cpu_count() or 1)
+    """`local` (process pool; default W = number of cores) or `ray` (default W = the cluster's
+    CPUs)."""
+    check_executor(kind, address)
     if kind == "local":
-        if address is not None:
-            raise InputError("address only applies to the ray executor", parameter="address")
-        return LocalPool(workers, setup)
-    if kind == "ray":
-        return RayPool(workers, setup, address, **ray_kwargs)
-    raise InputError(f"executor {kind!r} is unknown; expected local or ray", parameter="executor")
+        return LocalPool(workers if workers is not None else (os.cpu_count() or 1), setup)
+    return RayPool(workers, setup, address, **ray_kwargs)

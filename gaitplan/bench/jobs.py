@@ -4,6 +4,12 @@ A job is planned by `run_planning_job`, which writes the run's result JSON (the 
 --out` format) and recording into the output folder. Each run is its own process, so a crash, a
 hang or a blow-up costs that run only: it is recorded as failed and the rest complete. Finished
 runs keep their JSON, so re-running the same command resumes.
+
+`run_jobs` hands the runs to a `gaitplan.workers` pool (local processes or Ray actors); a pool
+worker starts each run's process on its own machine and enforces the time limit there. A pool
+worker that dies itself (a Ray node lost) has its run retried by the pool, and the run's record
+says how often it was tried (`RunRecord.attempts`). On a cluster the output folder must be on a
+file system every node shares.
 """
 
 from __future__ import annotations
@@ -13,8 +19,7 @@ import math
 import multiprocessing
 import time
 from collections.abc import Callable, Iterable
-from concurrent.futures import ThreadPoolExecutor, as_completed
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 from gaitplan.errors import InputError
@@ -22,6 +27,7 @@ from gaitplan.library import write_json_atomic
 from gaitplan.plan import PLANNERS, get_planner, load_problem, load_scenario, solve
 from gaitplan.plan.controls import RANDOM_CONTROL_SETS
 from gaitplan.viz import write_recording
+from gaitplan.workers import WorkerLost, make_pool
 
 
 @dataclass(frozen=True)
@@ -88,6 +94,7 @@ class RunRecord:
     failure: str | None  # crash / timeout / error message when not ok
     result: JobResult | None
     wall_time_s: float  # of the whole run, process start-up included
+    attempts: int = 1  # > 1: the pool worker running it died and the run was retried
 
     @property
     def solved(self) -> bool:
@@ -205,23 +212,46 @@ def _child_main(run_job: RunJob, job: Job, out_dir: Path, send) -> None:
 def run_jobs(
     jobs: list[Job],
     out_dir: Path,
-    workers: int,
+    workers: int | None,
     grace_s: float = 120.0,
     on_done: Callable[[RunRecord], None] | None = None,
     run_job: RunJob = run_planning_job,
+    executor: str = "local",
+    address: str | None = None,
 ) -> list[RunRecord]:
-    """Run all jobs, `workers` at a time, each in its own process killed `grace_s` after its
-    time limit; records come back in job order. `run_job` must be importable by name."""
+    """Run all jobs on `workers` workers of the `executor` (``local`` or ``ray`` at `address`;
+    None: every core / CPU), each in its own process killed `grace_s` after its time limit;
+    records come back in job order. `run_job` must be importable by name."""
+    out_dir = Path(out_dir).absolute()  # a worker's working directory may be another one
     out_dir.mkdir(parents=True, exist_ok=True)
+    jobs_of: dict[int, Job] = {}
     records: dict[Job, RunRecord] = {}
-    with ThreadPoolExecutor(max_workers=workers) as pool:
-        futures = {
-            pool.submit(run_in_child, job, out_dir, job.time_limit_s + grace_s, run_job): job
-            for job in jobs
-        }
-        for future in as_completed(futures):
-            record = future.result()
-            records[futures[future]] = record
-            if on_done is not None:
-                on_done(record)
+    with make_pool(executor, workers, None, address) as pool:
+        for job in jobs:
+            hard_timeout_s = job.time_limit_s + grace_s
+            task = pool.submit(_run_in_worker, _absolute(job), out_dir, hard_timeout_s, run_job)
+            jobs_of[task] = job
+        while pool.n_pending:
+            for result in pool.wait_any():
+                job = jobs_of[result.task_id]
+                if isinstance(result.error, WorkerLost):
+                    record = RunRecord(job, False, str(result.error), None, 0.0, result.attempts)
+                else:
+                    record = replace(result.value(), job=job, attempts=result.attempts)
+                records[job] = record
+                if on_done is not None:
+                    on_done(record)
     return [records[j] for j in jobs]
+
+
+def _run_in_worker(_state, job: Job, out_dir: Path, hard_timeout_s: float, run_job: RunJob):
+    """The pool's call: `run_in_child` on the worker's machine."""
+    return run_in_child(job, out_dir, hard_timeout_s, run_job)
+
+
+def _absolute(job: Job) -> Job:
+    """`job` with absolute scenario and library paths (a worker's working directory may differ)."""
+    control = job.control_set
+    if control not in RANDOM_CONTROL_SETS:
+        control = str(Path(control).absolute())
+    return replace(job, scenario=str(Path(job.scenario).absolute()), control_set=control)

@@ -17,6 +17,7 @@ from gaitplan.bench.jobs import RunRecord
 CSV_COLUMNS = (
     "scenario", "control_set", "planner", "run", "ok", "failure", "status", "reached_goal", "collided",
     "nodes_expanded", "physics_propagations", "wall_time_s", "path_duration_s", "path_length_m", "final_distance_m",
+    "attempts",
 )  # fmt: skip
 
 
@@ -52,6 +53,7 @@ def _job_columns(record: RunRecord) -> dict:
         "run": record.job.run,
         "ok": record.ok,
         "failure": record.failure or "",
+        "attempts": record.attempts,
     }
 
 

@@ -4,12 +4,22 @@ Each pair is an ordinary `BuildSession` with its own run store under ``DIR/runs/
 so an interrupted experiment resumes where it stopped (finished pairs are skipped, a half-done
 pair continues from its store), and rerunning with a larger budget extends every pair (the
 session's budget rule: never lower). Seeds are distinct per pair: seed + trial·n_methods + m.
+
+`run_experiment` runs the unfinished pairs concurrently: W workers (local processes or Ray
+actors) are split into min(pairs, W) slots, each an asynchronous build on its own share of the
+workers, taking the next pair when its build ends. A pair's budget and store are its own, so the
+results do not depend on how many pairs ran at once (with one worker per slot every build is
+sequential and the same on every executor). A call whose worker died is retried by the pool;
+each pair's store counts those retries in its meta ``worker_retries``.
 `write_outputs` turns the pairs' series into the tidy CSV, the figure and the summary.
 """
 
 from __future__ import annotations
 
 import csv
+import os
+import threading
+from collections import deque
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -19,8 +29,10 @@ from gaitplan.files import write_atomic
 from gaitplan.learn import BuildSession, EvaluatorFactory, make_executor
 from gaitplan.learn.loop import SERIES_FILE
 from gaitplan.learn.methods import METHODS, MethodOptions
+from gaitplan.learn.store import DB_NAME, RunStore
 from gaitplan.library import load_library
 from gaitplan.robots import get_robot
+from gaitplan.workers import ray_cpus, ray_session
 
 
 @dataclass(frozen=True)
@@ -66,9 +78,14 @@ def run_experiment(
     seed: int = 0,
     bar=None,
     options: MethodOptions | None = None,
+    executor: str = "local",
+    address: str | None = None,
 ) -> list[Pair]:
-    """Run (or resume) every pair on one local executor; `bar(done, pair, rate)` shows progress.
+    """Run (or resume) every pair, concurrently on `workers` workers (default: every core, or
+    every CPU of the Ray cluster) of the `executor` (``local``, or ``ray`` at `address`).
 
+    `bar(done, pair, rate)` shows progress: evaluations done over all pairs, the pair that last
+    reported (``name done/budget``) and the evaluations per second of all running pairs.
     `options` overrides the methods' defaults (for ablations, e.g. tools/experiments/compare_snake7_variants/boknn_variants.py).
     """
     check_methods(methods)
@@ -76,28 +93,134 @@ def run_experiment(
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     pairs = make_pairs(methods, trials, seed)
-    with make_executor("local", EvaluatorFactory(robot), workers) as executor:
-        for i, pair in enumerate(pairs):
-            run_dir = out_dir / "runs" / pair.name
-            with BuildSession.open(
-                run_dir,
-                robot,
-                pair.method,
-                budget,
-                seed=pair.seed,
-                options=options,
-                executor=executor,
-            ) as session:
-                if not session.finished:
-                    session.run(_pair_progress(bar, i * budget, pair))
+    todo = [p for p in pairs if not _finished(out_dir / "runs" / p.name, budget)]
+    with ray_session(executor, address):
+        if workers is None:
+            workers = ray_cpus() if executor == "ray" else (os.cpu_count() or 1)
+        if todo:
+            n_slots = min(len(todo), workers)
+            shares = [workers // n_slots + (i < workers % n_slots) for i in range(n_slots)]
+            progress = _Progress(bar, {p.name: _stored(out_dir / "runs" / p.name) for p in pairs})
+            queue = deque(todo)
+            slots = [
+                _Slot(robot, budget, out_dir, options, executor, address, share, queue, progress)
+                for share in shares
+            ]
+            _run_slots(slots)
     return pairs
 
 
-def _pair_progress(bar, base: int, pair: Pair):
-    """A build's progress callback -> `bar(done, pair, rate)` over the whole experiment."""
-    if bar is None:
-        return None
-    return lambda done, rate, best: bar(base + done, pair.name, rate)
+def _finished(run_dir: Path, budget: int) -> bool:
+    """The pair's store ran to this very `budget` and its library is written (any other budget
+    goes through the session's budget rule)."""
+    if not (run_dir / DB_NAME).exists() or not (run_dir / "library.json").exists():
+        return False
+    store = RunStore.open(run_dir)
+    try:
+        return store.meta().get("budget") == budget and store.count() >= budget
+    finally:
+        store.close()
+
+
+def _stored(run_dir: Path) -> int:
+    if not (run_dir / DB_NAME).exists():
+        return 0
+    store = RunStore.open(run_dir)
+    try:
+        return store.count()
+    finally:
+        store.close()
+
+
+class _Progress:
+    """Evaluations done per pair and the latest rate of each running pair -> `bar`."""
+
+    def __init__(self, bar, done: dict[str, int]):
+        self._bar = bar
+        self._done = done
+        self._rates: dict[str, float] = {}
+        self._lock = threading.Lock()
+
+    def callback(self, pair: Pair, budget: int):
+        if self._bar is None:
+            return None
+
+        def report(done: int, rate: float, best) -> None:
+            with self._lock:
+                self._done[pair.name] = done
+                self._rates[pair.name] = rate
+                total = sum(self._done.values())
+                self._bar(total, f"{pair.name} {done}/{budget}", sum(self._rates.values()))
+
+        return report
+
+    def ended(self, pair: Pair) -> None:
+        with self._lock:
+            self._rates.pop(pair.name, None)
+
+
+@dataclass
+class _Slot:
+    """One concurrent build at a time on its own `share` of workers, pairs taken from `queue`."""
+
+    robot: str
+    budget: int
+    out_dir: Path
+    options: MethodOptions | None
+    executor: str
+    address: str | None
+    share: int
+    queue: deque
+    progress: _Progress
+    error: BaseException | None = None
+
+    def run(self) -> None:
+        try:
+            with make_executor(
+                self.executor, EvaluatorFactory(self.robot), self.share, self.address
+            ) as pool:
+                while True:
+                    try:
+                        pair = self.queue.popleft()  # atomic: slots share the queue
+                    except IndexError:
+                        return
+                    self._run_pair(pair, pool)
+        except BaseException as exc:  # raised in the driver's thread by `_run_slots`
+            self.error = exc
+            self.queue.clear()  # the other slots finish their pair and stop
+
+    def _run_pair(self, pair: Pair, pool) -> None:
+        with BuildSession.open(
+            self.out_dir / "runs" / pair.name,
+            self.robot,
+            pair.method,
+            self.budget,
+            seed=pair.seed,
+            options=self.options,
+            executor=pool,
+        ) as session:
+            if not session.finished:
+                retried_before = pool.pool.n_retried
+                try:
+                    session.run(self.progress.callback(pair, self.budget))
+                finally:
+                    retries = pool.pool.n_retried - retried_before
+                    stored = session.store.meta().get("worker_retries", 0)
+                    session.store.set_meta("worker_retries", stored + retries)
+                    self.progress.ended(pair)
+
+
+def _run_slots(slots: list[_Slot]) -> None:
+    """Each slot in a thread of its own (the work is in the workers); the first error is raised."""
+    threads = [threading.Thread(target=slot.run, daemon=True) for slot in slots]
+    for thread in threads:
+        thread.start()
+    for thread in threads:
+        while thread.is_alive():
+            thread.join(0.5)  # a short join keeps Ctrl-C reaching the driver
+    for slot in slots:
+        if slot.error is not None:
+            raise slot.error
 
 
 def write_outputs(

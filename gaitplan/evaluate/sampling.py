@@ -19,7 +19,7 @@ import numpy as np
 from gaitplan.errors import InputError
 from gaitplan.evaluate.evaluator import Evaluator, combine_starts, start_is_stable
 from gaitplan.robots import RobotSpec, get_robot
-from gaitplan.workers import LocalPool
+from gaitplan.workers import make_pool
 
 OUTCOME_COLUMNS = (
     "forward_velocity_m_s",
@@ -125,13 +125,18 @@ def run_sampling(
     workers: int = 2,
     chunk: int = 16,
     progress: Callable[[int, int], None] | None = None,
+    executor: str = "local",
+    address: str | None = None,
 ) -> Path:
     """Evaluate the N samples not yet in `out/samples.csv`; returns the CSV's path.
 
-    `progress(done, total)` is called after every finished chunk.
+    `progress(done, total)` is called after every finished chunk. The chunks run on `workers`
+    workers of the `executor` (``local`` or ``ray`` at `address`, see `gaitplan.workers`); each
+    sample's evaluation seed is fixed by the study's seed, so every executor writes the same rows.
     """
     params, seeds = sample_plan(spec, n, seed)
-    with LocalPool(workers, partial(_robot_evaluator, spec.name)) as pool:  # before any write
+    setup = partial(_robot_evaluator, spec.name)
+    with make_pool(executor, workers, setup, address) as pool:  # before any write
         csv_path = _open_study(spec, n, seed, out)
         done = {int(r["index"]) for r in read_samples(csv_path)}
         todo = np.array([i for i in range(n) if i not in done], dtype=int)
