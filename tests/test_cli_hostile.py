@@ -56,6 +56,19 @@ def files(tmp_path_factory):
     return d
 
 
+_LONG_JOBS = (
+    (
+        "compare",
+        ["compare", "--methods", "mc", "--trials", "1", "--budget", "25", "--out", "{d}/c"],
+    ),
+    ("sample", ["sample", "--robot", "snake7", "-n", "4", "--out", "{d}/s"]),
+    (
+        "benchmark",
+        ["benchmark", "{d}/goal8.yaml", "--control-sets", "random-cpg", "--out", "{d}/b"],
+    ),
+)
+
+
 def _cases():
     """(id, argv with {d} for the hostile folder, expected fragment of the one-line message)."""
     s, lib = SCENARIO, LIBRARY
@@ -196,6 +209,23 @@ def _cases():
             ["build-library", "--method", "mc", "--budget", "5", "--address", "10.0.0.1:6379"],
             "--address",
         ),
+        # --executor / --address on the long jobs (issue 22)
+        *(
+            (f"{name}-address-without-ray", [*argv, "--address", "10.0.0.1:6379"], "--address")
+            for name, argv in _LONG_JOBS
+        ),
+        *(
+            (
+                f"{name}-address-unreachable",
+                [*argv, "--executor", "ray", "--address", "127.0.0.1:1"],
+                "no ray head reachable",
+            )
+            for name, argv in _LONG_JOBS
+        ),
+        *(
+            (f"{name}-executor-bogus", [*argv, "--executor", "slurm"], "--executor")
+            for name, argv in _LONG_JOBS
+        ),
         (
             "build-robot",
             ["build-library", "--robot", "snake9", "--method", "mc", "--budget", "5"],
@@ -209,7 +239,17 @@ def _cases():
         ),
         (
             "compare-methods-bogus",
-            ["compare", "--robot", "snake7", "--budget", "50", "--methods", "mc,sgd", "--out", "{d}/c"],
+            [
+                "compare",
+                "--robot",
+                "snake7",
+                "--budget",
+                "50",
+                "--methods",
+                "mc,sgd",
+                "--out",
+                "{d}/c",
+            ],
             "sgd",
         ),
         (
@@ -224,7 +264,17 @@ def _cases():
         ),
         (
             "compare-out-file",
-            ["compare", "--robot", "snake7", "--budget", "50", "--methods", "mc", "--out", "{d}/a-file"],
+            [
+                "compare",
+                "--robot",
+                "snake7",
+                "--budget",
+                "50",
+                "--methods",
+                "mc",
+                "--out",
+                "{d}/a-file",
+            ],
             "--out",
         ),
         # sample
@@ -328,3 +378,28 @@ def test_hostile_input_is_one_line_and_exit_1(files, argv, fragment):
     assert fragment.lower() in lines[0].lower(), lines[0]
     assert _digest(inputs) == before
     assert (files / "fifo").exists() and not (files / "fifo").is_file()
+
+
+NO_RAY = """
+import sys
+sys.modules["ray"] = None  # `import ray` fails as on a machine without it
+from gaitplan.cli import main
+main(sys.argv[1:], prog_name="gaitplan")
+"""
+
+
+@pytest.mark.parametrize("name, argv", _LONG_JOBS, ids=[n for n, _ in _LONG_JOBS])
+def test_executor_ray_without_ray_is_one_line_and_exit_1(tmp_path, name, argv):
+    import subprocess
+    import sys
+
+    (tmp_path / "goal8.yaml").write_text((ROOT / "scenarios" / "goal8.yaml").read_text())
+    argv = [a.replace("{d}", str(tmp_path)) for a in argv] + ["--executor", "ray"]
+    done = subprocess.run(
+        [sys.executable, "-c", NO_RAY, *argv], capture_output=True, text=True, timeout=60
+    )
+    lines = done.stderr.strip().splitlines()
+    assert done.returncode == 1, done.stderr
+    assert len(lines) == 1 and lines[0].startswith("error: "), lines
+    assert "needs Ray" in lines[0] and "--executor" in lines[0]
+    assert not (tmp_path / name[0]).exists()  # refused before any output folder
