@@ -93,33 +93,19 @@ def run_experiment(
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     pairs = make_pairs(methods, trials, seed)
-    todo = [p for p in pairs if not _finished(out_dir / "runs" / p.name, budget)]
     with ray_session(executor, address):
         if workers is None:
             workers = ray_cpus() if executor == "ray" else (os.cpu_count() or 1)
-        if todo:
-            n_slots = min(len(todo), workers)
-            shares = [workers // n_slots + (i < workers % n_slots) for i in range(n_slots)]
-            progress = _Progress(bar, {p.name: _stored(out_dir / "runs" / p.name) for p in pairs})
-            queue = deque(todo)
-            slots = [
-                _Slot(robot, budget, out_dir, options, executor, address, share, queue, progress)
-                for share in shares
-            ]
-            _run_slots(slots)
+        n_slots = min(len(pairs), workers)
+        shares = [workers // n_slots + (i < workers % n_slots) for i in range(n_slots)]
+        progress = _Progress(bar, {p.name: _stored(out_dir / "runs" / p.name) for p in pairs})
+        queue = deque(pairs)  # a finished pair is opened (its settings checked) and skipped
+        slots = [
+            _Slot(robot, budget, out_dir, options, executor, address, share, queue, progress)
+            for share in shares
+        ]
+        _run_slots(slots)
     return pairs
-
-
-def _finished(run_dir: Path, budget: int) -> bool:
-    """The pair's store ran to this very `budget` and its library is written (any other budget
-    goes through the session's budget rule)."""
-    if not (run_dir / DB_NAME).exists() or not (run_dir / "library.json").exists():
-        return False
-    store = RunStore.open(run_dir)
-    try:
-        return store.meta().get("budget") == budget and store.count() >= budget
-    finally:
-        store.close()
 
 
 def _stored(run_dir: Path) -> int:

@@ -1,0 +1,137 @@
+"""compare, sample and benchmark on a private local Ray instance (one per module): the same results
+as the local executor, and a Ray worker killed mid-compare costs a retry, not an evaluation."""
+
+from __future__ import annotations
+
+import os
+import shutil
+import signal
+import sqlite3
+import tempfile
+import threading
+import time
+from pathlib import Path
+
+import pytest
+
+from gaitplan import api
+
+ray = pytest.importorskip(
+    "ray", reason="the Ray executor needs gaitplan[ray] (.ci/run installs it)"
+)
+psutil = pytest.importorskip("psutil")
+
+ROOT = Path(__file__).resolve().parents[1]
+METHODS = ["mc", "knn"]
+
+
+@pytest.fixture(scope="module")
+def local_ray():
+    """One Ray instance for the module (start-up costs seconds); every pool made joins it."""
+    os.environ["RAY_USAGE_STATS_ENABLED"] = "0"
+    temp_dir = tempfile.mkdtemp(prefix="ray", dir="/tmp")  # Ray's socket paths must stay short
+    ray.init(
+        address="local", include_dashboard=False, _temp_dir=temp_dir, num_cpus=2,
+        log_to_driver=False,
+    )  # fmt: skip
+    try:
+        yield
+    finally:
+        ray.shutdown()
+        shutil.rmtree(temp_dir, ignore_errors=True)
+
+
+def _evaluations(run_dir: Path) -> list[tuple]:
+    """What a run evaluated, in ask order (not who or when)."""
+    columns = (
+        "eval_index, node, eval_seed, params, forward_velocity_m_s, yaw_rate_deg_s, stable, bin"
+    )
+    with sqlite3.connect(run_dir / "run.sqlite") as db:
+        return list(db.execute(f"SELECT {columns} FROM evaluations ORDER BY eval_index"))
+
+
+def _ray_workers() -> list:
+    """This test's Ray worker processes (descendants of this driver), not anyone else's."""
+    found = []
+    for p in psutil.Process().children(recursive=True):
+        try:
+            if "_RayWorker" in " ".join(p.cmdline()):
+                found.append(p)
+        except psutil.Error:
+            pass
+    return found
+
+
+def _kill_one_worker_mid_run(out: Path, stop: threading.Event, killed: list) -> None:
+    """Once a pair has stored a few evaluations, SIGKILL one Ray worker process."""
+    while not stop.is_set():
+        stores = list((out / "runs").glob("*/run.sqlite"))
+        counts = []
+        for s in stores:
+            try:
+                with sqlite3.connect(s) as db:
+                    counts.append(db.execute("SELECT COUNT(*) FROM evaluations").fetchone()[0])
+            except sqlite3.Error:
+                pass
+        workers = _ray_workers()
+        if counts and max(counts) >= 3 and workers:
+            os.kill(workers[0].pid, signal.SIGKILL)
+            killed.append(workers[0].pid)
+            return
+        time.sleep(0.2)
+
+
+@pytest.mark.slow
+def test_compare_on_ray_matches_local_and_survives_a_killed_worker(tmp_path, local_ray):
+    local, on_ray = tmp_path / "local", tmp_path / "ray"
+    api.compare("snake7", METHODS, 2, 25, local, workers=2, seed=3)
+    stop, killed = threading.Event(), []
+    killer = threading.Thread(target=_kill_one_worker_mid_run, args=(on_ray, stop, killed))
+    killer.start()
+    try:
+        api.compare("snake7", METHODS, 2, 25, on_ray, workers=2, seed=3, executor="ray")
+    finally:
+        stop.set()
+        killer.join()
+    assert killed, "no Ray worker was killed"
+    retries = 0
+    for pair in ("mc-t0", "knn-t0", "mc-t1", "knn-t1"):
+        rows = _evaluations(on_ray / "runs" / pair)
+        assert [r[0] for r in rows] == list(range(25))  # every evaluation exactly once
+        assert rows == _evaluations(local / "runs" / pair)  # one worker per pair: deterministic
+        with sqlite3.connect(on_ray / "runs" / pair / "run.sqlite") as db:
+            (value,) = db.execute("SELECT value FROM meta WHERE key='worker_retries'").fetchone()
+            retries += int(value)
+        with sqlite3.connect(on_ray / "runs" / pair / "run.sqlite") as db:
+            workers = {w for (w,) in db.execute("SELECT worker FROM evaluations")}
+        assert all(w.startswith("ray:") for w in workers)
+    assert retries >= 1  # the killed worker's call was retried and recorded
+    assert (on_ray / "best_per_bin.csv").read_text() == (local / "best_per_bin.csv").read_text()
+
+
+@pytest.mark.slow
+def test_sample_on_ray_writes_the_same_rows_as_local(tmp_path, local_ray):
+    api.sample("snake7", 8, tmp_path / "local", seed=5, workers=2)
+    api.sample("snake7", 8, tmp_path / "ray", seed=5, workers=2, executor="ray")
+    local = (tmp_path / "local" / "samples.csv").read_text().splitlines()
+    on_ray = (tmp_path / "ray" / "samples.csv").read_text().splitlines()
+    assert local[0] == on_ray[0] and len(local) == 9
+    assert sorted(local[1:]) == sorted(on_ray[1:])  # chunks may finish in another order
+
+
+@pytest.mark.slow
+def test_benchmark_on_ray_matches_local(tmp_path, local_ray):
+    scenarios = [ROOT / "scenarios/free/goal1.yaml"]
+    library = str(ROOT / "libraries/snake7_boknn.json")
+    given = dict(runs=1, time_limit_s=20.0, workers=2)
+    local = api.benchmark(scenarios, [library], ["astar-plain"], tmp_path / "local", **given)
+    on_ray = api.benchmark(
+        scenarios, [library], ["astar-plain"], tmp_path / "ray", executor="ray", **given
+    )
+    assert [r.ok for r in on_ray] == [True]
+
+    def deterministic(r):
+        return (r.status, r.reached_goal, r.nodes_expanded, r.physics_propagations, r.path_length_m)
+
+    assert [deterministic(r.result) for r in on_ray] == [deterministic(r.result) for r in local]
+    assert [r.attempts for r in on_ray] == [1]
