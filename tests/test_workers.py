@@ -10,7 +10,7 @@ from pathlib import Path
 import pytest
 
 from gaitplan.errors import InputError
-from gaitplan.workers import LocalPool, WorkerLost, make_pool, worker_name
+from gaitplan.workers import LocalPool, WorkerLost, check_executor, make_pool, worker_name
 
 
 def offset_setup() -> int:
@@ -84,6 +84,7 @@ def test_a_killed_worker_is_replaced_and_its_call_queued_again(tmp_path):
     assert sorted(ids[i] for i in results) == list(range(8))  # each call's result exactly once
     assert all(r.value() == 1000 + ids[i] for i, r in results.items())
     assert max(r.attempts for r in results.values()) == 2
+    assert pool.n_retried >= 1  # what a caller records (compare: the store's worker_retries)
 
 
 @pytest.mark.slow
@@ -114,6 +115,9 @@ def test_bad_pool_arguments_name_their_parameter():
     with pytest.raises(InputError, match="address only applies") as info:
         make_pool("local", 1, address="localhost:6379")
     assert info.value.parameter == "address"
+    with pytest.raises(InputError, match="executor 'slurm' is unknown") as info:
+        check_executor("slurm")
+    assert info.value.parameter == "executor"
 
 
 @pytest.mark.slow
