@@ -398,10 +398,7 @@ def check_executor(kind: str, address: str | None = None) -> None:
         )
     if kind == "local":
         if address is not None:
-            raise InputError(
-                "address only applies to the ray executor (add --executor ray)",
-                parameter="address",
-            )
+            raise InputError("address only applies to the ray executor", parameter="address")
         return
     ray = _import_ray()
     if address is not None and not ray.is_initialized():
