@@ -30,7 +30,17 @@ from gaitplan.errors import InputError
 from gaitplan.files import load_yaml
 from gaitplan.validation import FileModel, validate
 
-__all__ = ["GRAVITY_PRESETS_M_S2", "Friction", "Terrain", "World", "load_world"]
+__all__ = [
+    "EARTH",
+    "GRAVITY_PRESETS_M_S2",
+    "Friction",
+    "Terrain",
+    "World",
+    "compile_mjcf",
+    "load_world",
+    "world_from_dict",
+    "world_from_record",
+]
 
 GRAVITY_PRESETS_M_S2 = {"earth": 9.81, "moon": 1.62, "mars": 3.71}
 FLOOR_GEOM = "floor"  # every robot file names its ground plane so
@@ -83,6 +93,20 @@ class Terrain:
         bottom = heights[i + 1, j] * (1 - fu) + heights[i + 1, j + 1] * fu
         return float(top * (1 - fv) + bottom * fv)
 
+    def height_range_in_disc_m(self, x: float, y: float, radius_m: float) -> tuple[float, float]:
+        """(lowest, highest) grid height within `radius_m` of (x, y), m; (0, 0) off the grid."""
+        heights = self._cached_heights()
+        n = heights.shape[0]
+        r = self.resolution_m
+        lo_j = max(0, int(np.floor((x - radius_m + self.size_m / 2) / r)))
+        hi_j = min(n - 1, int(np.ceil((x + radius_m + self.size_m / 2) / r)))
+        lo_i = max(0, int(np.floor((y - radius_m + self.size_m / 2) / r)))
+        hi_i = min(n - 1, int(np.ceil((y + radius_m + self.size_m / 2) / r)))
+        if lo_j > hi_j or lo_i > hi_i:
+            return 0.0, 0.0
+        patch = heights[lo_i : hi_i + 1, lo_j : hi_j + 1]
+        return float(patch.min()), float(patch.max())
+
     def _cached_heights(self) -> np.ndarray:
         cached = _HEIGHTS.get(self)
         if cached is None:
@@ -129,6 +153,16 @@ class World:
         """Ground height at (x, y) in metres (0 on flat ground)."""
         return 0.0 if self.terrain is None else self.terrain.height_at_m(x, y)
 
+    def height_range_in_disc_m(self, x: float, y: float, radius_m: float) -> tuple[float, float]:
+        """(lowest, highest) ground height within `radius_m` of (x, y), m; (0, 0) when flat."""
+        if self.terrain is None:
+            return 0.0, 0.0
+        return self.terrain.height_range_in_disc_m(x, y, radius_m)
+
+    def record(self) -> dict:
+        """JSON-ready description plus its hash (what a library or run stores)."""
+        return {**self.to_dict(), "world_hash": self.world_hash()}
+
     def apply(self, spec: mujoco.MjSpec) -> None:
         """Edit a robot's MjSpec in place: gravity, floor friction, floor → heightfield."""
         if self.is_default:
@@ -158,6 +192,18 @@ class World:
             floor.type = mujoco.mjtGeom.mjGEOM_HFIELD
             floor.hfieldname = "terrain"
             floor.pos = [0.0, 0.0, -t.amplitude_m]
+
+
+EARTH = World()
+
+
+def compile_mjcf(mjcf_text: str, world: World | None = None) -> mujoco.MjModel:
+    """Compile an MJCF string in `world` (None or the default world: exactly as written)."""
+    if world is None or world.is_default:
+        return mujoco.MjModel.from_xml_string(mjcf_text)
+    spec = mujoco.MjSpec.from_string(mjcf_text)
+    world.apply(spec)
+    return spec.compile()
 
 
 # ---------------------------------------------------------------- reading
@@ -218,3 +264,28 @@ def world_from_dict(raw: object, source: str = "<world>") -> World:
         terrain=None if f.terrain is None else Terrain(**f.terrain.model_dump()),
         source=source,
     )
+
+
+def world_from_record(record: dict, source: str = "world") -> World:
+    """The world a `World.record()` describes (a library's or a run's); InputError if malformed
+    or if its stored hash does not match its content."""
+    if not isinstance(record, dict):
+        raise InputError(
+            f"{source}: expected a world record (a mapping), got {type(record).__name__}"
+        )
+    unknown = sorted(set(record) - {"name", "gravity_m_s2", "friction", "terrain", "world_hash"})
+    if unknown:
+        raise InputError(f"{source}: unknown key {unknown[0]!r} in a world record")
+    raw = {
+        "name": record.get("name"),
+        "gravity": record.get("gravity_m_s2"),
+        "friction": record.get("friction"),
+        "terrain": record.get("terrain"),
+    }
+    world = world_from_dict({k: v for k, v in raw.items() if v is not None}, source)
+    stored = record.get("world_hash")
+    if stored is not None and stored != world.world_hash():
+        raise InputError(
+            f"{source}: world_hash {stored} does not match its description ({world.world_hash()})"
+        )
+    return world

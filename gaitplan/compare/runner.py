@@ -25,6 +25,7 @@ from gaitplan.learn.loop import SERIES_FILE
 from gaitplan.learn.methods import MethodOptions
 from gaitplan.learn.store import DB_NAME
 from gaitplan.library import load_library
+from gaitplan.worlds import EARTH, World
 
 
 @dataclass(frozen=True)
@@ -73,15 +74,17 @@ def run_experiment(
     seed: int = 0,
     bar=None,
     options: MethodOptions | None = None,
+    world: World = EARTH,
 ) -> list[Pair]:
     """Run (or resume) every pair on one local executor; `bar(done, pair, rate)` shows progress.
 
-    `options` overrides the methods' defaults (for ablations, e.g. tools/boknn_variants.py).
+    `options` overrides the methods' defaults (for ablations, e.g. tools/boknn_variants.py);
+    every pair is learned in `world`.
     """
     options = options or MethodOptions()
     out_dir.mkdir(parents=True, exist_ok=True)
     pairs = make_pairs(methods, trials, seed)
-    executor = make_executor("local", EvaluatorFactory(robot), workers)
+    executor = make_executor("local", EvaluatorFactory(robot, world), workers)
     try:
         for i, pair in enumerate(pairs):
             run_dir = out_dir / "runs" / pair.name
@@ -101,12 +104,18 @@ def run_experiment(
                         f"{run_dir}: this pair was run with other method options "
                         f"({stored.options}); use another --out for a variant"
                     )
+                if stored.world != world:
+                    store.close()
+                    raise InputError(
+                        f"{run_dir}: this pair was learned in world {stored.world.name} "
+                        f"({stored.world.world_hash()}), not {world.name}; use another --out"
+                    )
                 if store.count() >= budget and library.exists():
                     store.close()
                     continue
             else:
                 settings = BuildSettings(
-                    robot, pair.method, budget, pair.seed, str(library), options
+                    robot, pair.method, budget, pair.seed, str(library), options, world
                 )
                 store = start_run(settings, run_dir)
             base = i * budget

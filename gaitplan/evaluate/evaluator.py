@@ -30,6 +30,7 @@ from gaitplan.evaluate.measure import (
 from gaitplan.evaluate.outcome import GaitOutcome, Transition
 from gaitplan.evaluate.simulator import RobotSimulator, Trace
 from gaitplan.robots.spec import RobotSpec
+from gaitplan.worlds import World
 
 N_STABILITY_WINDOWS = 3
 
@@ -38,12 +39,21 @@ class Evaluator:
     """Evaluates gaits of one robot; `n_threads` MuJoCo threads share a batch."""
 
     def __init__(
-        self, spec: RobotSpec, n_threads: int = 1, simulator: RobotSimulator | None = None
+        self,
+        spec: RobotSpec,
+        n_threads: int = 1,
+        simulator: RobotSimulator | None = None,
+        world: World | None = None,
     ):
+        """`world` (default Earth, flat) is where gaits are simulated; a given `simulator` brings
+        its own."""
         self.spec = spec
         self.simulator = (
-            simulator if simulator is not None else RobotSimulator(spec, n_threads=n_threads)
+            simulator
+            if simulator is not None
+            else RobotSimulator(spec, n_threads=n_threads, world=world)
         )
+        self.world = self.simulator.world
         self.n_settle_steps = self.simulator.steps(spec.settle_duration_s)
         self.n_measure_steps = self.simulator.steps(spec.measure_duration_s)
         self.n_starts = spec.n_starts

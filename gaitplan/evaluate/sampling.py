@@ -19,6 +19,7 @@ import numpy as np
 from gaitplan.errors import InputError
 from gaitplan.evaluate.evaluator import Evaluator, combine_starts, start_is_stable
 from gaitplan.robots import RobotSpec, get_robot
+from gaitplan.worlds import EARTH, World
 
 OUTCOME_COLUMNS = (
     "forward_velocity_m_s",
@@ -54,9 +55,9 @@ def sample_plan(spec: RobotSpec, n: int, seed: int) -> tuple[np.ndarray, np.ndar
     return params, rng.integers(0, 2**31 - 1, n)
 
 
-def _init_worker(robot: str) -> None:
+def _init_worker(robot: str, world: World) -> None:
     global _worker_evaluator
-    _worker_evaluator = Evaluator(get_robot(robot))
+    _worker_evaluator = Evaluator(get_robot(robot), world=world)
 
 
 def _evaluate_chunk(indices: np.ndarray, params: np.ndarray, seeds: np.ndarray) -> list[list]:
@@ -111,14 +112,18 @@ def run_sampling(
     workers: int = 2,
     chunk: int = 16,
     progress: Callable[[int, int], None] | None = None,
+    world: World = EARTH,
 ) -> Path:
-    """Evaluate the N samples not yet in `out/samples.csv`; returns the CSV's path.
+    """Evaluate the N samples not yet in `out/samples.csv` (simulated in `world`); returns the
+    CSV's path.
 
     `progress(done, total)` is called after every finished chunk.
     """
     out.mkdir(parents=True, exist_ok=True)
     params, seeds = sample_plan(spec, n, seed)
     run = {"robot": spec.name, "model_hash": spec.model_hash(), "n": n, "seed": seed}
+    if not world.is_default:  # an Earth study's run.json stays as it was
+        run["world"] = world.record()
     _check_run_file(out, run)
     csv_path = out / "samples.csv"
     header = ["index", "seed", *spec.param_names, *OUTCOME_COLUMNS]
@@ -133,7 +138,7 @@ def run_sampling(
         progress(len(done), n)
     chunks = [todo[k : k + chunk] for k in range(0, len(todo), chunk)]
     with (
-        ProcessPoolExecutor(workers, initializer=_init_worker, initargs=(spec.name,)) as pool,
+        ProcessPoolExecutor(workers, initializer=_init_worker, initargs=(spec.name, world)) as pool,
         open(csv_path, "a", newline="") as f,
     ):
         writer = csv.writer(f)

@@ -3,6 +3,12 @@
 The CPG is open-loop, so its setpoints for the whole horizon are computed first and the physics
 runs in one `mujoco.rollout` call (threads over the batch). A rollout starts from any full
 simulator state plus CPG state, which is what lets the planner chain gaits exactly.
+
+A simulator lives in one `World` (gravity, floor friction, terrain). On a heightfield the robot
+is lifted, before it settles, so that its lowest point clears the highest ground under it, and
+`placed_at` moves it to a new pose the same way; positions, velocities and headings are always
+measured in the horizontal (ground) plane: the reference point's x, y and the heading of its
+horizontal direction, whatever the local slope.
 """
 
 from __future__ import annotations
@@ -18,9 +24,11 @@ import numpy as np
 from gaitplan.cpg import make_cpg
 from gaitplan.geometry import SE2
 from gaitplan.robots.spec import HeadingKind, RobotSpec
+from gaitplan.worlds import EARTH, World
 
 STATE_SPEC = mujoco.mjtState.mjSTATE_FULLPHYSICS
 TOUCH_SENSOR = "touch_obstacles"  # optional contact sensor: robot subtree vs the obstacles body
+GROUND_GAP_M = 0.005  # on terrain, a robot being placed starts this far above the highest ground
 MAX_SPEED = 1000.0  # any generalised velocity above this (m/s or rad/s) counts as divergence
 
 
@@ -55,9 +63,17 @@ class RolloutResult:
 class RobotSimulator:
     """MuJoCo model + CPG of one robot, with `n_threads` MjData for batched rollouts."""
 
-    def __init__(self, spec: RobotSpec, model: mujoco.MjModel | None = None, n_threads: int = 1):
+    def __init__(
+        self,
+        spec: RobotSpec,
+        model: mujoco.MjModel | None = None,
+        n_threads: int = 1,
+        world: World | None = None,
+    ):
+        """`model` (already compiled in `world`, e.g. with obstacles) overrides the robot's own."""
         self.spec = spec
-        self.model = model if model is not None else spec.load_model()
+        self.world = EARTH if world is None else world
+        self.model = model if model is not None else spec.load_model(self.world)
         self.cpg = make_cpg(spec.cpg)
         self.n_threads = n_threads
         self._datas = [mujoco.MjData(self.model) for _ in range(n_threads)]
@@ -95,6 +111,12 @@ class RobotSimulator:
         mujoco.mj_resetData(self.model, data)
         data.ctrl[:] = 0.0
         data.ctrl[self._actuator_ids] = self.cpg.rest_setpoints()
+        if self.world.terrain is not None:
+            mujoco.mj_forward(self.model, data)
+            x, y = self._free_body_centre_xy(data)
+            _, highest = self.world.height_range_in_disc_m(x, y, self._extent_m(data, x, y))
+            self._shift_free_bodies(data, highest + GROUND_GAP_M - self._lowest_point_z_m(data))
+            mujoco.mj_forward(self.model, data)
         for _ in range(self.steps(self.spec.rest_settle_s)):
             mujoco.mj_step(self.model, data)
         data.time = 0.0
@@ -216,9 +238,70 @@ class RobotSimulator:
             mujoco.mju_mulQuat(quat, qz, data.qpos[a + 3 : a + 7].copy())
             data.qpos[a + 3 : a + 7] = quat
             data.qvel[v : v + 2] = rot @ data.qvel[v : v + 2]
+        if self.world.terrain is not None:
+            # Conservative: every point was above the lowest ground under the old pose; lift so
+            # the robot's lowest point clears the highest ground under the new one.
+            old = mujoco.MjData(model)
+            mujoco.mj_setState(model, old, physics_state, STATE_SPEC)
+            mujoco.mj_forward(model, old)
+            mujoco.mj_forward(model, data)
+            radius = self._extent_m(old, current.x, current.y)
+            lowest, _ = self.world.height_range_in_disc_m(current.x, current.y, radius)
+            _, highest = self.world.height_range_in_disc_m(target.x, target.y, radius)
+            clearance = max(self._lowest_point_z_m(old) - lowest, 0.0) + GROUND_GAP_M
+            self._shift_free_bodies(data, highest - self._lowest_point_z_m(data) + clearance)
         out = np.empty_like(physics_state)
         mujoco.mj_getState(model, data, out, STATE_SPEC)
         return out
+
+    @cached_property
+    def _robot_geoms(self) -> np.ndarray:
+        """Geoms of the bodies that hang from a free joint (not the floor, not obstacles)."""
+        m = self.model
+        free_roots = {
+            int(m.body_rootid[m.jnt_bodyid[j]])
+            for j in range(m.njnt)
+            if m.jnt_type[j] == mujoco.mjtJoint.mjJNT_FREE
+        }
+        return np.array(
+            [g for g in range(m.ngeom) if int(m.body_rootid[m.geom_bodyid[g]]) in free_roots],
+            dtype=int,
+        )
+
+    def _free_body_centre_xy(self, data: mujoco.MjData) -> tuple[float, float]:
+        """Mean x, y of the robot's geoms (before the reference sensors are trusted), m."""
+        xy = data.geom_xpos[self._robot_geoms, :2].mean(axis=0)
+        return float(xy[0]), float(xy[1])
+
+    def _extent_m(self, data: mujoco.MjData, x: float, y: float) -> float:
+        """Radius of a vertical cylinder about (x, y) holding every robot geom, m."""
+        g = self._robot_geoms
+        reach = np.hypot(data.geom_xpos[g, 0] - x, data.geom_xpos[g, 1] - y)
+        return float((reach + self.model.geom_rbound[g]).max())
+
+    def _lowest_point_z_m(self, data: mujoco.MjData) -> float:
+        """A lower bound on the robot's lowest point, m: exact for spheres, capsules and boxes
+        (a cylinder counts as a capsule), the bounding sphere for other shapes."""
+        m, lows = self.model, []
+        for g in self._robot_geoms:
+            z, size = data.geom_xpos[g, 2], m.geom_size[g]
+            axes_z = np.abs(data.geom_xmat[g].reshape(3, 3)[2])  # |z| of the geom's own axes
+            kind = m.geom_type[g]
+            if kind == mujoco.mjtGeom.mjGEOM_SPHERE:
+                lows.append(z - size[0])
+            elif kind in (mujoco.mjtGeom.mjGEOM_CAPSULE, mujoco.mjtGeom.mjGEOM_CYLINDER):
+                lows.append(z - axes_z[2] * size[1] - size[0])
+            elif kind == mujoco.mjtGeom.mjGEOM_BOX:
+                lows.append(z - float(axes_z @ size))
+            else:
+                lows.append(z - m.geom_rbound[g])
+        return float(min(lows))
+
+    def _shift_free_bodies(self, data: mujoco.MjData, dz_m: float) -> None:
+        model = self.model
+        for j in range(model.njnt):
+            if model.jnt_type[j] == mujoco.mjtJoint.mjJNT_FREE:
+                data.qpos[model.jnt_qposadr[j] + 2] += dz_m
 
     def _travel_direction(self, xy: np.ndarray, sample_dt_s: float) -> np.ndarray:
         """Displacement ``(B, n, 2)`` over a centred window (shortened at the ends of the trace).

@@ -21,6 +21,7 @@ import numpy as np
 
 from gaitplan.errors import InputError
 from gaitplan.evaluate.outcome import GaitOutcome
+from gaitplan.worlds import EARTH, World
 
 
 @dataclass(frozen=True)
@@ -47,15 +48,16 @@ class Finished:
 
 @dataclass(frozen=True)
 class EvaluatorFactory:
-    """Picklable recipe for a worker's evaluator: a registered robot, one MuJoCo thread."""
+    """Picklable recipe for a worker's evaluator: a registered robot in a world, one thread."""
 
     robot: str
+    world: World = EARTH
 
     def __call__(self):
         from gaitplan.evaluate import Evaluator
         from gaitplan.robots import get_robot
 
-        return Evaluator(get_robot(self.robot), n_threads=1)
+        return Evaluator(get_robot(self.robot), n_threads=1, world=self.world)
 
 
 def run_job(evaluator, job: Job, worker: str) -> Finished:

@@ -32,6 +32,7 @@ from gaitplan.learn.store import EvaluationRecord, RunStore
 from gaitplan.library.format import GaitLibrary, Provenance
 from gaitplan.robots import get_robot
 from gaitplan.source import source_hash
+from gaitplan.worlds import EARTH, World, world_from_record
 
 SERIES_EVERY = 25  # the thesis records the best gait per objective every 25 evaluations
 SERIES_FILE = "best_per_bin.csv"
@@ -47,6 +48,7 @@ class BuildSettings:
     seed: int
     out: str
     options: MethodOptions = MethodOptions()  # the method's knobs (ablations change them)
+    world: World = EARTH  # where the gaits are simulated (stored as its record)
 
     def __post_init__(self) -> None:
         get_robot(self.robot)
@@ -91,6 +93,7 @@ def start_run(settings: BuildSettings, run_dir: str | Path) -> RunStore:
     """A new run directory holding an empty store with `settings`."""
     meta = asdict(settings)
     meta.update(
+        world=settings.world.record(),
         model_hash=get_robot(settings.robot).model_hash(),
         gaitplan_version=gaitplan.__version__,
         code_hash=source_hash(),
@@ -111,6 +114,7 @@ def resume_settings(store: RunStore, budget: int | None = None) -> BuildSettings
         meta["seed"],
         meta["out"],
         MethodOptions(**meta.get("options", {})),  # stores from before options were stored
+        world_from_record(meta["world"], f"{store.run_dir}: world") if "world" in meta else EARTH,
     )
     spec = get_robot(settings.robot)
     if meta["model_hash"] != spec.model_hash():
@@ -241,6 +245,7 @@ def run_build(
             wall_time_s=round(elapsed_total, 3),
             gaitplan_version=gaitplan.__version__,
         ),
+        world=settings.world.record(),
     )
     out = Path(settings.out)
     library.save(out)

@@ -15,12 +15,13 @@ from typing import Annotated
 import numpy as np
 from pydantic import Field, StringConstraints, model_validator
 
-from gaitplan.errors import GaitplanError, LibraryFormatError
+from gaitplan.errors import GaitplanError, InputError, LibraryFormatError
 from gaitplan.evaluate.outcome import Transition
 from gaitplan.files import load_json, short, write_json_atomic
 from gaitplan.robots import get_robot
 from gaitplan.robots.spec import RobotSpec
 from gaitplan.validation import FileModel, validate
+from gaitplan.worlds import EARTH, World, world_from_record
 
 SCHEMA_VERSION = 1
 
@@ -75,9 +76,12 @@ class GaitLibrary:
     primitive_duration_s: float
     gaits: tuple[Gait, ...]
     provenance: Provenance
+    world: dict | None = None  # `World.record()` of where it was learned; None: Earth, flat
 
     @classmethod
-    def for_robot(cls, spec: RobotSpec, gaits, provenance: Provenance) -> GaitLibrary:
+    def for_robot(
+        cls, spec: RobotSpec, gaits, provenance: Provenance, world: dict | None = None
+    ) -> GaitLibrary:
         gaits = tuple(sorted(gaits, key=lambda g: g.bin))
         bins = [g.bin for g in gaits]
         if len(set(bins)) != len(bins):
@@ -91,6 +95,7 @@ class GaitLibrary:
             primitive_duration_s=spec.primitive_duration_s,
             gaits=gaits,
             provenance=provenance,
+            world=world,
         )
 
     @property
@@ -108,7 +113,13 @@ class GaitLibrary:
             "primitive_duration_s": self.primitive_duration_s,
             "gaits": [g.to_dict() for g in self.gaits],
             "provenance": self.provenance.to_dict(),
+            **({} if self.world is None else {"world": self.world}),
         }
+
+    @property
+    def learned_in(self) -> World:
+        """The world the library was learned in (Earth, flat, for a file without `world`)."""
+        return EARTH if self.world is None else world_from_record(self.world, "library world")
 
     def save(self, path: str | Path) -> None:
         write_json_atomic(path, self.to_dict())
@@ -180,6 +191,7 @@ class _LibraryFile(FileModel):
     primitive_duration_s: Annotated[float, Field(gt=0)]
     gaits: Annotated[list[_GaitFile], Field(max_length=10_000)]
     provenance: _ProvenanceFile
+    world: dict | None = None  # optional (files before worlds are Earth); checked on load
 
 
 def _fail(source: str, key: str, expected: str, got: object) -> LibraryFormatError:
@@ -286,7 +298,19 @@ def library_from_dict(d, source: str = "library", spec: RobotSpec | None = None)
         primitive_duration_s=f.primitive_duration_s,
         gaits=tuple(sorted(gaits, key=lambda g: g.bin)),
         provenance=Provenance(**f.provenance.model_dump()),
+        world=_checked_world(f.world, source),
     )
+
+
+def _checked_world(record: dict | None, source: str) -> dict | None:
+    """The library's world record, validated (LibraryFormatError naming `world`)."""
+    if record is None:
+        return None
+    try:
+        world_from_record(record, f"{source}: world")
+    except InputError as e:
+        raise LibraryFormatError(str(e)) from None
+    return record
 
 
 def load_library(path: str | Path, spec: RobotSpec | None = None) -> GaitLibrary:

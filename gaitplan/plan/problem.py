@@ -13,6 +13,7 @@ from gaitplan.plan.scenario import Scenario, load_scenario
 from gaitplan.plan.validity import ValidityChecker
 from gaitplan.robots import get_robot
 from gaitplan.robots.spec import RobotSpec
+from gaitplan.worlds import World
 
 DEFAULT_PLANNER = "astar"
 
@@ -22,6 +23,8 @@ class PlanningProblem:
     scenario: Scenario
     robot: RobotSpec
     controls: ControlSet
+    # set when the library was learned in another world than the scenario's (and allowed)
+    world_mismatch: dict | None = None
 
     @classmethod
     def of(cls, scenario: Scenario, controls: ControlSet) -> PlanningProblem:
@@ -38,8 +41,20 @@ class PlanningProblem:
         return self.scenario.planner_name or DEFAULT_PLANNER
 
 
-def library_controls(scenario: Scenario, library_path: str | Path | None) -> ControlSet:
-    """The gaits of `library_path` (default: the scenario's library) as a control set."""
+def library_controls(
+    scenario: Scenario, library_path: str | Path | None, allow_world_mismatch: bool = False
+) -> ControlSet:
+    """The gaits of `library_path` (default: the scenario's library) as a control set.
+
+    A library learned in another world than the scenario's is refused (ScenarioError, one
+    line) unless `allow_world_mismatch`.
+    """
+    return _library_controls(scenario, library_path, allow_world_mismatch)[0]
+
+
+def _library_controls(
+    scenario: Scenario, library_path: str | Path | None, allow_world_mismatch: bool
+) -> tuple[ControlSet, dict | None]:
     path = Path(library_path) if library_path is not None else scenario.library_path
     if path is None:
         raise ScenarioError(
@@ -52,7 +67,14 @@ def library_controls(scenario: Scenario, library_path: str | Path | None) -> Con
         raise ScenarioError(f"{scenario.source}: library: {exc}") from None
     if not library.gaits:
         raise ScenarioError(f"{scenario.source}: library {path} holds no gaits")
-    return controls_from_library(library, name=path.stem)
+    mismatch = world_mismatch(library.learned_in, scenario.world)
+    if mismatch is not None and not allow_world_mismatch:
+        raise ScenarioError(
+            f"{scenario.source}: library {path} was learned in world {mismatch['library']} "
+            f"({mismatch['library_hash']}) but the scenario is in {mismatch['scenario']} "
+            f"({mismatch['scenario_hash']}); use a library of that world or --allow-world-mismatch"
+        )
+    return controls_from_library(library, name=path.stem), mismatch
 
 
 def load_problem(
@@ -61,6 +83,7 @@ def load_problem(
     control_set: str | None = None,
     control_count: int = 15,
     control_seed: int = 0,
+    allow_world_mismatch: bool = False,
 ) -> PlanningProblem:
     """Scenario (a file or a loaded one) with its controls: a random set named by `control_set`
     (`control_count` controls from `control_seed`), else `library_path` or the scenario's library."""
@@ -71,4 +94,17 @@ def load_problem(
         return PlanningProblem(
             scenario, robot, random_control_set(robot, control_set, control_count, control_seed)
         )
-    return PlanningProblem.of(scenario, library_controls(scenario, library_path))
+    controls, mismatch = _library_controls(scenario, library_path, allow_world_mismatch)
+    return PlanningProblem(scenario, get_robot(scenario.robot), controls, mismatch)
+
+
+def world_mismatch(library_world: World, scenario_world: World) -> dict | None:
+    """What differs between a library's world and a scenario's (None if the same physics)."""
+    if library_world.world_hash() == scenario_world.world_hash():
+        return None
+    return {
+        "library": library_world.name,
+        "library_hash": library_world.world_hash(),
+        "scenario": scenario_world.name,
+        "scenario_hash": scenario_world.world_hash(),
+    }

@@ -12,11 +12,12 @@ from typing import Annotated, Literal
 
 from pydantic import Field, StringConstraints, field_validator, model_validator
 
-from gaitplan.errors import ScenarioError
+from gaitplan.errors import InputError, ScenarioError
 from gaitplan.files import load_yaml, short
 from gaitplan.geometry import SE2
 from gaitplan.robots import ROBOTS
 from gaitplan.validation import FileModel, validate
+from gaitplan.worlds import EARTH, World, load_world, world_from_dict
 
 
 @dataclass(frozen=True)
@@ -73,6 +74,7 @@ class Scenario:
     seed: int = 0
     source: str = "<scenario>"
     extra: dict = field(default_factory=dict)
+    world: World = EARTH  # gravity, floor friction, terrain (the `world:` key; default Earth)
 
 
 MAX_COORDINATE_M = 1e4  # scenarios are robot-scale; beyond this a typo is likelier than a map
@@ -133,6 +135,8 @@ class _ScenarioFile(FileModel):
     obstacles: Annotated[list[_Cylinder], Field(max_length=100_000)] | None = None
     planner: _Planner | None = None
     seed: Annotated[int, Field(ge=0, lt=2**63)] = 0
+    # a preset (earth, moon, mars), a world YAML file (relative to the scenario) or its mapping
+    world: Annotated[str, StringConstraints(min_length=1, max_length=4096)] | dict | None = None
 
     @field_validator("name", "robot")
     @classmethod
@@ -162,6 +166,7 @@ def scenario_from_dict(raw, source: str = "<scenario>", base_dir: Path | None = 
         if not library.is_absolute() and base_dir is not None:
             library = base_dir / library
     planner = f.planner or _Planner()
+    world = _scenario_world(f.world, source, base_dir)
     scenario = Scenario(
         name=f.name,
         robot=f.robot,
@@ -174,9 +179,25 @@ def scenario_from_dict(raw, source: str = "<scenario>", base_dir: Path | None = 
         time_limit_s=planner.time_limit_s,
         seed=f.seed,
         source=source,
+        world=world,
     )
     _check_geometry(scenario)
     return scenario
+
+
+def _scenario_world(value: str | dict | None, source: str, base_dir: Path | None) -> World:
+    """The scenario's `world:` value as a World; ScenarioError naming the key."""
+    try:
+        if value is None:
+            return EARTH
+        if isinstance(value, dict):
+            return world_from_dict(value, f"{source}: world")
+        path = Path(value)
+        if path.suffix not in (".yaml", ".yml") or base_dir is None or path.is_absolute():
+            return load_world(value)
+        return load_world(base_dir / path)
+    except InputError as exc:
+        raise ScenarioError(f"{source}: world: {exc}") from None
 
 
 def _check_geometry(sc: Scenario) -> None:

@@ -8,7 +8,6 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-import mujoco
 import numpy as np
 
 from gaitplan.evaluate.simulator import TOUCH_SENSOR, RobotSimulator
@@ -16,6 +15,7 @@ from gaitplan.plan.drive import prepare_model
 from gaitplan.plan.problem import PlanningProblem
 from gaitplan.plan.scenario import Scenario
 from gaitplan.robots.spec import RobotSpec
+from gaitplan.worlds import compile_mjcf
 
 OBSTACLE_RGBA = "0.25 0.45 0.8 1"
 
@@ -54,9 +54,9 @@ class PlanningWorld:
         self.problem = problem
         self.scenario = problem.scenario
         self.spec = problem.robot
-        self.model = mujoco.MjModel.from_xml_string(world_mjcf(self.spec, self.scenario))
+        self.model = compile_mjcf(world_mjcf(self.spec, self.scenario), self.scenario.world)
         prepare_model(problem.controls.drive, self.model, self.spec)
-        self.simulator = RobotSimulator(self.spec, model=self.model)
+        self.simulator = RobotSimulator(self.spec, model=self.model, world=self.scenario.world)
         rng = np.random.default_rng(self.scenario.seed if seed is None else seed)
         self.start_state = SimState(
             self.simulator.placed_at(self.simulator.rest_state, self.scenario.start),

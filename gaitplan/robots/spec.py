@@ -12,6 +12,7 @@ import mujoco
 import numpy as np
 
 from gaitplan.errors import InputError
+from gaitplan.worlds import World, compile_mjcf
 
 
 @dataclass(frozen=True)
@@ -115,8 +116,9 @@ class RobotSpec:
     def mjcf_text(self) -> str:
         return resources.files("gaitplan.robots").joinpath(self.mjcf_file).read_text()
 
-    def load_model(self) -> mujoco.MjModel:
-        return mujoco.MjModel.from_xml_string(self.mjcf_text())
+    def load_model(self, world: World | None = None) -> mujoco.MjModel:
+        """The robot's MuJoCo model in `world` (None: Earth, flat, the file's own friction)."""
+        return compile_mjcf(self.mjcf_text(), world)
 
     def model_hash(self) -> str:
         """sha256 over the MJCF text and everything in the spec that changes an outcome."""
