@@ -1,0 +1,21 @@
+name: superball-free-goal8
+robot: superball
+library: ../../../libraries/superball_boknn.json
+start:
+  x: 0.0
+  y: 0.0
+  theta: 0.0
+goal:
+  x: 4.5962
+  y: -4.5962
+  radius: 0.5
+bounds:
+  xmin: -10.0
+  xmax: 10.0
+  ymin: -10.0
+  ymax: 10.0
+obstacles: []
+planner:
+  name: astar
+  time_limit_s: 300
+seed: 0
