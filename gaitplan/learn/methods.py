@@ -1,9 +1,9 @@
-"""The four library-building methods as steppers on one ask/tell interface (thesis ch. 4–5).
+"""The library-building methods as optimisers on one ask/tell interface (thesis ch. 4–5).
 
-A stepper has `n_nodes` nodes (one per yaw-rate bin: node k works on objective k);
+An optimiser has `n_nodes` nodes (one per yaw-rate bin: node k works on objective k);
 `ask(node, rng)` returns the parameters node k wants evaluated next, given whatever has been
 told so far; `tell(params, outcome)` publishes a finished evaluation to its channel. Models are
-refitted lazily inside `ask`, and everything a stepper decides is a function of the ordered
+refitted lazily inside `ask`, and everything an optimiser decides is a function of the ordered
 samples told so far and the `rng` it is handed, so replaying the same tells reproduces it.
 
 - `mc`: uniform random parameters.
@@ -11,71 +11,24 @@ samples told so far and the `rng` it is handed, so replaying the same tells repr
 - `bo`: node k maximises GP-UCB (GP on channel k only) over uniform random candidates.
 - `boknn`: node k maximises GP-UCB over candidates classifier k predicts in bin k.
 - `boknn-transfer`: boknn whose GPs train on every bin's stable samples (ours, not the thesis').
+- `map-elites`: MAP-Elites on a pyribs archive (`gaitplan.learn.qd`, needs gaitplan[qd]).
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, replace
+from collections.abc import Callable
+from dataclasses import replace
 
 import numpy as np
 
 from gaitplan.errors import InputError
-from gaitplan.evaluate.outcome import GaitOutcome
 from gaitplan.learn.acquisition import upper_confidence_bound
 from gaitplan.learn.candidates import mixture_proposal, rejection_sample, uniform_candidates
 from gaitplan.learn.channels import Channels
-from gaitplan.learn.space import UnitBox
+from gaitplan.learn.optimizer import MethodOptions, Optimizer
 from gaitplan.learn.surrogates import BinClassifier, GPSurrogate
 from gaitplan.robots.spec import RobotSpec
-
-
-@dataclass(frozen=True)
-class MethodOptions:
-    """Knobs shared by the methods (defaults are what the shipped libraries used)."""
-
-    n_neighbors: int = 5  # kNN classifiers
-    n_candidates: int = 1000  # bo: uniform candidates scored per ask
-    n_biased_candidates: int = 16  # boknn: in-bin candidates scored per ask
-    rejection_batch: int = 256
-    rejection_max_draws: int = 1024
-    local_scale: float = 0.08  # σ of the proposal's steps around a bin's samples (unit cube)
-    uniform_share: float = 0.25  # of the proposal; the rest steps from the bin's samples
-    kappa: float = 1.0  # UCB exploration weight (thesis: mean + σ)
-    min_gp_points: int = 4  # below this a node explores (uniform / kNN-biased)
-    max_gp_points: int = 150  # cap on a node's GP training set: best half + most recent half
-    max_hyperopt_points: int = 40  # hyperparameters are fitted on the best of these
-    hyperopt_growth: float = 3.0  # re-optimise GP hyperparameters when a channel grows this much
-    # Cross-bin transfer (not in the thesis; 0 = the thesis' design, node k sees channel k only):
-    gp_transfer_bins: int = 0  # bo/boknn: node k's GP also trains on bins k-r..k+r
-    anchor_transfer_bins: int = 0  # knn/boknn: proposal steps also start from bins k-r..k+r
-
-
-class Stepper:
-    """Common state: the unit box and the N + 1 channels every method publishes to."""
-
-    name = ""
-
-    def __init__(self, spec: RobotSpec, options: MethodOptions | None = None):
-        self.spec = spec
-        self.options = options or MethodOptions()
-        self.box = UnitBox.for_robot(spec)
-        self.channels = Channels(spec.n_bins, self.box.dim)
-
-    @property
-    def n_nodes(self) -> int:
-        return self.spec.n_bins
-
-    def ask(self, node: int, rng: np.random.Generator) -> np.ndarray:
-        """Parameters ``(n_params,)`` node `node` wants evaluated next."""
-        return self.box.from_unit(self._ask_unit(node, rng))
-
-    def tell(self, params: np.ndarray, outcome: GaitOutcome) -> int:
-        """Publish one finished evaluation; returns its channel."""
-        return self.channels.publish(self.box.to_unit(params), outcome)
-
-    def _ask_unit(self, node: int, rng: np.random.Generator) -> np.ndarray:
-        raise NotImplementedError
 
 
 class ClassifierBank:
@@ -152,10 +105,12 @@ class BONode:
         self._model_at = n
         return self._model
 
-    def best_candidate(self, candidates: np.ndarray) -> np.ndarray | None:
+    def best_candidate(self, candidates: np.ndarray) -> np.ndarray:
+        """The GP-UCB maximiser among `candidates` ``(n, dim)``; the first (a random draw) while
+        the node has too few samples for a GP."""
         model = self.model()
         if model is None:
-            return None
+            return candidates[0]
         scores = upper_confidence_bound(candidates, model, self.options.kappa)
         return candidates[int(np.argmax(scores))]
 
@@ -176,7 +131,7 @@ def bo_nodes(channels: Channels, options: MethodOptions) -> list[BONode]:
     return nodes
 
 
-class MonteCarlo(Stepper):
+class MonteCarlo(Optimizer):
     """Uniform random parameters; the node index only labels the evaluation."""
 
     name = "mc"
@@ -185,7 +140,7 @@ class MonteCarlo(Stepper):
         return uniform_candidates(rng, 1, self.box.dim)[0]
 
 
-class KNNBiased(Stepper):
+class KNNBiased(Optimizer):
     """Node k samples where kNN classifier k predicts bin k (rejection sampling, §4.4)."""
 
     name = "knn"
@@ -210,7 +165,7 @@ class KNNBiased(Stepper):
         return self.biased_candidates(node, rng, 1)[0]
 
 
-class BayesOpt(Stepper):
+class BayesOpt(Optimizer):
     """N GP-UCB nodes over uniform random candidates; node k trains on channel k only."""
 
     name = "bo"
@@ -219,25 +174,21 @@ class BayesOpt(Stepper):
         super().__init__(spec, options)
         self.nodes = bo_nodes(self.channels, self.options)
 
+    def candidates(self, node: int, rng: np.random.Generator) -> np.ndarray:
+        """``(n, dim)`` unit points node `node` scores."""
+        return uniform_candidates(rng, self.options.n_candidates, self.box.dim)
+
     def _ask_unit(self, node, rng):
-        candidates = uniform_candidates(rng, self.options.n_candidates, self.box.dim)
-        best = self.nodes[node].best_candidate(candidates)
-        return candidates[0] if best is None else best
+        return self.nodes[node].best_candidate(self.candidates(node, rng))
 
 
-class BOkNN(KNNBiased):
+class BOkNN(BayesOpt, KNNBiased):
     """The thesis method: BO node k maximises GP-UCB over candidates classifier k puts in bin k."""
 
     name = "boknn"
 
-    def __init__(self, spec, options=None):
-        super().__init__(spec, options)
-        self.nodes = bo_nodes(self.channels, self.options)
-
-    def _ask_unit(self, node, rng):
-        candidates = self.biased_candidates(node, rng, self.options.n_biased_candidates)
-        best = self.nodes[node].best_candidate(candidates)
-        return candidates[0] if best is None else best
+    def candidates(self, node, rng):
+        return self.biased_candidates(node, rng, self.options.n_biased_candidates)
 
 
 class BOkNNTransfer(BOkNN):
@@ -247,7 +198,7 @@ class BOkNNTransfer(BOkNN):
     and the fastest gaits of all bins share one region of the box (they differ mainly in the
     steering parameters). So node k's GP trains on every bin's channel, and the kNN
     classifier still keeps its candidates in bin k. Same as boknn with `gp_transfer_bins` at
-    least the number of bins (tools/results/compare-snake7-variants: r = 1 helps, all helps
+    least the number of bins (tools/experiments/compare_snake7_variants: r = 1 helps, all helps
     more).
     """
 
@@ -260,20 +211,29 @@ class BOkNNTransfer(BOkNN):
         super().__init__(spec, options)
 
 
-METHODS: dict[str, type[Stepper]] = {
-    cls.name: cls for cls in (MonteCarlo, KNNBiased, BayesOpt, BOkNN, BOkNNTransfer)
+def _map_elites(spec: RobotSpec, options: MethodOptions | None = None) -> Optimizer:
+    from gaitplan.learn.qd import MapElites  # pyribs is optional: import it only when asked
+
+    return MapElites(spec, options)
+
+
+METHODS: dict[str, Callable[[RobotSpec, MethodOptions | None], Optimizer]] = {
+    **{cls.name: cls for cls in (MonteCarlo, KNNBiased, BayesOpt, BOkNN, BOkNNTransfer)},
+    "map-elites": _map_elites,
 }
+"""Every method by name: a constructor ``(spec, options) -> Optimizer``."""
 
 
-def make_method(name: str, spec: RobotSpec, options: MethodOptions | None = None) -> Stepper:
-    """A fresh stepper for method `name` (one of `METHODS`, or `map-elites` with gaitplan[qd])."""
-    if name == "map-elites":
-        from gaitplan.learn.qd import MapElites
-
-        return MapElites(spec, options)
+def check_method(name: str) -> None:
+    """InputError (parameter `method`) unless `name` is one of `METHODS`."""
     if name not in METHODS:
-        raise InputError(f"unknown method {name!r}; expected one of {', '.join(ALL_METHODS)}")
+        raise InputError(
+            f"method {name!r} is unknown; expected one of {', '.join(METHODS)}",
+            parameter="method",
+        )
+
+
+def make_method(name: str, spec: RobotSpec, options: MethodOptions | None = None) -> Optimizer:
+    """A fresh optimiser for method `name` (one of `METHODS`)."""
+    check_method(name)
     return METHODS[name](spec, options)
-
-
-ALL_METHODS = (*METHODS, "map-elites")
