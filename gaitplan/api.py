@@ -7,6 +7,7 @@ prints. Imports of the heavy stages happen inside the functions, so ``import gai
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING
@@ -26,6 +27,7 @@ if TYPE_CHECKING:
     from gaitplan.plan.scenario import Scenario
     from gaitplan.plan.solve import Solution
     from gaitplan.robots.spec import RobotSpec
+    from gaitplan.worlds import World
 
 __all__ = [
     "benchmark",
@@ -57,22 +59,29 @@ def evaluate(
     params: Sequence[float] | dict[str, float] | None = None,
     *,
     seed: int = 0,
+    world: str | Path | World | None = None,
 ) -> GaitOutcome:
     """Simulate one gait (settle, then measure) and return its steady-state outcome.
 
     `params` is a full vector ``(n_params,)`` in the robot's units, or a mapping of overrides of
     its defaults (``{"nu": 1.2}``), or None for the default gait. The outcome has the forward
     velocity (m/s), yaw rate (°/s), stability, bin and expected SE(2) transition per primitive.
+    `world` (a preset, a world file or a `World`; default Earth) is where it is simulated.
     """
     spec = load_robot(robot)
-    return evaluate_batch(spec, np.atleast_2d(_params(spec, params)), [seed])[0]
+    return evaluate_batch(spec, np.atleast_2d(_params(spec, params)), [seed], world=world)[0]
 
 
 def evaluate_batch(
-    robot: str | RobotSpec, params: np.ndarray, seeds: Sequence[int]
+    robot: str | RobotSpec,
+    params: np.ndarray,
+    seeds: Sequence[int],
+    *,
+    world: str | Path | World | None = None,
 ) -> list[GaitOutcome]:
     """Outcomes of many gaits at once: `params` ``(n, n_params)``, one seed per row."""
     from gaitplan.evaluate import Evaluator
+    from gaitplan.worlds import resolve_world
 
     spec = load_robot(robot)
     params = np.atleast_2d(np.asarray(params, dtype=float))
@@ -86,7 +95,7 @@ def evaluate_batch(
         raise InputError(f"seeds: need one per row ({len(params)}), got {len(seeds)}", "seeds")
     for row in params:
         spec.check_params(row, "params")
-    return Evaluator(spec).evaluate_batch(params, seeds)
+    return Evaluator(spec, world=resolve_world(world)).evaluate_batch(params, seeds)
 
 
 def _params(spec: RobotSpec, params) -> np.ndarray:
@@ -105,6 +114,7 @@ def sample(
     seed: int = 0,
     workers: int = 2,
     progress: Callable[[int, int], None] | None = None,
+    world: str | Path | World | None = None,
 ) -> dict:
     """The sparsity study: `n_samples` uniform random gaits, resumable in `out_dir`.
 
@@ -112,13 +122,15 @@ def sample(
     summary (unstable share, count per bin).
     """
     from gaitplan.evaluate.sampling import run_sampling, write_report
+    from gaitplan.worlds import resolve_world
 
     spec = load_robot(robot)
+    simulated_in = resolve_world(world)
     checks.count(n_samples, "n", high=checks.MAX_BUDGET)
     checks.seed(seed)
     checks.count(workers, "workers", high=checks.MAX_WORKERS)
     out = _output_dir(out_dir, "out")
-    run_sampling(spec, n_samples, seed, out, workers, progress=progress)
+    run_sampling(spec, n_samples, seed, out, workers, progress=progress, world=simulated_in)
     return write_report(spec, out)
 
 
@@ -135,6 +147,7 @@ def build_library(
     executor: str = "local",
     address: str | None = None,
     progress: BuildProgress | None = None,
+    world: str | Path | World | None = None,
 ) -> BuildReport:
     """Build (or, with `resume`, continue) a gait library: one fastest stable gait per bin.
 
@@ -142,8 +155,13 @@ def build_library(
     (evaluations). Every evaluation is stored in ``RUN_DIR/run.sqlite``, so a killed build
     resumes; a larger `budget` extends a finished one. A dead worker is replaced and its call
     replaced: `progress(done, budget, evals_per_s, best_m_s_per_bin)` is called as evaluations
-    finish. Returns the report (library, paths, wall time, workers).
+    finish. Returns the report (library, paths, wall time, workers). `world` (a preset, a
+    world file or a `World`; default Earth) is where the gaits are learned; the library records
+    it, and a resumed run must be given its own world or none.
     """
+    from gaitplan.worlds import resolve_world
+
+    learned_in = None if world is None else resolve_world(world)  # fails fast, before imports
     from gaitplan.learn import BuildSession
 
     if budget is not None:
@@ -162,7 +180,13 @@ def build_library(
             raise InputError(f"resume {resume}: no run store (run.sqlite) there", "resume")
         name = None if robot == "snake7" else load_robot(robot).name
         session = BuildSession.resume(
-            resume_dir, budget=budget, robot=name, method=method, seed=seed, **pool
+            resume_dir,
+            budget=budget,
+            robot=name,
+            method=method,
+            seed=seed,
+            world=learned_in,
+            **pool,
         )
     else:
         if method is None or budget is None:
@@ -172,8 +196,9 @@ def build_library(
         if out is not None:
             check_output_path(out, flag="out")
         session = BuildSession.start(
-            load_robot(robot), method, budget, seed=seed or 0, run_dir=run_dir, out=out, **pool
-        )
+            load_robot(robot), method, budget, seed=seed or 0, run_dir=run_dir, out=out,
+            world=learned_in or resolve_world(None), **pool,
+        )  # fmt: skip
     with session:
         if progress is None:
             return session.run()
@@ -257,13 +282,16 @@ def solve(
     control_count: int = 15,
     control_seed: int = 0,
     progress: Callable[[int, float], None] | None = None,
+    allow_world_mismatch: bool = False,
 ) -> Solution:
     """Plan a gait sequence to the scenario's goal and execute it open-loop in MuJoCo.
 
     Returns a `Solution`: ``.result`` (status, counts, the plan as (gait, duration s) pairs and
     ``.executed``, the ground truth: ``reached_goal``, ``collided``, ``trajectory`` ``(n, 3)``
     x m, y m, heading rad), ``.tree`` (the search tree) and what a recording needs. "No plan"
-    is a status, not an exception.
+    is a status, not an exception. A library learned in another world than the scenario's
+    (its `world:` key) is refused unless `allow_world_mismatch`; then the result records the
+    mismatch (``result.world_mismatch``).
     """
     from gaitplan.plan import PLANNERS, get_planner, load_problem
     from gaitplan.plan import solve as plan_and_execute
@@ -286,10 +314,12 @@ def solve(
         checks.one_of(control_set, "control_set", RANDOM_CONTROL_SETS)
         checks.count(control_count, "control_count", high=10_000)
         checks.seed(control_seed, "control_seed")
-    problem = load_problem(scenario, library, control_set, control_count, control_seed)
+    problem = load_problem(
+        scenario, library, control_set, control_count, control_seed, allow_world_mismatch
+    )
     name = planner or problem.default_planner
     get_planner(name)
-    return plan_and_execute(
+    solution = plan_and_execute(
         problem.scenario,
         problem.controls,
         name,
@@ -300,6 +330,10 @@ def solve(
         propagation=propagation,
         max_propagations=max_propagations,
     )
+    if problem.world_mismatch is None:
+        return solution
+    result = dataclasses.replace(solution.result, world_mismatch=problem.world_mismatch)
+    return dataclasses.replace(solution, result=result)
 
 
 def write_recording(solution: Solution, path: str | Path, *, spawn: bool = False) -> Path:
@@ -320,11 +354,16 @@ def compare(
     workers: int | None = None,
     seed: int = 0,
     progress: Callable[[int, int, str, float], None] | None = None,
+    world: str | Path | World | None = None,
 ) -> str:
     """The thesis' Fig. 5.1 on a robot: every (method, trial) build with its own run store
     (re-run to resume, a larger `budget` extends), then ``best_per_bin.csv``, ``compare.png``
     and ``summary.md`` in `out_dir`; `progress(done, total, pair, evals_per_s)` follows all
-    pairs' evaluations. Returns the summary (markdown)."""
+    pairs' evaluations; every pair is learned in `world` (default Earth). Returns the summary
+    (markdown)."""
+    from gaitplan.worlds import resolve_world
+
+    learned_in = resolve_world(world)  # before the heavy imports: a bad world fails fast
     from gaitplan.compare import check_methods, run_experiment, write_outputs
 
     spec = load_robot(robot)
@@ -338,7 +377,9 @@ def compare(
     out = _output_dir(out_dir, "out")
     total = len(names) * trials * budget
     bar = None if progress is None else (lambda done, pair, rate: progress(done, total, pair, rate))
-    pairs = run_experiment(spec.name, names, trials, budget, out, workers, seed, bar)
+    pairs = run_experiment(
+        spec.name, names, trials, budget, out, workers, seed, bar, world=learned_in
+    )
     return write_outputs(spec.name, names, trials, budget, out, pairs)
 
 

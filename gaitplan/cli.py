@@ -23,6 +23,7 @@ from gaitplan.cli_options import (
     robot_option,
     seed_option,
     workers_option,
+    world_option,
 )
 from gaitplan.files import check_output_path
 
@@ -54,11 +55,12 @@ def robots(as_json: bool) -> None:
 )
 @seed_option(help="Seed of the perturbed start.")
 @click.option("--json", "as_json", is_flag=True, help="Print one JSON object.")
-def evaluate(robot_name: str, params: dict | None, seed: int, as_json: bool) -> None:
+@world_option()
+def evaluate(robot_name: str, params: dict | None, seed: int, as_json: bool, world) -> None:
     """Simulate one gait and print its steady-state motion."""
     from gaitplan.evaluate.report import outcome_text
 
-    outcome = api.evaluate(robot_name, params or {}, seed=seed)
+    outcome = api.evaluate(robot_name, params or {}, seed=seed, world=world)
     spec = api.load_robot(robot_name)
     click.echo(json.dumps(outcome.to_dict()) if as_json else outcome_text(spec, outcome))
 
@@ -102,6 +104,11 @@ def evaluate(robot_name: str, params: dict | None, seed: int, as_json: bool) -> 
     "--control-seed", type=int, default=0, show_default=True, help="Seed of a random set."
 )
 @click.option("--heuristic-weight", type=float, default=None, help="A* f = g + w·h [default: 1.5].")
+@click.option(
+    "--allow-world-mismatch",
+    is_flag=True,
+    help="Plan with a library learned in another world than the scenario's (recorded).",
+)
 def solve(scenario_path, library_path, rrd_path, out_path, spawn, **options) -> None:
     """Plan a gait sequence to the scenario's goal, execute it in MuJoCo, record it to Rerun.
 
@@ -205,6 +212,9 @@ def benchmark(scenarios, control_sets, planners, out_dir, **options) -> None:
 )
 @click.option("--resume", default=None, help="Continue the run in this directory.")
 @executor_options
+@world_option(
+    "Where the gaits are learned: earth, moon, mars or a world YAML file [default: earth]."
+)
 @click.option("--quiet", is_flag=True, help="No progress bar.")
 def build_library(robot_name, quiet, **options) -> None:
     """Build a gait library: one fastest stable gait per yaw-rate bin."""
@@ -249,6 +259,7 @@ def show(library_path: str) -> None:
 @workers_option(help="Parallel evaluations [default: cores].")
 @seed_option()
 @out_dir_option("Output folder (re-run to resume).")
+@world_option()
 def compare(robot_name, methods, trials, budget, out_dir, **options) -> None:
     """Compare library-building methods over trials (thesis Fig. 5.1): CSV, PNG, markdown."""
     from rich.progress import BarColumn, MofNCompleteColumn, TextColumn, TimeElapsedColumn
@@ -270,13 +281,14 @@ def compare(robot_name, methods, trials, budget, out_dir, **options) -> None:
 @seed_option(help="Seed of the sample set.")
 @out_dir_option("Folder.")
 @workers_option(default=2, help="Worker processes.")
-def sample(robot_name: str, n_samples: int, seed: int, out_dir: str, workers: int) -> None:
+@world_option()
+def sample(robot_name: str, n_samples: int, seed: int, out_dir: str, workers: int, world) -> None:
     """Evaluate N uniform random gaits (resumable); write CSV, summary and scatter plot."""
     from rich.progress import BarColumn, MofNCompleteColumn, TimeElapsedColumn
 
     with LazyProgress(BarColumn(), MofNCompleteColumn(), TimeElapsedColumn()) as bar:
         summary = api.sample(
-            robot_name, n_samples, out_dir, seed=seed, workers=workers,
+            robot_name, n_samples, out_dir, seed=seed, workers=workers, world=world,
             progress=lambda done, total: bar.update(completed=done, total=total),
         )  # fmt: skip
     click.echo(

@@ -28,6 +28,7 @@ __all__ = [
     "robot_option",
     "seed_option",
     "workers_option",
+    "world_option",
 ]
 
 
@@ -166,6 +167,10 @@ def workers_option(default: int | None = None, help: str = "Parallel workers [de
     return click.option(
         "--workers", type=int, default=default, show_default=default is not None, help=help
     )
+
+
+def world_option(help: str = "World: earth, moon, mars or a world YAML file [default: earth]."):
+    return click.option("--world", default=None, help=help)
 
 
 def out_dir_option(help: str):

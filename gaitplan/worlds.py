@@ -18,13 +18,14 @@ from __future__ import annotations
 
 import hashlib
 import json
+import math
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
-from typing import Annotated, Literal
+from typing import Annotated
 
 import mujoco
 import numpy as np
-from pydantic import Field
+from pydantic import Field, field_validator
 
 from gaitplan.errors import InputError
 from gaitplan.files import load_yaml
@@ -38,6 +39,7 @@ __all__ = [
     "World",
     "compile_mjcf",
     "load_world",
+    "resolve_world",
     "world_from_dict",
     "world_from_record",
 ]
@@ -210,6 +212,7 @@ def compile_mjcf(mjcf_text: str, world: World | None = None) -> mujoco.MjModel:
 
 
 NonNegative = Annotated[float, Field(ge=0, le=1e3)]
+MAX_GRAVITY_M_S2 = 1e3
 
 
 class _FrictionFile(FileModel):
@@ -228,9 +231,22 @@ class _TerrainFile(FileModel):
 
 class _WorldFile(FileModel):
     name: Annotated[str, Field(min_length=1, max_length=100)] | None = None
-    gravity: Literal["earth", "moon", "mars"] | Annotated[float, Field(ge=0, le=1e3)] = "earth"
+    gravity: str | float = "earth"
     friction: _FrictionFile | None = None
     terrain: _TerrainFile | None = None
+
+    @field_validator("gravity", mode="before")
+    @classmethod
+    def _gravity(cls, value: object) -> str | float:
+        if isinstance(value, str) and value in GRAVITY_PRESETS_M_S2:
+            return value
+        number = isinstance(value, (int, float)) and not isinstance(value, bool)
+        if number and math.isfinite(value) and 0 <= value <= MAX_GRAVITY_M_S2:
+            return float(value)
+        raise ValueError(
+            f"must be earth, moon, mars or a magnitude in [0, {MAX_GRAVITY_M_S2:g}] m/s², "
+            f"got {value!r}"
+        )
 
 
 def load_world(name_or_path: str | Path) -> World:
@@ -244,6 +260,19 @@ def load_world(name_or_path: str | Path) -> World:
             f"world {text!r} is neither a preset {sorted(GRAVITY_PRESETS_M_S2)} nor a .yaml file"
         )
     return world_from_dict(load_yaml(path), str(path))
+
+
+def resolve_world(world: str | Path | World | None, parameter: str = "world") -> World:
+    """A World as given, a preset or a world file by name, or Earth for None; InputError naming
+    `parameter` (the CLI shows it as ``--world``)."""
+    if world is None:
+        return EARTH
+    if isinstance(world, World):
+        return world
+    try:
+        return load_world(world)
+    except InputError as exc:
+        raise InputError(f"{parameter}: {exc}", parameter) from None
 
 
 def world_from_dict(raw: object, source: str = "<world>") -> World:

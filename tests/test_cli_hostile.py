@@ -53,6 +53,17 @@ def files(tmp_path_factory):
     (d / "loop1").symlink_to(d / "loop2")
     (d / "loop2").symlink_to(d / "loop1")
     (d / "not-rrd.rrd").write_text("hello")
+    worlds = {
+        "w-gravity": "gravity: -1.62\n",
+        "w-friction": "friction: {sliding: -0.2}\n",
+        "w-amplitude": "terrain: {amplitude_m: -0.05, wavelength_m: 1.0}\n",
+        "w-wavelength": "terrain: {amplitude_m: 0.05, wavelength_m: 0}\n",
+        "w-preset": "gravity: jupiter\n",
+        "w-key": "gravity: moon\nsky: blue\n",
+    }
+    for name, text in worlds.items():
+        (d / f"{name}.yaml").write_text(text)
+    (d / "moon.yaml").write_text((d / "goal8.yaml").read_text() + "world: moon\n")
     return d
 
 
@@ -76,6 +87,21 @@ def _cases():
         ("eval-seed-negative", ["evaluate", "--seed", "-1"], "--seed"),
         ("eval-seed-huge", ["evaluate", "--seed", str(2**63)], "--seed"),
         ("eval-seed-text", ["evaluate", "--seed", "abc"], "--seed"),
+        # worlds (issue 19): every command that simulates takes --world
+        ("world-preset", ["evaluate", "--world", "jupiter"], "neither a preset"),
+        ("world-gravity", ["evaluate", "--world", "{d}/w-gravity.yaml"], "gravity must be"),
+        ("world-friction", ["evaluate", "--world", "{d}/w-friction.yaml"], "friction.sliding"),
+        ("world-amplitude", ["evaluate", "--world", "{d}/w-amplitude.yaml"], "amplitude_m"),
+        ("world-wavelength", ["evaluate", "--world", "{d}/w-wavelength.yaml"], "wavelength_m"),
+        ("world-file-preset", ["evaluate", "--world", "{d}/w-preset.yaml"], "gravity must be"),
+        ("world-key", ["evaluate", "--world", "{d}/w-key.yaml"], "sky"),
+        ("world-missing", ["evaluate", "--world", "{d}/missing.yaml"], "no such file"),
+        (
+            "world-sample",
+            ["sample", "--robot", "snake7", "--world", "{d}/w-gravity.yaml", "--out", "{d}/s"],
+            "gravity",
+        ),
+        ("world-scenario-mismatch", ["solve", "{d}/moon.yaml"], "--allow-world-mismatch"),
         # solve: paths
         ("solve-empty-path", ["solve", ""], "empty path"),
         ("solve-directory", ["solve", "{d}/dir"], "directory"),
@@ -209,7 +235,17 @@ def _cases():
         ),
         (
             "compare-methods-bogus",
-            ["compare", "--robot", "snake7", "--budget", "50", "--methods", "mc,sgd", "--out", "{d}/c"],
+            [
+                "compare",
+                "--robot",
+                "snake7",
+                "--budget",
+                "50",
+                "--methods",
+                "mc,sgd",
+                "--out",
+                "{d}/c",
+            ],
             "sgd",
         ),
         (
@@ -224,7 +260,17 @@ def _cases():
         ),
         (
             "compare-out-file",
-            ["compare", "--robot", "snake7", "--budget", "50", "--methods", "mc", "--out", "{d}/a-file"],
+            [
+                "compare",
+                "--robot",
+                "snake7",
+                "--budget",
+                "50",
+                "--methods",
+                "mc",
+                "--out",
+                "{d}/a-file",
+            ],
             "--out",
         ),
         # sample
@@ -290,6 +336,27 @@ def _cases():
             "bench-scenario-missing",
             ["benchmark", "{d}/missing.yaml", "--control-sets", lib, "--out", "{d}/b"],
             "no such file",
+        ),
+        # after the build and compare cases, which pay for those commands' imports
+        (
+            "world-build",
+            [
+                "build-library",
+                "--method",
+                "mc",
+                "--budget",
+                "5",
+                "--world",
+                "{d}/w-key.yaml",
+                "--run-dir",
+                "{d}/run",
+            ],
+            "--world",
+        ),
+        (
+            "world-compare",
+            ["compare", "--budget", "25", "--world", "mercury", "--out", "{d}/c"],
+            "--world",
         ),
     ]
 

@@ -86,3 +86,29 @@ def test_solve_refuses_a_library_of_another_world_unless_allowed(tmp_path):
     assert problem.world_mismatch["library"] == "earth"
     assert problem.world_mismatch["scenario"] == "moon"
     assert load_problem(_scenario(tmp_path)).world_mismatch is None
+
+
+def test_solve_cli_refuses_then_records_a_world_mismatch(tmp_path):
+    from click.testing import CliRunner
+
+    from gaitplan.cli import main
+
+    path = _scenario(tmp_path, "moon")
+    refused = CliRunner().invoke(main, ["solve", path, "--rrd", str(tmp_path / "a.rrd")])
+    assert refused.exit_code == 1
+    assert len(refused.stderr.strip().splitlines()) == 1
+    assert "--allow-world-mismatch" in refused.stderr
+    out = tmp_path / "r.json"
+    argv = [
+        "solve",
+        path,
+        "--allow-world-mismatch",
+        "--out",
+        str(out),
+        "--rrd",
+        str(tmp_path / "b.rrd"),
+    ]
+    allowed = CliRunner().invoke(main, argv)
+    assert allowed.exit_code in (0, 2), allowed.output
+    recorded = json.loads(out.read_text())["world_mismatch"]
+    assert recorded["library"] == "earth" and recorded["scenario"] == "moon"

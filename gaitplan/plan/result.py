@@ -20,6 +20,8 @@ class PlanResult:
     plan: tuple[tuple[int, float], ...]  # (gait index, duration_s)
     waypoints: tuple[tuple[float, float, float], ...]
     executed: Execution | None
+    # library world vs scenario world, when solve was allowed to plan across them
+    world_mismatch: dict | None = None
 
     @property
     def reached_goal(self) -> bool:
@@ -48,4 +50,5 @@ class PlanResult:
             "plan": [{"gait": g, "duration_s": d} for g, d in self.plan],
             "waypoints": [list(w) for w in self.waypoints],
             "executed": executed,
+            **({} if self.world_mismatch is None else {"world_mismatch": self.world_mismatch}),
         }
