@@ -32,9 +32,9 @@ if TYPE_CHECKING:
 __all__ = [
     "benchmark",
     "build_library",
-    "compare",
-    "evaluate",
-    "evaluate_batch",
+    "compare_methods",
+    "evaluate_gait",
+    "evaluate_gaits",
     "library_frame",
     "load_robot",
     "make_scenario",
@@ -54,7 +54,7 @@ def load_robot(robot: str | RobotSpec) -> RobotSpec:
     return robot if isinstance(robot, RobotSpec) else get_robot(robot)
 
 
-def evaluate(
+def evaluate_gait(
     robot: str | RobotSpec,
     params: Sequence[float] | dict[str, float] | None = None,
     *,
@@ -69,10 +69,10 @@ def evaluate(
     `world` (a preset, a world file or a `World`; default Earth) is where it is simulated.
     """
     spec = load_robot(robot)
-    return evaluate_batch(spec, np.atleast_2d(_params(spec, params)), [seed], world=world)[0]
+    return evaluate_gaits(spec, np.atleast_2d(_params(spec, params)), [seed], world=world)[0]
 
 
-def evaluate_batch(
+def evaluate_gaits(
     robot: str | RobotSpec,
     params: np.ndarray,
     seeds: Sequence[int],
@@ -293,12 +293,12 @@ def solve(
     (its `world:` key) is refused unless `allow_world_mismatch`; then the result records the
     mismatch (``result.world_mismatch``).
     """
-    from gaitplan.plan import PLANNERS, get_planner, load_problem
+    from gaitplan.plan import get_planner, load_problem
     from gaitplan.plan import solve as plan_and_execute
     from gaitplan.plan.controls import RANDOM_CONTROL_SETS
 
     if planner is not None:
-        checks.one_of(planner, "planner", PLANNERS)
+        get_planner(planner)
     if time_limit_s is not None:
         checks.finite(
             time_limit_s, "time_limit_s", low=0, high=checks.MAX_TIME_LIMIT_S, low_open=True
@@ -344,7 +344,7 @@ def write_recording(solution: Solution, path: str | Path, *, spawn: bool = False
     return record(solution, path, spawn=spawn)
 
 
-def compare(
+def compare_methods(
     robot: str | RobotSpec,
     methods: Sequence[str] | str,
     trials: int,
