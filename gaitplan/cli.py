@@ -37,14 +37,15 @@ def main() -> None:
 @main.command()
 @click.option("--json", "as_json", is_flag=True, help="Print the specs as JSON.")
 def robots(as_json: bool) -> None:
-    """List the registered robots with parameters, bins and thresholds."""
-    from gaitplan.robots import ROBOTS
+    """List every robot (built-in, plugin, file) with its source, parameters, bins, thresholds."""
+    from gaitplan.robots import all_robots
     from gaitplan.robots.listing import describe
 
+    specs = all_robots().values()
     if as_json:
-        click.echo(json.dumps([spec.to_dict() for spec in ROBOTS.values()], indent=2))
+        click.echo(json.dumps([spec.to_dict() for spec in specs], indent=2))
         return
-    for spec in ROBOTS.values():
+    for spec in specs:
         click.echo(describe(spec))
 
 
@@ -237,12 +238,15 @@ def build_library(robot_name, quiet, **options) -> None:
 
 @main.command()
 @click.argument("library_path", metavar="LIBRARY")
-def show(library_path: str) -> None:
-    """Print a gait library as a table, one row per bin."""
+@robot_option(default=None)
+def show(library_path: str, robot_name: str | None) -> None:
+    """Print a gait library as a table, one row per bin (--robot FILE for a file robot's)."""
     from gaitplan.library import load_library
     from gaitplan.library.table import library_header, library_table
 
-    lib = load_library(library_path)
+    lib = load_library(
+        library_path, spec=None if robot_name is None else api.load_robot(robot_name)
+    )
     click.echo(library_header(lib, library_path))
     click.echo(library_table(lib))
 

@@ -75,7 +75,7 @@ def run_experiment(
     every pair is learned in `world`.
     """
     check_methods(methods)
-    get_robot(robot)
+    robot = get_robot(robot).reference  # a file robot's path: what the workers resolve
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     pairs = make_pairs(methods, trials, seed)

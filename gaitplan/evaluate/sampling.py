@@ -135,10 +135,8 @@ def run_sampling(
     `progress(done, total)` is called after every finished chunk.
     """
     params, seeds = sample_plan(spec, n, seed)
-    with LocalPool(
-        workers, partial(_robot_evaluator, spec.name, world)
-    ) as pool:  # before any write
-        csv_path = _open_study(spec, n, seed, out, world)
+    with LocalPool(workers, partial(_robot_evaluator, spec.reference, world)) as pool:
+        csv_path = _open_study(spec, n, seed, out, world)  # the pool exists before any write
         done = {int(r["index"]) for r in read_samples(csv_path)}
         todo = np.array([i for i in range(n) if i not in done], dtype=int)
         if progress:

@@ -74,7 +74,7 @@ class RobotSimulator:
         self.spec = spec
         self.world = EARTH if world is None else world
         self.model = model if model is not None else spec.load_model(self.world)
-        self.cpg = make_cpg(spec.cpg)
+        self.cpg = make_cpg(spec)
         self.n_threads = n_threads
         self._datas = [mujoco.MjData(self.model) for _ in range(n_threads)]
         self.dt_s = float(self.model.opt.timestep)

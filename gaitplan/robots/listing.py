@@ -10,6 +10,8 @@ def describe(spec: RobotSpec) -> str:
     d = spec.to_dict()
     lines = [
         f"{d['name']}: {d['description']}",
+        f"  source: {d['source']}"
+        + (f" ({d['definition_file']})" if d["source"] != "built-in" else ""),
         f"  cpg: {d['cpg']}   actuators: {', '.join(d['actuators'])}",
         f"  reference point: {d['reference_point']}",
         f"  heading: {d['heading']}",
