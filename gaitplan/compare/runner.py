@@ -33,6 +33,7 @@ from gaitplan.learn.store import DB_NAME, RunStore
 from gaitplan.library import load_library
 from gaitplan.robots import get_robot
 from gaitplan.workers import ray_cpus, ray_session
+from gaitplan.worlds import EARTH, World
 
 
 @dataclass(frozen=True)
@@ -80,6 +81,7 @@ def run_experiment(
     options: MethodOptions | None = None,
     executor: str = "local",
     address: str | None = None,
+    world: World = EARTH,
 ) -> list[Pair]:
     """Run (or resume) every pair, concurrently on `workers` workers (default: every core, or
     every CPU of the Ray cluster) of the `executor` (``local``, or ``ray`` at `address`).
@@ -87,6 +89,7 @@ def run_experiment(
     `bar(done, pair, rate)` shows progress: evaluations done over all pairs, the pair that last
     reported (``name done/budget``) and the evaluations per second of all running pairs.
     `options` overrides the methods' defaults (for ablations, e.g. tools/experiments/compare_snake7_variants/boknn_variants.py).
+    Every pair is learned in `world`.
     """
     check_methods(methods)
     robot = get_robot(robot).reference  # a file robot's path: what the workers resolve
@@ -101,7 +104,7 @@ def run_experiment(
         progress = _Progress(bar, {p.name: _stored(out_dir / "runs" / p.name) for p in pairs})
         queue = deque(pairs)  # a finished pair is opened (its settings checked) and skipped
         slots = [
-            _Slot(robot, budget, out_dir, options, executor, address, share, queue, progress)
+            _Slot(robot, budget, out_dir, options, executor, address, share, queue, progress, world)
             for share in shares
         ]
         _run_slots(slots)
@@ -158,12 +161,13 @@ class _Slot:
     share: int
     queue: deque
     progress: _Progress
+    world: World = EARTH
     error: BaseException | None = None
 
     def run(self) -> None:
         try:
             with make_executor(
-                self.executor, EvaluatorFactory(self.robot), self.share, self.address
+                self.executor, EvaluatorFactory(self.robot, self.world), self.share, self.address
             ) as pool:
                 while True:
                     try:
@@ -184,6 +188,7 @@ class _Slot:
             seed=pair.seed,
             options=self.options,
             executor=pool,
+            world=self.world,
         ) as session:
             if not session.finished:
                 retried_before = pool.pool.n_retried

@@ -20,6 +20,7 @@ from gaitplan.errors import InputError
 from gaitplan.evaluate.evaluator import Evaluator, combine_starts, start_is_stable
 from gaitplan.robots import RobotSpec, get_robot
 from gaitplan.workers import make_pool
+from gaitplan.worlds import EARTH, World
 
 OUTCOME_COLUMNS = (
     "forward_velocity_m_s",
@@ -53,9 +54,9 @@ def sample_plan(spec: RobotSpec, n: int, seed: int) -> tuple[np.ndarray, np.ndar
     return params, rng.integers(0, 2**31 - 1, n)
 
 
-def _robot_evaluator(robot: str) -> Evaluator:
+def _robot_evaluator(robot: str, world: World = EARTH) -> Evaluator:
     """A worker's evaluator (the pool's setup)."""
-    return Evaluator(get_robot(robot))
+    return Evaluator(get_robot(robot), world=world)
 
 
 def _evaluate_chunk(
@@ -99,12 +100,13 @@ def _check_run_file(out: Path, run: dict) -> None:
         path.write_text(json.dumps(run, indent=2) + "\n")
 
 
-def _open_study(spec: RobotSpec, n: int, seed: int, out: Path) -> Path:
+def _open_study(spec: RobotSpec, n: int, seed: int, out: Path, world: World = EARTH) -> Path:
     """`out/samples.csv` of this study (created with its header); InputError for another study."""
     out.mkdir(parents=True, exist_ok=True)
-    _check_run_file(
-        out, {"robot": spec.name, "model_hash": spec.model_hash(), "n": n, "seed": seed}
-    )
+    run = {"robot": spec.name, "model_hash": spec.model_hash(), "n": n, "seed": seed}
+    if not world.is_default:  # an Earth study's run.json stays as it was
+        run["world"] = world.record()
+    _check_run_file(out, run)
     csv_path = out / "samples.csv"
     if not csv_path.exists():
         with open(csv_path, "w", newline="") as f:
@@ -127,17 +129,19 @@ def run_sampling(
     progress: Callable[[int, int], None] | None = None,
     executor: str = "local",
     address: str | None = None,
+    world: World = EARTH,
 ) -> Path:
-    """Evaluate the N samples not yet in `out/samples.csv`; returns the CSV's path.
+    """Evaluate the N samples not yet in `out/samples.csv` (simulated in `world`); returns the
+    CSV's path.
 
     `progress(done, total)` is called after every finished chunk. The chunks run on `workers`
     workers of the `executor` (``local`` or ``ray`` at `address`, see `gaitplan.workers`); each
     sample's evaluation seed is fixed by the study's seed, so every executor writes the same rows.
     """
     params, seeds = sample_plan(spec, n, seed)
-    setup = partial(_robot_evaluator, spec.reference)
+    setup = partial(_robot_evaluator, spec.reference, world)
     with make_pool(executor, workers, setup, address) as pool:  # before any write
-        csv_path = _open_study(spec, n, seed, out)
+        csv_path = _open_study(spec, n, seed, out, world)
         done = {int(r["index"]) for r in read_samples(csv_path)}
         todo = np.array([i for i in range(n) if i not in done], dtype=int)
         if progress:

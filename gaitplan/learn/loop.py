@@ -31,6 +31,7 @@ from gaitplan.learn.store import EvaluationRecord, RunStore
 from gaitplan.library.format import GaitLibrary, Provenance
 from gaitplan.robots import get_robot
 from gaitplan.source import source_hash
+from gaitplan.worlds import EARTH, World, world_from_record
 
 SERIES_EVERY = 25  # the thesis records the best gait per objective every 25 evaluations
 SERIES_FILE = "best_per_bin.csv"
@@ -46,6 +47,7 @@ class BuildSettings:
     seed: int
     out: str
     options: MethodOptions = MethodOptions()  # the method's knobs (ablations change them)
+    world: World = EARTH  # where the gaits are simulated (stored as its record)
 
     def __post_init__(self) -> None:
         get_robot(self.robot)
@@ -103,6 +105,7 @@ def start_run(settings: BuildSettings, run_dir: str | Path) -> RunStore:
     """A new run directory holding an empty store with `settings`."""
     meta = asdict(settings)
     meta.update(
+        world=settings.world.record(),
         model_hash=get_robot(settings.robot).model_hash(),
         gaitplan_version=gaitplan.__version__,
         code_hash=source_hash(),
@@ -123,6 +126,7 @@ def resume_settings(store: RunStore) -> BuildSettings:
         meta["seed"],
         meta["out"],
         MethodOptions(**meta.get("options", {})),  # stores from before options were stored
+        world_from_record(meta["world"], f"{store.run_dir}: world") if "world" in meta else EARTH,
     )
     spec = get_robot(settings.robot)
     if meta["model_hash"] != spec.model_hash():
@@ -245,6 +249,7 @@ def run_build(store: RunStore, executor, progress: Progress | None = None) -> Bu
             gaitplan_version=gaitplan.__version__,
             source_hash=source_hash(),
         ),
+        world=settings.world.record(),
     )
     out = Path(settings.out)
     library.save(out)

@@ -33,6 +33,7 @@ from gaitplan.learn.methods import MethodOptions
 from gaitplan.learn.store import DB_NAME, RunStore
 from gaitplan.robots import get_robot
 from gaitplan.robots.spec import RobotSpec
+from gaitplan.worlds import EARTH, World
 
 
 class BuildSession:
@@ -59,8 +60,10 @@ class BuildSession:
         workers: int | None = None,
         executor: str | Executor = "local",
         address: str | None = None,
+        world: World = EARTH,
     ) -> BuildSession:
-        """A new run of `method` on a registered `robot` with `budget` evaluations.
+        """A new run of `method` on a registered `robot` with `budget` evaluations, learned in
+        `world` (a shared `executor` must simulate in the same world).
 
         `run_dir` defaults to ``runs/ROBOT_METHOD_sSEED_TIME``, `out` (the library JSON) to
         ``RUN_DIR/library.json``; `workers` (default: cores) and `address` configure the
@@ -71,8 +74,10 @@ class BuildSession:
         stamp = time.strftime("%Y%m%d-%H%M%S")
         run_dir = Path(run_dir or f"runs/{spec.name}_{method}_s{seed}_{stamp}")
         out = out or run_dir / "library.json"
-        settings = BuildSettings(robot, method, budget, seed, str(out), options or MethodOptions())
-        pool, owned = _executor(executor, robot, workers, address)
+        settings = BuildSettings(
+            robot, method, budget, seed, str(out), options or MethodOptions(), world
+        )
+        pool, owned = _executor(executor, robot, workers, address, world)
         try:
             store = start_run(settings, run_dir)
         except BaseException:
@@ -94,10 +99,11 @@ class BuildSession:
         workers: int | None = None,
         executor: str | Executor = "local",
         address: str | None = None,
+        world: World | None = None,
     ) -> BuildSession:
-        """Continue the run in `run_dir` (see the module's budget rule).
+        """Continue the run in `run_dir` (see the module's budget rule), in its stored world.
 
-        `robot`, `method`, `seed` and `options`, when given, must equal the stored ones;
+        `robot`, `method`, `seed`, `options` and `world`, when given, must equal the stored ones;
         `workers` defaults to the run's own worker count.
         """
         store = RunStore.open(run_dir)
@@ -120,6 +126,12 @@ class BuildSession:
                     f"{store.run_dir}: the run was made with other method options "
                     f"({stored.options}); use another directory for a variant"
                 )
+            if world is not None and world.world_hash() != stored.world.world_hash():
+                raise InputError(
+                    f"{store.run_dir}: the run was learned in world {stored.world.name} "
+                    f"({stored.world.world_hash()}), not {world.name} ({world.world_hash()})",
+                    parameter="world",
+                )
             if budget is not None and budget < stored.budget:
                 raise InputError(
                     f"budget {budget} is below the {stored.budget} of the run in "
@@ -128,7 +140,7 @@ class BuildSession:
                 )
             if workers is None:
                 workers = store.meta().get("workers")
-            pool, owned = _executor(executor, stored.robot, workers, address)
+            pool, owned = _executor(executor, stored.robot, workers, address, stored.world)
         except BaseException:
             store.close()
             raise
@@ -147,10 +159,11 @@ class BuildSession:
         seed: int = 0,
         options: MethodOptions | None = None,
         executor: str | Executor = "local",
+        world: World = EARTH,
     ) -> BuildSession:
         """Resume the run in `run_dir` if it holds one (its settings must match), else start it
         (library at ``RUN_DIR/library.json``)."""
-        given = dict(seed=seed, options=options or MethodOptions(), executor=executor)
+        given = dict(seed=seed, options=options or MethodOptions(), executor=executor, world=world)
         if (Path(run_dir) / DB_NAME).exists():
             return cls.resume(run_dir, budget=budget, robot=robot, method=method, **given)
         return cls.start(robot, method, budget, run_dir=run_dir, **given)
@@ -190,9 +203,13 @@ class BuildSession:
 
 
 def _executor(
-    executor: str | Executor, robot: str, workers: int | None, address: str | None
+    executor: str | Executor,
+    robot: str,
+    workers: int | None,
+    address: str | None,
+    world: World = EARTH,
 ) -> tuple[Executor, bool]:
     """(the executor to use, whether the session owns it)."""
     if isinstance(executor, Executor):
         return executor, False
-    return make_executor(executor, EvaluatorFactory(robot), workers, address), True
+    return make_executor(executor, EvaluatorFactory(robot, world), workers, address), True

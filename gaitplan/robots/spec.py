@@ -15,6 +15,7 @@ import numpy as np
 from gaitplan.errors import InputError
 from gaitplan.robots.edits import edited_mjcf
 from gaitplan.robots.network import ModelEdits, NetworkSpec
+from gaitplan.worlds import World, compile_mjcf
 
 
 @dataclass(frozen=True)
@@ -146,8 +147,9 @@ class RobotSpec:
             self.mjcf_path(), self.model_edits, self.actuators, self.reference_bodies, source
         )
 
-    def load_model(self) -> mujoco.MjModel:
-        return mujoco.MjModel.from_xml_string(self.mjcf_text())
+    def load_model(self, world: World | None = None) -> mujoco.MjModel:
+        """The robot's MuJoCo model in `world` (None: Earth, flat, the file's own friction)."""
+        return compile_mjcf(self.mjcf_text(), world)
 
     def model_hash(self) -> str:
         """sha256 over the MJCF file's text and everything in the spec that changes an outcome
