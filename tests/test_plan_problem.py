@@ -35,8 +35,16 @@ def test_validity_is_the_footprint_disc_inside_the_bounds_and_clear_of_cylinders
 
 
 def test_registry_names_every_planner_and_what_it_needs():
-    assert list(PLANNERS) == ["astar", "astar-plain", "rrt", "kpiece", "est", "sst"]
-    assert [n for n, p in PLANNERS.items() if p.needs_expectations] == ["astar"]
+    assert list(PLANNERS) == [
+        "astar",
+        "astar-euclidean",
+        "astar-plain",
+        "rrt",
+        "kpiece",
+        "est",
+        "sst",
+    ]
+    assert [n for n, p in PLANNERS.items() if p.needs_expectations] == ["astar", "astar-euclidean"]
     assert get_planner("astar").progress_unit == "nodes expanded"
     assert get_planner("sst").progress_unit == "propagations"
     with pytest.raises(PlannerError, match="unknown planner 'dijkstra'; expected one of astar, "):

@@ -194,10 +194,20 @@ def _problem(spec, scenario: dict) -> PlanningProblem:
 
 
 def test_goal8_gives_the_reference_plan_and_counts():
-    """Informed A* on goal8: the plan, 8 expansions and 45 physics propagations of the reference
-    implementation (a refactoring that changes them changed the planner's behaviour)."""
+    """Informed A* with the euclidean heuristic on goal8: the plan, 8 expansions and 45 physics
+    propagations of the reference implementation (a refactoring that changes them changed the
+    planner's behaviour)."""
     scenario = load_scenario("scenarios/goal8.yaml")
-    r = solve(scenario, library_controls(scenario, None)).result
+    r = solve(scenario, library_controls(scenario, None), heuristic="euclidean").result
     assert r.plan == ((0, 1.0), (6, 1.0), (12, 1.0), (13, 1.0))
     assert (r.nodes_expanded, r.physics_propagations) == (8, 45)
+    assert r.reached_goal
+
+
+def test_goal8_with_the_default_grid_heuristic_gives_its_pinned_plan_and_counts():
+    """The default (grid) heuristic sees the ring: 12 expansions and 42 propagations."""
+    scenario = load_scenario("scenarios/goal8.yaml")
+    r = solve(scenario, library_controls(scenario, None)).result
+    assert r.plan == ((5, 1.0), (3, 1.0), (7, 1.0), (13, 1.0))
+    assert (r.nodes_expanded, r.physics_propagations) == (12, 42)
     assert r.reached_goal

@@ -1,7 +1,8 @@
 """A* over gait sequences with physics in the loop (thesis §5.2).
 
 `astar` (informed): children get the control set's expected SE(2) transition and are ranked by
-f = g + h (g elapsed seconds, h = distance to the goal disc / top expected speed). An edge is
+f = g + h (g elapsed seconds, h = a lower bound of the distance to the goal disc / top expected
+speed; the bound is `gaitplan.plan.heuristic`'s, obstacle-aware `grid` by default). An edge is
 simulated only when its node is popped; the simulated pose replaces the expected one and the node
 goes back into the queue if its f grew. `astar-plain` simulates every child when generated — the
 only option for control sets without expectations. Duplicates are pruned on an SE(2) grid.
@@ -22,6 +23,7 @@ from dataclasses import dataclass
 
 from gaitplan.errors import PlannerError
 from gaitplan.geometry import SE2
+from gaitplan.plan.heuristic import DEFAULT_HEURISTIC, goal_distance_bound
 from gaitplan.plan.propagation import PhysicsPropagator
 from gaitplan.plan.search import Progress, SearchOutcome
 from gaitplan.plan.tree import Node, SearchTree
@@ -53,8 +55,12 @@ def run_astar(
     grid: GridSpec = GridSpec(),
     progress: Progress | None = None,
     heuristic_weight: float = DEFAULT_HEURISTIC_WEIGHT,
+    heuristic: str = DEFAULT_HEURISTIC,
 ) -> SearchOutcome:
-    """Search from the world's start state; every simulated edge goes through `physics`."""
+    """Search from the world's start state; every simulated edge goes through `physics`.
+
+    `heuristic` names the distance bound (`gaitplan.plan.heuristic.HEURISTICS`); it is built
+    once here, before the search starts."""
     world = physics.world
     problem = world.problem
     controls = problem.controls
@@ -65,11 +71,12 @@ def run_astar(
         )
     goal = problem.scenario.goal
     speed = controls.top_speed_m_s
+    t0 = time.perf_counter()
+    distance_bound_m = goal_distance_bound(problem, heuristic)
 
     def h(pose: SE2) -> float:
-        return heuristic_weight * goal.distance_m(pose.x, pose.y) / speed
+        return heuristic_weight * distance_bound_m(pose.x, pose.y) / speed
 
-    t0 = time.perf_counter()
     tree = SearchTree()
     root = tree.add(
         parent=None, control=None, g_s=0.0, pose=world.start_pose, state=world.start_state

@@ -1,4 +1,4 @@
-"""The planners by name: informed and plain A*, OMPL's RRT, KPIECE1 and EST, and SST.
+"""The planners by name: informed A* (grid or euclidean heuristic) and plain A*, OMPL's RRT, KPIECE1 and EST, and SST.
 
 A planner is a function of (physics propagator over a world, options) returning a
 `SearchOutcome`; `register_planner` adds one. OMPL is imported only when an OMPL planner runs.
@@ -11,6 +11,7 @@ from dataclasses import dataclass
 
 from gaitplan.errors import PlannerError
 from gaitplan.plan.astar import DEFAULT_HEURISTIC_WEIGHT, run_astar
+from gaitplan.plan.heuristic import DEFAULT_HEURISTIC
 from gaitplan.plan.propagation import PhysicsPropagator
 from gaitplan.plan.search import Progress, SearchOutcome
 
@@ -26,6 +27,7 @@ class PlannerOptions:
     seed: int = 0
     progress: Progress | None = None
     heuristic_weight: float = DEFAULT_HEURISTIC_WEIGHT  # A*: f = g + w·h
+    heuristic: str | None = None  # informed A*: grid | euclidean; None = the planner's own
     propagation: str = "physics"  # OMPL planners: physics | expected
     max_propagations: int | None = None  # OMPL planners: non-time budget, reproducible runs
 
@@ -57,7 +59,7 @@ def get_planner(name: str) -> Planner:
     return planner
 
 
-def _astar(informed: bool) -> PlanFn:
+def _astar(informed: bool, heuristic: str = DEFAULT_HEURISTIC) -> PlanFn:
     def plan(physics: PhysicsPropagator, options: PlannerOptions) -> SearchOutcome:
         return run_astar(
             physics,
@@ -66,6 +68,7 @@ def _astar(informed: bool) -> PlanFn:
             max_expansions=options.max_expansions,
             progress=options.progress,
             heuristic_weight=options.heuristic_weight,
+            heuristic=options.heuristic or heuristic,
         )
 
     return plan
@@ -115,6 +118,8 @@ def _sst(si, log, rng):
 
 
 register_planner(Planner("astar", _astar(True), True, "nodes expanded"))
+# today's informed A* before the grid heuristic, by name so a benchmark can run both
+register_planner(Planner("astar-euclidean", _astar(True, "euclidean"), True, "nodes expanded"))
 register_planner(Planner("astar-plain", _astar(False), False, "nodes expanded"))
 for _name, _make in (("rrt", _rrt), ("kpiece", _kpiece), ("est", _est), ("sst", _sst)):
     register_planner(Planner(_name, _ompl(_make), False, "propagations"))

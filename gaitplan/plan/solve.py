@@ -40,9 +40,11 @@ def solve(
     heuristic_weight: float | None = None,
     propagation: str = "physics",
     max_propagations: int | None = None,
+    heuristic: str | None = None,
 ) -> Solution:
     """Plan with `planner` (default: the scenario's, else astar), then execute the plan
     open-loop in MuJoCo (the ground truth). Unset limits and seed come from the scenario.
+    `heuristic` (informed A*: grid | euclidean) defaults to the planner's own.
 
     `load_problem` resolves a scenario file and its control set for this call.
     """
@@ -57,6 +59,7 @@ def solve(
         heuristic_weight=DEFAULT_HEURISTIC_WEIGHT if heuristic_weight is None else heuristic_weight,
         propagation=propagation,
         max_propagations=max_propagations,
+        heuristic=heuristic,
     )
     world = PlanningWorld(problem, seed=options.seed)
     physics = PhysicsPropagator(world)
