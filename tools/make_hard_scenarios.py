@@ -4,7 +4,7 @@
 
 Six scenarios where the straight line to the goal is wrong: a trap (a U of cylinders around the
 start, open behind it), a zig-zag through three alternating walls, a corridor U-turn around a
-dividing wall, a narrow gap in a long wall, a long field of 40 random cylinders (radius 0.15 m, 0.4 m apart), and a maze. Walls
+dividing wall, a narrow gap in a long wall, a long field of 40 random cylinders (radius 0.15 m, 0.4 m apart), and a maze (a serpentine with a pocket). Walls
 are rows of overlapping cylinders (radius 0.2 m, centres 0.3 m apart), so nothing slips through.
 Every file is checked before it is written: it loads (start and goal free for the footprint) and
 its start reaches the goal in the footprint-inflated cost-to-go grid (`gaitplan.plan.costmap`).
@@ -84,15 +84,15 @@ def dense_field(count: int = 40, seed: int = 7, clearance_m: float = 0.4) -> dic
 
 
 def maze() -> dict:
-    """A 3 × 3 maze of 2 m cells; start in the lower-left cell, goal in the upper-right one."""
+    """Three 2.5 m columns joined top, bottom, top (a serpentine), with a dead-end pocket in the
+    middle column; start at the bottom of the first column, goal at the top of the last."""
     segments = [
-        (2.0, 0.0, 2.0, 4.0),  # the first column closed except at the top
-        (4.0, 2.0, 4.0, 6.0),  # the second column closed except at the bottom
-        (2.0, 4.0, 3.4, 4.0),  # a spur into the middle column
-        (4.6, 4.0, 6.0, 4.0),  # the goal cell's floor, open on its left
+        (2.5, 0.0, 2.5, 4.2),  # the first column, open at the top
+        (5.0, 1.8, 5.0, 6.0),  # the middle column, open at the bottom
+        (5.0, 3.6, 3.6, 3.6),  # a pocket on the middle column's right, open to the left
     ]
     cylinders = [c for s in segments for c in wall(*s)]
-    return _scenario("maze", (1.0, 1.0, math.pi / 2), (5.0, 5.0), (0.0, 6.0, 0.0, 6.0), cylinders)
+    return _scenario("maze", (1.25, 1.0, math.pi / 2), (6.25, 5.0), (0.0, 7.5, 0.0, 6.0), cylinders)
 
 
 def _scenario(name, start, goal, bounds, cylinders) -> dict:

@@ -7,7 +7,8 @@ simulated only when its node is popped; the simulated pose replaces the expected
 goes back into the queue if its f grew. `astar-plain` simulates every child when generated — the
 only option for control sets without expectations. Duplicates are pruned on an SE(2) grid.
 
-Weighted A*: f = g + w·h with w = `DEFAULT_HEURISTIC_WEIGHT` unless told otherwise. Expected
+Weighted A*: f = g + w·h with w = `DEFAULT_HEURISTIC_WEIGHTS[heuristic]` unless told otherwise
+(`DEFAULT_HEURISTIC_WEIGHT`, 1.5, for the euclidean heuristic). Expected
 transitions are steady-state averages and so optimistic right after a gait switch; with w = 1
 (textbook A*) the informed search validates nearly every sibling before expanding. The study
 behind the default is in the astar-weight results.
@@ -23,12 +24,16 @@ from dataclasses import dataclass
 
 from gaitplan.errors import PlannerError
 from gaitplan.geometry import SE2
-from gaitplan.plan.heuristic import DEFAULT_HEURISTIC, goal_distance_bound
+from gaitplan.plan.heuristic import (
+    DEFAULT_HEURISTIC,
+    DEFAULT_HEURISTIC_WEIGHTS,
+    goal_distance_bound,
+)
 from gaitplan.plan.propagation import PhysicsPropagator
 from gaitplan.plan.search import Progress, SearchOutcome
 from gaitplan.plan.tree import Node, SearchTree
 
-DEFAULT_HEURISTIC_WEIGHT = 1.5
+DEFAULT_HEURISTIC_WEIGHT = DEFAULT_HEURISTIC_WEIGHTS["euclidean"]
 
 
 @dataclass(frozen=True)
@@ -54,13 +59,13 @@ def run_astar(
     max_expansions: int | None = None,
     grid: GridSpec = GridSpec(),
     progress: Progress | None = None,
-    heuristic_weight: float = DEFAULT_HEURISTIC_WEIGHT,
+    heuristic_weight: float | None = None,
     heuristic: str = DEFAULT_HEURISTIC,
 ) -> SearchOutcome:
     """Search from the world's start state; every simulated edge goes through `physics`.
 
     `heuristic` names the distance bound (`gaitplan.plan.heuristic.HEURISTICS`); it is built
-    once here, before the search starts."""
+    once here, before the search starts; `heuristic_weight` defaults to the heuristic's own."""
     world = physics.world
     problem = world.problem
     controls = problem.controls
@@ -73,6 +78,8 @@ def run_astar(
     speed = controls.top_speed_m_s
     t0 = time.perf_counter()
     distance_bound_m = goal_distance_bound(problem, heuristic)
+    if heuristic_weight is None:
+        heuristic_weight = DEFAULT_HEURISTIC_WEIGHTS[heuristic]
 
     def h(pose: SE2) -> float:
         return heuristic_weight * distance_bound_m(pose.x, pose.y) / speed

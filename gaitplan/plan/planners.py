@@ -10,7 +10,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 from gaitplan.errors import PlannerError
-from gaitplan.plan.astar import DEFAULT_HEURISTIC_WEIGHT, run_astar
+from gaitplan.plan.astar import run_astar
 from gaitplan.plan.heuristic import DEFAULT_HEURISTIC
 from gaitplan.plan.propagation import PhysicsPropagator
 from gaitplan.plan.search import Progress, SearchOutcome
@@ -26,7 +26,7 @@ class PlannerOptions:
     max_expansions: int | None = None  # A*: non-time budget
     seed: int = 0
     progress: Progress | None = None
-    heuristic_weight: float = DEFAULT_HEURISTIC_WEIGHT  # A*: f = g + w·h
+    heuristic_weight: float | None = None  # A*: f = g + w·h; None = the heuristic's default
     heuristic: str | None = None  # informed A*: grid | euclidean; None = the planner's own
     propagation: str = "physics"  # OMPL planners: physics | expected
     max_propagations: int | None = None  # OMPL planners: non-time budget, reproducible runs

@@ -5,7 +5,6 @@ from __future__ import annotations
 import time
 from dataclasses import dataclass
 
-from gaitplan.plan.astar import DEFAULT_HEURISTIC_WEIGHT
 from gaitplan.plan.controls import ControlSet
 from gaitplan.plan.execute import execute_plan
 from gaitplan.plan.planners import DEFAULT_TIME_LIMIT_S, PlannerOptions, get_planner
@@ -56,7 +55,7 @@ def solve(
         max_expansions=max_expansions,
         seed=scenario.seed if seed is None else seed,
         progress=progress,
-        heuristic_weight=DEFAULT_HEURISTIC_WEIGHT if heuristic_weight is None else heuristic_weight,
+        heuristic_weight=heuristic_weight,
         propagation=propagation,
         max_propagations=max_propagations,
         heuristic=heuristic,
