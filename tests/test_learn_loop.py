@@ -24,6 +24,7 @@ from gaitplan.learn import (
     start_run,
 )
 from gaitplan.library import load_library
+from gaitplan.source import source_hash
 
 REPO = Path(__file__).resolve().parents[1]
 
@@ -57,6 +58,7 @@ def test_cli_builds_a_valid_library(tmp_path, snake7, method):
     assert result.exit_code == 0, result.output
     library = load_library(out, snake7)
     assert library.provenance.method == method and library.provenance.evaluations_used == 30
+    assert library.provenance.source_hash == source_hash()  # the code that built it
     assert len(library.gaits) >= 3
     for g in library.gaits:  # each bin's gait is the fastest stable evaluation that landed there
         assert snake7.bin_of(g.yaw_rate_deg_s) == g.bin
@@ -176,6 +178,13 @@ def test_resume_refuses_mismatched_settings_and_finished_store_is_a_noop(tmp_pat
     )
     assert clash.exit_code == 1
     assert clash.output.strip() == "error: --method bo differs from the resumed run's mc"
+    fallen = CliRunner().invoke(main, ["build-library", "--resume", str(run_dir), "--budget", "3"])
+    assert fallen.exit_code == 1  # the session's one budget rule: keep or raise, never lower
+    assert fallen.output.strip() == (
+        f"error: --budget 3 is below the 4 of the run in {run_dir}; "
+        "a resumed run can keep or raise its budget, not lower it"
+    )
+    assert len(rows(run_dir)) == 4
     taken = CliRunner().invoke(
         main, ["build-library", "--method", "mc", "--budget", "4", "--run-dir", str(run_dir)]
     )
@@ -184,8 +193,6 @@ def test_resume_refuses_mismatched_settings_and_finished_store_is_a_noop(tmp_pat
 
 @pytest.mark.slow
 def test_a_store_records_when_other_code_continues_it(tmp_path, snake7):
-    from gaitplan.source import source_hash
-
     run_dir = tmp_path / "run"
     build = ["build-library", "--method", "mc", "--workers", "1", "--quiet"]
     first = CliRunner().invoke(main, build + ["--budget", "4", "--run-dir", str(run_dir)])
@@ -213,6 +220,28 @@ def test_a_store_records_when_other_code_continues_it(tmp_path, snake7):
         again = CliRunner().invoke(main, resume + [budget])
         assert again.exit_code == 0 and "warning" not in again.output
     assert len(meta("code_changes")) == 1
+
+
+@pytest.mark.parametrize(
+    "args, message",
+    [
+        (["build-library", "--method", "mc", "--budget", "0"], "--budget must be an integer in [1, 10000000], got 0"),
+        (["build-library", "--method", "mc", "--budget", "4", "--seed", "-1"], "--seed must be an integer in [0, 9223372036854775807], got -1"),
+        (["build-library", "--method", "nope", "--budget", "4"], "--method 'nope' is unknown; expected one of mc, knn, bo, boknn, boknn-transfer, map-elites"),
+        (["build-library", "--method", "mc", "--budget", "4", "--workers", "0"], "--workers must be an integer in [1, 1024], got 0"),
+        (["build-library", "--method", "mc", "--budget", "4", "--address", "x:1"], "--address only applies to the ray executor"),
+        (["sample", "--robot", "snake7", "-n", "0", "--out", "unused"], "-n must be an integer in [1, 10000000], got 0"),
+        (["sample", "--robot", "snake7", "-n", "4", "--workers", "0", "--out", "unused"], "--workers must be an integer in [1, 1024], got 0"),
+        (["compare", "--methods", "mc,mc", "--budget", "25", "--out", "unused"], "--methods names an item twice: 'mc,mc'"),
+    ],
+)  # fmt: skip
+def test_library_errors_name_the_flag_of_their_parameter(tmp_path, monkeypatch, args, message):
+    monkeypatch.chdir(tmp_path)  # nothing may be created before the arguments are checked
+    result = CliRunner().invoke(main, args)
+    assert result.exit_code == 1
+    assert result.output.strip().splitlines()[-1] == f"error: {message}"  # after any bar
+    assert result.output.count("error") == 1
+    assert list(tmp_path.iterdir()) == []
 
 
 @pytest.fixture(scope="module")
@@ -259,3 +288,33 @@ def _set(text: str, key: str, value) -> str:
     d = json.loads(text)
     d[key] = value
     return json.dumps(d)
+
+
+@pytest.mark.slow
+def test_a_worker_killed_mid_build_is_replaced_and_nothing_is_lost_or_repeated(tmp_path, snake7):
+    """kill -9 of a worker (not the driver): its job is queued again on a fresh worker."""
+    from gaitplan.learn import BuildSession
+
+    def build(name: str, kill_after: int | None):
+        killed = []
+        with BuildSession.start(
+            "snake7", "boknn", 14, seed=2, run_dir=tmp_path / name, workers=1
+        ) as session:
+
+            def progress(done, rate, best):
+                if kill_after is not None and done >= kill_after and not killed:
+                    pid = int(session.store.records()[-1].worker.rpartition(":")[2])
+                    os.kill(pid, signal.SIGKILL)  # the worker is busy with the next job now
+                    killed.append(pid)
+
+            report = session.run(progress)
+        return report, killed
+
+    report, killed = build("killed", kill_after=6)
+    assert killed
+    stored = rows(tmp_path / "killed")
+    assert sorted(r[0] for r in stored) == list(range(14))  # every evaluation exactly once
+    workers = [r[2] for r in stored]
+    assert len(set(workers)) == 2 and workers.index(workers[-1]) == 6  # a new worker redid job 6
+    straight, _ = build("straight", kill_after=None)
+    assert report.library.gaits == straight.library.gaits  # one worker: the same asks, same gaits
