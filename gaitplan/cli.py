@@ -225,6 +225,21 @@ def build_library(robot_name, quiet, **options) -> None:
     click.echo(library_table(lib))
 
 
+@main.command("export-mprim")
+@click.argument("library_path", metavar="LIBRARY")
+@click.option("--resolution", "resolution_m", type=float, required=True, help="Lattice cell, m.")
+@click.option("--angles", "n_angles", type=int, required=True, help="Heading bins.")
+@click.option("--out", "out_path", required=True, help="The .mprim file to write.")
+def export_mprim(library_path: str, resolution_m: float, n_angles: int, out_path: str) -> None:
+    """Write the library's expected motions as an SBPL lattice motion-primitive file."""
+    from gaitplan.library.mprim import export_mprim as export
+
+    mprim = export(library_path, resolution_m, n_angles, out_path)
+    click.echo(
+        f"{out_path}: {len(mprim.primitives)} primitives ({n_angles} angles, {resolution_m:g} m)"
+    )
+
+
 @main.command()
 @click.argument("library_path", metavar="LIBRARY")
 def show(library_path: str) -> None:

@@ -209,7 +209,17 @@ def _cases():
         ),
         (
             "compare-methods-bogus",
-            ["compare", "--robot", "snake7", "--budget", "50", "--methods", "mc,sgd", "--out", "{d}/c"],
+            [
+                "compare",
+                "--robot",
+                "snake7",
+                "--budget",
+                "50",
+                "--methods",
+                "mc,sgd",
+                "--out",
+                "{d}/c",
+            ],
             "sgd",
         ),
         (
@@ -224,7 +234,17 @@ def _cases():
         ),
         (
             "compare-out-file",
-            ["compare", "--robot", "snake7", "--budget", "50", "--methods", "mc", "--out", "{d}/a-file"],
+            [
+                "compare",
+                "--robot",
+                "snake7",
+                "--budget",
+                "50",
+                "--methods",
+                "mc",
+                "--out",
+                "{d}/a-file",
+            ],
             "--out",
         ),
         # sample

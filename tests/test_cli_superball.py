@@ -45,7 +45,10 @@ def test_evaluate_json_has_the_same_keys_as_snake7():
             ["evaluate", "--robot", "superball", "--params", "alpha=0.1"],
             "unknown parameter 'alpha'",
         ),
-        (["sample", "--robot", "superball", "-n", "0", "--out", "x"], "-n must be an integer in [1, 10000000], got 0"),
+        (
+            ["sample", "--robot", "superball", "-n", "0", "--out", "x"],
+            "-n must be an integer in [1, 10000000], got 0",
+        ),
         (["sample", "--robot", "nosuch", "-n", "5", "--out", "x"], "unknown robot 'nosuch'"),
     ],
 )
