@@ -131,6 +131,52 @@ def _cases():
         ("show-missing", ["show", "{d}/missing.json"], "no such file"),
         ("show-fifo", ["show", "{d}/fifo"], "FIFO"),
         ("show-scenario", ["show", s], "JSON"),
+        # export-mprim
+        *[
+            (f"mprim-{name}", ["export-mprim", lib, *args, "--out", "{d}/out.mprim"], message)
+            for name, args, message in [
+                ("resolution-zero", ["--resolution", "0", "--angles", "16"], "--resolution"),
+                ("resolution-negative", ["--resolution", "-0.1", "--angles", "16"], "--resolution"),
+                ("resolution-nan", ["--resolution", "nan", "--angles", "16"], "--resolution"),
+                ("resolution-inf", ["--resolution", "inf", "--angles", "16"], "--resolution"),
+                ("angles-zero", ["--angles", "0", "--resolution", "0.05"], "--angles"),
+                ("angles-huge", ["--angles", "100000", "--resolution", "0.05"], "--angles"),
+                ("angles-text", ["--angles", "many", "--resolution", "0.05"], "--angles"),
+            ]
+        ],
+        (
+            "mprim-out-is-library",
+            ["export-mprim", lib, "--resolution", "0.05", "--angles", "8", "--out", lib],
+            "input",
+        ),
+        (
+            "mprim-library-missing",
+            [
+                "export-mprim",
+                "{d}/missing.json",
+                "--resolution",
+                "0.05",
+                "--angles",
+                "8",
+                "--out",
+                "{d}/out.mprim",
+            ],
+            "no such file",
+        ),
+        (
+            "mprim-library-v-true",
+            [
+                "export-mprim",
+                "{d}/v-true.json",
+                "--resolution",
+                "0.05",
+                "--angles",
+                "8",
+                "--out",
+                "{d}/out.mprim",
+            ],
+            "schema_version",
+        ),
         # view
         ("view-missing", ["view", "{d}/missing.rrd"], "no such file"),
         ("view-not-rrd-suffix", ["view", s], ".rrd"),
