@@ -205,9 +205,10 @@ def test_goal8_gives_the_reference_plan_and_counts():
 
 
 def test_goal8_with_the_default_grid_heuristic_gives_its_pinned_plan_and_counts():
-    """The default (grid) heuristic sees the ring: 12 expansions and 42 propagations."""
+    """The default (grid heuristic, weight 2.5): 10 expansions and 59 propagations, one gait
+    more than the euclidean plan (tools/experiments/planning_hard/)."""
     scenario = load_scenario("scenarios/goal8.yaml")
     r = solve(scenario, library_controls(scenario, None)).result
-    assert r.plan == ((5, 1.0), (3, 1.0), (7, 1.0), (13, 1.0))
-    assert (r.nodes_expanded, r.physics_propagations) == (12, 42)
+    assert r.plan == ((0, 1.0), (5, 1.0), (12, 1.0), (14, 1.0), (13, 1.0))
+    assert (r.nodes_expanded, r.physics_propagations) == (10, 59)
     assert r.reached_goal

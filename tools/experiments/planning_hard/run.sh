@@ -8,4 +8,4 @@ gaitplan benchmark scenarios/hard/*.yaml --control-sets libraries/snake7_boknn.j
 gaitplan benchmark scenarios/goal*.yaml scenarios/free/goal*.yaml \
   --control-sets libraries/snake7_boknn.json --planners astar,astar-euclidean \
   --time-limit 60 --workers 2 --out "$out/shipped"
-rm -f "$out"/hard/*.rrd "$out"/shipped/*.rrd  # recordings: tens of MB, rerun to get them
+rm -f "$out"/hard/runs/*.rrd "$out"/shipped/runs/*.rrd  # recordings: tens of MB, rerun to get them
