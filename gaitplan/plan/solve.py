@@ -5,7 +5,6 @@ from __future__ import annotations
 import time
 from dataclasses import dataclass
 
-from gaitplan.plan.astar import DEFAULT_HEURISTIC_WEIGHT
 from gaitplan.plan.controls import ControlSet
 from gaitplan.plan.execute import execute_plan
 from gaitplan.plan.planners import DEFAULT_TIME_LIMIT_S, PlannerOptions, get_planner
@@ -40,9 +39,11 @@ def solve(
     heuristic_weight: float | None = None,
     propagation: str = "physics",
     max_propagations: int | None = None,
+    heuristic: str | None = None,
 ) -> Solution:
     """Plan with `planner` (default: the scenario's, else astar), then execute the plan
     open-loop in MuJoCo (the ground truth). Unset limits and seed come from the scenario.
+    `heuristic` (informed A*: grid | euclidean) defaults to the planner's own.
 
     `load_problem` resolves a scenario file and its control set for this call.
     """
@@ -54,9 +55,10 @@ def solve(
         max_expansions=max_expansions,
         seed=scenario.seed if seed is None else seed,
         progress=progress,
-        heuristic_weight=DEFAULT_HEURISTIC_WEIGHT if heuristic_weight is None else heuristic_weight,
+        heuristic_weight=heuristic_weight,
         propagation=propagation,
         max_propagations=max_propagations,
+        heuristic=heuristic,
     )
     world = PlanningWorld(problem, seed=options.seed)
     physics = PhysicsPropagator(world)
