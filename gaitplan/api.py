@@ -284,6 +284,7 @@ def solve(
     time_limit_s: float | None = None,
     seed: int | None = None,
     heuristic_weight: float | None = None,
+    heuristic: str | None = None,
     propagation: str = "physics",
     max_propagations: int | None = None,
     control_set: str | None = None,
@@ -299,11 +300,13 @@ def solve(
     x m, y m, heading rad), ``.tree`` (the search tree) and what a recording needs. "No plan"
     is a status, not an exception. A library learned in another world than the scenario's
     (its `world:` key) is refused unless `allow_world_mismatch`; then the result records the
-    mismatch (``result.world_mismatch``).
+    mismatch (``result.world_mismatch``). The informed A*'s `heuristic` is ``grid`` (default:
+    the obstacle-aware cost-to-go, weight 2.5) or ``euclidean`` (straight line, weight 1.5).
     """
     from gaitplan.plan import get_planner, load_problem
     from gaitplan.plan import solve as plan_and_execute
     from gaitplan.plan.controls import RANDOM_CONTROL_SETS
+    from gaitplan.plan.heuristic import HEURISTICS
 
     if planner is not None:
         get_planner(planner)
@@ -315,6 +318,8 @@ def solve(
         checks.seed(seed)
     if heuristic_weight is not None:
         checks.finite(heuristic_weight, "heuristic_weight", low=1.0, high=100.0)
+    if heuristic is not None:
+        checks.one_of(heuristic, "heuristic", HEURISTICS)
     checks.one_of(propagation, "propagation", ("physics", "expected"))
     if max_propagations is not None:
         checks.count(max_propagations, "max_propagations", high=checks.MAX_BUDGET)
@@ -337,6 +342,7 @@ def solve(
         heuristic_weight=heuristic_weight,
         propagation=propagation,
         max_propagations=max_propagations,
+        heuristic=heuristic,
     )
     if problem.world_mismatch is None:
         return solution

@@ -104,7 +104,13 @@ def evaluate(robot_name: str, params: dict | None, seed: int, as_json: bool, wor
 @click.option(
     "--control-seed", type=int, default=0, show_default=True, help="Seed of a random set."
 )
-@click.option("--heuristic-weight", type=float, default=None, help="A* f = g + w·h [default: 1.5].")
+@click.option("--heuristic", default=None, help="Informed A*: grid (default) or euclidean.")
+@click.option(
+    "--heuristic-weight",
+    type=float,
+    default=None,
+    help="A* f = g + w·h [default: grid 2.5, euclidean 1.5].",
+)
 @click.option(
     "--allow-world-mismatch",
     is_flag=True,

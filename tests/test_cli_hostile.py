@@ -156,6 +156,7 @@ def _cases():
         ("solve-time-huge", ["solve", s, "--time-limit", "1e308"], "--time-limit"),
         ("solve-time-zero", ["solve", s, "--time-limit", "0"], "--time-limit"),
         ("solve-weight-nan", ["solve", s, "--heuristic-weight", "nan"], "--heuristic-weight"),
+        ("solve-heuristic-bogus", ["solve", s, "--heuristic", "manhattan"], "--heuristic"),
         ("solve-weight-small", ["solve", s, "--heuristic-weight", "0.5"], "--heuristic-weight"),
         ("solve-seed-huge", ["solve", s, "--seed", str(2**64)], "--seed"),
         (
