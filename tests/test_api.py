@@ -61,6 +61,7 @@ def test_bad_arguments_raise_typed_errors_with_the_cli_message(call, cli, messag
     assert result.exit_code == 1 and message in result.stderr
 
 
+@pytest.mark.slow
 def test_evaluate_batch_checks_shapes_and_matches_single_evaluations():
     robot = gaitplan.load_robot("snake7")
     with pytest.raises(gaitplan.InputError, match=r"params must have shape \(n, 9\)"):
@@ -101,6 +102,7 @@ def test_solve_returns_the_plan_tree_and_executed_trajectory():
     assert len(solution.tree.nodes) >= len(solution.result.plan) + 1
 
 
+@pytest.mark.slow
 def test_the_readme_api_reference_is_current():
     import subprocess
     import sys

@@ -80,6 +80,7 @@ def test_a_crashing_run_is_recorded_and_the_others_complete(tmp_path):
     assert [r.result for r in again] == [r.result for r in records]
 
 
+@pytest.mark.slow
 def test_a_hanging_run_is_killed_and_recorded(tmp_path):
     jobs = make_jobs(SCENARIOS[:1], ["random-cpg"], ["astar-plain"], 1, 0.5)
     (record,) = run_jobs(jobs, tmp_path, workers=1, grace_s=1.0, run_job=_hangs)

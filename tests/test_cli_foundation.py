@@ -25,6 +25,7 @@ def test_robots_lists_snake_with_everything():
     assert run("robots").exit_code == 0
 
 
+@pytest.mark.slow
 def test_evaluate_json_keys_and_determinism():
     a = run("evaluate", "--robot", "snake7", "--params", "A_L=0.3", "--seed", "5", "--json")
     b = run("evaluate", "--robot", "snake7", "--params", "A_L=0.3", "--seed", "5", "--json")

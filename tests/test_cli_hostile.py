@@ -469,6 +469,7 @@ def _alarm(signum, frame):
     raise _Timeout
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("argv, fragment", [c[1:] for c in _cases()], ids=[c[0] for c in _cases()])
 def test_hostile_input_is_one_line_and_exit_1(files, argv, fragment):
     argv = [a.replace("{d}", str(files)) for a in argv]
@@ -501,6 +502,7 @@ main(sys.argv[1:], prog_name="gaitplan")
 """
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("name, argv", _LONG_JOBS, ids=[n for n, _ in _LONG_JOBS])
 def test_executor_ray_without_ray_is_one_line_and_exit_1(tmp_path, name, argv):
     import subprocess

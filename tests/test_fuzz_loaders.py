@@ -92,6 +92,7 @@ def test_random_bytes_never_crash_the_loaders(tmp_path, raw):
     _loads_or_input_error(load_world, path)
 
 
+@pytest.mark.slow
 @FUZZ
 @given(values)
 def test_random_documents_never_crash_the_loaders(tmp_path, value):
@@ -102,6 +103,7 @@ def test_random_documents_never_crash_the_loaders(tmp_path, value):
     _loads_or_input_error(load_world, tmp_path / "s.yaml")
 
 
+@pytest.mark.slow
 @FUZZ
 @given(st.data())
 def test_mutated_scenarios_load_or_fail_in_one_line(tmp_path, data):
@@ -119,6 +121,7 @@ WORLD = {
 }
 
 
+@pytest.mark.slow
 @FUZZ
 @given(st.data())
 def test_mutated_worlds_load_or_fail_in_one_line(tmp_path, data):
@@ -127,6 +130,7 @@ def test_mutated_worlds_load_or_fail_in_one_line(tmp_path, data):
     _loads_or_input_error(load_world, path)
 
 
+@pytest.mark.slow
 @FUZZ
 @given(st.data())
 def test_mutated_libraries_load_or_fail_in_one_line(tmp_path, data):
@@ -135,6 +139,7 @@ def test_mutated_libraries_load_or_fail_in_one_line(tmp_path, data):
     _loads_or_input_error(load_library, path)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize(
     "text",
     [

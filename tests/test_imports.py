@@ -6,6 +6,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
+
 ROOT = Path(__file__).resolve().parents[1]
 TOOL = ROOT / "tools" / "check_imports.py"
 
@@ -16,6 +18,7 @@ def check(*args: str) -> subprocess.CompletedProcess:
     )
 
 
+@pytest.mark.slow
 def test_gaitplan_has_no_import_cycle():
     proc = check()
     assert proc.stderr == ""

@@ -173,6 +173,7 @@ def smooth(x: np.ndarray) -> float:
     return float(np.exp(-8.0 * np.sum((x - centre) ** 2)))
 
 
+@pytest.mark.slow
 def test_gp_ucb_node_beats_random_search_at_equal_budget():
     dim, budget, n_seeds = 4, 40, 5
     wins, bo_best, rs_best = 0, [], []
@@ -195,6 +196,7 @@ def test_gp_ucb_node_beats_random_search_at_equal_budget():
     assert np.mean(bo_best) > np.mean(rs_best) + 0.1
 
 
+@pytest.mark.slow
 def test_steppers_are_replayable(snake7):
     """Same tells + same per-ask generators => same asks (what --resume relies on)."""
     asks = []

@@ -32,6 +32,7 @@ def test_archive_keeps_the_fastest_stable_gait_per_bin(snake7):
     assert me.measure(snake7.yaw_rate_bin_edges_deg_s[3]) == 3.0
 
 
+@pytest.mark.slow
 def test_asks_are_mutations_of_elites_and_replayable(snake7):
     me = make_method("map-elites", snake7)
     elite = me.box.from_unit(np.full(snake7.n_params, 0.3))

@@ -54,6 +54,7 @@ def physics_rrt(free_goal):
     return solve(scenario, controls, "rrt", time_limit_s=120, max_propagations=1500)
 
 
+@pytest.mark.slow
 def test_physics_rrt_plan_reaches_the_goal_in_mujoco(physics_rrt):
     sol = physics_rrt
     r = sol.result
@@ -81,6 +82,7 @@ def test_tree_appears_in_the_recording_in_creation_order(physics_rrt, tmp_path):
         assert f"/world/{name}" in entities, name
 
 
+@pytest.mark.slow
 def test_expected_propagation_runs_without_physics(free_goal):
     scenario, controls = free_goal
     sol = solve(
@@ -119,6 +121,7 @@ def test_sst_path_no_longer_than_rrt_at_equal_budget():
     assert sst.nodes_expanded < budget / 2
 
 
+@pytest.mark.slow
 def test_sst_same_seed_and_budget_same_plan(free_goal, snake7):
     scenario, controls = free_goal
     options = PlannerOptions(propagation="expected", max_propagations=800, seed=4)

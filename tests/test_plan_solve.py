@@ -40,6 +40,7 @@ def solved_goal(tmp_path_factory):
     return result, json.loads((out / "g.json").read_text()), out / "g.rrd"
 
 
+@pytest.mark.slow
 def test_cli_solve_reaches_goal_without_collision(solved_goal):
     result, data, _ = solved_goal
     assert result.exit_code == 0, result.output
@@ -75,6 +76,7 @@ def test_recording_holds_every_entity_and_one_node_per_expansion(solved_goal):
     assert len(links) == 7 and all("sim_time" in entities[e].timelines for e in links)
 
 
+@pytest.mark.slow
 def test_free_goal_solves_and_same_seed_gives_same_plan():
     scenario = load_scenario("scenarios/free/goal3.yaml")
     controls = library_controls(scenario, None)
@@ -84,6 +86,7 @@ def test_free_goal_solves_and_same_seed_gives_same_plan():
     assert a.plan == b.plan and a.waypoints == b.waypoints and a.nodes_expanded == b.nodes_expanded
 
 
+@pytest.mark.slow
 def test_plain_astar_simulates_every_child(tmp_path):
     scenario = load_scenario("scenarios/free/goal1.yaml")
     controls = library_controls(scenario, None)
@@ -193,6 +196,7 @@ def _problem(spec, scenario: dict) -> PlanningProblem:
     return PlanningProblem(sc, spec, library_controls(sc, "libraries/snake7_boknn.json"))
 
 
+@pytest.mark.slow
 def test_goal8_gives_the_reference_plan_and_counts():
     """Informed A* with the euclidean heuristic on goal8: the plan, 8 expansions and 45 physics
     propagations of the reference implementation (a refactoring that changes them changed the
@@ -204,6 +208,7 @@ def test_goal8_gives_the_reference_plan_and_counts():
     assert r.reached_goal
 
 
+@pytest.mark.slow
 def test_goal8_with_the_default_grid_heuristic_gives_its_pinned_plan_and_counts():
     """The default (grid heuristic, weight 2.5): 10 expansions and 59 propagations, one gait
     more than the euclidean plan (tools/experiments/planning_hard/)."""

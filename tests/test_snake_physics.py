@@ -28,6 +28,7 @@ def outcomes(snake7, snake_evaluator):
     return dict(zip(cases, results))
 
 
+@pytest.mark.slow
 def test_default_gait_moves_forward_and_is_stable(outcomes):
     o = outcomes["default"]
     assert o.forward_velocity_m_s >= 0.2
@@ -65,6 +66,7 @@ def test_stable_gait_lands_in_its_bin(snake7, outcomes):
     assert lo <= o.yaw_rate_deg_s < hi
 
 
+@pytest.mark.slow
 def test_same_seed_is_bit_identical_and_seed_matters(snake7, snake_evaluator):
     p = with_params(snake7, A_L=0.3, A_R=0.2)
     a, b, c = snake_evaluator.evaluate_batch(np.stack([p, p, p]), [3, 3, 4])

@@ -61,6 +61,7 @@ def test_inversion_maps_the_actuated_cables_as_stated():
         assert names[tuple(sorted((opposite[i], opposite[j])))] == INVERSION[name]
 
 
+@pytest.mark.slow
 def test_mirror_robot_turns_the_other_way(superball, crawl_original):
     model = mujoco.MjModel.from_xml_string(mjcf(mirror=True))
     mirrored = Evaluator(superball, simulator=RobotSimulator(superball, model=model))
@@ -71,6 +72,7 @@ def test_mirror_robot_turns_the_other_way(superball, crawl_original):
     assert b.stable == crawl_original.stable
 
 
+@pytest.mark.slow
 def test_mirror_image_signals_on_the_same_robot_still_turn_left(superball, crawl_original):
     """crawl's signals moved by the inversion (the relabelling that makes the mirror robot the
     original turned over) turn left faster, not right: the robot resting on its face has no

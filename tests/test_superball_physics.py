@@ -129,6 +129,7 @@ def test_every_cable_pulls_at_rest_and_none_can_push(sim):
     assert data.actuator_force[m.actuator("passive0").id] == 0.0
 
 
+@pytest.mark.slow
 def test_rods_never_pass_through_each_other_while_rolling(superball, sim):
     n = sim.steps(10.0)
     cpg = sim.cpg.initial_state(np.random.default_rng(0))
@@ -144,6 +145,7 @@ def test_rods_never_pass_through_each_other_while_rolling(superball, sim):
     assert worst < 5e-3
 
 
+@pytest.mark.slow
 def test_zero_amplitudes_give_no_net_motion(superball, superball_evaluator):
     still = superball.params_from_mapping({"A_L": 0.0, "A_C": 0.0, "A_R": 0.0})
     (starts,) = superball_evaluator.evaluate_starts(still[None], [0])
@@ -152,6 +154,7 @@ def test_zero_amplitudes_give_no_net_motion(superball, superball_evaluator):
     assert abs(superball_evaluator.evaluate(still, 0).forward_velocity_m_s) < 0.05
 
 
+@pytest.mark.slow
 def test_default_gait_rolls_at_a_steady_rate(superball, sim):
     """Every start of the documented default gait travels >= 0.15 m/s, steady to ±30 %."""
     ev_steps = sim.steps(superball.settle_duration_s + superball.measure_duration_s)
@@ -170,6 +173,7 @@ def test_default_gait_rolls_at_a_steady_rate(superball, sim):
         assert max(windows) <= 1.3 * np.mean(windows) and min(windows) >= 0.7 * np.mean(windows)
 
 
+@pytest.mark.slow
 def test_crawl_straight_is_robustly_stable_and_nearly_straight(superball_evaluator):
     """The documented in-bin gait: every start fast enough and steady, turning under 1.5 deg/s."""
     out = superball_evaluator.evaluate(np.array(DOCUMENTED_GAITS["crawl-straight"]), 0)
@@ -178,6 +182,7 @@ def test_crawl_straight_is_robustly_stable_and_nearly_straight(superball_evaluat
     assert abs(out.yaw_rate_deg_s) < 1.5
 
 
+@pytest.mark.slow
 def test_same_seed_is_bit_identical_and_seed_matters(superball, superball_evaluator):
     p = superball.params_from_mapping({"A_L": 0.1})
     a, b, c = superball_evaluator.evaluate_batch(np.stack([p, p, p]), [3, 3, 4])
@@ -185,6 +190,7 @@ def test_same_seed_is_bit_identical_and_seed_matters(superball, superball_evalua
     assert a.to_dict() != c.to_dict()
 
 
+@pytest.mark.slow
 def test_outcome_does_not_depend_on_the_batch(superball, superball_evaluator):
     p = superball.params_from_mapping({"nu": 0.9, "dphi": -2.1, "A_C": 0.21, "A_R": 0.11})
     other = superball.params_from_mapping({"nu": 0.3})

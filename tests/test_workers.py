@@ -53,6 +53,7 @@ def drain(pool) -> dict[int, object]:
     return results
 
 
+@pytest.mark.slow
 def test_every_call_returns_once_on_workers_built_by_setup():
     with LocalPool(2, offset_setup) as pool:
         ids = {pool.submit(add_offset, x): x for x in range(6)}
@@ -64,6 +65,7 @@ def test_every_call_returns_once_on_workers_built_by_setup():
     assert worker_name() == ""  # the driver is no worker
 
 
+@pytest.mark.slow
 def test_a_calls_exception_travels_in_its_result():
     with LocalPool(1, offset_setup) as pool:
         bad, good = pool.submit(fail, 3), pool.submit(add_offset, 4)

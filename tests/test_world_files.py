@@ -88,6 +88,7 @@ def test_solve_refuses_a_library_of_another_world_unless_allowed(tmp_path):
     assert load_problem(_scenario(tmp_path)).world_mismatch is None
 
 
+@pytest.mark.slow
 def test_solve_cli_refuses_then_records_a_world_mismatch(tmp_path):
     from click.testing import CliRunner
 

@@ -37,6 +37,7 @@ def _floor_normal_force_n(sim: RobotSimulator, state: np.ndarray) -> float:
     return total
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("robot", ["snake7", "superball"])
 def test_moon_gravity_lowers_the_settled_contact_forces(robot):
     spec = get_robot(robot)
@@ -50,6 +51,7 @@ def test_moon_gravity_lowers_the_settled_contact_forces(robot):
     assert f_moon < 0.85 * f_earth
 
 
+@pytest.mark.slow
 def test_moon_gravity_slows_snake7s_default_gait():
     spec = get_robot("snake7")
     earth = Evaluator(spec).evaluate(spec.default_params, seed=0)
@@ -65,6 +67,7 @@ def _penetration_m(sim: RobotSimulator, state: np.ndarray) -> float:
     return max([0.0] + [-float(data.contact[i].dist) for i in range(data.ncon)])
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("robot", ["snake7", "superball"])
 def test_a_heightfield_settles_the_robot_without_interpenetration(robot):
     sim = RobotSimulator(get_robot(robot), world=ROUGH)
@@ -86,6 +89,7 @@ def test_a_heightfield_settles_the_robot_without_interpenetration(robot):
     assert sim.pose_of(placed).x == pytest.approx(2.3, abs=1e-6)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("world", [None, load_world("moon"), load_world("mars"), ROUGH])
 def test_the_same_seed_gives_the_same_outcome_in_every_world(world):
     spec = get_robot("snake7")
@@ -97,6 +101,7 @@ def test_the_same_seed_gives_the_same_outcome_in_every_world(world):
     assert other.forward_velocity_m_s != first.forward_velocity_m_s
 
 
+@pytest.mark.slow
 def test_earth_world_simulates_exactly_like_no_world():
     spec = get_robot("snake7")
     plain = Evaluator(spec).evaluate(spec.default_params, seed=3)
