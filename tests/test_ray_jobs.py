@@ -84,12 +84,12 @@ def _kill_one_worker_mid_run(out: Path, stop: threading.Event, killed: list) -> 
 @pytest.mark.slow
 def test_compare_on_ray_matches_local_and_survives_a_killed_worker(tmp_path, local_ray):
     local, on_ray = tmp_path / "local", tmp_path / "ray"
-    api.compare("snake7", METHODS, 2, 25, local, workers=2, seed=3)
+    api.compare_methods("snake7", METHODS, 2, 25, local, workers=2, seed=3)
     stop, killed = threading.Event(), []
     killer = threading.Thread(target=_kill_one_worker_mid_run, args=(on_ray, stop, killed))
     killer.start()
     try:
-        api.compare("snake7", METHODS, 2, 25, on_ray, workers=2, seed=3, executor="ray")
+        api.compare_methods("snake7", METHODS, 2, 25, on_ray, workers=2, seed=3, executor="ray")
     finally:
         stop.set()
         killer.join()
