@@ -11,11 +11,11 @@ from __future__ import annotations
 
 import numpy as np
 
-from gaitplan.cpg.oscillators import OscillatorDrive, OscillatorNetwork
+from gaitplan.cpg.oscillators import OscillatorCPG, OscillatorDrive, OscillatorNetwork
 from gaitplan.robots.network import NetworkSpec
 
 
-class NetworkCPG:
+class NetworkCPG(OscillatorCPG):
     """Maps a robot's parameters to setpoints ``(n_actuators,)`` through its file's network."""
 
     def __init__(self, network: NetworkSpec, param_names: tuple[str, ...], defaults: np.ndarray):
@@ -39,10 +39,6 @@ class NetworkCPG:
             coupling_weight_per_s=network.coupling_weight_per_s,
             amplitude_rate_per_s=network.amplitude_rate_per_s,
         )
-
-    @property
-    def state_size(self) -> int:
-        return self.network.state_size
 
     def _values(self, params: np.ndarray) -> dict[str, np.ndarray]:
         return {name: params[:, i] for i, name in enumerate(self.param_names)}
@@ -81,14 +77,9 @@ class NetworkCPG:
             bias[:, b, a] = -value
         return OscillatorDrive(frequency, amplitude, bias)
 
-    def run(
-        self, state0: np.ndarray, params: np.ndarray, n_steps: int, dt_s: float
-    ) -> tuple[np.ndarray, np.ndarray]:
-        """Setpoints ``(B, n_steps, n_actuators)`` at t = k·dt and the final state ``(B, 3N)``."""
-        params = np.atleast_2d(params)
-        state0 = np.broadcast_to(np.atleast_2d(state0), (len(params), self.state_size))
-        theta, r, final = self.network.run_rows(state0, self.drive(params), n_steps, dt_s)
+    def setpoints(self, theta: np.ndarray, r: np.ndarray, params: np.ndarray) -> np.ndarray:
+        """Setpoints ``(B, n_steps, n_actuators)``: offset + gain · r · cos θ of each output's
+        oscillator."""
         k = self._output_oscillator
         swing = r[:, :, k] * np.cos(theta[:, :, k])
-        setpoints = self._offsets(params)[:, None, :] + self._gain[None, None, :] * swing
-        return setpoints, final
+        return self._offsets(params)[:, None, :] + self._gain[None, None, :] * swing

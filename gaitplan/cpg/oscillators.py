@@ -152,8 +152,10 @@ class OscillatorNetwork:
     ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """`run` applied to every batch row on its own, vectorised: each row switches to its
         analytic limit cycle when *it* locks, so a row's result never depends on the others
-        (`run` switches when the whole batch has locked). Same returns as `run`."""
-        state = np.array(state0, dtype=float, copy=True)
+        (`run` switches when the whole batch has locked). Same returns as `run`; one `state0`
+        ``(3N,)`` is broadcast to every row of `drive`."""
+        rows = drive.frequency_hz.shape[0]
+        state = np.array(np.broadcast_to(np.atleast_2d(state0), (rows, self.state_size)), float)
         batch = state.shape[0]
         horizon_s = n_steps * dt_s
         times = [0.0]
@@ -197,3 +199,33 @@ class OscillatorNetwork:
 def oscillator_output(theta: np.ndarray, r: np.ndarray) -> np.ndarray:
     """x = r (1 + cos θ), elementwise."""
     return r * (1.0 + np.cos(theta))
+
+
+class OscillatorCPG:
+    """A CPG whose setpoints are read off one `OscillatorNetwork`: subclasses set `network` and
+    define `drive` (parameters → what they ask of the network) and `setpoints`."""
+
+    network: OscillatorNetwork
+
+    @property
+    def state_size(self) -> int:
+        return self.network.state_size
+
+    def drive(self, params: np.ndarray) -> OscillatorDrive:
+        raise NotImplementedError
+
+    def setpoints(self, theta: np.ndarray, r: np.ndarray, params: np.ndarray) -> np.ndarray:
+        """Setpoints ``(B, n_steps, n_outputs)`` from phases and amplitudes ``(B, n_steps, N)``."""
+        raise NotImplementedError
+
+    def run(
+        self, state0: np.ndarray, params: np.ndarray, n_steps: int, dt_s: float
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """Setpoints ``(B, n_steps, n_outputs)`` at t = k·dt and the final CPG state ``(B, 3N)``.
+
+        Each row locks on its own (`OscillatorNetwork.run_rows`): with a batch-wide switch to
+        the analytic limit cycle a row would depend on its neighbours, and a flopping robot
+        amplifies that 1e-7 difference."""
+        params = np.atleast_2d(params)
+        theta, r, final = self.network.run_rows(state0, self.drive(params), n_steps, dt_s)
+        return self.setpoints(theta, r, params), final

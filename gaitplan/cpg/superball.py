@@ -21,7 +21,12 @@ from __future__ import annotations
 
 import numpy as np
 
-from gaitplan.cpg.oscillators import OscillatorDrive, OscillatorNetwork, oscillator_output
+from gaitplan.cpg.oscillators import (
+    OscillatorCPG,
+    OscillatorDrive,
+    OscillatorNetwork,
+    oscillator_output,
+)
 from gaitplan.robots.superball import CABLE_REST_LENGTH_M
 
 N_RING = 6
@@ -40,7 +45,7 @@ def _coupling_matrix() -> np.ndarray:
     return c
 
 
-class SuperballCPG:
+class SuperballCPG(OscillatorCPG):
     """Maps Θ = (ν, Δφ, A_L, A_C, A_R) to the 12 actuated cables' rest lengths (m).
 
     Outputs, in order: ring0..ring5, left0..left2, right0..right2 (the spec's actuators).
@@ -52,10 +57,6 @@ class SuperballCPG:
     def __init__(self, rest_length_m: float = CABLE_REST_LENGTH_M) -> None:
         self.rest_length_m = rest_length_m
         self.network = OscillatorNetwork(_coupling_matrix())
-
-    @property
-    def state_size(self) -> int:
-        return self.network.state_size
 
     def rest_setpoints(self) -> np.ndarray:
         """Setpoints ``(12,)`` m that hold the robot in its rest shape (every cable at ℓ0)."""
@@ -99,15 +100,8 @@ class SuperballCPG:
         )
         return OscillatorDrive(frequency, amplitude, bias)
 
-    def run(
-        self, state0: np.ndarray, params: np.ndarray, n_steps: int, dt_s: float
-    ) -> tuple[np.ndarray, np.ndarray]:
-        """Rest lengths ``(B, n_steps, 12)`` m at t = k·dt and the final CPG state ``(B, 24)``."""
-        params = np.atleast_2d(params)
-        state0 = np.broadcast_to(np.atleast_2d(state0), (len(params), self.state_size))
-        # each row locks on its own: with a batch-wide switch to the analytic limit cycle a row
-        # would depend on its neighbours, and the flopping robot amplifies that 1e-7 difference
-        theta, r, final = self.network.run_rows(state0, self.drive(params), n_steps, dt_s)
+    def setpoints(self, theta: np.ndarray, r: np.ndarray, params: np.ndarray) -> np.ndarray:
+        """Rest lengths ``(B, n_steps, 12)`` m."""
         x = oscillator_output(theta, r)
         contraction = np.concatenate(
             [
@@ -117,4 +111,4 @@ class SuperballCPG:
             ],
             axis=2,
         )
-        return self.rest_length_m - contraction, final
+        return self.rest_length_m - contraction
