@@ -1,12 +1,13 @@
 from __future__ import annotations
 
+import dataclasses
 import json
 
 import pytest
 
 from gaitplan import LibraryFormatError
 from gaitplan.evaluate import Transition
-from gaitplan.library import Gait, GaitLibrary, Provenance, load_library
+from gaitplan.library import Gait, GaitLibrary, Provenance, SwitchTable, load_library
 
 
 @pytest.fixture()
@@ -38,7 +39,8 @@ def write(tmp_path, payload, text=None):
 @pytest.mark.parametrize(
     "mutate, fragment",
     [
-        (lambda d: d.update(schema_version=2), "schema_version must be 1"),
+        (lambda d: d.update(schema_version=3), "schema_version must be 1 or 2"),
+        (lambda d: d.update(schema_version=2), "switch is missing (schema_version 2 has one)"),
         (
             lambda d: d.update(model_hash="0123456789abcdef"),
             "model_hash 0123456789abcdef does not match",
@@ -55,8 +57,8 @@ def write(tmp_path, payload, text=None):
         ),
         (lambda d: d["gaits"][0].update(bin=99), "gaits[0].bin must be an integer < 15"),
         (lambda d: d.update(robot="snake9"), "robot 'snake9' is not a registered robot"),
-        (lambda d: d.update(schema_version=True), "schema_version must be 1"),
-        (lambda d: d.update(schema_version=1.0), "schema_version must be 1"),
+        (lambda d: d.update(schema_version=True), "schema_version must be 1 or 2"),
+        (lambda d: d.update(schema_version=1.0), "schema_version must be 1 or 2"),
         (
             lambda d: d["param_bounds"][0].__setitem__(0, -9.0),
             "param_bounds must be the snake7 bounds",
@@ -101,3 +103,83 @@ def test_nan_and_truncation_are_rejected(tmp_path, library):
         load_library(write(tmp_path, None, text[: len(text) // 2]))
     with pytest.raises(LibraryFormatError, match="no such file"):
         load_library(tmp_path / "missing.json")
+
+
+@pytest.fixture()
+def library_v2(library):
+    t = Transition(0.4, -0.1, 0.3, 1.0, ((1e-3, 0, 0), (0, 2e-3, 0), (0, 0, 4e-2)))
+    u = Transition(0.45, 0.05, -0.2, 1.0, ((2e-3, 1e-4, 0), (1e-4, 1e-3, 0), (0, 0, 3e-2)))
+    table = SwitchTable(0, 1, 12, 48, 0, ((None, t), (u, None)))
+    return dataclasses.replace(library, switch=table)
+
+
+def test_v1_and_v2_round_trip(tmp_path, library, library_v2, snake7):
+    library.save(tmp_path / "v1.json")
+    library_v2.save(tmp_path / "v2.json")
+    assert json.loads((tmp_path / "v1.json").read_text())["schema_version"] == 1
+    assert "switch" not in json.loads((tmp_path / "v1.json").read_text())
+    assert json.loads((tmp_path / "v2.json").read_text())["schema_version"] == 2
+    v1, v2 = load_library(tmp_path / "v1.json"), load_library(tmp_path / "v2.json", snake7)
+    assert v1 == library and v1.switch is None
+    assert v2 == library_v2
+    # i -> i is the gait's own steady transition; i -> j the table's
+    assert v2.switch_transition(0, 0) == v2.gaits[0].transition
+    assert v2.switch_transition(0, 1) == library_v2.switch.transitions[0][1]
+    assert v1.switch_transition(0, 1) == v1.gaits[1].transition
+
+
+def _rows(d):
+    return d["switch"]["transitions"]
+
+
+@pytest.mark.parametrize(
+    "mutate, fragment",
+    [
+        (lambda d: d.update(schema_version=1), "switch is not part of schema_version 1"),
+        (lambda d: _rows(d).pop(), "switch.transitions must be 2 rows, one per gait"),
+        (lambda d: _rows(d)[1].append(None), "switch.transitions[1] must be 2 entries"),
+        (lambda d: _rows(d).__setitem__(1, 7), "switch.transitions[1] must be a list"),
+        (
+            lambda d: _rows(d)[0].__setitem__(0, _rows(d)[1][0]),
+            "switch.transitions[0][0] must be null",
+        ),
+        (lambda d: _rows(d)[0].__setitem__(1, None), "switch.transitions[0][1] must be an object"),
+        (
+            lambda d: _rows(d)[0][1].update(cov=[[1, 0, 0], [0, 1, 0], [0, 0, -1e-3]]),
+            "switch.transitions[0][1] cov must be positive semi-definite",
+        ),
+        (
+            lambda d: _rows(d)[0][1].update(cov=[[1, 0, 0], [0, 1, 0]]),
+            "switch.transitions[0][1].cov must have 3 items, got 2",
+        ),
+        (
+            lambda d: _rows(d)[1][0].update(dx_m="far"),
+            "switch.transitions[1][0].dx_m must be a finite number",
+        ),
+        (
+            lambda d: _rows(d)[1][0].update(duration_s=2.0),
+            "switch.transitions[1][0].duration_s must be primitive_duration_s 1",
+        ),
+        (lambda d: d["switch"].update(n_starts=0), "switch.n_starts must be >= 1"),
+        (lambda d: d["switch"].pop("seed"), "switch.seed is missing"),
+        (lambda d: d["switch"].update(extra=1), "switch.extra is not a known key"),
+        (lambda d: d.update(switch=[]), "switch must be a mapping"),
+        (
+            lambda d: d["gaits"].reverse(),
+            "gaits must be sorted by bin in a schema_version 2 library",
+        ),
+    ],
+)
+def test_bad_switch_tables_are_refused_by_key(tmp_path, library_v2, mutate, fragment):
+    d = library_v2.to_dict()
+    mutate(d)
+    with pytest.raises(LibraryFormatError) as err:
+        load_library(write(tmp_path, d))
+    assert fragment in str(err.value)
+    assert "\n" not in str(err.value)
+
+
+def test_non_finite_switch_entries_are_refused(tmp_path, library_v2):
+    text = json.dumps(library_v2.to_dict()).replace("0.45", "Infinity")
+    with pytest.raises(LibraryFormatError, match="Infinity is not a number JSON allows"):
+        load_library(write(tmp_path, None, text))

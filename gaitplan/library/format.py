@@ -1,7 +1,10 @@
-"""Gait-library file: JSON, `schema_version` 1, validated on load, written atomically.
+"""Gait-library file: JSON, `schema_version` 1 or 2, validated on load, written atomically.
 
 A library holds at most one gait per yaw-rate bin of its robot, each with its CPG parameters,
-measured steady-state motion and expected SE(2) transition per primitive. `libraries/README.md`
+measured steady-state motion and expected SE(2) transition per primitive. Version 2 adds the
+`switch` table: the expected transition of gait j's first primitive right after gait i ran at
+steady state, for every ordered pair of gaits (`gaitplan.library.switch` computes it). A library
+with a switch table is written as version 2, one without as version 1. `libraries/README.md`
 documents every key.
 """
 
@@ -23,7 +26,8 @@ from gaitplan.robots.spec import RobotSpec
 from gaitplan.validation import FileModel, validate
 from gaitplan.worlds import EARTH, World, world_from_record
 
-SCHEMA_VERSION = 1
+SCHEMA_VERSION = 2  # what a library with a switch table is written as
+READ_VERSIONS = (1, 2)  # 1: no switch table; 2: with one
 
 
 @dataclass(frozen=True)
@@ -65,6 +69,38 @@ class Provenance:
 
 
 @dataclass(frozen=True)
+class SwitchTable:
+    """Expected motion of gait j's first primitive after gait i ran at steady state.
+
+    `transitions[i][j]` is a `Transition` (mean dx m, dy m, dθ rad and 3×3 covariance, in the
+    frame of the pose the switch starts from) with i, j indices into the library's `gaits`
+    (bin order); the diagonal is None: i → i is gait i's own steady `transition` (derived, not
+    stored). Each entry pools `n_starts` × `n_snapshots` simulated switches; `n_simulated` counts
+    the primitives the table took (outside any build's evaluation budget) and `n_dropped` the
+    switches left out because the simulation diverged.
+    """
+
+    seed: int
+    n_starts: int
+    n_snapshots: int
+    n_simulated: int
+    n_dropped: int
+    transitions: tuple[tuple[Transition | None, ...], ...]
+
+    def to_dict(self) -> dict:
+        return {
+            "seed": self.seed,
+            "n_starts": self.n_starts,
+            "n_snapshots": self.n_snapshots,
+            "n_simulated": self.n_simulated,
+            "n_dropped": self.n_dropped,
+            "transitions": [
+                [None if t is None else t.to_dict() for t in row] for row in self.transitions
+            ],
+        }
+
+
+@dataclass(frozen=True)
 class GaitLibrary:
     """A robot's gaits, one per populated bin, sorted by bin."""
 
@@ -77,6 +113,7 @@ class GaitLibrary:
     gaits: tuple[Gait, ...]
     provenance: Provenance
     world: dict | None = None  # `World.record()` of where it was learned; None: Earth, flat
+    switch: SwitchTable | None = None  # version 2: the gait-switch table; None: version 1
 
     @classmethod
     def for_robot(
@@ -102,9 +139,20 @@ class GaitLibrary:
     def n_bins(self) -> int:
         return len(self.bin_edges_deg_s) - 1
 
+    @property
+    def schema_version(self) -> int:
+        return 1 if self.switch is None else 2
+
+    def switch_transition(self, i: int, j: int) -> Transition:
+        """Expected transition of gait `j` (index into `gaits`) right after gait `i`: the switch
+        table's entry, or gait j's steady one when i == j or the library has no table."""
+        if self.switch is None or i == j:
+            return self.gaits[j].transition
+        return self.switch.transitions[i][j]
+
     def to_dict(self) -> dict:
         return {
-            "schema_version": SCHEMA_VERSION,
+            "schema_version": self.schema_version,
             "robot": self.robot,
             "model_hash": self.model_hash,
             "param_names": list(self.param_names),
@@ -114,6 +162,7 @@ class GaitLibrary:
             "gaits": [g.to_dict() for g in self.gaits],
             "provenance": self.provenance.to_dict(),
             **({} if self.world is None else {"world": self.world}),
+            **({} if self.switch is None else {"switch": self.switch.to_dict()}),
         }
 
     @property
@@ -162,6 +211,15 @@ class _TransitionFile(FileModel):
         return self
 
 
+class _SwitchFile(FileModel):
+    seed: Annotated[int, Field(ge=0, lt=2**63)]
+    n_starts: Annotated[int, Field(ge=1, le=1000)]
+    n_snapshots: Annotated[int, Field(ge=1, le=100_000)]
+    n_simulated: Annotated[int, Field(ge=0)]
+    n_dropped: Annotated[int, Field(ge=0)]
+    transitions: Annotated[list[list[_TransitionFile | None]], Field(max_length=10_000)]
+
+
 class _GaitFile(FileModel):
     bin: Annotated[int, Field(ge=0)]
     params: list[float]
@@ -192,6 +250,7 @@ class _LibraryFile(FileModel):
     gaits: Annotated[list[_GaitFile], Field(max_length=10_000)]
     provenance: _ProvenanceFile
     world: dict | None = None  # optional (files before worlds are Earth); checked on load
+    switch: _SwitchFile | None = None  # version 2 only; checked against `gaits` on load
 
 
 def _fail(source: str, key: str, expected: str, got: object) -> LibraryFormatError:
@@ -203,11 +262,12 @@ def library_from_dict(d, source: str = "library", spec: RobotSpec | None = None)
     the first bad field (the checks are listed in `libraries/README.md`)."""
     if isinstance(d, dict) and "schema_version" in d:
         version = d["schema_version"]
-        if type(version) is not int or version != SCHEMA_VERSION:
+        if type(version) is not int or version not in READ_VERSIONS:
             raise _fail(
                 source,
                 "schema_version",
-                f"{SCHEMA_VERSION} (this gaitplan reads version {SCHEMA_VERSION})",
+                " or ".join(map(str, READ_VERSIONS))
+                + f" (this gaitplan reads versions {', '.join(map(str, READ_VERSIONS))})",
                 version,
             )
     f = validate(_LibraryFile, d, source, LibraryFormatError)
@@ -283,11 +343,15 @@ def library_from_dict(d, source: str = "library", spec: RobotSpec | None = None)
                 params=tuple(g.params),
                 forward_velocity_m_s=g.forward_velocity_m_s,
                 yaw_rate_deg_s=g.yaw_rate_deg_s,
-                transition=Transition(
-                    t.dx_m, t.dy_m, t.dtheta_rad, t.duration_s, tuple(tuple(row) for row in t.cov)
-                ),
+                transition=_transition(t),
                 n_evaluations=g.n_evaluations,
             )
+        )
+    gaits = sorted(gaits, key=lambda g: g.bin)
+    if [g.bin for g in gaits] != [g.bin for g in f.gaits] and f.switch is not None:
+        raise LibraryFormatError(
+            f"{source}: gaits must be sorted by bin in a schema_version 2 library (the switch "
+            "table's rows and columns follow them)"
         )
     return GaitLibrary(
         robot=f.robot,
@@ -296,9 +360,57 @@ def library_from_dict(d, source: str = "library", spec: RobotSpec | None = None)
         param_bounds=tuple(tuple(b) for b in f.param_bounds),
         bin_edges_deg_s=edges,
         primitive_duration_s=f.primitive_duration_s,
-        gaits=tuple(sorted(gaits, key=lambda g: g.bin)),
+        gaits=tuple(gaits),
         provenance=Provenance(**f.provenance.model_dump()),
         world=_checked_world(f.world, source),
+        switch=_checked_switch(f, source),
+    )
+
+
+def _checked_switch(f: _LibraryFile, source: str) -> SwitchTable | None:
+    """The switch table, present exactly in version 2, n×n over the gaits with None exactly on
+    the diagonal and every entry one primitive long (LibraryFormatError naming the key)."""
+    if f.schema_version == 1:
+        if f.switch is not None:
+            raise LibraryFormatError(
+                f"{source}: switch is not part of schema_version 1 (a library with a switch "
+                "table is schema_version 2)"
+            )
+        return None
+    s = f.switch
+    if s is None:
+        raise LibraryFormatError(f"{source}: switch is missing (schema_version 2 has one)")
+    n = len(f.gaits)
+    if len(s.transitions) != n:
+        raise _fail(
+            source, "switch.transitions", f"{n} rows, one per gait", f"{len(s.transitions)} rows"
+        )
+    rows = []
+    for i, row in enumerate(s.transitions):
+        key = f"switch.transitions[{i}]"
+        if len(row) != n:
+            raise _fail(source, key, f"{n} entries, one per gait", f"{len(row)} entries")
+        entries = []
+        for j, t in enumerate(row):
+            where = f"{key}[{j}]"
+            if (t is None) != (i == j):
+                expected = "null (i -> i is the gait's own transition)" if i == j else "an object"
+                raise _fail(source, where, expected, None if t is None else "an object")
+            if t is not None and t.duration_s != f.primitive_duration_s:
+                raise _fail(
+                    source,
+                    f"{where}.duration_s",
+                    f"primitive_duration_s {f.primitive_duration_s:g}",
+                    t.duration_s,
+                )
+            entries.append(None if t is None else _transition(t))
+        rows.append(tuple(entries))
+    return SwitchTable(s.seed, s.n_starts, s.n_snapshots, s.n_simulated, s.n_dropped, tuple(rows))
+
+
+def _transition(t: _TransitionFile) -> Transition:
+    return Transition(
+        t.dx_m, t.dy_m, t.dtheta_rad, t.duration_s, tuple(tuple(row) for row in t.cov)
     )
 
 
