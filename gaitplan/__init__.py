@@ -6,7 +6,8 @@ The public API, the same as the CLI's commands (each command is a few lines over
 - gaits: `evaluate_gait`, `evaluate_gaits` -> `GaitOutcome` (velocity m/s, yaw rate °/s, bin,
   expected `Transition` per primitive); `sample` (the sparsity study)
 - libraries: `build_library` (start/resume, progress callback, local or Ray executor) ->
-  `BuildReport`; `load_library` -> `GaitLibrary` (`.save(path)`); `library_frame` (pandas)
+  `BuildReport`; `load_library` -> `GaitLibrary` (`.save(path)`); `library_frame` (pandas);
+  `add_switches` (the gait-switch table of library schema version 2)
 - planning: `load_scenario` / `make_scenario` -> `Scenario`; `solve` -> `Solution` (plan, tree,
   `.result.executed`: the MuJoCo ground truth with its trajectory ``(n, 3)``);
   `write_recording` (Rerun .rrd)
@@ -34,6 +35,7 @@ from gaitplan.errors import (
 __version__ = "0.1.0"
 
 _LAZY = {
+    "add_switches": "gaitplan.api",
     "benchmark": "gaitplan.api",
     "build_library": "gaitplan.api",
     "compare_methods": "gaitplan.api",

@@ -30,6 +30,7 @@ if TYPE_CHECKING:
     from gaitplan.worlds import World
 
 __all__ = [
+    "add_switches",
     "benchmark",
     "build_library",
     "compare_methods",
@@ -44,6 +45,7 @@ __all__ = [
 ]
 
 BuildProgress = Callable[[int, int, float, list], None]
+SwitchProgress = Callable[[int, int], None]
 
 
 def load_robot(robot: str | RobotSpec) -> RobotSpec:
@@ -156,6 +158,7 @@ def build_library(
     address: str | None = None,
     progress: BuildProgress | None = None,
     world: str | Path | World | None = None,
+    switch_progress: SwitchProgress | None = None,
 ) -> BuildReport:
     """Build (or, with `resume`, continue) a gait library: one fastest stable gait per bin.
 
@@ -165,7 +168,10 @@ def build_library(
     replaced: `progress(done, budget, evals_per_s, best_m_s_per_bin)` is called as evaluations
     finish. Returns the report (library, paths, wall time, workers). `world` (a preset, a
     world file or a `World`; default Earth) is where the gaits are learned; the library records
-    it, and a resumed run must be given its own world or none.
+    it, and a resumed run must be given its own world or none. After the evaluations the
+    library's gait-switch table is simulated (`add_switches`: primitives outside the budget,
+    counted in ``library.switch.n_simulated``; `switch_progress(rows_done, rows)`) and the
+    library is written as schema version 2.
     """
     from gaitplan.worlds import resolve_world
 
@@ -209,8 +215,55 @@ def build_library(
         )  # fmt: skip
     with session:
         if progress is None:
-            return session.run()
-        return session.run(lambda done, rate, best: progress(done, session.budget, rate, best))
+            report = session.run()
+        else:
+            report = session.run(
+                lambda done, rate, best: progress(done, session.budget, rate, best)
+            )
+        robot_spec = load_robot(session.settings.robot)
+    library = add_switches(
+        report.library, report.out, robot=robot_spec, workers=report.n_workers,
+        executor=executor, address=address, progress=switch_progress,
+    )  # fmt: skip
+    return dataclasses.replace(report, library=library)
+
+
+def add_switches(
+    library: GaitLibrary | str | Path,
+    out: str | Path | None = None,
+    *,
+    robot: str | RobotSpec | None = None,
+    workers: int | None = None,
+    executor: str = "local",
+    address: str | None = None,
+    progress: SwitchProgress | None = None,
+) -> GaitLibrary:
+    """`library` (a `GaitLibrary` or a version 1 or 2 file) with its gait-switch table: for
+    every ordered pair of gaits (i → j), the expected SE(2) motion (mean, covariance) of gait
+    j's first primitive right after gait i ran at steady state, simulated in the library's world
+    with the evaluator's start policy (`gaitplan.library.switch`). Written to `out` (schema
+    version 2, atomically; checked before any work) when given. `robot` pins the robot (a file
+    robot's path for its libraries); the rows run on `workers` workers (default: one per core)
+    of the `executor` (``local`` or ``ray`` at `address`); `progress(rows_done, rows)`."""
+    from gaitplan.library import load_library
+    from gaitplan.library.switch import add_switches as with_switches
+    from gaitplan.workers import check_executor
+
+    spec = None if robot is None else load_robot(robot)
+    if workers is not None:
+        checks.count(workers, "workers", high=checks.MAX_WORKERS)
+    check_executor(executor, address)
+    inputs = [library] if isinstance(library, str | Path) else []
+    if out is not None:
+        check_output_path(out, inputs=inputs, flag="out")
+    if isinstance(library, str | Path):
+        library = load_library(library, spec)
+    upgraded = with_switches(
+        library, spec, workers=workers, executor=executor, address=address, progress=progress
+    )
+    if out is not None:
+        upgraded.save(out)
+    return upgraded
 
 
 def library_frame(library: GaitLibrary | str | Path) -> pandas.DataFrame:
@@ -292,6 +345,7 @@ def solve(
     control_seed: int = 0,
     progress: Callable[[int, float], None] | None = None,
     allow_world_mismatch: bool = False,
+    require_switches: bool = False,
 ) -> Solution:
     """Plan a gait sequence to the scenario's goal and execute it open-loop in MuJoCo.
 
@@ -302,10 +356,13 @@ def solve(
     (its `world:` key) is refused unless `allow_world_mismatch`; then the result records the
     mismatch (``result.world_mismatch``). The informed A*'s `heuristic` is ``grid`` (default:
     the obstacle-aware cost-to-go, weight 2.5) or ``euclidean`` (straight line, weight 1.5).
+    It uses a version-2 library's gait-switch table for children whose gait differs from their
+    parent's; `require_switches` refuses (InputError) a control set without one.
     """
     from gaitplan.plan import get_planner, load_problem
     from gaitplan.plan import solve as plan_and_execute
     from gaitplan.plan.controls import RANDOM_CONTROL_SETS
+    from gaitplan.plan.controls import require_switches as check_switches
     from gaitplan.plan.heuristic import HEURISTICS
 
     if planner is not None:
@@ -330,6 +387,8 @@ def solve(
     problem = load_problem(
         scenario, library, control_set, control_count, control_seed, allow_world_mismatch
     )
+    if require_switches:
+        check_switches(problem.controls)
     name = planner or problem.default_planner
     get_planner(name)
     solution = plan_and_execute(
@@ -417,12 +476,14 @@ def benchmark(
     executor: str = "local",
     address: str | None = None,
     on_done: Callable[[object, int, int], None] | None = None,
+    require_switches: bool = False,
 ) -> list:
     """Every scenario × control set × planner (× runs for random sets), each run isolated in its
     own process, on `workers` workers of the `executor` (``local``, or ``ray`` at `address`: the
     output folder must then be shared by every node; default: every core / CPU); writes ``results.csv``, ``table.md`` (thesis Table 5.1) and ``benchmark.db``
     (OMPL's database for Planner Arena) in `out_dir`; `on_done(record, done, total)` follows the
-    runs. Returns the typed run records."""
+    runs; `require_switches` refuses (InputError, before any run) a control set without a
+    gait-switch table (library schema version 1, random sets). Returns the typed run records."""
     from gaitplan.bench import make_jobs, run_jobs, write_outputs
     from gaitplan.workers import check_executor
 
@@ -436,6 +497,19 @@ def benchmark(
         checks.count(workers, "workers", high=checks.MAX_WORKERS)
     check_executor(executor, address)
     out = _output_dir(out_dir, "out")
+    if require_switches:
+        from gaitplan.plan import load_problem
+        from gaitplan.plan.controls import RANDOM_CONTROL_SETS
+        from gaitplan.plan.controls import require_switches as check
+
+        for scenario in scenarios:
+            for c in sets:
+                random_set = c in RANDOM_CONTROL_SETS
+                check(
+                    load_problem(
+                        scenario, None if random_set else c, c if random_set else None
+                    ).controls
+                )
     jobs = make_jobs([str(s) for s in scenarios], sets, names, runs, time_limit_s)
     finished = []
 

@@ -14,14 +14,17 @@ from pathlib import Path
 import click
 
 from gaitplan import api
+from gaitplan.cli_library import library as library_commands
 from gaitplan.cli_options import (
     GaitplanGroup,
     LazyProgress,
     ParamOverrides,
     executor_options,
     out_dir_option,
+    require_switches_option,
     robot_option,
     seed_option,
+    switch_bar,
     workers_option,
     world_option,
 )
@@ -116,6 +119,7 @@ def evaluate(robot_name: str, params: dict | None, seed: int, as_json: bool, wor
     is_flag=True,
     help="Plan with a library learned in another world than the scenario's (recorded).",
 )
+@require_switches_option
 def solve(scenario_path, library_path, rrd_path, out_path, spawn, **options) -> None:
     """Plan a gait sequence to the scenario's goal, execute it in MuJoCo, record it to Rerun.
 
@@ -185,6 +189,7 @@ def view(rrd_path) -> None:
 @workers_option(help="Parallel runs [default: cores].")
 @executor_options
 @out_dir_option("Output folder.")
+@require_switches_option
 def benchmark(scenarios, control_sets, planners, out_dir, **options) -> None:
     """Run every scenario × control set × planner (× runs) and write Table 5.1 + an OMPL database."""
     from rich.progress import BarColumn, MofNCompleteColumn, TimeElapsedColumn
@@ -232,13 +237,16 @@ def build_library(robot_name, quiet, **options) -> None:
     if quiet:
         report = api.build_library(robot_name, **options)
     else:
-        with RichProgress() as bar:
-            report = api.build_library(robot_name, progress=bar.update, **options)
+        with RichProgress() as bar, switch_bar() as switches:
+            report = api.build_library(
+                robot_name, progress=bar.update, switch_progress=switches.count, **options
+            )
     lib = report.library
     click.echo(
         f"wrote {report.out}: {len(lib.gaits)}/{lib.n_bins} bins, "
         f"{lib.provenance.evaluations_used} evaluations ({report.n_replayed} replayed), "
-        f"{report.wall_time_s:.1f} s on {report.n_workers} workers; run dir {report.run_dir}"
+        f"{report.wall_time_s:.1f} s on {report.n_workers} workers; run dir {report.run_dir}; "
+        f"switch table: {lib.switch.n_simulated} primitives simulated, outside the budget"
     )
     click.echo(library_table(lib))
 
@@ -332,6 +340,8 @@ def sample(robot_name: str, n_samples: int, seed: int, out_dir: str, **options) 
     )
     click.echo(f"wrote {Path(out_dir) / 'samples.csv'}, summary.json, summary.md, scatter.png")
 
+
+main.add_command(library_commands)
 
 if __name__ == "__main__":
     main()

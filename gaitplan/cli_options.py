@@ -25,8 +25,10 @@ __all__ = [
     "ParamOverrides",
     "executor_options",
     "out_dir_option",
+    "require_switches_option",
     "robot_option",
     "seed_option",
+    "switch_bar",
     "workers_option",
     "world_option",
 ]
@@ -115,6 +117,27 @@ class LazyProgress:
     def update(self, **fields) -> None:
         self._progress.start()
         self._progress.update(self._task, **fields)
+
+    def count(self, done: int, total: int) -> None:
+        """``progress(done, total)`` callbacks: the bar at `done` of `total`."""
+        self.update(completed=done, total=total)
+
+
+def switch_bar() -> LazyProgress:
+    """The bar of a switch-table computation (`gaitplan.library.switch`), one step per gait."""
+    from rich.progress import BarColumn, MofNCompleteColumn, TextColumn, TimeElapsedColumn
+
+    return LazyProgress(
+        TextColumn("switch table (gaits)"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn()
+    )
+
+
+def require_switches_option(fn):
+    return click.option(
+        "--require-switches",
+        is_flag=True,
+        help="Refuse a library without a gait-switch table (schema version 1).",
+    )(fn)
 
 
 def _show_warning(fallback):

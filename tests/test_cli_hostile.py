@@ -4,7 +4,9 @@ and no input file is touched. Exit 2 stays reserved for "no plan / goal missed".
 from __future__ import annotations
 
 import hashlib
+import json
 import os
+import re
 import signal
 from pathlib import Path
 
@@ -45,8 +47,13 @@ def files(tmp_path_factory):
     (d / "nul.yaml").write_text(text.replace("name: goal8", 'name: "a\\0b"'))
     (d / "long.yaml").write_text(text.replace("name: goal8", "name: " + "n" * 5000))
     lib = (d / "snake7_boknn.json").read_text()
-    (d / "v-true.json").write_text(lib.replace('"schema_version": 1', '"schema_version": true'))
-    (d / "v-float.json").write_text(lib.replace('"schema_version": 1', '"schema_version": 1.0'))
+    (d / "v-true.json").write_text(re.sub(r'"schema_version": \d', '"schema_version": true', lib))
+    (d / "v-float.json").write_text(re.sub(r'"schema_version": \d', '"schema_version": 1.0', lib))
+    v2 = json.loads(lib)
+    v1 = {k: v for k, v in v2.items() if k != "switch"} | {"schema_version": 1}
+    (d / "v1.json").write_text(json.dumps(v1))
+    v2["switch"]["transitions"].pop()
+    (d / "bad-switch.json").write_text(json.dumps(v2))
     os.mkfifo(d / "fifo")
     (d / "a-file").write_text("x")
     (d / "dir").mkdir()
@@ -236,6 +243,58 @@ def _cases():
             ],
             "schema_version",
         ),
+        # --require-switches
+        (
+            "solve-require-switches",
+            ["solve", s, "--library", "{d}/v1.json", "--require-switches"],
+            "--require-switches",
+        ),
+        (
+            "solve-require-switches-random",
+            ["solve", s, "--control-set", "random-cpg", "--require-switches"],
+            "--require-switches",
+        ),
+        (
+            "bench-require-switches",
+            [
+                "benchmark",
+                s,
+                "--control-sets",
+                "{d}/v1.json",
+                "--out",
+                "{d}/b",
+                "--require-switches",
+            ],
+            "--require-switches",
+        ),
+        (
+            "bench-require-switches-random",
+            [
+                "benchmark",
+                s,
+                "--control-sets",
+                "random-torque",
+                "--out",
+                "{d}/b",
+                "--require-switches",
+            ],
+            "--require-switches",
+        ),
+        # library add-switches
+        *[
+            (f"switches-{name}", ["library", "add-switches", *args], message)
+            for name, args, message in [
+                ("out-is-input", [lib, "--out", lib], "input"),
+                ("missing", ["{d}/missing.json", "--out", "{d}/o.json"], "no such file"),
+                ("v-true", ["{d}/v-true.json", "--out", "{d}/o.json"], "schema_version"),
+                ("bad-table", ["{d}/bad-switch.json", "--out", "{d}/o.json"], "switch.transitions"),
+                ("workers-zero", [lib, "--out", "{d}/o.json", "--workers", "0"], "--workers"),
+                ("executor", [lib, "--out", "{d}/o.json", "--executor", "slurm"], "--executor"),
+                ("out-dir", [lib, "--out", "{d}/dir"], "--out"),
+                ("no-out", [lib], "--out"),
+                ("robot", [lib, "--out", "{d}/o.json", "--robot", "snake9"], "snake9"),
+            ]
+        ],
         # view
         ("view-missing", ["view", "{d}/missing.rrd"], "no such file"),
         ("view-not-rrd-suffix", ["view", s], ".rrd"),

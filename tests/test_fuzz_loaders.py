@@ -55,9 +55,10 @@ def _paths(value, prefix=()):
             yield from _paths(v, (*prefix, i))
 
 
-def _mutated(document, data) -> object:
+def _mutated(document, data, under: tuple = ()) -> object:
+    """`document` with one leaf replaced, one key removed or one added, below `under`."""
     doc = json.loads(json.dumps(document))
-    paths = [p for p in _paths(doc) if p]
+    paths = [p for p in _paths(doc) if len(p) > len(under) and p[: len(under)] == under]
     path = data.draw(st.sampled_from(paths))
     parent = doc
     for part in path[:-1]:
@@ -156,3 +157,13 @@ def test_hostile_yaml_is_one_line(tmp_path, text):
     with pytest.raises(GaitplanError) as exc:
         load_scenario(path)
     assert "\n" not in str(exc.value) and str(path) in str(exc.value)
+
+
+@pytest.mark.slow
+@FUZZ
+@given(st.data())
+def test_mutated_switch_tables_load_or_fail_in_one_line(tmp_path, data):
+    assert LIBRARY["schema_version"] == 2  # the shipped library has a switch table to damage
+    path = tmp_path / "l.json"
+    path.write_text(json.dumps(_mutated(LIBRARY, data, under=("switch",))))
+    _loads_or_input_error(load_library, path)

@@ -8,11 +8,12 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from gaitplan import api
 from gaitplan.evaluate.measure import transition_from_windows
 from gaitplan.evaluate.simulator import RobotSimulator
 from gaitplan.geometry import relative_pose
 from gaitplan.library import load_library
-from gaitplan.library.switch import add_switches_file, compute_switches, n_snapshots
+from gaitplan.library.switch import compute_switches, n_snapshots
 
 ROOT = Path(__file__).resolve().parents[1]
 TURN_BIN, STRAIGHT_BIN = 0, 7  # snake7: the hardest right turn and straight ahead
@@ -70,7 +71,7 @@ def test_switch_table_matches_a_direct_simulation_and_differs_from_steady(snake7
 @pytest.mark.slow
 def test_add_switches_keeps_the_gaits_and_writes_v2(tmp_path, snake7, tiny):
     tiny.save(tmp_path / "v1.json")
-    upgraded = add_switches_file(tmp_path / "v1.json", tmp_path / "v2.json", workers=1)
+    upgraded = api.add_switches(tmp_path / "v1.json", tmp_path / "v2.json", workers=1)
     again = load_library(tmp_path / "v2.json", snake7)
     assert again == upgraded and again.schema_version == 2
     assert again.gaits == tiny.gaits and again.provenance == tiny.provenance

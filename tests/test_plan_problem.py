@@ -38,13 +38,18 @@ def test_registry_names_every_planner_and_what_it_needs():
     assert list(PLANNERS) == [
         "astar",
         "astar-euclidean",
+        "astar-euclidean-steady",
         "astar-plain",
         "rrt",
         "kpiece",
         "est",
         "sst",
     ]
-    assert [n for n, p in PLANNERS.items() if p.needs_expectations] == ["astar", "astar-euclidean"]
+    assert [n for n, p in PLANNERS.items() if p.needs_expectations] == [
+        "astar",
+        "astar-euclidean",
+        "astar-euclidean-steady",
+    ]
     assert get_planner("astar").progress_unit == "nodes expanded"
     assert get_planner("sst").progress_unit == "propagations"
     with pytest.raises(PlannerError, match="unknown planner 'dijkstra'; expected one of astar, "):

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import json
 
 import numpy as np
@@ -196,13 +197,20 @@ def _problem(spec, scenario: dict) -> PlanningProblem:
     return PlanningProblem(sc, spec, library_controls(sc, "libraries/snake7_boknn.json"))
 
 
+def _goal8(pairwise: bool):
+    scenario = load_scenario("scenarios/goal8.yaml")
+    controls = library_controls(scenario, None)
+    assert controls.has_switches  # the shipped library is schema version 2
+    return scenario, controls if pairwise else dataclasses.replace(controls, switch=None)
+
+
 @pytest.mark.slow
 def test_goal8_gives_the_reference_plan_and_counts():
-    """Informed A* with the euclidean heuristic on goal8: the plan, 8 expansions and 45 physics
-    propagations of the reference implementation (a refactoring that changes them changed the
-    planner's behaviour)."""
-    scenario = load_scenario("scenarios/goal8.yaml")
-    r = solve(scenario, library_controls(scenario, None), heuristic="euclidean").result
+    """Informed A* with the euclidean heuristic on goal8 and steady expectations only (a library
+    without a switch table): the plan, 8 expansions and 45 physics propagations of the
+    reference implementation (a refactoring that changes them changed the planner's
+    behaviour)."""
+    r = solve(*_goal8(pairwise=False), heuristic="euclidean").result
     assert r.plan == ((0, 1.0), (6, 1.0), (12, 1.0), (13, 1.0))
     assert (r.nodes_expanded, r.physics_propagations) == (8, 45)
     assert r.reached_goal
@@ -210,10 +218,25 @@ def test_goal8_gives_the_reference_plan_and_counts():
 
 @pytest.mark.slow
 def test_goal8_with_the_default_grid_heuristic_gives_its_pinned_plan_and_counts():
-    """The default (grid heuristic, weight 2.5): 10 expansions and 59 propagations, one gait
-    more than the euclidean plan (tools/experiments/planning_hard/)."""
-    scenario = load_scenario("scenarios/goal8.yaml")
-    r = solve(scenario, library_controls(scenario, None)).result
+    """The grid heuristic (weight 2.5), steady expectations: 10 expansions and 59 propagations,
+    one gait more than the euclidean plan (tools/experiments/planning_hard/)."""
+    r = solve(*_goal8(pairwise=False)).result
     assert r.plan == ((0, 1.0), (5, 1.0), (12, 1.0), (14, 1.0), (13, 1.0))
     assert (r.nodes_expanded, r.physics_propagations) == (10, 59)
     assert r.reached_goal
+
+
+@pytest.mark.slow
+def test_goal8_with_the_switch_table_gives_its_pinned_plans_and_counts():
+    """The default: the grid heuristic with the shipped library's switch table (pair
+    expectations after a gait switch): 9 expansions, 48 propagations, a 4-gait plan; the
+    euclidean heuristic with the table: 15 expansions, 65 propagations, 4 gaits
+    (tools/experiments/switch_expectations/)."""
+    scenario, controls = _goal8(pairwise=True)
+    grid = solve(scenario, controls).result
+    assert grid.plan == ((0, 1.0), (6, 1.0), (12, 1.0), (14, 1.0))
+    assert (grid.nodes_expanded, grid.physics_propagations) == (9, 48)
+    euclidean = solve(scenario, controls, heuristic="euclidean").result
+    assert euclidean.plan == ((5, 1.0), (3, 1.0), (7, 1.0), (14, 1.0))
+    assert (euclidean.nodes_expanded, euclidean.physics_propagations) == (15, 65)
+    assert grid.reached_goal and euclidean.reached_goal

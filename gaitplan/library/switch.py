@@ -24,16 +24,14 @@ from __future__ import annotations
 import dataclasses
 from collections.abc import Callable
 from functools import partial
-from pathlib import Path
 
 import numpy as np
 
 from gaitplan.evaluate.measure import transition_from_windows
 from gaitplan.evaluate.outcome import Transition
 from gaitplan.evaluate.simulator import RobotSimulator, Trace
-from gaitplan.files import check_output_path
 from gaitplan.geometry import relative_pose, wrap_angle
-from gaitplan.library.format import GaitLibrary, SwitchTable, load_library
+from gaitplan.library.format import GaitLibrary, SwitchTable
 from gaitplan.robots import get_robot
 from gaitplan.robots.spec import RobotSpec
 from gaitplan.workers import make_pool
@@ -193,27 +191,3 @@ def add_switches(
         progress=progress,
     )  # fmt: skip
     return dataclasses.replace(library, switch=table)
-
-
-def add_switches_file(
-    in_path: str | Path,
-    out_path: str | Path,
-    spec: RobotSpec | None = None,
-    *,
-    workers: int | None = None,
-    executor: str = "local",
-    address: str | None = None,
-    progress: SwitchProgress | None = None,
-) -> GaitLibrary:
-    """Read the library `in_path` (version 1 or 2), compute its switch table and write it as
-    version 2 to `out_path` (checked before any work; written atomically); returns it."""
-    from gaitplan.workers import check_executor
-
-    check_output_path(out_path, inputs=[in_path], flag="--out")
-    check_executor(executor, address)
-    library = load_library(in_path, spec)
-    upgraded = add_switches(
-        library, spec, workers=workers, executor=executor, address=address, progress=progress
-    )
-    upgraded.save(out_path)
-    return upgraded

@@ -6,12 +6,14 @@ from gaitplan.library.format import GaitLibrary
 
 
 def library_header(lib: GaitLibrary, source: str) -> str:
-    """One line: robot, model, bins filled and how the library was made."""
-    p = lib.provenance
+    """One line: robot, model, bins filled, how the library was made and its schema version."""
+    p, s = lib.provenance, lib.switch
+    switches = "no switch table" if s is None else f"switch table from {s.n_simulated} primitives"
     return (
         f"{source}: robot {lib.robot} (model {lib.model_hash}), {len(lib.gaits)}/{lib.n_bins} "
         f"bins; method {p.method}, seed {p.seed}, {p.evaluations_used}/{p.budget} evaluations, "
-        f"{p.wall_time_s:.0f} s, gaitplan {p.gaitplan_version}"
+        f"{p.wall_time_s:.0f} s, gaitplan {p.gaitplan_version}; schema {lib.schema_version}, "
+        f"{switches}"
     )
 
 

@@ -1,6 +1,9 @@
 """A* over gait sequences with physics in the loop (thesis §5.2).
 
-`astar` (informed): children get the control set's expected SE(2) transition and are ranked by
+`astar` (informed): children get the control set's expected SE(2) transition — with a switch
+table (library schema 2, `pairwise`), the pair expectation of the child's gait right after its
+parent's when the two differ (`ControlSet.expected_delta`); the root's children and same-gait
+children get the steady one — and are ranked by
 f = g + h (g elapsed seconds, h = a lower bound of the distance to the goal disc / top expected
 speed; the bound is `gaitplan.plan.heuristic`'s, obstacle-aware `grid` by default). An edge is
 simulated only when its node is popped; the simulated pose replaces the expected one and the node
@@ -61,11 +64,13 @@ def run_astar(
     progress: Progress | None = None,
     heuristic_weight: float | None = None,
     heuristic: str = DEFAULT_HEURISTIC,
+    pairwise: bool = True,
 ) -> SearchOutcome:
     """Search from the world's start state; every simulated edge goes through `physics`.
 
     `heuristic` names the distance bound (`gaitplan.plan.heuristic.HEURISTICS`); it is built
-    once here, before the search starts; `heuristic_weight` defaults to the heuristic's own."""
+    once here, before the search starts; `heuristic_weight` defaults to the heuristic's own.
+    `pairwise` uses the control set's switch table when it has one (False: steady only)."""
     world = physics.world
     problem = world.problem
     controls = problem.controls
@@ -136,7 +141,8 @@ def run_astar(
         for control in controls.controls:
             g = node.g_s + controls.duration_s
             if informed:
-                delta = control.expected_delta
+                after = node.control if pairwise else None
+                delta = controls.expected_delta(control, after)
                 pose = node.pose.compose(delta)
                 if not problem.validity.inside_bounds(pose.x, pose.y) or grid.key(pose) in closed:
                     continue

@@ -1,5 +1,7 @@
 """Control sets a planner composes: one CPG parameter vector per control, with or without an
-expected SE(2) transition (a library has them; random control sets do not)."""
+expected SE(2) transition (a library has them; random control sets do not), and, from a
+version-2 library, the expected transition of each control right after each other one (the
+switch table): `ControlSet.expected_delta(control, after)` is the one place that picks."""
 
 from __future__ import annotations
 
@@ -36,10 +38,26 @@ class ControlSet:
     controls: tuple[Control, ...]
     duration_s: float
     drive: Drive = Drive.CPG
+    # switch[i][j]: expected transition of control j right after control i (None on the
+    # diagonal); None: no switch table (steady expectations only)
+    switch: tuple[tuple[Transition | None, ...], ...] | None = None
 
     @property
     def has_expectations(self) -> bool:
         return all(c.transition is not None for c in self.controls)
+
+    @property
+    def has_switches(self) -> bool:
+        return self.switch is not None
+
+    def expected_delta(self, control: Control, after: int | None) -> SE2:
+        """Expected SE(2) motion of `control` applied right after control index `after`: the
+        switch table's pair expectation when `after` is another control and the set has a
+        table; the steady one after itself, at the root (`after` None) or without a table."""
+        if after is None or after == control.index or self.switch is None:
+            return control.expected_delta
+        t = self.switch[after][control.index]
+        return SE2(t.dx_m, t.dy_m, t.dtheta_rad)
 
     @property
     def top_speed_m_s(self) -> float:
@@ -60,7 +78,20 @@ def controls_from_library(library: GaitLibrary, name: str = "library") -> Contro
         Control(i, f"bin{g.bin}", np.array(g.params), g.transition)
         for i, g in enumerate(library.gaits)
     )
-    return ControlSet(name, controls, library.primitive_duration_s)
+    switch = None if library.switch is None else library.switch.transitions
+    return ControlSet(name, controls, library.primitive_duration_s, switch=switch)
+
+
+def require_switches(controls: ControlSet) -> None:
+    """InputError (``--require-switches``) unless `controls` has a switch table."""
+    if controls.has_switches:
+        return
+    what = "a schema_version 1 library" if controls.has_expectations else "a random control set"
+    raise InputError(
+        f"require_switches: control set {controls.name!r} has no gait-switch table ({what}); "
+        "add one with gaitplan library add-switches",
+        parameter="require_switches",
+    )
 
 
 RANDOM_CONTROL_SETS = ("random-cpg", "random-torque")

@@ -60,7 +60,7 @@ def get_planner(name: str) -> Planner:
     return planner
 
 
-def _astar(informed: bool, heuristic: str = DEFAULT_HEURISTIC) -> PlanFn:
+def _astar(informed: bool, heuristic: str = DEFAULT_HEURISTIC, pairwise: bool = True) -> PlanFn:
     def plan(physics: PhysicsPropagator, options: PlannerOptions) -> SearchOutcome:
         return run_astar(
             physics,
@@ -70,6 +70,7 @@ def _astar(informed: bool, heuristic: str = DEFAULT_HEURISTIC) -> PlanFn:
             progress=options.progress,
             heuristic_weight=options.heuristic_weight,
             heuristic=options.heuristic or heuristic,
+            pairwise=pairwise,
         )
 
     return plan
@@ -121,6 +122,10 @@ def _sst(si, log, rng):
 register_planner(Planner("astar", _astar(True), True, "nodes expanded"))
 # today's informed A* before the grid heuristic, by name so a benchmark can run both
 register_planner(Planner("astar-euclidean", _astar(True, "euclidean"), True, "nodes expanded"))
+# ... and with steady expectations only (no switch table): the informed A* of library schema 1
+register_planner(
+    Planner("astar-euclidean-steady", _astar(True, "euclidean", False), True, "nodes expanded")
+)
 register_planner(Planner("astar-plain", _astar(False), False, "nodes expanded"))
 for _name, _make in (("rrt", _rrt), ("kpiece", _kpiece), ("est", _est), ("sst", _sst)):
     register_planner(Planner(_name, _ompl(_make), False, "propagations"))
