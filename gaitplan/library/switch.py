@@ -122,10 +122,6 @@ def _simulator(robot: str, world_record: dict | None) -> RobotSimulator:
     return RobotSimulator(get_robot(robot), world=world)
 
 
-def _row_task(simulator: RobotSimulator, params, bins, i: int, seed: int) -> SwitchRow:
-    return switch_row(simulator, params, bins, i, seed)
-
-
 def compute_switches(
     library: GaitLibrary,
     spec: RobotSpec | None = None,
@@ -137,8 +133,10 @@ def compute_switches(
     progress: SwitchProgress | None = None,
 ) -> SwitchTable:
     """The switch table of `library` (its robot `spec`, default the registered one), one row
-    per task on `workers` workers of the `executor` (``local`` or ``ray`` at `address`);
-    `seed` defaults to the library's run seed. The result does not depend on the executor."""
+    per task on `workers` workers (default: one per core) of the `executor` (``local`` or
+    ``ray`` at `address`); `seed` defaults to the library's run seed. The result does not
+    depend on the executor or the worker count. A pair all of whose switches diverged gets a
+    zero transition (counted in `n_dropped`)."""
     spec = spec if spec is not None else get_robot(library.robot)
     seed = library.provenance.seed if seed is None else seed
     n = len(library.gaits)
@@ -149,9 +147,10 @@ def compute_switches(
         progress(0, n)
     if n > 1:
         setup = partial(_simulator, spec.reference, library.world)
-        with make_pool(executor, min(workers or n, n), setup, address) as pool:
+        size = None if workers is None else min(workers, n)  # None: the executor's default
+        with make_pool(executor, size, setup, address) as pool:
             for i in range(n):
-                pool.submit(_row_task, params, bins, i, seed)
+                pool.submit(switch_row, params, bins, i, seed)
             done = 0
             while pool.n_pending:
                 for result in pool.wait_any():
