@@ -355,7 +355,7 @@ def solve(
     is a status, not an exception. A library learned in another world than the scenario's
     (its `world:` key) is refused unless `allow_world_mismatch`; then the result records the
     mismatch (``result.world_mismatch``). The informed A*'s `heuristic` is ``grid`` (default:
-    the obstacle-aware cost-to-go, weight 2.5) or ``euclidean`` (straight line, weight 1.5).
+    the obstacle-aware cost-to-go, weight 2.0) or ``euclidean`` (straight line, weight 1.5).
     It uses a version-2 library's gait-switch table for children whose gait differs from their
     parent's; `require_switches` refuses (InputError) a control set without one.
     """

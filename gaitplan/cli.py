@@ -112,7 +112,7 @@ def evaluate(robot_name: str, params: dict | None, seed: int, as_json: bool, wor
     "--heuristic-weight",
     type=float,
     default=None,
-    help="A* f = g + w·h [default: grid 2.5, euclidean 1.5].",
+    help="A* f = g + w·h [default: grid 2.0, euclidean 1.5].",
 )
 @click.option(
     "--allow-world-mismatch",

@@ -48,3 +48,21 @@ def test_on_the_trap_the_grid_heuristic_expands_fewer_nodes_than_the_euclidean_o
         max_expansions=grid.nodes_expanded,
     ).result
     assert euclidean.status == "timeout"
+
+
+def test_the_help_texts_quote_the_default_weights():
+    """The CLI's help and `api.solve`'s docstring state the weights without importing the
+    planner (the CLI stays light); this keeps them equal to the ones the A* uses."""
+    from click.testing import CliRunner
+
+    from gaitplan import api
+    from gaitplan.cli import main
+    from gaitplan.plan.heuristic import DEFAULT_HEURISTIC_WEIGHTS as w
+
+    help_text = " ".join(CliRunner().invoke(main, ["solve", "--help"]).output.split())
+    assert f"[default: grid {w['grid']:.1f}, euclidean {w['euclidean']:.1f}]" in help_text
+    doc = " ".join(api.solve.__doc__.split())
+    assert (
+        f"weight {w['grid']:.1f}) or ``euclidean`` (straight line, weight {w['euclidean']:.1f})"
+        in doc
+    )

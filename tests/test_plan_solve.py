@@ -218,24 +218,24 @@ def test_goal8_gives_the_reference_plan_and_counts():
 
 @pytest.mark.slow
 def test_goal8_with_the_default_grid_heuristic_gives_its_pinned_plan_and_counts():
-    """The grid heuristic (weight 2.5), steady expectations: 10 expansions and 59 propagations,
-    one gait more than the euclidean plan (tools/experiments/planning_hard/)."""
+    """The grid heuristic (its default weight 2.0), steady expectations: 10 expansions and 53
+    propagations, one gait more than the euclidean plan (tools/experiments/planning_hard/)."""
     r = solve(*_goal8(pairwise=False)).result
     assert r.plan == ((0, 1.0), (5, 1.0), (12, 1.0), (14, 1.0), (13, 1.0))
-    assert (r.nodes_expanded, r.physics_propagations) == (10, 59)
+    assert (r.nodes_expanded, r.physics_propagations) == (10, 53)
     assert r.reached_goal
 
 
 @pytest.mark.slow
 def test_goal8_with_the_switch_table_gives_its_pinned_plans_and_counts():
     """The default: the grid heuristic with the shipped library's switch table (pair
-    expectations after a gait switch): 9 expansions, 48 propagations, a 4-gait plan; the
+    expectations after a gait switch), weight 2.0: 9 expansions, 41 propagations, a 4-gait plan; the
     euclidean heuristic with the table: 15 expansions, 65 propagations, 4 gaits
     (tools/experiments/switch_expectations/)."""
     scenario, controls = _goal8(pairwise=True)
     grid = solve(scenario, controls).result
     assert grid.plan == ((0, 1.0), (6, 1.0), (12, 1.0), (14, 1.0))
-    assert (grid.nodes_expanded, grid.physics_propagations) == (9, 48)
+    assert (grid.nodes_expanded, grid.physics_propagations) == (9, 41)
     euclidean = solve(scenario, controls, heuristic="euclidean").result
     assert euclidean.plan == ((5, 1.0), (3, 1.0), (7, 1.0), (14, 1.0))
     assert (euclidean.nodes_expanded, euclidean.physics_propagations) == (15, 65)

@@ -32,9 +32,9 @@ __all__ = [
 HEURISTICS = ("grid", "euclidean")
 DEFAULT_HEURISTIC = "grid"
 # A*'s default weight w in f = g + w·h, by heuristic. euclidean: the astar-weight study's 1.5.
-# grid: 2.5 — with 1.5 the hard suite's maze ran out of 40 s (146 expansions); with 2.5 it is
-# solved in 23 (see tools/experiments/planning_hard/README.md).
-DEFAULT_HEURISTIC_WEIGHTS = {"grid": 2.5, "euclidean": 1.5}
+# grid: 2.0, measured with the switch table's pair expectations on the hard suite and the 16
+# shipped goals (tools/experiments/planning_hard/README.md, "Weight of the grid heuristic").
+DEFAULT_HEURISTIC_WEIGHTS = {"grid": 2.0, "euclidean": 1.5}
 GRID_RESOLUTION_M = 0.05  # the finest cell; coarser only when the bounds need more cells
 GRID_MAX_CELLS = 400_000  # about 0.1 s of Dijkstra here
 

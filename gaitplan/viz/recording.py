@@ -118,8 +118,10 @@ def _log_tree(rec: rr.RecordingStream, sol: Solution) -> None:
     if not expanded:
         return
     f = np.array([n.f_s for n in expanded])
-    span = max(f.max() - f.min(), 1e-9)
-    colors = (matplotlib.colormaps["viridis"]((f - f.min()) / span)[:, :3] * 255).astype(np.uint8)
+    finite = np.isfinite(f)  # the grid heuristic is infinite where the goal is out of reach
+    low, high = (f[finite].min(), f[finite].max()) if finite.any() else (0.0, 0.0)
+    shade = np.where(finite, (f - low) / max(high - low, 1e-9), 1.0)  # unreachable: the top
+    colors = (matplotlib.colormaps["viridis"](shade)[:, :3] * 255).astype(np.uint8)
     index = np.array([n.expansion_index for n in expanded])
     positions = np.array([[n.pose.x, n.pose.y, Z] for n in expanded])
     rr.send_columns(
