@@ -176,6 +176,26 @@ def test_edges_continue_exactly_and_obstacles_are_physical(snake7):
     assert world.start_pose.distance_to(0.0, 0.0) < 0.02 and isinstance(world.start_pose, SE2)
 
 
+@pytest.mark.slow
+def test_every_control_drive_gives_bit_identical_edges():
+    """The A*'s propagator runs the CPG of all 15 gaits at once from a parent state; each
+    child's edge is bit-for-bit the edge simulated on its own, after a switch and after a
+    steady run alike."""
+    scenario = load_scenario("scenarios/hard/trap.yaml")
+    problem = PlanningProblem.of(scenario, library_controls(scenario, None))
+    world = PlanningWorld(problem)
+    alone, batched = PhysicsPropagator(world), PhysicsPropagator(world, drive_every_control=True)
+    controls = problem.controls.controls
+    parent = alone.propagate(world.start_pose, world.start_state, controls[3]).end_state
+    for control in controls:
+        a = alone.propagate(world.start_pose, parent, control)
+        b = batched.propagate(world.start_pose, parent, control)
+        assert np.array_equal(a.end_state.physics, b.end_state.physics)
+        assert np.array_equal(a.end_state.cpg, b.end_state.cpg)
+        assert a.reason == b.reason and np.array_equal(a.path_xy_m, b.path_xy_m)
+    assert batched.n_propagations == alone.n_propagations - 1 == len(controls)
+
+
 def test_start_pose_is_placed_where_the_scenario_says(snake7):
     base = {
         "name": "placed",

@@ -218,14 +218,20 @@ class OscillatorCPG:
         """Setpoints ``(B, n_steps, n_outputs)`` from phases and amplitudes ``(B, n_steps, N)``."""
         raise NotImplementedError
 
-    def run(
+    def run_each(
         self, state0: np.ndarray, params: np.ndarray, n_steps: int, dt_s: float
     ) -> tuple[np.ndarray, np.ndarray]:
-        """Setpoints ``(B, n_steps, n_outputs)`` at t = k·dt and the final CPG state ``(B, 3N)``.
-
-        Each row locks on its own (`OscillatorNetwork.run_rows`): with a batch-wide switch to
-        the analytic limit cycle a row would depend on its neighbours, and a flopping robot
-        amplifies that 1e-7 difference."""
+        """Setpoints ``(B, n_steps, n_outputs)`` at t = k·dt and the final CPG state ``(B, 3N)``,
+        each row exactly what a run of that row alone gives (`OscillatorNetwork.run_rows`: a
+        row switches to its analytic limit cycle when *it* locks). `state0` is ``(3N,)`` or
+        ``(B, 3N)``."""
         params = np.atleast_2d(params)
         theta, r, final = self.network.run_rows(state0, self.drive(params), n_steps, dt_s)
         return self.setpoints(theta, r, params), final
+
+    def run(
+        self, state0: np.ndarray, params: np.ndarray, n_steps: int, dt_s: float
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """`run_each`: with a batch-wide switch to the analytic limit cycle a row would depend
+        on its neighbours, and a flopping robot amplifies that 1e-7 difference."""
+        return self.run_each(state0, params, n_steps, dt_s)

@@ -16,7 +16,12 @@ from __future__ import annotations
 
 import numpy as np
 
-from gaitplan.cpg.oscillators import OscillatorDrive, OscillatorNetwork, oscillator_output
+from gaitplan.cpg.oscillators import (
+    OscillatorCPG,
+    OscillatorDrive,
+    OscillatorNetwork,
+    oscillator_output,
+)
 
 N_JOINTS = 6
 PARAM_NAMES = ("nu", "dphi", "A_L", "A_R", "alpha", "dphi_grad", "bias", "lr_phase", "head_gain")
@@ -32,7 +37,7 @@ def _coupling_matrix() -> np.ndarray:
     return c
 
 
-class SnakeCPG:
+class SnakeCPG(OscillatorCPG):
     """Maps 9-D snake parameters to joint setpoints (rad) through the double-chain network."""
 
     n_outputs = N_JOINTS
@@ -40,10 +45,6 @@ class SnakeCPG:
 
     def __init__(self) -> None:
         self.network = OscillatorNetwork(_coupling_matrix())
-
-    @property
-    def state_size(self) -> int:
-        return self.network.state_size
 
     def rest_setpoints(self) -> np.ndarray:
         """Setpoints ``(6,)`` rad that hold the snake straight."""
@@ -78,13 +79,20 @@ class SnakeCPG:
         frequency = np.repeat(nu[:, None], 2 * N_JOINTS, axis=1)
         return OscillatorDrive(frequency, amplitude, bias)
 
+    def setpoints(self, theta: np.ndarray, r: np.ndarray, params: np.ndarray) -> np.ndarray:
+        """Joint setpoints ``(B, n_steps, 6)`` rad: x_L,k − x_R,k + bias."""
+        x = oscillator_output(theta, r)
+        return x[:, :, :N_JOINTS] - x[:, :, N_JOINTS:] + params[:, 6][:, None, None]
+
     def run(
         self, state0: np.ndarray, params: np.ndarray, n_steps: int, dt_s: float
     ) -> tuple[np.ndarray, np.ndarray]:
-        """Setpoints ``(B, n_steps, 6)`` rad at t = k·dt and the final CPG state ``(B, 36)``."""
+        """Setpoints ``(B, n_steps, 6)`` rad at t = k·dt and the final CPG state ``(B, 36)``.
+
+        The batch switches to the analytic limit cycle when *every* row has locked
+        (`OscillatorNetwork.run`), as when the committed snake7 results were made; `run_each`
+        is the row-by-row run (the same numbers for one row)."""
         params = np.atleast_2d(params)
         state0 = np.atleast_2d(state0)
         theta, r, final = self.network.run(state0, self.drive(params), n_steps, dt_s)
-        x = oscillator_output(theta, r)
-        setpoints = x[:, :, :N_JOINTS] - x[:, :, N_JOINTS:] + params[:, 6][:, None, None]
-        return setpoints, final
+        return self.setpoints(theta, r, params), final

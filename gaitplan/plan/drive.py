@@ -32,16 +32,15 @@ def actuator_values(
     params: np.ndarray,
     n_steps: int,
 ) -> tuple[np.ndarray, np.ndarray]:
-    """Values for the spec's actuators ``(1, n_steps, n_actuators)`` that apply `params` for
-    `n_steps` physics steps from `cpg_state` ``(n_cpg,)``, and the CPG state after them."""
+    """Values for the spec's actuators ``(B, n_steps, n_actuators)`` that apply each row of
+    `params` ``(B, n_params)`` (or one ``(n_params,)``, B = 1) for `n_steps` physics steps from
+    `cpg_state` ``(n_cpg,)``, and the CPG states after them ``(B, n_cpg)``. Each row is what
+    that row alone gives (`run_each`)."""
+    params = np.atleast_2d(np.asarray(params, dtype=float))
     if drive is Drive.TORQUE:
-        torques = np.asarray(params, dtype=float)
-        return np.broadcast_to(torques, (1, n_steps, len(torques))), cpg_state
-    setpoints, cpg_end = simulator.cpg.run(
-        np.atleast_2d(cpg_state), np.atleast_2d(np.asarray(params, dtype=float)), n_steps,
-        simulator.dt_s,
-    )  # fmt: skip
-    return setpoints, cpg_end[0]
+        ends = np.broadcast_to(cpg_state, (len(params), len(cpg_state)))
+        return np.broadcast_to(params[:, None, :], (len(params), n_steps, params.shape[1])), ends
+    return simulator.cpg.run_each(cpg_state, params, n_steps, simulator.dt_s)
 
 
 def _servos_to_motors(model: mujoco.MjModel, spec: RobotSpec) -> None:

@@ -79,7 +79,8 @@ def execute_plan(world: PlanningWorld, plan: list[tuple[int, float]]) -> Executi
     for control_index, duration_s in plan:
         n = sim.steps(duration_s)
         params = controls.controls[control_index].params
-        setpoints, cpg_state = actuator_values(controls.drive, sim, cpg_state, params, n)
+        setpoints, cpg_ends = actuator_values(controls.drive, sim, cpg_state, params, n)
+        cpg_state = cpg_ends[0]
         for k in range(n):
             data.ctrl[actuators] = setpoints[0, k]
             mujoco.mj_step(model, data)

@@ -41,6 +41,9 @@ class Planner:
     plan: PlanFn
     needs_expectations: bool  # only for control sets with expected transitions (a library)
     progress_unit: str  # what its `Progress` count counts
+    # simulates several children of one parent (A*): its propagator runs the CPG of every
+    # control at once on a parent's first child (`PhysicsPropagator.drive_every_control`)
+    simulates_siblings: bool = False
 
 
 PLANNERS: dict[str, Planner] = {}
@@ -119,13 +122,17 @@ def _sst(si, log, rng):
     return SST(si, log, rng)
 
 
-register_planner(Planner("astar", _astar(True), True, "nodes expanded"))
+register_planner(Planner("astar", _astar(True), True, "nodes expanded", True))
 # today's informed A* before the grid heuristic, by name so a benchmark can run both
-register_planner(Planner("astar-euclidean", _astar(True, "euclidean"), True, "nodes expanded"))
+register_planner(
+    Planner("astar-euclidean", _astar(True, "euclidean"), True, "nodes expanded", True)
+)
 # ... and with steady expectations only (no switch table): the informed A* of library schema 1
 register_planner(
-    Planner("astar-euclidean-steady", _astar(True, "euclidean", False), True, "nodes expanded")
+    Planner(
+        "astar-euclidean-steady", _astar(True, "euclidean", False), True, "nodes expanded", True
+    )
 )
-register_planner(Planner("astar-plain", _astar(False), False, "nodes expanded"))
+register_planner(Planner("astar-plain", _astar(False), False, "nodes expanded", True))
 for _name, _make in (("rrt", _rrt), ("kpiece", _kpiece), ("est", _est), ("sst", _sst)):
     register_planner(Planner(_name, _ompl(_make), False, "propagations"))

@@ -8,6 +8,7 @@ against the footprint (no physics, no state). Both answer `propagate(pose, state
 
 from __future__ import annotations
 
+from collections import OrderedDict
 from dataclasses import dataclass
 from typing import Protocol
 
@@ -21,6 +22,8 @@ from gaitplan.plan.problem import PlanningProblem
 from gaitplan.plan.world import PlanningWorld, SimState
 
 PROPAGATIONS = ("physics", "expected")
+# Parents whose every-control CPG run `PhysicsPropagator` keeps (about 0.4 MB each for snake7)
+DRIVE_CACHE_PARENTS = 128
 
 
 @dataclass(frozen=True)
@@ -41,22 +44,59 @@ class Propagator(Protocol):
 
 
 class PhysicsPropagator:
-    """Edges simulated in the world's MuJoCo model; counts what it simulated."""
+    """Edges simulated in the world's MuJoCo model; counts what it simulated.
 
-    def __init__(self, world: PlanningWorld) -> None:
+    With `drive_every_control` (the informed A*, which simulates several children of each
+    parent), the first edge from a parent state runs the CPG for every control of the set at
+    once and keeps the setpoints for the parent's other children: a batch of 15 rows costs
+    about what two single rows do, and each row is bit-for-bit what a run of its own gives
+    (`OscillatorCPG.run_each`), so plans do not change."""
+
+    def __init__(self, world: PlanningWorld, drive_every_control: bool = False) -> None:
         self.world = world
         self.n_propagations = 0
         self.sim_time_s = 0.0
+        self.drive_every_control = drive_every_control
+        # id(parent) -> (parent, setpoints (n_controls, n_steps, n_act), CPG ends (n_controls, n_cpg))
+        self._drives: OrderedDict[int, tuple[SimState, np.ndarray, np.ndarray]] = OrderedDict()
 
     def propagate(self, pose: SE2, state: SimState | None, control: Control) -> Edge:
-        return self.simulate(state, control.params, self.world.problem.controls.duration_s)
+        controls = self.world.problem.controls
+        if not self.drive_every_control:
+            return self.simulate(state, control.params, controls.duration_s)
+        values, cpg_ends = self._every_control_drive(state)
+        i = control.index
+        return self._simulate_values(state, values[i : i + 1], cpg_ends[i])
+
+    def _every_control_drive(self, parent: SimState) -> tuple[np.ndarray, np.ndarray]:
+        entry = self._drives.get(id(parent))
+        if entry is not None and entry[0] is parent:
+            self._drives.move_to_end(id(parent))
+            return entry[1], entry[2]
+        world = self.world
+        controls = world.problem.controls
+        params = np.array([c.params for c in controls.controls])
+        n_steps = world.simulator.steps(controls.duration_s)
+        values, cpg_ends = actuator_values(
+            controls.drive, world.simulator, parent.cpg, params, n_steps
+        )
+        self._drives[id(parent)] = (parent, values, cpg_ends)  # holds parent: its id stays its
+        if len(self._drives) > DRIVE_CACHE_PARENTS:
+            self._drives.popitem(last=False)
+        return values, cpg_ends
 
     def simulate(self, parent: SimState, params: np.ndarray, duration_s: float) -> Edge:
         """Apply `params` for `duration_s` from the full state `parent`."""
+        sim = self.world.simulator
+        drive = self.world.problem.controls.drive
+        values, cpg_ends = actuator_values(drive, sim, parent.cpg, params, sim.steps(duration_s))
+        return self._simulate_values(parent, values, cpg_ends[0])
+
+    def _simulate_values(self, parent: SimState, values: np.ndarray, cpg_end: np.ndarray) -> Edge:
+        """Roll the actuator values ``(1, n_steps, n_act)`` out from `parent`'s physics."""
         world = self.world
         sim, problem = world.simulator, world.problem
-        n_steps = sim.steps(duration_s)
-        values, cpg_end = actuator_values(problem.controls.drive, sim, parent.cpg, params, n_steps)
+        n_steps = values.shape[1]
         trace, physics = sim.rollout_actuators(parent.physics, values)
         self.n_propagations += 1
         self.sim_time_s += n_steps * sim.dt_s

@@ -61,7 +61,7 @@ def solve(
         heuristic=heuristic,
     )
     world = PlanningWorld(problem, seed=options.seed)
-    physics = PhysicsPropagator(world)
+    physics = PhysicsPropagator(world, drive_every_control=chosen.simulates_siblings)
     t0 = time.perf_counter()
     outcome = chosen.plan(physics, options)
     wall = time.perf_counter() - t0
