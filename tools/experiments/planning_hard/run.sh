@@ -3,7 +3,8 @@
 #   hard/            informed A* (grid heuristic, pair expectations) on the hard suite
 #   hard_baselines/  today's informed A*, astar-plain, rrt, kpiece on the hard suite
 #   shipped/         informed A* and today's on the 16 shipped goals
-# Pass one or more of hard, hard_baselines, shipped to run only those (default: all three).
+# Pass one or more of hard, hard_baselines, shipped to run only those (default: all three);
+# WORKERS=N sets the benchmark's worker processes (default 2).
 set -e
 out=tools/experiments/planning_hard
 lib=libraries/snake7_boknn.json
@@ -17,6 +18,6 @@ for part in $parts; do
   esac
   # shellcheck disable=SC2086
   gaitplan benchmark $scenarios --control-sets "$lib" --planners "$planners" --time-limit 60 \
-    --workers 2 --out "$out/$part"
+    --workers "${WORKERS:-2}" --out "$out/$part"
   rm -f "$out/$part"/runs/*.rrd  # recordings: tens of MB, rerun to get them
 done
