@@ -12,6 +12,11 @@ samples told so far and the `rng` it is handed, so replaying the same tells repr
 - `boknn`: node k maximises GP-UCB over candidates classifier k predicts in bin k.
 - `boknn-transfer`: boknn whose GPs train on every bin's stable samples (ours, not the thesis').
 - `map-elites`: MAP-Elites on a pyribs archive (`gaitplan.learn.qd`, needs gaitplan[qd]).
+- `cma-mae`: pyribs' CMA-MAE, CMA-ES emitters on an annealed archive (`gaitplan.learn.cma_mae`).
+- `bop-elites`: pyribs' BOP-Elites, one GP for velocity and yaw rate, EJIE acquisition
+  (`gaitplan.learn.bop_elites`, needs pymoo too).
+- `gp-elites`: ours: shared GPs for velocity and yaw rate, expected QD gain over candidates
+  around the elites, kNN feasibility (`gaitplan.learn.gp_elites`).
 """
 
 from __future__ import annotations
@@ -145,8 +150,8 @@ class KNNBiased(Optimizer):
 
     name = "knn"
 
-    def __init__(self, spec, options=None):
-        super().__init__(spec, options)
+    def __init__(self, spec, options=None, seed=0):
+        super().__init__(spec, options, seed)
         self.classifiers = ClassifierBank(self.channels, self.options.n_neighbors)
 
     def biased_candidates(self, node: int, rng: np.random.Generator, n: int) -> np.ndarray:
@@ -170,8 +175,8 @@ class BayesOpt(Optimizer):
 
     name = "bo"
 
-    def __init__(self, spec, options=None):
-        super().__init__(spec, options)
+    def __init__(self, spec, options=None, seed=0):
+        super().__init__(spec, options, seed)
         self.nodes = bo_nodes(self.channels, self.options)
 
     def candidates(self, node: int, rng: np.random.Generator) -> np.ndarray:
@@ -204,24 +209,45 @@ class BOkNNTransfer(BOkNN):
 
     name = "boknn-transfer"
 
-    def __init__(self, spec, options=None):
+    def __init__(self, spec, options=None, seed=0):
         options = options or MethodOptions()
         if options.gp_transfer_bins == 0:
             options = replace(options, gp_transfer_bins=spec.n_bins)
-        super().__init__(spec, options)
+        super().__init__(spec, options, seed)
 
 
-def _map_elites(spec: RobotSpec, options: MethodOptions | None = None) -> Optimizer:
+def _map_elites(spec: RobotSpec, options: MethodOptions | None = None, seed: int = 0) -> Optimizer:
     from gaitplan.learn.qd import MapElites  # pyribs is optional: import it only when asked
 
-    return MapElites(spec, options)
+    return MapElites(spec, options, seed)
 
 
-METHODS: dict[str, Callable[[RobotSpec, MethodOptions | None], Optimizer]] = {
+def _cma_mae(spec: RobotSpec, options: MethodOptions | None = None, seed: int = 0) -> Optimizer:
+    from gaitplan.learn.cma_mae import CMAMAE
+
+    return CMAMAE(spec, options, seed)
+
+
+def _bop_elites(spec: RobotSpec, options: MethodOptions | None = None, seed: int = 0) -> Optimizer:
+    from gaitplan.learn.bop_elites import BOPElites
+
+    return BOPElites(spec, options, seed)
+
+
+def _gp_elites(spec: RobotSpec, options: MethodOptions | None = None, seed: int = 0) -> Optimizer:
+    from gaitplan.learn.gp_elites import GPElites
+
+    return GPElites(spec, options, seed)
+
+
+METHODS: dict[str, Callable[[RobotSpec, MethodOptions | None, int], Optimizer]] = {
     **{cls.name: cls for cls in (MonteCarlo, KNNBiased, BayesOpt, BOkNN, BOkNNTransfer)},
     "map-elites": _map_elites,
+    "cma-mae": _cma_mae,
+    "bop-elites": _bop_elites,
+    "gp-elites": _gp_elites,
 }
-"""Every method by name: a constructor ``(spec, options) -> Optimizer``."""
+"""Every method by name: a constructor ``(spec, options, seed) -> Optimizer``."""
 
 
 def check_method(name: str) -> None:
@@ -233,7 +259,9 @@ def check_method(name: str) -> None:
         )
 
 
-def make_method(name: str, spec: RobotSpec, options: MethodOptions | None = None) -> Optimizer:
-    """A fresh optimiser for method `name` (one of `METHODS`)."""
+def make_method(
+    name: str, spec: RobotSpec, options: MethodOptions | None = None, seed: int = 0
+) -> Optimizer:
+    """A fresh optimiser for method `name` (one of `METHODS`) of a run with `seed`."""
     check_method(name)
-    return METHODS[name](spec, options)
+    return METHODS[name](spec, options, seed)

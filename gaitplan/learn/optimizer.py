@@ -41,9 +41,12 @@ class Optimizer:
 
     name = ""
 
-    def __init__(self, spec: RobotSpec, options: MethodOptions | None = None):
+    def __init__(self, spec: RobotSpec, options: MethodOptions | None = None, seed: int = 0):
+        """`seed` is the run's seed: methods with internal random state (pyribs' emitters)
+        seed it from this, so their state is a function of (seed, the tells)."""
         self.spec = spec
         self.options = options or MethodOptions()
+        self.seed = seed
         self.box = UnitBox.for_robot(spec)
         self.channels = Channels(spec.n_bins, self.box.dim)
 

@@ -28,25 +28,49 @@ from gaitplan.robots.spec import RobotSpec
 MUTATION_SIGMA = 0.1  # of the unit cube
 
 
+def grid_archive(spec: RobotSpec, method: str, seed: int | None = None, **kwargs):
+    """A pyribs `GridArchive` with one cell per yaw-rate bin over the unit box (`kwargs` go to
+    it: learning_rate, threshold_min); InputError naming `method` when pyribs is missing."""
+    try:
+        from ribs.archives import GridArchive
+    except ImportError:
+        raise InputError(
+            f"method {method} needs pyribs: pip install 'gaitplan[qd]' (package `ribs`)"
+        ) from None
+    return GridArchive(
+        solution_dim=spec.n_params,
+        dims=[spec.n_bins],
+        ranges=[(0.0, float(spec.n_bins))],
+        seed=seed,
+        **kwargs,
+    )
+
+
+def bin_measure(spec: RobotSpec, yaw_rate_deg_s: float) -> float:
+    """Position of a yaw rate on the bin axis: bin k spans [k, k + 1); rates outside the bins
+    (or not finite) are clipped to the axis."""
+    edges = np.asarray(spec.yaw_rate_bin_edges_deg_s)
+    if not np.isfinite(yaw_rate_deg_s):
+        return spec.n_bins / 2
+    position = float(np.interp(yaw_rate_deg_s, edges, np.arange(len(edges))))
+    return min(position, spec.n_bins - 1e-6)
+
+
+def run_seed(seed: int, *stream: int) -> int:
+    """A 32-bit seed for one of a run's internal generators (`stream` names it)."""
+    return int(np.random.SeedSequence([seed, *stream]).generate_state(1)[0])
+
+
 class MapElites(Optimizer):
     name = "map-elites"
 
-    def __init__(self, spec: RobotSpec, options: MethodOptions | None = None):
-        super().__init__(spec, options)
-        try:
-            from ribs.archives import GridArchive
-        except ImportError:
-            raise InputError(
-                "method map-elites needs pyribs: pip install 'gaitplan[qd]' (package `ribs`)"
-            ) from None
-        self.edges = np.asarray(spec.yaw_rate_bin_edges_deg_s)
-        self.archive = GridArchive(
-            solution_dim=self.box.dim, dims=[spec.n_bins], ranges=[(0.0, float(spec.n_bins))]
-        )
+    def __init__(self, spec: RobotSpec, options: MethodOptions | None = None, seed: int = 0):
+        super().__init__(spec, options, seed)
+        self.archive = grid_archive(spec, self.name)
 
     def measure(self, yaw_rate_deg_s: float) -> float:
         """Position of a yaw rate on the bin axis: bin k spans [k, k + 1)."""
-        return float(np.interp(yaw_rate_deg_s, self.edges, np.arange(len(self.edges))))
+        return bin_measure(self.spec, yaw_rate_deg_s)
 
     def _ask_unit(self, node, rng):
         from ribs.emitters import GaussianEmitter
@@ -69,6 +93,6 @@ class MapElites(Optimizer):
             self.archive.add(
                 self.box.to_unit(params)[None, :],
                 np.array([outcome.forward_velocity_m_s]),
-                np.array([[min(self.measure(outcome.yaw_rate_deg_s), self.spec.n_bins - 1e-6)]]),
+                np.array([[self.measure(outcome.yaw_rate_deg_s)]]),
             )
         return channel
