@@ -159,7 +159,7 @@ def build_library(
 ) -> BuildReport:
     """Build (or, with `resume`, continue) a gait library: one fastest stable gait per bin.
 
-    A new build needs `method` (mc, knn, bo, boknn, boknn-transfer, map-elites) and `budget`
+    A new build needs `method` (one of `gaitplan.learn.METHODS`) and `budget`
     (evaluations). Every evaluation is stored in ``RUN_DIR/run.sqlite``, so a killed build
     resumes; a larger `budget` extends a finished one. A dead worker is replaced and its call
     replaced: `progress(done, budget, evals_per_s, best_m_s_per_bin)` is called as evaluations

@@ -208,7 +208,11 @@ def benchmark(scenarios, control_sets, planners, out_dir, **options) -> None:
 
 @main.command("build-library")
 @robot_option()
-@click.option("--method", default=None, help="mc, knn, bo, boknn, boknn-transfer or map-elites.")
+@click.option(
+    "--method",
+    default=None,
+    help="mc, knn, bo, boknn, boknn-transfer, map-elites, cma-mae, bop-elites or gp-elites.",
+)
 @click.option(
     "--budget", type=int, default=None, help="Evaluations in total [required unless --resume]."
 )

@@ -42,6 +42,23 @@ def test_compare_two_methods_two_trials(tmp_path):
     assert again.exit_code == 0 and (out / "summary.md").read_text() == summary
 
 
+@pytest.mark.slow
+def test_compare_runs_the_quality_diversity_methods_and_resumes_them(tmp_path):
+    """cma-mae, bop-elites and gp-elites as compare pairs; the same command again resumes."""
+    out = tmp_path / "qd"
+    methods = "cma-mae,bop-elites,gp-elites"
+    args = ["compare", "--robot", "superball", "--methods", methods, "--trials", "1",
+            "--workers", "2", "--out", str(out), "--budget"]  # fmt: skip
+    result = CliRunner().invoke(main, [*args, "25"])
+    assert result.exit_code == 0, result.output
+    summary = (out / "summary.md").read_text()
+    assert all(f"| {m} | 1 |" in summary for m in methods.split(","))
+    again = CliRunner().invoke(main, [*args, "50"])
+    assert again.exit_code == 0, again.output
+    rows = list(csv.DictReader((out / "best_per_bin.csv").open()))
+    assert {r["evaluations"] for r in rows} == {"25", "50"}  # extended from the stores
+
+
 def test_confidence_bands_are_ordered():
     rng = np.random.default_rng(0)
     samples = rng.normal(1.0, 0.3, (10, 5))

@@ -114,11 +114,12 @@ def build_cmd(*args: str) -> list[str]:
 
 
 @pytest.mark.slow
-def test_kill_9_then_resume_loses_and_repeats_nothing(tmp_path, snake7):
+@pytest.mark.parametrize("method", ["boknn", "cma-mae", "bop-elites", "gp-elites"])
+def test_kill_9_then_resume_loses_and_repeats_nothing(tmp_path, snake7, method):
     budget = 30
     env = dict(os.environ, PYTHONPATH=str(REPO))
     run_dir = tmp_path / "killed"
-    args = ["--method", "boknn", "--budget", str(budget), "--workers", "1", "--seed", "5"]
+    args = ["--method", method, "--budget", str(budget), "--workers", "1", "--seed", "5"]
     proc = subprocess.Popen(
         build_cmd(*args, "--run-dir", str(run_dir), "--out", str(tmp_path / "killed.json")),
         env=env,

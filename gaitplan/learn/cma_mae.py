@@ -22,8 +22,9 @@ in-bin gait. Settings, for our 5–9-D unit box and about 1,000 evaluations:
 
 Asynchronous on the loop's workers, and replay-safe: every emitter asks a whole generation at
 once (its own seeded generator), the loop is handed that generation's solutions one at a time
-(to the emitter with the fewest tells so far), and an emitter is told its generation — in the
-order it asked it — once every member is back; then it asks the next one. Everything that
+(from the emitter with the fewest tells and outstanding members, so emitters take turns), and
+an emitter is told its generation — in the order it asked it — once every member is back;
+then it asks the next one. Everything that
 changes state happens on a tell, so replaying the stored tells into a fresh optimiser gives
 the same emitters, and a resumed run re-asks what was in flight. When every handed-out member
 is still running (more workers than members left), the loop gets a MAP-Elites step instead (a
@@ -74,6 +75,11 @@ class _Generation:
         return i if distance[i] <= MATCH_TOL else None
 
     @property
+    def outstanding(self) -> int:
+        """Members handed out (this session) and not told yet."""
+        return int((self.handed & ~self.told).sum())
+
+    @property
     def complete(self) -> bool:
         return bool(self.told.all())
 
@@ -114,7 +120,7 @@ class CMAMAE(Optimizer):
         open_ = [e for e, g in enumerate(self.generations) if not (g.handed | g.told).all()]
         if not open_:
             return self._mutate_elite(rng)
-        e = min(open_, key=lambda e: (self.n_told[e], e))
+        e = min(open_, key=lambda e: (self.n_told[e] + self.generations[e].outstanding, e))
         g = self.generations[e]
         i = int(np.flatnonzero(~(g.handed | g.told))[0])
         g.handed[i] = True

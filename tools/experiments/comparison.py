@@ -27,7 +27,9 @@ from gaitplan.robots import get_robot
 SERIES_FILE = "best_per_bin.csv"  # a run's series, as `gaitplan compare` leaves it
 PAIR = re.compile(r"^(?P<method>.+)-t(?P<trial>\d+)$")
 # The order the project's commands list the methods in; analysis scripts print in this order.
-METHOD_ORDER = ("mc", "knn", "bo", "boknn", "map-elites", "boknn-transfer")
+METHOD_ORDER = (
+    "mc", "knn", "bo", "boknn", "map-elites", "boknn-transfer", "cma-mae", "bop-elites", "gp-elites"
+)  # fmt: skip
 
 
 def pairs_in(directory: Path) -> dict[str, list[int]]:
