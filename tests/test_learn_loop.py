@@ -228,7 +228,7 @@ def test_a_store_records_when_other_code_continues_it(tmp_path, snake7):
     [
         (["build-library", "--method", "mc", "--budget", "0"], "--budget must be an integer in [1, 10000000], got 0"),
         (["build-library", "--method", "mc", "--budget", "4", "--seed", "-1"], "--seed must be an integer in [0, 9223372036854775807], got -1"),
-        (["build-library", "--method", "nope", "--budget", "4"], "--method 'nope' is unknown; expected one of mc, knn, bo, boknn, boknn-transfer, map-elites"),
+        (["build-library", "--method", "nope", "--budget", "4"], "--method 'nope' is unknown; expected one of mc, knn, bo, boknn, boknn-transfer, map-elites, cma-mae, bop-elites, gp-elites"),
         (["build-library", "--method", "mc", "--budget", "4", "--workers", "0"], "--workers must be an integer in [1, 1024], got 0"),
         (["build-library", "--method", "mc", "--budget", "4", "--address", "x:1"], "--address only applies to the ray executor"),
         (["sample", "--robot", "snake7", "-n", "0", "--out", "unused"], "-n must be an integer in [1, 10000000], got 0"),

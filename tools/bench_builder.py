@@ -2,6 +2,8 @@
 
     python tools/bench_builder.py [--robot snake7] [--method boknn] [--budget 1000] [--workers 2]
 
+(--method is any of gaitplan.learn.METHODS: map-elites, cma-mae, bop-elites, gp-elites, ...)
+
 Runs a real build (local process pool) in a temporary run directory and splits the driver's
 wall time into: waiting for the workers (simulation), optimizer (ask + tell: GP/kNN fitting,
 candidate generation, acquisition) and scheduling (store writes, hand-off, progress, series).
@@ -47,7 +49,10 @@ def main() -> None:
         f"({r.simulation_time_s / r.n_evaluated * 1e3:.0f} ms per evaluation); "
         f"driver waited for workers {waiting:.1f} s"
     )
-    print(f"optimizer (ask + tell): {r.optimizer_time_s:.2f} s")
+    print(
+        f"optimizer (ask + tell): {r.optimizer_time_s:.2f} s "
+        f"({r.optimizer_time_s / r.n_evaluated * 1e3:.0f} ms per evaluation)"
+    )
     print(f"scheduling (store, hand-off, progress): {r.scheduling_time_s:.2f} s")
     print(f"optimizer share: {100 * overhead / r.wall_time_s:.1f}%")
 
