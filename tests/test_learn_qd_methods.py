@@ -140,3 +140,15 @@ def test_bop_elites_asks_its_sobol_design_then_an_ejie_maximiser(superball):
     x = bop.box.to_unit(bop.ask(0, np.random.default_rng(0)))  # one EJIE maximisation
     assert x.shape == (superball.n_params,) and ((0 <= x) & (x <= 1)).all()
     assert np.abs(bop.initial - x).max(axis=1).min() > 1e-9
+
+
+@pytest.mark.slow
+def test_cma_mae_restarts_at_x0_while_no_gait_is_an_elite(superball):
+    """superball: almost no uniform gait is stable in a bin, so CMA-ES stops (flat ranking)
+    before the archive has an elite; pyribs 0.12 would restart from a random elite and raise."""
+    cma = make_method("cma-mae", superball, None, 0)
+    for i in range(400):
+        params = cma.ask(0, np.random.default_rng(i))
+        o = landscape(superball, cma.box.to_unit(params))
+        cma.tell(params, GaitOutcome(**{**o.__dict__, "stable": False, "bin": None}))
+    assert cma.archive.empty and all(e.restarts > 0 for e in cma.emitters)

@@ -18,7 +18,9 @@ in-bin gait. Settings, for our 5–9-D unit box and about 1,000 evaluations:
   cells see tens (1,000 evaluations over 9–15 cells, a third of them stable), so the same
   fraction is ~1/α = 10. α = 1 would be CMA-ME, α = 0 CMA-ES on velocity alone.
 - Unstable or out-of-bin gaits are told with objective -1 m/s (below threshold_min): never
-  added, ranked last.
+  added, ranked last. An emitter whose CMA-ES stops before the archive has any elite (superball:
+  0.3 % of uniform gaits are stable and in a bin) restarts at x0, where pyribs 0.12's restart
+  (a random elite) would raise.
 
 Asynchronous on the loop's workers, and replay-safe: every emitter asks a whole generation at
 once (its own seeded generator), the loop is handed that generation's solutions one at a time
@@ -157,6 +159,12 @@ class CMAMAE(Optimizer):
 
     def _tell_generation(self, e: int) -> None:
         g = self.generations[e]
+        emitter = self.emitters[e]
         add_info = self.archive.add(g.solutions, g.objective, g.measures)
-        self.emitters[e].tell(g.solutions, g.objective, g.measures, add_info)
-        self.generations[e] = _Generation(self.emitters[e].ask())
+        try:
+            emitter.tell(g.solutions, g.objective, g.measures, add_info)
+        except IndexError:  # pyribs restarts from a random elite, and there is none yet
+            emitter._opt.reset(emitter.x0)
+            emitter._ranker.reset(emitter, self.archive)
+            emitter._restarts += 1
+        self.generations[e] = _Generation(emitter.ask())
