@@ -9,7 +9,8 @@ OUT/summary.md and OUT/compare.png exactly as `gaitplan compare` does (same func
 title), and with `--csv` the tidy best_per_bin.csv too. Several DIRs put the methods of several
 experiments of one robot into one report; `--methods` names them in the report's order (the
 order of the original `--methods`); `--at N` reports the experiment as it stood at N evaluations
-(an earlier stage of an extended run). The analysis scripts next to this one read runs through
+(an earlier stage of an extended run), and `--complete` leaves out runs that stop short of it
+(still under way when committed). The analysis scripts next to this one read runs through
 `read_runs`.
 """
 
@@ -100,6 +101,21 @@ def read_runs(directories: list[Path], methods: list[str] | None = None) -> list
     return rows
 
 
+def complete_trials(rows: list[dict], at: int | None = None) -> list[dict]:
+    """`rows` of the (method, trial) pairs whose series reaches `at` evaluations (default: the
+    longest series'); prints the pairs left out (a run still under way when the data were
+    committed)."""
+    reached: dict[tuple, int] = {}
+    for r in rows:
+        key = (r["method"], r["trial"])
+        reached[key] = max(reached.get(key, 0), r["evaluations"])
+    target = at if at is not None else max(reached.values())
+    short = {key for key, n in reached.items() if n < target}
+    for method, trial in sorted(short):
+        print(f"left out {method}-t{trial}: {reached[(method, trial)]} of {target} evaluations")
+    return [r for r in rows if (r["method"], r["trial"]) not in short]
+
+
 def title_of(robot: str, rows: list[dict]) -> str:
     """The heading `gaitplan compare` gives its summary and figure."""
     methods = list(dict.fromkeys(r["method"] for r in rows))
@@ -116,12 +132,19 @@ def main() -> None:
     parser.add_argument("--csv", action="store_true", help="also write the tidy best_per_bin.csv")
     parser.add_argument("--no-plot", action="store_true", help="skip compare.png")
     parser.add_argument("--at", type=int, help="cut the series at this many evaluations")
+    parser.add_argument(
+        "--complete",
+        action="store_true",
+        help="leave out trials whose series stops short of --at (or of the longest series)",
+    )
     parser.add_argument("sources", type=Path, nargs="+", help="`gaitplan compare` output folders")
     args = parser.parse_args()
     spec = get_robot(args.robot)
     rows = read_runs(args.sources, [m.strip() for m in args.methods.split(",") if m.strip()])
     if args.at is not None:
         rows = [r for r in rows if r["evaluations"] <= args.at]
+    if args.complete:
+        rows = complete_trials(rows, args.at)
     title = title_of(spec.name, rows)
     args.out.mkdir(parents=True, exist_ok=True)
     if args.csv:
