@@ -52,15 +52,17 @@ class BOPElites(Optimizer):
         from ribs.emitters import BayesianOptimizationEmitter
 
         try:
-            self.emitter = BayesianOptimizationEmitter(
-                self.archive,
-                bounds=[(0.0, 1.0)] * self.box.dim,
-                search_nrestarts=SEARCH_RESTARTS,
-                min_obj=0.0,
-                num_initial_samples=INITIAL_PER_DIM * self.box.dim,
-                batch_size=1,
-                seed=run_seed(seed, 31),
-            )
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore", UserWarning)  # Sobol sizes: not powers of 2
+                self.emitter = BayesianOptimizationEmitter(
+                    self.archive,
+                    bounds=[(0.0, 1.0)] * self.box.dim,
+                    search_nrestarts=SEARCH_RESTARTS,
+                    min_obj=0.0,
+                    num_initial_samples=INITIAL_PER_DIM * self.box.dim,
+                    batch_size=1,
+                    seed=run_seed(seed, 31),
+                )
         except ImportError:
             raise InputError(
                 f"method {self.name} needs pymoo: pip install 'gaitplan[qd]' (package `pymoo`)"
