@@ -20,7 +20,7 @@ from pathlib import Path
 import numpy as np
 
 from gaitplan.compare.report import curves, mean_ci
-from tools.experiments.comparison import read_runs
+from tools.experiments.comparison import complete_trials, read_runs
 
 
 def main() -> None:
@@ -34,12 +34,15 @@ def main() -> None:
     parser.add_argument("--bins", default="", help="comma-separated bins to tabulate")
     parser.add_argument("--gains", action="store_true", help="last-quarter gains")
     parser.add_argument("--per-trial", default="", help="E1,E2: each trial's aggregate at both")
+    parser.add_argument("--complete", action="store_true", help="leave out runs short of --at")
     args = parser.parse_args()
     rows = read_runs(args.dirs, [m for m in args.methods.split(",") if m] or None)
     if args.at is not None:
         if args.at not in {r["evaluations"] for r in rows}:
             raise SystemExit(f"--at: no series point at {args.at} evaluations in {args.dirs[0]}")
         rows = [r for r in rows if r["evaluations"] <= args.at]
+    if args.complete:
+        rows = complete_trials(rows, args.at)
     n_bins = 1 + max(r["bin"] for r in rows)
     data = curves(rows, n_bins)
     evals, mine = data[args.method]
