@@ -34,8 +34,8 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from scipy.spatial.distance import cdist
-from scipy.stats import norm
+from scipy.special import ndtr
+from sklearn.neighbors import KDTree
 
 from gaitplan.evaluate.outcome import GaitOutcome
 from gaitplan.learn.candidates import uniform_candidates
@@ -54,18 +54,19 @@ MAX_HYPEROPT_POINTS = 80
 HYPEROPT_GROWTH = 1.5
 N_NEIGHBORS = 5
 PENDING_RADIUS = 0.05
+SQRT_2PI = np.sqrt(2 * np.pi)  # the normal pdf's constant, as scipy.stats.norm has it
 
 
 def expected_improvement(mean: np.ndarray, std: np.ndarray, best: np.ndarray) -> np.ndarray:
     """E[max(V - best, 0)] for V ~ N(mean, std²): ``(n,)`` means/stds, ``(k,)`` bests -> ``(n, k)``."""
     std = np.maximum(std, 1e-9)[:, None]
     z = (mean[:, None] - best[None, :]) / std
-    return (mean[:, None] - best[None, :]) * norm.cdf(z) + std * norm.pdf(z)
+    return (mean[:, None] - best[None, :]) * ndtr(z) + std * (np.exp(-(z**2) / 2.0) / SQRT_2PI)
 
 
 def bin_probabilities(mean: np.ndarray, std: np.ndarray, edges: np.ndarray) -> np.ndarray:
     """P(yaw rate in bin k) ``(n, n_bins)`` for yaw ~ N(mean, std²) (deg/s), bins between `edges`."""
-    cdf = norm.cdf((edges[None, :] - mean[:, None]) / np.maximum(std, 1e-9)[:, None])
+    cdf = ndtr((edges[None, :] - mean[:, None]) / np.maximum(std, 1e-9)[:, None])
     return np.diff(cdf, axis=1)
 
 
@@ -173,8 +174,7 @@ class GPElites(Optimizer):
         X = np.asarray(self._x)
         stable = np.asarray(self._stable, dtype=float)
         k = min(N_NEIGHBORS, len(X))
-        d2 = cdist(candidates, X, "sqeuclidean")
-        nearest = np.argpartition(d2, k - 1, axis=1)[:, :k]
+        nearest = KDTree(X).query(candidates, k=k, return_distance=False)
         return (stable[nearest].sum(axis=1) + 0.5) / (k + 1.0)
 
     def _refit(self) -> None:
