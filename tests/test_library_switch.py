@@ -7,8 +7,10 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from click.testing import CliRunner
 
 from gaitplan import api
+from gaitplan.cli import main
 from gaitplan.evaluate.measure import transition_from_windows
 from gaitplan.evaluate.simulator import RobotSimulator
 from gaitplan.geometry import relative_pose
@@ -74,4 +76,21 @@ def test_add_switches_keeps_the_gaits_and_writes_v2(tmp_path, snake7, tiny):
     upgraded = api.add_switches(tmp_path / "v1.json", tmp_path / "v2.json", workers=1)
     again = load_library(tmp_path / "v2.json", snake7)
     assert again == upgraded and again.schema_version == 2
+    cli = CliRunner().invoke(
+        main,
+        [
+            "library",
+            "add-switches",
+            str(tmp_path / "v1.json"),
+            "--out",
+            str(tmp_path / "cli.json"),
+            "--workers",
+            "1",
+        ],
+    )
+    assert cli.exit_code == 0, cli.output
+    assert "switch table 2×2" in cli.output and "48 primitives simulated" in cli.output
+    assert (
+        load_library(tmp_path / "cli.json", snake7) == upgraded
+    )  # one worker or another: the same
     assert again.gaits == tiny.gaits and again.provenance == tiny.provenance
