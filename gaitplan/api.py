@@ -417,12 +417,18 @@ def benchmark(
     executor: str = "local",
     address: str | None = None,
     on_done: Callable[[object, int, int], None] | None = None,
+    world: str | Path | World | None = None,
 ) -> list:
     """Every scenario × control set × planner (× runs for random sets), each run isolated in its
     own process, on `workers` workers of the `executor` (``local``, or ``ray`` at `address`: the
     output folder must then be shared by every node; default: every core / CPU); writes ``results.csv``, ``table.md`` (thesis Table 5.1) and ``benchmark.db``
     (OMPL's database for Planner Arena) in `out_dir`; `on_done(record, done, total)` follows the
-    runs. Returns the typed run records."""
+    runs. Every run is planned and executed in `world` (a preset, a world file or a `World`;
+    default: each scenario's own `world:`); a library learned in another world is refused.
+    Returns the typed run records."""
+    from gaitplan.worlds import resolve_world
+
+    runs_in = None if world is None else resolve_world(world)  # a bad world fails fast
     from gaitplan.bench import make_jobs, run_jobs, write_outputs
     from gaitplan.workers import check_executor
 
@@ -436,7 +442,7 @@ def benchmark(
         checks.count(workers, "workers", high=checks.MAX_WORKERS)
     check_executor(executor, address)
     out = _output_dir(out_dir, "out")
-    jobs = make_jobs([str(s) for s in scenarios], sets, names, runs, time_limit_s)
+    jobs = make_jobs([str(s) for s in scenarios], sets, names, runs, time_limit_s, runs_in)
     finished = []
 
     def done(record) -> None:

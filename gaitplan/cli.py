@@ -185,6 +185,10 @@ def view(rrd_path) -> None:
 @workers_option(help="Parallel runs [default: cores].")
 @executor_options
 @out_dir_option("Output folder.")
+@world_option(
+    "Where every run is planned and executed: earth, moon, mars or a world YAML file "
+    "[default: each scenario's world: key]."
+)
 def benchmark(scenarios, control_sets, planners, out_dir, **options) -> None:
     """Run every scenario × control set × planner (× runs) and write Table 5.1 + an OMPL database."""
     from rich.progress import BarColumn, MofNCompleteColumn, TimeElapsedColumn

@@ -13,6 +13,7 @@ from click.testing import CliRunner
 
 from gaitplan.bench import make_jobs, run_jobs, run_planning_job
 from gaitplan.cli import main
+from gaitplan.errors import InputError
 
 SCENARIOS = ["scenarios/free/goal3.yaml", "scenarios/free/goal1.yaml"]
 
@@ -92,3 +93,39 @@ def test_an_error_in_a_run_is_recorded_with_its_message(tmp_path):
     jobs = make_jobs(SCENARIOS[:1], ["random-cpg"], ["astar-plain"], 1, 0.5)
     (record,) = run_jobs(jobs, tmp_path, workers=1, run_job=_raises)
     assert not record.ok and record.failure == "ValueError: no such gait"
+
+
+def test_a_benchmark_world_replaces_every_scenario_world_and_names_the_runs(tmp_path):
+    from gaitplan.worlds import load_world
+
+    moon = load_world("moon")
+    (tmp_path / "moon.yaml").write_text(
+        open(SCENARIOS[0]).read().replace("../../libraries/", f"{os.getcwd()}/libraries/")
+        + "world: moon\n"
+    )
+    (earth_job,) = make_jobs(SCENARIOS[:1], ["random-cpg"], ["astar-plain"], 1, 5.0)
+    (moon_job,) = make_jobs(SCENARIOS[:1], ["random-cpg"], ["astar-plain"], 1, 5.0, moon)
+    (own_job,) = make_jobs([str(tmp_path / "moon.yaml")], ["random-cpg"], ["astar-plain"], 1, 5.0)
+    assert (
+        earth_job.world.name == "earth"
+        and earth_job.key == "free-goal3__random-cpg__astar-plain__run0"
+    )
+    assert moon_job.world == moon and moon_job.key == f"{earth_job.key}__world-{moon.world_hash()}"
+    assert own_job.world == moon  # no --world: the scenario's own world: key
+    # an Earth library in a Moon benchmark is refused before any run, naming --world
+    with pytest.raises(InputError, match="learned in world earth .* but --world is moon"):
+        make_jobs(SCENARIOS[:1], ["libraries/snake7_boknn.json"], ["astar"], 1, 5.0, moon)
+    with pytest.raises(InputError, match="moon.yaml's world: is moon"):
+        make_jobs([str(tmp_path / "moon.yaml")], ["libraries/snake7_boknn.json"], ["astar"], 1, 5.0)
+
+
+@pytest.mark.slow
+def test_benchmark_world_runs_in_that_world_and_the_csv_says_so(tmp_path):
+    out = tmp_path / "bench"
+    argv = ["benchmark", SCENARIOS[0], "--control-sets", "random-cpg", "--planners", "astar-plain",
+            "--runs", "1", "--time-limit", "2", "--workers", "1", "--world", "mars", "--out", str(out)]  # fmt: skip
+    result = CliRunner().invoke(main, argv)
+    assert result.exit_code == 0, result.output
+    (row,) = list(csv.DictReader((out / "results.csv").open()))
+    assert row["world"] == "mars" and row["ok"] == "True", row
+    assert len(list((out / "runs").glob("*__world-*.json"))) == 1

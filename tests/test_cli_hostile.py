@@ -433,6 +433,18 @@ def _cases():
             ["benchmark", "{d}/missing.yaml", "--control-sets", lib, "--out", "{d}/b"],
             "no such file",
         ),
+        *(  # mismatch: an Earth library in a benchmark on the Moon, refused before any run
+            (
+                f"bench-world-{name}",
+                ["benchmark", s, "--control-sets", lib, "--world", world, "--out", "{d}/b"],
+                fragment,
+            )
+            for name, world, fragment in (
+                ("preset", "jupiter", "--world"),
+                ("key", "{d}/w-key.yaml", "sky"),
+                ("mismatch", "moon", "learned in world"),
+            )
+        ),  # fmt: skip
         # after the build and compare cases, which pay for those commands' imports
         (
             "world-build",

@@ -22,12 +22,15 @@ from collections.abc import Callable, Iterable
 from dataclasses import dataclass, replace
 from pathlib import Path
 
-from gaitplan.errors import InputError
-from gaitplan.library import write_json_atomic
+from gaitplan.errors import GaitplanError, InputError
+from gaitplan.library import load_library, write_json_atomic
 from gaitplan.plan import PLANNERS, get_planner, load_problem, load_scenario, solve
 from gaitplan.plan.controls import RANDOM_CONTROL_SETS
+from gaitplan.plan.problem import world_mismatch
+from gaitplan.robots import get_robot
 from gaitplan.viz import write_recording
 from gaitplan.workers import WorkerLost, make_pool
+from gaitplan.worlds import World
 
 
 @dataclass(frozen=True)
@@ -38,6 +41,7 @@ class Job:
     planner: str
     run: int  # also the seed of a random control set
     time_limit_s: float
+    world: World  # where it is planned and executed: the scenario's `world:` or the benchmark's
 
     @property
     def control_name(self) -> str:
@@ -49,7 +53,9 @@ class Job:
 
     @property
     def key(self) -> str:
-        return f"{self.scenario_name}__{self.control_name}__{self.planner}__run{self.run}"
+        """File stem of the run's outputs; names the world unless it is the default Earth."""
+        key = f"{self.scenario_name}__{self.control_name}__{self.planner}__run{self.run}"
+        return key if self.world.is_default else f"{key}__world-{self.world.world_hash()}"
 
 
 @dataclass(frozen=True)
@@ -111,35 +117,61 @@ def make_jobs(
     planners: Iterable[str],
     runs: int,
     time_limit_s: float,
+    world: World | None = None,
 ) -> list[Job]:
     """Random control sets run `runs` times (seeds 0..runs-1); libraries once (deterministic).
 
+    Every run is planned and executed in `world`, or in its scenario's `world:` when None.
     Planners that need expected transitions cannot use random sets: those pairs are skipped.
-    Every scenario, control set and planner is checked before any job exists.
+    Every scenario, control set and planner is checked before any job exists, and so is every
+    library's world against its scenarios' (a benchmark plans only with a world's own library).
     """
-    names = {scenario: load_scenario(scenario).name for scenario in scenarios}
+    loaded = {scenario: load_scenario(scenario) for scenario in scenarios}
+    worlds = {s: world or sc.world for s, sc in loaded.items()}
     control_sets, planners = list(control_sets), list(planners)
     for c in control_sets:
         if c not in RANDOM_CONTROL_SETS and not Path(c).is_file():
             raise InputError(
                 f"--control-sets: {c!r} is neither {' nor '.join(RANDOM_CONTROL_SETS)} nor a library file"
             )
+        if c not in RANDOM_CONTROL_SETS:
+            _check_library_world(c, loaded, worlds, world is not None)
     for p in planners:
         if p not in PLANNERS:
             raise InputError(
                 f"--planners: unknown planner {p!r}; expected one of {', '.join(PLANNERS)}"
             )
     jobs = []
-    for scenario, name in names.items():
+    for scenario, sc in loaded.items():
         for control in control_sets:
             for planner in planners:
                 if get_planner(planner).needs_expectations and control in RANDOM_CONTROL_SETS:
                     continue
                 repeats = runs if control in RANDOM_CONTROL_SETS else 1
                 jobs.extend(
-                    Job(scenario, name, control, planner, r, time_limit_s) for r in range(repeats)
+                    Job(scenario, sc.name, control, planner, r, time_limit_s, worlds[scenario])
+                    for r in range(repeats)
                 )
     return jobs
+
+
+def _check_library_world(
+    library_path: str, scenarios: dict, worlds: dict[str, World], world_given: bool
+) -> None:
+    """InputError (one line) if the library was learned in another world than a run's."""
+    for path, sc in scenarios.items():
+        try:
+            library = load_library(library_path, get_robot(sc.robot))
+        except GaitplanError as exc:
+            raise InputError(f"--control-sets: {library_path}: {exc}") from None
+        mismatch = world_mismatch(library.learned_in, worlds[path])
+        if mismatch is not None:
+            where = "--world" if world_given else f"{path}'s world:"
+            raise InputError(
+                f"--control-sets: library {library_path} was learned in world "
+                f"{mismatch['library']} ({mismatch['library_hash']}) but {where} is "
+                f"{mismatch['scenario']} ({mismatch['scenario_hash']}); give that world's library"
+            )
 
 
 def result_path(job: Job, out_dir: Path) -> Path:
@@ -149,8 +181,9 @@ def result_path(job: Job, out_dir: Path) -> Path:
 def run_planning_job(job: Job, out_dir: Path) -> JobResult:
     """Plan and execute one job as `gaitplan solve` would; write its JSON and recording."""
     random_set = job.control_set in RANDOM_CONTROL_SETS
+    scenario = replace(load_scenario(job.scenario), world=job.world)
     problem = load_problem(
-        job.scenario,
+        scenario,
         library_path=None if random_set else job.control_set,
         control_set=job.control_set if random_set else None,
         control_seed=job.run,

@@ -15,7 +15,7 @@ from gaitplan import __version__
 from gaitplan.bench.jobs import RunRecord
 
 CSV_COLUMNS = (
-    "scenario", "control_set", "planner", "run", "ok", "failure", "status", "reached_goal", "collided",
+    "scenario", "world", "control_set", "planner", "run", "ok", "failure", "status", "reached_goal", "collided",
     "nodes_expanded", "physics_propagations", "wall_time_s", "path_duration_s", "path_length_m", "final_distance_m",
     "attempts",
 )  # fmt: skip
@@ -48,6 +48,7 @@ def row(record: RunRecord) -> dict:
 def _job_columns(record: RunRecord) -> dict:
     return {
         "scenario": record.job.scenario_name,
+        "world": record.job.world.name,
         "control_set": record.job.control_name,
         "planner": record.job.planner,
         "run": record.job.run,
