@@ -1,11 +1,14 @@
 """Top-down PNG of a gaitplan recording, drawn from what the .rrd file holds (not from the solver).
 
-python tools/render_rrd.py runs/goal8/astar.rrd out.png
+python tools/render_rrd.py runs/goal8/astar.rrd out.png [--frame K]
+
+A tensegrity's recording (rods and cables, `gaitplan.viz.structure`) also gets its structure at
+sample K of the executed run (default: the last) drawn in the top-down view and in a 3D panel.
 """
 
 from __future__ import annotations
 
-import sys
+import argparse
 
 import matplotlib
 
@@ -22,9 +25,12 @@ def strips(entity, key="LineStrips3D:strips"):
             yield np.array(strip)
 
 
-def render(rrd: str, png: str) -> None:
+def render(rrd: str, png: str, frame: int = -1) -> None:
     data = read_recording(rrd)
-    fig, ax = plt.subplots(figsize=(8, 8))
+    rods, cables = data.get("/world/robot/rods"), data.get("/world/robot/cables")
+    structure = rods is not None and cables is not None
+    fig = plt.figure(figsize=(15, 8) if structure else (8, 8))
+    ax = fig.add_subplot(1, 2, 1) if structure else fig.add_subplot(1, 1, 1)
     if "/world/obstacles" in data:
         e = data["/world/obstacles"]
         for c, r in zip(
@@ -60,13 +66,59 @@ def render(rrd: str, png: str) -> None:
             t = np.array(e.components["Transform3D:translation"], dtype=float).reshape(-1, 3)
             ax.plot(t[-1, 0], t[-1, 1], "s", color="tab:red", ms=4, zorder=6)
     n = nodes.rows if nodes else 0
-    ax.set_title(f"{rrd}: {n} expanded nodes (colour = expansion order)")
+    ax.set_title(f"{rrd}: {n} expanded nodes (colour = expansion order)", fontsize=9)
     ax.set_aspect("equal")
-    ax.set_xlim(-4, 4)
-    ax.set_ylim(-4, 4)
+    low, high = _extent(data)
+    ax.set_xlim(low, high)
+    ax.set_ylim(low, high)
     ax.grid(alpha=0.3)
+    if structure:
+        rod_strips = [np.array(s) for s in rods.components["LineStrips3D:strips"][frame]]
+        cable_strips = [np.array(s) for s in cables.components["LineStrips3D:strips"][frame]]
+        for s in cable_strips:
+            ax.plot(s[:, 0], s[:, 1], "-", color="tab:orange", lw=0.6, zorder=6)
+        for s in rod_strips:
+            ax.plot(s[:, 0], s[:, 1], "-", color="saddlebrown", lw=2.5, zorder=7)
+        ax3 = fig.add_subplot(1, 2, 2, projection="3d")
+        for s in cable_strips:
+            ax3.plot(s[:, 0], s[:, 1], s[:, 2], "-", color="tab:orange", lw=1)
+        for s in rod_strips:
+            ax3.plot(s[:, 0], s[:, 1], s[:, 2], "-", color="saddlebrown", lw=5)
+        points = np.concatenate(rod_strips)
+        centre, half = points.mean(axis=0), 1.0
+        ax3.set_xlim(centre[0] - half, centre[0] + half)
+        ax3.set_ylim(centre[1] - half, centre[1] + half)
+        ax3.set_zlim(0, 2 * half)
+        ax3.set_box_aspect((1, 1, 1))
+        t = rods.index["sim_time"][frame] / 1e9
+        ax3.set_title(
+            f"sample {frame} (t = {t:.2f} s): {len(rod_strips)} rods, {len(cable_strips)} cables",
+            fontsize=9,
+        )
+        ax3.set_xlabel("x (m)")
+        ax3.set_ylabel("y (m)")
+        ax3.set_zlabel("z (m)")
     fig.savefig(png, dpi=100, bbox_inches="tight")
 
 
+def _extent(data) -> tuple[float, float]:
+    """A square view around the goal, the start, the executed run and the obstacles (m)."""
+    points = [np.zeros((1, 2))]
+    for name in ("/world/goal", "/world/executed"):
+        if name in data:
+            points += [s[:, :2] for s in strips(data[name])]
+    if "/world/obstacles" in data:
+        points.append(
+            np.array(data["/world/obstacles"].components["Cylinders3D:centers"][0])[:, :2]
+        )
+    xy = np.concatenate(points)
+    return min(-4.0, xy.min() - 1.0), max(4.0, xy.max() + 1.0)
+
+
 if __name__ == "__main__":
-    render(sys.argv[1], sys.argv[2])
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("rrd")
+    parser.add_argument("png")
+    parser.add_argument("--frame", type=int, default=-1, help="Sample of the structure drawn.")
+    args = parser.parse_args()
+    render(args.rrd, args.png, args.frame)

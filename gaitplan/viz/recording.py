@@ -5,7 +5,10 @@ Entities (all under `world/`): `obstacles` (cylinders), `bounds`, `start`, `goal
 (simulated reference-point path of each expanded node's edge), `tree/expected` (expected arcs of
 the children generated at that expansion and never simulated), `tree/rejected` (simulated edges
 that collided, tipped or left the bounds, at their parent's expansion), `path` (the plan's simulated path), `executed` (the
-ground-truth run) and `robot/<body>` (each link's pose on the `sim_time` timeline).
+ground-truth run) and `robot/<body>` (each link's pose on the `sim_time` timeline). A tensegrity
+(SUPERball) also gets `robot/rods` (one capsule-like 2-point strip per rod, its axis' end points)
+and `robot/cables` (one strip per cable, site to site) on the `sim_time` timeline, in world
+coordinates (`gaitplan.viz.structure`); its rod bodies then carry no shape of their own.
 """
 
 from __future__ import annotations
@@ -23,6 +26,7 @@ from gaitplan.files import read_bytes
 from gaitplan.geometry import arc_points
 from gaitplan.plan.execute import Execution
 from gaitplan.plan.solve import Solution
+from gaitplan.viz.structure import Structure, structure_of
 
 RRD_MAGIC = b"RRF2"  # the first bytes of every .rrd file rerun-sdk 0.41 writes
 
@@ -193,9 +197,14 @@ def _log_execution(rec: rr.RecordingStream, sol: Solution, ex: Execution) -> Non
     )
     model = sol.world.model
     times = rr.TimeColumn("sim_time", duration=ex.time_s)
+    structure = structure_of(model, ex.body_names, ex.body_pos, ex.body_quat)
+    if structure is not None:
+        _log_structure(rec, structure, times)
+    drawn = () if structure is None else structure.rod_bodies
     for j, name in enumerate(ex.body_names):
         entity = f"world/robot/{name}"
-        _log_body_shape(rec, model, name, entity)
+        if name not in drawn:
+            _log_body_shape(rec, model, name, entity)
         wxyz = ex.body_quat[:, j]
         rr.send_columns(
             entity,
@@ -205,6 +214,24 @@ def _log_execution(rec: rr.RecordingStream, sol: Solution, ex: Execution) -> Non
             ),
             recording=rec,
         )
+
+
+def _log_structure(rec: rr.RecordingStream, st: Structure, times: rr.TimeColumn) -> None:
+    """Rods and cables as line strips, all of them at every sample of the run."""
+    n, n_rods = st.rod_ends.shape[:2]
+    rods = rr.LineStrips3D.columns(
+        strips=[st.rod_ends[k, i] for k in range(n) for i in range(n_rods)],
+        radii=np.tile(st.rod_radius_m, n),
+        colors=np.tile(st.rod_rgb, (n, 1)),
+    )
+    rr.send_columns("world/robot/rods", [times], rods.partition([n_rods] * n), recording=rec)
+    n_cables = len(st.cable_points)
+    cables = rr.LineStrips3D.columns(
+        strips=[points[k] for k in range(n) for points in st.cable_points],
+        radii=np.tile(st.cable_width_m, n),
+        colors=np.tile(st.cable_rgb, (n, 1)),
+    )
+    rr.send_columns("world/robot/cables", [times], cables.partition([n_cables] * n), recording=rec)
 
 
 def _log_body_shape(rec: rr.RecordingStream, model: mujoco.MjModel, body: str, entity: str) -> None:
