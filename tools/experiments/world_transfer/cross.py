@@ -35,7 +35,11 @@ COLUMNS = (
 
 def run(library: Path, worlds: list[str], time_limit_s: float, out: Path, goals: list[str]) -> None:
     robot = load_scenario(goals[0]).robot
-    learned_in = load_library(library, get_robot(robot)).learned_in
+    loaded = load_library(library, get_robot(robot))
+    if not loaded.gaits:
+        print(f"{library}: holds no gaits (0 bins filled): nothing to plan or execute, no CSV")
+        return
+    learned_in = loaded.learned_in
     done = set()
     if out.exists():
         done = {(r["world"], r["goal"]) for r in csv.DictReader(out.open())}
