@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import json
 
 import numpy as np
@@ -175,6 +176,26 @@ def test_edges_continue_exactly_and_obstacles_are_physical(snake7):
     assert world.start_pose.distance_to(0.0, 0.0) < 0.02 and isinstance(world.start_pose, SE2)
 
 
+@pytest.mark.slow
+def test_every_control_drive_gives_bit_identical_edges():
+    """The A*'s propagator runs the CPG of all 15 gaits at once from a parent state; each
+    child's edge is bit-for-bit the edge simulated on its own, after a switch and after a
+    steady run alike."""
+    scenario = load_scenario("scenarios/hard/trap.yaml")
+    problem = PlanningProblem.of(scenario, library_controls(scenario, None))
+    world = PlanningWorld(problem)
+    alone, batched = PhysicsPropagator(world), PhysicsPropagator(world, drive_every_control=True)
+    controls = problem.controls.controls
+    parent = alone.propagate(world.start_pose, world.start_state, controls[3]).end_state
+    for control in controls:
+        a = alone.propagate(world.start_pose, parent, control)
+        b = batched.propagate(world.start_pose, parent, control)
+        assert np.array_equal(a.end_state.physics, b.end_state.physics)
+        assert np.array_equal(a.end_state.cpg, b.end_state.cpg)
+        assert a.reason == b.reason and np.array_equal(a.path_xy_m, b.path_xy_m)
+    assert batched.n_propagations == alone.n_propagations - 1 == len(controls)
+
+
 def test_start_pose_is_placed_where_the_scenario_says(snake7):
     base = {
         "name": "placed",
@@ -196,13 +217,20 @@ def _problem(spec, scenario: dict) -> PlanningProblem:
     return PlanningProblem(sc, spec, library_controls(sc, "libraries/snake7_boknn.json"))
 
 
+def _goal8(pairwise: bool):
+    scenario = load_scenario("scenarios/goal8.yaml")
+    controls = library_controls(scenario, None)
+    assert controls.has_switches  # the shipped library is schema version 2
+    return scenario, controls if pairwise else dataclasses.replace(controls, switch=None)
+
+
 @pytest.mark.slow
 def test_goal8_gives_the_reference_plan_and_counts():
-    """Informed A* with the euclidean heuristic on goal8: the plan, 8 expansions and 45 physics
-    propagations of the reference implementation (a refactoring that changes them changed the
-    planner's behaviour)."""
-    scenario = load_scenario("scenarios/goal8.yaml")
-    r = solve(scenario, library_controls(scenario, None), heuristic="euclidean").result
+    """Informed A* with the euclidean heuristic on goal8 and steady expectations only (a library
+    without a switch table): the plan, 8 expansions and 45 physics propagations of the
+    reference implementation (a refactoring that changes them changed the planner's
+    behaviour)."""
+    r = solve(*_goal8(pairwise=False), heuristic="euclidean").result
     assert r.plan == ((0, 1.0), (6, 1.0), (12, 1.0), (13, 1.0))
     assert (r.nodes_expanded, r.physics_propagations) == (8, 45)
     assert r.reached_goal
@@ -210,10 +238,25 @@ def test_goal8_gives_the_reference_plan_and_counts():
 
 @pytest.mark.slow
 def test_goal8_with_the_default_grid_heuristic_gives_its_pinned_plan_and_counts():
-    """The default (grid heuristic, weight 2.5): 10 expansions and 59 propagations, one gait
-    more than the euclidean plan (tools/experiments/planning_hard/)."""
-    scenario = load_scenario("scenarios/goal8.yaml")
-    r = solve(scenario, library_controls(scenario, None)).result
+    """The grid heuristic (its default weight 2.0), steady expectations: 10 expansions and 53
+    propagations, one gait more than the euclidean plan (tools/experiments/planning_hard/)."""
+    r = solve(*_goal8(pairwise=False)).result
     assert r.plan == ((0, 1.0), (5, 1.0), (12, 1.0), (14, 1.0), (13, 1.0))
-    assert (r.nodes_expanded, r.physics_propagations) == (10, 59)
+    assert (r.nodes_expanded, r.physics_propagations) == (10, 53)
     assert r.reached_goal
+
+
+@pytest.mark.slow
+def test_goal8_with_the_switch_table_gives_its_pinned_plans_and_counts():
+    """The default: the grid heuristic with the shipped library's switch table (pair
+    expectations after a gait switch), weight 2.0: 9 expansions, 41 propagations, a 4-gait plan; the
+    euclidean heuristic with the table: 15 expansions, 65 propagations, 4 gaits
+    (tools/experiments/switch_expectations/)."""
+    scenario, controls = _goal8(pairwise=True)
+    grid = solve(scenario, controls).result
+    assert grid.plan == ((0, 1.0), (6, 1.0), (12, 1.0), (14, 1.0))
+    assert (grid.nodes_expanded, grid.physics_propagations) == (9, 41)
+    euclidean = solve(scenario, controls, heuristic="euclidean").result
+    assert euclidean.plan == ((5, 1.0), (3, 1.0), (7, 1.0), (14, 1.0))
+    assert (euclidean.nodes_expanded, euclidean.physics_propagations) == (15, 65)
+    assert grid.reached_goal and euclidean.reached_goal
