@@ -5,10 +5,10 @@ ring goals) in each world.
         --time-limit 120 --out tools/experiments/world_transfer/cross_LIBWORLD.csv \
         [--goals scenarios/goal1.yaml,...]
 
-Each (world, goal) is the goal's scenario file with its `world:` set to the world, solved
-by the scenario's planner (informed A*, seed 0) with LIBRARY, `allow_world_mismatch` where the
-library was learned elsewhere (as `gaitplan solve --allow-world-mismatch`), and executed in MuJoCo
-in that world. One CSV row per run, appended as it finishes; a re-run skips the rows already
+Each (world, goal) is the goal's scenario file with its `world:` set to the world, solved by
+the scenario's planner (informed A*, seed 0, grid heuristic weight 2.5) with LIBRARY,
+`allow_world_mismatch` where the library was learned elsewhere (as `gaitplan solve
+--allow-world-mismatch`), and executed in MuJoCo in that world. One CSV row per run, appended as it finishes; a re-run skips the rows already
 there (resume). Counts (nodes, propagations) are load-free; `wall_time_s` is not.
 """
 
@@ -33,7 +33,14 @@ COLUMNS = (
 )  # fmt: skip
 
 
-def run(library: Path, worlds: list[str], time_limit_s: float, out: Path, goals: list[str]) -> None:
+def run(
+    library: Path,
+    worlds: list[str],
+    time_limit_s: float,
+    out: Path,
+    goals: list[str],
+    heuristic_weight: float = 2.5,
+) -> None:
     robot = load_scenario(goals[0]).robot
     loaded = load_library(library, get_robot(robot))
     if not loaded.gaits:
@@ -54,7 +61,11 @@ def run(library: Path, worlds: list[str], time_limit_s: float, out: Path, goals:
                 continue
             mismatch = learned_in.world_hash() != world.world_hash()
             result = api.solve(
-                scenario, library=library, time_limit_s=time_limit_s, allow_world_mismatch=True
+                scenario,
+                library=library,
+                time_limit_s=time_limit_s,
+                heuristic_weight=heuristic_weight,
+                allow_world_mismatch=True,
             ).result
             ex = result.executed
             row = {
@@ -95,5 +106,8 @@ if __name__ == "__main__":
     parser.add_argument("--time-limit", type=float, default=120.0)
     parser.add_argument("--out", type=Path, required=True)
     parser.add_argument("--goals", default=",".join(GOALS), help="Comma list of scenario files.")
+    # 2.5: the grid heuristic's default when this study ran (gaitplan's default is 2.0 since 6a25ccc)
+    parser.add_argument("--heuristic-weight", type=float, default=2.5)
     args = parser.parse_args()
-    run(args.library, args.worlds.split(","), args.time_limit, args.out, args.goals.split(","))
+    run(args.library, args.worlds.split(","), args.time_limit, args.out, args.goals.split(","),
+        args.heuristic_weight)  # fmt: skip
