@@ -190,6 +190,7 @@ def view(rrd_path) -> None:
 @executor_options
 @out_dir_option("Output folder.")
 @require_switches_option
+@world_option("World of every run: earth, moon, mars or a YAML file [default: each scenario's].")
 def benchmark(scenarios, control_sets, planners, out_dir, **options) -> None:
     """Run every scenario × control set × planner (× runs) and write Table 5.1 + an OMPL database."""
     from rich.progress import BarColumn, MofNCompleteColumn, TimeElapsedColumn
