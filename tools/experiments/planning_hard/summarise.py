@@ -74,8 +74,7 @@ def acceptance(rows: list[dict], label: str) -> list[str]:
             longer.append(f"{s} {ratio:.2f}")
     if longer:
         lines.append(
-            f"Plan duration, astar / {TODAY}, where {TODAY} found one: "
-            + ", ".join(longer)
+            f"Plan duration, astar / {TODAY}, where {TODAY} found one: " + ", ".join(longer)
         )
     return lines
 
