@@ -246,14 +246,8 @@ def build_library(robot_name, quiet, **options) -> None:
             report = api.build_library(
                 robot_name, progress=bar.update, switch_progress=switches.count, **options
             )
-    lib = report.library
-    click.echo(
-        f"wrote {report.out}: {len(lib.gaits)}/{lib.n_bins} bins, "
-        f"{lib.provenance.evaluations_used} evaluations ({report.n_replayed} replayed), "
-        f"{report.wall_time_s:.1f} s on {report.n_workers} workers; run dir {report.run_dir}; "
-        f"switch table: {lib.switch.n_simulated} primitives simulated, outside the budget"
-    )
-    click.echo(library_table(lib))
+    click.echo(report.summary())
+    click.echo(library_table(report.library))
 
 
 @main.command("export-mprim")

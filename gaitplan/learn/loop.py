@@ -74,6 +74,17 @@ class BuildReport:
     simulation_time_s: float  # summed over workers
     in_flight_at_wait: list[int] = field(default_factory=list)  # pending jobs at each wait
 
+    def summary(self) -> str:
+        """One line: bins filled, evaluations, wall time, run directory, switch-table work."""
+        lib = self.library
+        switches = "none" if lib.switch is None else f"{lib.switch.n_simulated} primitives"
+        return (
+            f"wrote {self.out}: {len(lib.gaits)}/{lib.n_bins} bins, "
+            f"{lib.provenance.evaluations_used} evaluations ({self.n_replayed} replayed), "
+            f"{self.wall_time_s:.1f} s on {self.n_workers} workers; run dir {self.run_dir}; "
+            f"switch table: {switches} simulated, outside the budget"
+        )
+
 
 class _Indices:
     """Evaluation indices below `budget` not yet stored, in order, made one at a time (a large
