@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 from click.testing import CliRunner
 
+from gaitplan import api
 from gaitplan.cli import main
 from gaitplan.geometry import SE2
 from gaitplan.plan import (
@@ -21,6 +22,7 @@ from gaitplan.plan import (
     solve,
 )
 from gaitplan.viz.readback import read_recording
+from gaitplan.worlds import Terrain, World
 
 
 @pytest.fixture(scope="module")
@@ -260,3 +262,18 @@ def test_goal8_with_the_switch_table_gives_its_pinned_plans_and_counts():
     assert euclidean.plan == ((5, 1.0), (3, 1.0), (7, 1.0), (14, 1.0))
     assert (euclidean.nodes_expanded, euclidean.physics_propagations) == (15, 65)
     assert grid.reached_goal and euclidean.reached_goal
+
+
+def test_execution_reproduces_a_physics_checked_plan_on_rough_ground():
+    """On ±1 cm bumps the executed run ends exactly where the planner's rollouts did: every edge
+    starts from the physics state alone, as in the planner (MuJoCo's solver warm start carried
+    across edges moved this plan 0.26 m, tools/experiments/world_transfer/warmstart.py)."""
+    rough = World(name="rough", terrain=Terrain(amplitude_m=0.01, wavelength_m=0.4, size_m=20.0))
+    scenario = dataclasses.replace(load_scenario("scenarios/goal2.yaml"), world=rough)
+    r = api.solve(scenario, allow_world_mismatch=True).result
+    assert r.status == "solved" and len(r.plan) > 2
+    planned_end = np.array(r.waypoints[-1])
+    executed_end = r.executed.trajectory[-1]
+    assert np.allclose(executed_end[:2], planned_end[:2], atol=1e-9)
+    assert abs(np.angle(np.exp(1j * (executed_end[2] - planned_end[2])))) < 1e-9
+    assert r.executed.reached_goal and not r.executed.collided

@@ -3,6 +3,12 @@
 Independent of how the planner predicted the edges: a plain `mj_step` loop over the CPG's
 setpoints with MuJoCo's own contact list deciding collisions, so an expected-propagation planner
 cannot grade its own homework.
+
+Each edge starts from the physics state alone, as the planner's rollouts do: the constraint
+solver's warm start (`qacc_warmstart`, a solver cache that `STATE_SPEC` does not hold) is cleared
+at every edge boundary. Carried over instead, it is a numerical perturbation that, on contact-rich
+ground, moved the snake up to 2 m off a physics-checked plan
+(tools/experiments/world_transfer/warmstart.py).
 """
 
 from __future__ import annotations
@@ -52,7 +58,6 @@ def execute_plan(world: PlanningWorld, plan: list[tuple[int, float]]) -> Executi
     controls = world.problem.controls
     data = mujoco.MjData(model)
     mujoco.mj_setState(model, data, world.start_state.physics, STATE_SPEC)
-    data.qacc_warmstart[:] = 0.0
     mujoco.mj_forward(model, data)
     cpg_state = world.start_state.cpg.copy()
     bodies = tuple(spec.reference_bodies)
@@ -81,6 +86,7 @@ def execute_plan(world: PlanningWorld, plan: list[tuple[int, float]]) -> Executi
         params = controls.controls[control_index].params
         setpoints, cpg_ends = actuator_values(controls.drive, sim, cpg_state, params, n)
         cpg_state = cpg_ends[0]
+        data.qacc_warmstart[:] = 0.0  # the planner's rollout of this edge starts from none
         for k in range(n):
             data.ctrl[actuators] = setpoints[0, k]
             mujoco.mj_step(model, data)

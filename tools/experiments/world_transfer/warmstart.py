@@ -8,6 +8,9 @@ the executed outcome as `gaitplan solve` reports it, then executes the same plan
 `qacc_warmstart` cleared at every edge boundary (what the planner's rollouts see) and prints
 that outcome and where each run ended against the plan's last waypoint. Nothing is changed in
 gaitplan: `mujoco.mj_step` is wrapped for the second execution only and restored after.
+
+Since `gaitplan.plan.execute` clears the warm start at every edge itself (the fix this script
+led to), both lines print the same outcome; the README's table was made before the fix.
 """
 
 from __future__ import annotations
