@@ -430,8 +430,10 @@ def compare_methods(
     address: str | None = None,
     progress: Callable[[int, int, str, float], None] | None = None,
     world: str | Path | World | None = None,
+    first_trial: int = 0,
 ) -> str:
-    """The thesis' Fig. 5.1 on a robot: every (method, trial) build with its own run store
+    """The thesis' Fig. 5.1 on a robot: every (method, trial) build (trials `first_trial` ..
+    `trials` - 1: later trials added to an experiment, its earlier ones elsewhere) with its own run store
     (re-run to resume, a larger `budget` extends), the pairs running concurrently on `workers`
     workers (default: every core / CPU) of the `executor` (``local``, or ``ray`` at `address`),
     each on its own share of them; then ``best_per_bin.csv``, ``compare.png``
@@ -449,6 +451,7 @@ def compare_methods(
     names = checks.names(methods, "methods")
     check_methods(names)
     checks.count(trials, "trials", high=1000)
+    checks.count(first_trial, "first_trial", low=0, high=trials - 1)
     checks.count(budget, "budget", low=25, high=checks.MAX_BUDGET)
     checks.seed(seed)
     if workers is not None:
@@ -459,9 +462,9 @@ def compare_methods(
     bar = None if progress is None else (lambda done, pair, rate: progress(done, total, pair, rate))
     pairs = run_experiment(
         spec.name, names, trials, budget, out, workers, seed, bar,
-        executor=executor, address=address, world=learned_in,
+        executor=executor, address=address, world=learned_in, first_trial=first_trial,
     )  # fmt: skip
-    return write_outputs(spec.name, names, trials, budget, out, pairs)
+    return write_outputs(spec.name, names, budget, out, pairs)
 
 
 def benchmark(

@@ -286,6 +286,7 @@ def show(library_path: str, robot_name: str | None) -> None:
     "--methods", default="mc,knn,bo,boknn", show_default=True, help="Comma list of methods."
 )
 @click.option("--trials", type=int, default=10, show_default=True)
+@click.option("--first-trial", type=int, default=0, help="Run trials K..TRIALS-1 only [0].")
 @click.option(
     "--budget", type=int, required=True, help="Evaluations per (method, trial); larger extends."
 )

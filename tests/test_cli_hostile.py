@@ -409,6 +409,23 @@ def _cases():
             "--trials",
         ),
         (
+            "compare-first-trial-past-trials",
+            [
+                "compare",
+                "--robot",
+                "snake7",
+                "--budget",
+                "50",
+                "--trials",
+                "2",
+                "--first-trial",
+                "2",
+                "--out",
+                "{d}/c",
+            ],
+            "--first-trial",
+        ),
+        (
             "compare-budget-huge",
             ["compare", "--robot", "snake7", "--budget", str(10**12), "--out", "{d}/c"],
             "--budget",

@@ -59,6 +59,13 @@ def test_compare_runs_the_quality_diversity_methods_and_resumes_them(tmp_path):
     assert {r["evaluations"] for r in rows} == {"25", "50"}  # extended from the stores
 
 
+def test_later_trials_alone_are_the_pairs_of_the_whole_experiment():
+    """--first-trial K runs trials K.. with the seeds the full experiment gives them."""
+    whole = make_pairs(["gp-elites", "cma-mae"], 10, 3)
+    later = make_pairs(["gp-elites", "cma-mae"], 10, 3, first_trial=5)
+    assert later == whole[10:] and [p.name for p in later[:2]] == ["gp-elites-t5", "cma-mae-t5"]
+
+
 def test_confidence_bands_are_ordered():
     rng = np.random.default_rng(0)
     samples = rng.normal(1.0, 0.3, (10, 5))

@@ -47,10 +47,12 @@ class Pair:
         return f"{self.method}-t{self.trial}"
 
 
-def make_pairs(methods: list[str], trials: int, seed: int) -> list[Pair]:
+def make_pairs(methods: list[str], trials: int, seed: int, first_trial: int = 0) -> list[Pair]:
+    """Trials `first_trial` .. `trials` - 1 of every method; a pair's seed depends on its trial
+    alone, so trials run in separate commands (or on separate machines) equal one run's."""
     return [
         Pair(m, t, seed + t * len(methods) + i)
-        for t in range(trials)
+        for t in range(first_trial, trials)
         for i, m in enumerate(methods)
     ]
 
@@ -82,8 +84,9 @@ def run_experiment(
     executor: str = "local",
     address: str | None = None,
     world: World = EARTH,
+    first_trial: int = 0,
 ) -> list[Pair]:
-    """Run (or resume) every pair, concurrently on `workers` workers (default: every core, or
+    """Run (or resume) every pair (trials `first_trial` .. `trials` - 1), concurrently on `workers` workers (default: every core, or
     every CPU of the Ray cluster) of the `executor` (``local``, or ``ray`` at `address`).
 
     `bar(done, pair, rate)` shows progress: evaluations done over all pairs, the pair that last
@@ -95,7 +98,7 @@ def run_experiment(
     robot = get_robot(robot).reference  # a file robot's path: what the workers resolve
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
-    pairs = make_pairs(methods, trials, seed)
+    pairs = make_pairs(methods, trials, seed, first_trial)
     with ray_session(executor, address):
         if workers is None:
             workers = ray_cpus() if executor == "ray" else (os.cpu_count() or 1)
@@ -215,14 +218,16 @@ def _run_slots(slots: list[_Slot]) -> None:
 
 
 def write_outputs(
-    robot: str, methods: list[str], trials: int, budget: int, out_dir: Path, pairs: list[Pair]
+    robot: str, methods: list[str], budget: int, out_dir: Path, pairs: list[Pair]
 ) -> str:
     """best_per_bin.csv, compare.png and summary.md in `out_dir`; returns the summary."""
     spec = get_robot(robot)
     out_dir = Path(out_dir)
     rows = read_series(out_dir, pairs)
     write_tidy_csv(rows, out_dir / "best_per_bin.csv")
-    title = f"{robot}: {', '.join(methods)}; {trials} trials x {budget} evaluations"
+    run = sorted({p.trial for p in pairs})  # trials first_trial .. trials - 1
+    label = f"{len(run)} trials" if run[0] == 0 else f"trials {run[0]}-{run[-1]}"
+    title = f"{robot}: {', '.join(methods)}; {label} x {budget} evaluations"
     plot(rows, spec.n_bins, spec.yaw_rate_bin_edges_deg_s, out_dir / "compare.png", title)
     summary = summary_markdown(rows, spec.n_bins, title)
     write_atomic(out_dir / "summary.md", summary)
