@@ -78,12 +78,26 @@ def write_csv(records: list[RunRecord], path: Path) -> None:
 
 def markdown_table(records: list[RunRecord]) -> str:
     """Rows control set × planner, columns scenarios; cell = success %, mean nodes, mean wall s."""
-    scenarios = sorted({r.job.scenario_name for r in records}, key=_scenario_order)
-    groups: dict[tuple[str, str], dict[str, list[RunRecord]]] = defaultdict(
-        lambda: defaultdict(list)
+    return goal_table(
+        (
+            r.job.control_name,
+            r.job.planner,
+            r.job.scenario_name,
+            r.reached_goal,
+            r.result.nodes_expanded if r.result else None,
+            r.result.wall_time_s if r.result else r.wall_time_s,
+        )
+        for r in records
     )
-    for r in records:
-        groups[(r.job.control_name, r.job.planner)][r.job.scenario_name].append(r)
+
+
+def goal_table(runs) -> str:
+    """The benchmark's table from ``(control set, planner, scenario, reached_goal, nodes expanded
+    or None, wall s)`` per run: rows control set × planner, columns scenarios (free ones last)."""
+    groups: dict[tuple[str, str], dict[str, list[tuple]]] = defaultdict(lambda: defaultdict(list))
+    for control, planner, scenario, *outcome in runs:
+        groups[(control, planner)][scenario].append(outcome)
+    scenarios = sorted({s for by in groups.values() for s in by}, key=_scenario_order)
     lines = [
         "| control set | planner | " + " | ".join(scenarios) + " |",
         "|---|---|" + "---|" * len(scenarios),
@@ -91,15 +105,15 @@ def markdown_table(records: list[RunRecord]) -> str:
     for (control, planner), by_scenario in sorted(groups.items()):
         cells = []
         for s in scenarios:
-            runs = by_scenario.get(s, [])
-            if not runs:
+            outcomes = by_scenario.get(s, [])
+            if not outcomes:
                 cells.append("–")
                 continue
-            success = 100.0 * sum(r.reached_goal for r in runs) / len(runs)
-            nodes = [r.result.nodes_expanded for r in runs if r.result]
-            walls = [r.result.wall_time_s if r.result else r.wall_time_s for r in runs]
+            success = 100.0 * sum(reached for reached, _, _ in outcomes) / len(outcomes)
+            nodes = [n for _, n, _ in outcomes if n is not None]
+            mean_wall = sum(w for _, _, w in outcomes) / len(outcomes)
             mean_nodes = f"{sum(nodes) / len(nodes):.0f}" if nodes else "–"
-            cells.append(f"{success:.0f}% · {mean_nodes} · {sum(walls) / len(walls):.0f}s")
+            cells.append(f"{success:.0f}% · {mean_nodes} · {mean_wall:.0f}s")
         lines.append(f"| {control} | {planner} | " + " | ".join(cells) + " |")
     lines.append("")
     lines.append("Cell: executed success rate · mean nodes expanded · mean wall time per run.")

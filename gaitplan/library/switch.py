@@ -173,20 +173,7 @@ def compute_switches(
     )
 
 
-def add_switches(
-    library: GaitLibrary,
-    spec: RobotSpec | None = None,
-    *,
-    seed: int | None = None,
-    workers: int | None = None,
-    executor: str = "local",
-    address: str | None = None,
-    progress: SwitchProgress | None = None,
-) -> GaitLibrary:
+def add_switches(library: GaitLibrary, spec: RobotSpec | None = None, **options) -> GaitLibrary:
     """`library` with its switch table computed (schema version 2); its gaits unchanged.
-    Arguments as `compute_switches`."""
-    table = compute_switches(
-        library, spec, seed=seed, workers=workers, executor=executor, address=address,
-        progress=progress,
-    )  # fmt: skip
-    return dataclasses.replace(library, switch=table)
+    `options` (seed, workers, executor, address, progress) as `compute_switches`'."""
+    return dataclasses.replace(library, switch=compute_switches(library, spec, **options))

@@ -19,6 +19,8 @@ import csv
 import statistics
 from pathlib import Path
 
+from gaitplan.bench.report import goal_table as goal_table_of
+
 
 def read_results(path: Path) -> list[dict]:
     with Path(path).open(newline="") as f:
@@ -46,30 +48,19 @@ def summary(rows: list[dict]) -> str:
 
 
 def goal_table(rows: list[dict]) -> str:
-    """The benchmark's table.md: rows control set × planner, columns scenarios (free ones last)."""
-    scenarios = sorted({r["scenario"] for r in rows}, key=lambda s: (s.startswith("free-"), s))
-    groups = collections.defaultdict(lambda: collections.defaultdict(list))
-    for r in rows:
-        groups[(r["control_set"], r["planner"])][r["scenario"]].append(r)
-    lines = [
-        "| control set | planner | " + " | ".join(scenarios) + " |",
-        "|---|---|" + "---|" * len(scenarios),
-    ]
-    for (control, planner), by_scenario in sorted(groups.items()):
-        cells = []
-        for s in scenarios:
-            runs = by_scenario.get(s, [])
-            if not runs:
-                cells.append("–")
-                continue
-            success = 100.0 * sum(r["reached_goal"] == "True" for r in runs) / len(runs)
-            nodes = [int(r["nodes_expanded"]) for r in runs if r["nodes_expanded"] != ""]
-            walls = [float(r["wall_time_s"]) for r in runs]
-            mean_nodes = f"{sum(nodes) / len(nodes):.0f}" if nodes else "–"
-            cells.append(f"{success:.0f}% · {mean_nodes} · {sum(walls) / len(walls):.0f}s")
-        lines.append(f"| {control} | {planner} | " + " | ".join(cells) + " |")
-    lines += ["", "Cell: executed success rate · mean nodes expanded · mean wall time per run."]
-    return "\n".join(lines) + "\n"
+    """The benchmark's table.md, from the CSV's rows."""
+    runs = (
+        (
+            r["control_set"],
+            r["planner"],
+            r["scenario"],
+            r["reached_goal"] == "True",
+            int(r["nodes_expanded"]) if r["nodes_expanded"] != "" else None,
+            float(r["wall_time_s"]),
+        )
+        for r in rows
+    )
+    return goal_table_of(runs) + "\n"
 
 
 def obstacle_nodes(rows: list[dict], planner: str = "astar") -> str:

@@ -14,68 +14,21 @@ footprint diameter (1.8 m), so every gap is passable.
 
 from __future__ import annotations
 
-import math
 from pathlib import Path
 
-import yaml
+from tools.make_scenarios import GoalRing
 
 ROOT = Path(__file__).resolve().parents[3] / "scenarios" / "superball"
-GOAL_DISTANCE_M = 6.5
-GOAL_RADIUS_M = 0.5
-RING_RADIUS_M = 4.0
-BOULDER_RADIUS_M = 0.4
-BOULDER_HEIGHT_M = 0.8
-HALF_WIDTH_M = 10.0
-
-
-def scenario(k: int, with_obstacles: bool, library: str) -> dict:
-    """Scenario dict of goal k (1..8), with the ring of boulders or without."""
-    a = math.radians(45.0 * (k - 1))
-    d = {
-        "name": f"superball-goal{k}" if with_obstacles else f"superball-free-goal{k}",
-        "robot": "superball",
-        "library": library,
-        "start": {"x": 0.0, "y": 0.0, "theta": 0.0},
-        "goal": {
-            "x": round(GOAL_DISTANCE_M * math.cos(a), 4),
-            "y": round(GOAL_DISTANCE_M * math.sin(a), 4),
-            "radius": GOAL_RADIUS_M,
-        },
-        "bounds": {
-            "xmin": -HALF_WIDTH_M,
-            "xmax": HALF_WIDTH_M,
-            "ymin": -HALF_WIDTH_M,
-            "ymax": HALF_WIDTH_M,
-        },
-        "obstacles": [],
-        "planner": {"name": "astar", "time_limit_s": 300},
-        "seed": 0,
-    }
-    if with_obstacles:
-        d["obstacles"] = [
-            {
-                "type": "cylinder",
-                "x": round(RING_RADIUS_M * math.cos(math.radians(45.0 * j)), 4),
-                "y": round(RING_RADIUS_M * math.sin(math.radians(45.0 * j)), 4),
-                "radius": BOULDER_RADIUS_M,
-                "height": BOULDER_HEIGHT_M,
-            }
-            for j in range(8)
-        ]
-    return d
-
-
-def main() -> None:
-    (ROOT / "free").mkdir(parents=True, exist_ok=True)
-    for k in range(1, 9):
-        for obstacles, folder, lib in (
-            (True, ROOT, "../../libraries/superball_boknn.json"),
-            (False, ROOT / "free", "../../../libraries/superball_boknn.json"),
-        ):
-            path = folder / f"goal{k}.yaml"
-            path.write_text(yaml.safe_dump(scenario(k, obstacles, lib), sort_keys=False))
-            print(path)
-
+SUPERBALL_RING = GoalRing(
+    robot="superball",
+    name_prefix="superball-",
+    goal_distance_m=6.5,
+    goal_radius_m=0.5,
+    ring_radius_m=4.0,
+    cylinder_radius_m=0.4,  # boulders: half a rod length tall, too tall to roll over
+    cylinder_height_m=0.8,
+    half_width_m=10.0,
+)
 
 if __name__ == "__main__":
-    main()
+    SUPERBALL_RING.write(ROOT, "../../libraries/superball_boknn.json")
