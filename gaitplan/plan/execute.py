@@ -62,7 +62,6 @@ def execute_plan(world: PlanningWorld, plan: list[tuple[int, float]]) -> Executi
     cpg_state = world.start_state.cpg.copy()
     bodies = tuple(spec.reference_bodies)
     body_ids = [model.body(b).id for b in bodies]
-    robot_bodies = _robot_body_ids(model, body_ids[0])
     obstacle_geoms = _obstacle_geom_ids(model)
     actuators = [model.actuator(a).id for a in spec.actuators]
     goal = world.scenario.goal
@@ -91,7 +90,7 @@ def execute_plan(world: PlanningWorld, plan: list[tuple[int, float]]) -> Executi
             data.ctrl[actuators] = setpoints[0, k]
             mujoco.mj_step(model, data)
             step += 1
-            collided |= _touches(data, robot_bodies, obstacle_geoms, model)
+            collided |= _touches(data, obstacle_geoms)
             if step % SAMPLE_EVERY_STEPS == 0:
                 sample()
         tipped |= bool(data.xmat[body_ids[0]][8] < spec.stability.min_up_z)
@@ -117,17 +116,6 @@ def _state(model, data) -> np.ndarray:
     return out
 
 
-def _robot_body_ids(model, root_id: int) -> set[int]:
-    ids = {root_id}
-    for b in range(model.nbody):
-        p = b
-        while p not in (0, root_id):
-            p = model.body_parentid[p]
-        if p == root_id:
-            ids.add(b)
-    return ids
-
-
 def _obstacle_geom_ids(model) -> set[int]:
     try:
         body = model.body("obstacles").id
@@ -136,14 +124,11 @@ def _obstacle_geom_ids(model) -> set[int]:
     return {g for g in range(model.ngeom) if model.geom_bodyid[g] == body}
 
 
-def _touches(data, robot_bodies, obstacle_geoms, model) -> bool:
-    if not obstacle_geoms:
-        return False
+def _touches(data, obstacle_geoms: set[int]) -> bool:
+    """Any contact between an obstacle and another geom: only the robot moves, so that is the
+    robot (any of its bodies) touching an obstacle."""
     for i in range(data.ncon):
         c = data.contact[i]
-        g1, g2 = c.geom1, c.geom2
-        if (g1 in obstacle_geoms and model.geom_bodyid[g2] in robot_bodies) or (
-            g2 in obstacle_geoms and model.geom_bodyid[g1] in robot_bodies
-        ):
+        if (c.geom1 in obstacle_geoms) != (c.geom2 in obstacle_geoms):
             return True
     return False

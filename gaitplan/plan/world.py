@@ -1,7 +1,9 @@
 """The physical world of a scenario: robot + cylinder obstacles in one MuJoCo model.
 
-Obstacles are real geoms in a static body `obstacles`; a contact sensor between the robot's
-subtree and that body tells a simulated edge whether the robot touched one.
+Obstacles are real geoms in a static body `obstacles`; a contact sensor between that body and
+every other body (the world's subtree: only the robot moves, and static geoms never touch each
+other) tells a simulated edge whether any part of the robot touched one — all six of SUPERball's
+free rods, not only the first reference body's subtree.
 """
 
 from __future__ import annotations
@@ -30,10 +32,7 @@ def world_mjcf(spec: RobotSpec, scenario: Scenario) -> str:
     )
     if geoms:
         xml = xml.replace("</worldbody>", f'<body name="obstacles">{geoms}</body></worldbody>', 1)
-        root = spec.reference_bodies[0]
-        sensor = (
-            f'<contact name="{TOUCH_SENSOR}" subtree1="{root}" body2="obstacles" data="found"/>'
-        )
+        sensor = f'<contact name="{TOUCH_SENSOR}" subtree1="world" body2="obstacles" data="found"/>'
         xml = xml.replace("</sensor>", f"{sensor}</sensor>", 1)
     return xml
 
