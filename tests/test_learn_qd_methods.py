@@ -152,3 +152,22 @@ def test_cma_mae_restarts_at_x0_while_no_gait_is_an_elite(superball):
         o = landscape(superball, cma.box.to_unit(params))
         cma.tell(params, GaitOutcome(**{**o.__dict__, "stable": False, "bin": None}))
     assert cma.archive.empty and all(e.restarts > 0 for e in cma.emitters)
+
+
+def test_gp_elites_models_its_asks_once_it_has_min_stable_stable_gaits(snake7):
+    """Uniform asks until `gp_elites_min_stable` stable gaits are told, model-based after."""
+    from gaitplan.learn.methods import MethodOptions
+
+    for min_stable in (2, 6):
+        optimizer = make_method(
+            "gp-elites", snake7, MethodOptions(gp_elites_min_stable=min_stable), 0
+        )
+        rng = np.random.default_rng(0)
+        n_stable = 0
+        while n_stable < 2:
+            x = rng.uniform(size=optimizer.box.dim)
+            outcome = landscape(snake7, x)
+            n_stable += outcome.stable
+            optimizer.tell(optimizer.box.from_unit(x), outcome)
+        optimizer.ask(0, np.random.default_rng(1))
+        assert (optimizer.velocity_gp.model is not None) == (min_stable == 2)

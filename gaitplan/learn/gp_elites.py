@@ -23,7 +23,8 @@ first in-bin gait. So, on every ask:
    and a feasibility factor, maximised over elite-centred candidates instead of by a global
    pattern search, which is what keeps its ask in milliseconds.
 
-Until `MIN_STABLE` stable samples exist it samples uniformly, like the other methods.
+Until `MethodOptions.gp_elites_min_stable` (6) stable samples exist it samples uniformly, like
+the other methods.
 Asynchronous: candidates within `PENDING_RADIUS` of a point asked and not yet told are
 penalised (so two workers do not evaluate the same optimum). The models are functions of the
 tells, so with one worker a resumed run asks what the uninterrupted run asked.
@@ -48,7 +49,6 @@ ELITE_SIGMAS = (0.03, 0.1, 0.2)  # of the unit cube
 SAMPLE_SHARE = 0.2
 UNIFORM_SHARE = 0.2
 SAMPLE_SIGMA = 0.1
-MIN_STABLE = 6
 MAX_GP_POINTS = 200
 MAX_HYPEROPT_POINTS = 80
 HYPEROPT_GROWTH = 1.5
@@ -72,15 +72,16 @@ def bin_probabilities(mean: np.ndarray, std: np.ndarray, edges: np.ndarray) -> n
 
 class _SharedGP:
     """A GP over the stable samples; hyperparameters refitted only when the stable set reaches
-    the next size MIN_STABLE·growth^j (a function of the tells alone: replay-safe)."""
+    the next size min_stable·growth^j (a function of the tells alone: replay-safe)."""
 
-    def __init__(self):
+    def __init__(self, min_stable: int):
+        self.min_stable = min_stable
         self._kernel = None
         self._kernel_at = 0
         self.model: GPSurrogate | None = None
 
     def update(self, X: np.ndarray, y: np.ndarray, stable_rows: np.ndarray, keep: np.ndarray):
-        size = MIN_STABLE
+        size = self.min_stable
         while math.ceil(size * HYPEROPT_GROWTH) <= len(stable_rows):
             size = math.ceil(size * HYPEROPT_GROWTH)
         if size != self._kernel_at:
@@ -103,7 +104,8 @@ class GPElites(Optimizer):
         self._bin: list[int] = []  # -1 outside the bins or unstable
         self.best = np.zeros(spec.n_bins)  # m/s; 0 = empty bin (QD score counts it as 0)
         self.elites = np.full((spec.n_bins, self.box.dim), np.nan)
-        self.velocity_gp, self.yaw_gp = _SharedGP(), _SharedGP()
+        self.min_stable = max(1, self.options.gp_elites_min_stable)
+        self.velocity_gp, self.yaw_gp = _SharedGP(self.min_stable), _SharedGP(self.min_stable)
         self._fitted_at = -1
         self._pending: list[np.ndarray] = []  # asked this session, not told yet
 
@@ -128,7 +130,7 @@ class GPElites(Optimizer):
 
     def _ask_unit(self, node, rng):
         n_stable = int(np.sum(self._stable))
-        if n_stable < MIN_STABLE:
+        if n_stable < self.min_stable:
             x = uniform_candidates(rng, 1, self.box.dim)[0]
         else:
             candidates = self.candidates(rng)

@@ -33,6 +33,7 @@ class MethodOptions:
     # Cross-bin transfer (not in the thesis; 0 = the thesis' design, node k sees channel k only):
     gp_transfer_bins: int = 0  # bo/boknn: node k's GP also trains on bins k-r..k+r
     anchor_transfer_bins: int = 0  # knn/boknn: proposal steps also start from bins k-r..k+r
+    gp_elites_min_stable: int = 6  # gp-elites: uniform samples until this many stable gaits
 
 
 class Optimizer:
