@@ -159,6 +159,7 @@ def build_library(
     progress: BuildProgress | None = None,
     world: str | Path | World | None = None,
     switch_progress: SwitchProgress | None = None,
+    switches: bool = True,
 ) -> BuildReport:
     """Build (or, with `resume`, continue) a gait library: one fastest stable gait per bin.
 
@@ -171,7 +172,8 @@ def build_library(
     it, and a resumed run must be given its own world or none. After the evaluations the
     library's gait-switch table is simulated (`add_switches`: primitives outside the budget,
     counted in ``library.switch.n_simulated``; `switch_progress(rows_done, rows)`) and the
-    library is written as schema version 2.
+    library is written as schema version 2; with `switches` False it stays schema version 1
+    (`add_switches` adds the table later).
     """
     from gaitplan.worlds import resolve_world
 
@@ -221,6 +223,8 @@ def build_library(
                 lambda done, rate, best: progress(done, session.budget, rate, best)
             )
         robot_spec = load_robot(session.settings.robot)
+    if not switches:
+        return report
     library = add_switches(
         report.library, report.out, robot=robot_spec, workers=report.n_workers,
         executor=executor, address=address, progress=switch_progress,

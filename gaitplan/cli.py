@@ -229,6 +229,7 @@ def benchmark(scenarios, control_sets, planners, out_dir, **options) -> None:
     "--run-dir", default=None, help="Run directory [default: runs/ROBOT_METHOD_sSEED_TIME]."
 )
 @click.option("--resume", default=None, help="Continue the run in this directory.")
+@click.option("--switches/--no-switches", default=True, help="Simulate the gait-switch table.")
 @executor_options
 @world_option(
     "Where the gaits are learned: earth, moon, mars or a world YAML file [default: earth]."

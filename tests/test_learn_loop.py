@@ -43,6 +43,7 @@ def test_cli_builds_a_valid_library(tmp_path, snake7, method):
     result = CliRunner().invoke(
         main,
         ["build-library", "--robot", "snake7", "--method", method, "--budget", "30"]
+        + ([] if method == "boknn" else ["--no-switches"])  # the table: once is enough
         + [
             "--workers",
             "2",
@@ -60,6 +61,7 @@ def test_cli_builds_a_valid_library(tmp_path, snake7, method):
     assert library.provenance.method == method and library.provenance.evaluations_used == 30
     assert library.provenance.source_hash == source_hash()  # the code that built it
     assert len(library.gaits) >= 3
+    assert (library.switch is not None) == (method == "boknn")  # schema 2 unless --no-switches
     for g in library.gaits:  # each bin's gait is the fastest stable evaluation that landed there
         assert snake7.bin_of(g.yaw_rate_deg_s) == g.bin
         assert g.forward_velocity_m_s >= snake7.stability.min_forward_velocity_m_s
@@ -120,6 +122,7 @@ def test_kill_9_then_resume_loses_and_repeats_nothing(tmp_path, snake7, method):
     env = dict(os.environ, PYTHONPATH=str(REPO))
     run_dir = tmp_path / "killed"
     args = ["--method", method, "--budget", str(budget), "--workers", "1", "--seed", "5"]
+    args += ["--no-switches"]  # the gaits are what a resume must reproduce
     proc = subprocess.Popen(
         build_cmd(*args, "--run-dir", str(run_dir), "--out", str(tmp_path / "killed.json")),
         env=env,
@@ -139,7 +142,10 @@ def test_kill_9_then_resume_loses_and_repeats_nothing(tmp_path, snake7, method):
     assert not (tmp_path / "killed.json").exists()
 
     resumed = subprocess.run(
-        build_cmd("--resume", str(run_dir)), env=env, capture_output=True, text=True
+        build_cmd("--resume", str(run_dir), "--no-switches"),
+        env=env,
+        capture_output=True,
+        text=True,
     )
     assert resumed.returncode == 0, resumed.stderr
     assert f"({n_before} replayed)" in resumed.stdout

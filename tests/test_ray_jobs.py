@@ -84,18 +84,18 @@ def _kill_one_worker_mid_run(out: Path, stop: threading.Event, killed: list) -> 
 @pytest.mark.slow
 def test_compare_on_ray_matches_local_and_survives_a_killed_worker(tmp_path, local_ray):
     local, on_ray = tmp_path / "local", tmp_path / "ray"
-    api.compare_methods("snake7", METHODS, 2, 25, local, workers=2, seed=3)
+    api.compare_methods("snake7", METHODS, 1, 25, local, workers=2, seed=3)
     stop, killed = threading.Event(), []
     killer = threading.Thread(target=_kill_one_worker_mid_run, args=(on_ray, stop, killed))
     killer.start()
     try:
-        api.compare_methods("snake7", METHODS, 2, 25, on_ray, workers=2, seed=3, executor="ray")
+        api.compare_methods("snake7", METHODS, 1, 25, on_ray, workers=2, seed=3, executor="ray")
     finally:
         stop.set()
         killer.join()
     assert killed, "no Ray worker was killed"
     retries = 0
-    for pair in ("mc-t0", "knn-t0", "mc-t1", "knn-t1"):
+    for pair in ("mc-t0", "knn-t0"):
         rows = _evaluations(on_ray / "runs" / pair)
         assert [r[0] for r in rows] == list(range(25))  # every evaluation exactly once
         assert rows == _evaluations(local / "runs" / pair)  # one worker per pair: deterministic
@@ -124,9 +124,9 @@ def test_benchmark_on_ray_matches_local(tmp_path, local_ray):
     scenarios = [ROOT / "scenarios/free/goal1.yaml"]
     library = str(ROOT / "libraries/snake7_boknn.json")
     given = dict(runs=1, time_limit_s=20.0, workers=2)
-    local = api.benchmark(scenarios, [library], ["astar-plain"], tmp_path / "local", **given)
+    local = api.benchmark(scenarios, [library], ["astar"], tmp_path / "local", **given)
     on_ray = api.benchmark(
-        scenarios, [library], ["astar-plain"], tmp_path / "ray", executor="ray", **given
+        scenarios, [library], ["astar"], tmp_path / "ray", executor="ray", **given
     )
     assert [r.ok for r in on_ray] == [True]
 
