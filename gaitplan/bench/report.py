@@ -9,6 +9,7 @@ import subprocess
 import sys
 import time
 from collections import defaultdict
+from collections.abc import Iterable
 from pathlib import Path
 
 from gaitplan import __version__
@@ -91,7 +92,12 @@ def markdown_table(records: list[RunRecord]) -> str:
     )
 
 
-def goal_table(runs) -> str:
+# one run in the per-goal table: control set, planner, scenario, reached_goal, nodes expanded
+# (None: no result), wall time s
+TableRun = tuple[str, str, str, bool, "int | None", float]
+
+
+def goal_table(runs: Iterable[TableRun]) -> str:
     """The benchmark's table from ``(control set, planner, scenario, reached_goal, nodes expanded
     or None, wall s)`` per run: rows control set × planner, columns scenarios (free ones last)."""
     groups: dict[tuple[str, str], dict[str, list[tuple]]] = defaultdict(lambda: defaultdict(list))
