@@ -437,11 +437,11 @@ def compare_methods(
     first_trial: int = 0,
 ) -> str:
     """The thesis' Fig. 5.1 on a robot: every (method, trial) build (trials `first_trial` ..
-    `trials` - 1: later trials added to an experiment, its earlier ones elsewhere) with its own run store
-    (re-run to resume, a larger `budget` extends), the pairs running concurrently on `workers`
-    workers (default: every core / CPU) of the `executor` (``local``, or ``ray`` at `address`),
-    each on its own share of them; then ``best_per_bin.csv``, ``compare.png``
-    and ``summary.md`` in `out_dir`; `progress(done, total, pair, evals_per_s)` follows all
+    `trials` - 1: later trials added to an experiment, its earlier ones elsewhere) with its own
+    run store (re-run to resume, a larger `budget` extends), the pairs running concurrently on
+    `workers` workers (default: every core / CPU) of the `executor` (``local``, or ``ray`` at
+    `address`), each on its own share of them; then ``best_per_bin.csv``, ``compare.png`` and
+    ``summary.md`` in `out_dir`; `progress(done, total, pair, evals_per_s)` follows all
     pairs' evaluations (`pair`: the last to report, ``name done/budget``; the rate: of all
     running pairs); every pair is learned in `world` (default Earth). Returns the summary
     (markdown)."""

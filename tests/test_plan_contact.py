@@ -11,7 +11,6 @@ import pytest
 
 from gaitplan.evaluate.simulator import STATE_SPEC, TOUCH_SENSOR
 from gaitplan.plan import PlanningProblem, PlanningWorld, library_controls, load_scenario
-from gaitplan.plan.execute import _obstacle_geom_ids, _touches
 
 
 @pytest.fixture(scope="module")
@@ -22,10 +21,12 @@ def superball_world():
 
 def _first_touch(world, direction_rad: float):
     """The robot slid rigidly from its start towards the boulder on `direction_rad` until it first
-    touches it: (sensor value, executor's verdict, names of the robot bodies in contact)."""
+    touches it (MuJoCo's contact list): (sensor value, the executor's verdict, names of the robot
+    bodies in contact)."""
     model = world.model
     sensor = model.sensor_adr[model.sensor(TOUCH_SENSOR).id]
-    obstacles = _obstacle_geom_ids(model)
+    obstacle_body = model.body("obstacles").id
+    obstacles = {g for g in range(model.ngeom) if model.geom_bodyid[g] == obstacle_body}
     free_joints = [j for j in range(model.njnt) if model.jnt_type[j] == mujoco.mjtJoint.mjJNT_FREE]
     for shift_m in np.arange(2.0, 4.0, 0.01):
         data = mujoco.MjData(model)
@@ -43,7 +44,7 @@ def _first_touch(world, direction_rad: float):
                 other = c.geom2 if c.geom1 in obstacles else c.geom1
                 touching.add(model.body(model.geom_bodyid[other]).name)
         if touching:
-            return data.sensordata[sensor], _touches(data, obstacles), touching
+            return data.sensordata[sensor], world.simulator.touches_obstacle(data), touching
     raise AssertionError(f"no contact towards {direction_rad} rad")
 
 

@@ -86,8 +86,9 @@ def run_experiment(
     world: World = EARTH,
     first_trial: int = 0,
 ) -> list[Pair]:
-    """Run (or resume) every pair (trials `first_trial` .. `trials` - 1), concurrently on `workers` workers (default: every core, or
-    every CPU of the Ray cluster) of the `executor` (``local``, or ``ray`` at `address`).
+    """Run (or resume) every pair (trials `first_trial` .. `trials` - 1), concurrently on
+    `workers` workers (default: every core, or every CPU of the Ray cluster) of the `executor`
+    (``local``, or ``ray`` at `address`).
 
     `bar(done, pair, rate)` shows progress: evaluations done over all pairs, the pair that last
     reported (``name done/budget``) and the evaluations per second of all running pairs.

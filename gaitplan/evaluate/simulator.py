@@ -101,6 +101,11 @@ class RobotSimulator:
         sensor = self.model.sensor(name)
         return slice(int(sensor.adr[0]), int(sensor.adr[0] + sensor.dim[0]))
 
+    def touches_obstacle(self, data: mujoco.MjData) -> bool:
+        """Whether the robot touched an obstacle in `data`'s last step: the model's contact
+        sensor `TOUCH_SENSOR`, the check the rollouts' `Trace.touched` makes (False without one)."""
+        return self._touch_adr is not None and bool((data.sensordata[self._touch_adr] > 0).any())
+
     def steps(self, duration_s: float) -> int:
         return int(round(duration_s / self.dt_s))
 

@@ -1,8 +1,9 @@
 """Ground truth: run a plan open-loop in MuJoCo from the start state and see what happens.
 
 Independent of how the planner predicted the edges: a plain `mj_step` loop over the CPG's
-setpoints with MuJoCo's own contact list deciding collisions, so an expected-propagation planner
-cannot grade its own homework.
+setpoints, with the world's contact sensor (any body against the obstacles, the same definition
+the physics rollouts use) deciding collisions, so an expected-propagation planner cannot grade
+its own homework.
 
 Each edge starts from the physics state alone, as the planner's rollouts do: the constraint
 solver's warm start (`qacc_warmstart`, a solver cache that `STATE_SPEC` does not hold) is cleared
@@ -62,7 +63,6 @@ def execute_plan(world: PlanningWorld, plan: list[tuple[int, float]]) -> Executi
     cpg_state = world.start_state.cpg.copy()
     bodies = tuple(spec.reference_bodies)
     body_ids = [model.body(b).id for b in bodies]
-    obstacle_geoms = _obstacle_geom_ids(model)
     actuators = [model.actuator(a).id for a in spec.actuators]
     goal = world.scenario.goal
 
@@ -90,7 +90,7 @@ def execute_plan(world: PlanningWorld, plan: list[tuple[int, float]]) -> Executi
             data.ctrl[actuators] = setpoints[0, k]
             mujoco.mj_step(model, data)
             step += 1
-            collided |= _touches(data, obstacle_geoms)
+            collided |= sim.touches_obstacle(data)
             if step % SAMPLE_EVERY_STEPS == 0:
                 sample()
         tipped |= bool(data.xmat[body_ids[0]][8] < spec.stability.min_up_z)
@@ -114,21 +114,3 @@ def _state(model, data) -> np.ndarray:
     out = np.empty(mujoco.mj_stateSize(model, STATE_SPEC))
     mujoco.mj_getState(model, data, out, STATE_SPEC)
     return out
-
-
-def _obstacle_geom_ids(model) -> set[int]:
-    try:
-        body = model.body("obstacles").id
-    except KeyError:
-        return set()
-    return {g for g in range(model.ngeom) if model.geom_bodyid[g] == body}
-
-
-def _touches(data, obstacle_geoms: set[int]) -> bool:
-    """Any contact between an obstacle and another geom: only the robot moves, so that is the
-    robot (any of its bodies) touching an obstacle."""
-    for i in range(data.ncon):
-        c = data.contact[i]
-        if (c.geom1 in obstacle_geoms) != (c.geom2 in obstacle_geoms):
-            return True
-    return False
