@@ -154,20 +154,61 @@ def test_cma_mae_restarts_at_x0_while_no_gait_is_an_elite(superball):
     assert cma.archive.empty and all(e.restarts > 0 for e in cma.emitters)
 
 
-def test_gp_elites_models_its_asks_once_it_has_min_stable_stable_gaits(snake7):
-    """Uniform asks until `gp_elites_min_stable` stable gaits are told, model-based after."""
+def test_gp_elites_models_its_asks_after_its_initial_design(snake7):
+    """Uniform asks for the first `gp_elites_n_initial` tells, model-based after, stable or not."""
     from gaitplan.learn.methods import MethodOptions
 
-    for min_stable in (2, 6):
+    for n_initial in (4, 8):
         optimizer = make_method(
-            "gp-elites", snake7, MethodOptions(gp_elites_min_stable=min_stable), 0
+            "gp-elites", snake7, MethodOptions(gp_elites_n_initial=n_initial), 0
         )
         rng = np.random.default_rng(0)
-        n_stable = 0
-        while n_stable < 2:
+        for _ in range(4):
             x = rng.uniform(size=optimizer.box.dim)
-            outcome = landscape(snake7, x)
-            n_stable += outcome.stable
-            optimizer.tell(optimizer.box.from_unit(x), outcome)
+            optimizer.tell(optimizer.box.from_unit(x), landscape(snake7, x))
         optimizer.ask(0, np.random.default_rng(1))
-        assert (optimizer.velocity_gp.model is not None) == (min_stable == 2)
+        assert (optimizer.model is not None) == (n_initial == 4)
+
+
+def test_shared_kernel_gp_predicts_as_scikit_learn_does_with_the_same_kernel():
+    """The numpy GP is scikit-learn's GaussianProcessRegressor (normalize_y) at fixed
+    hyperparameters, for every output column at once."""
+    from sklearn.gaussian_process import GaussianProcessRegressor
+
+    from gaitplan.learn.surrogates import SharedKernelGP
+
+    rng = np.random.default_rng(0)
+    X = rng.random((60, 5))
+    Y = np.c_[np.sin(3 * X[:, 0]) + X[:, 1], 10 * X[:, 2] ** 2 + rng.normal(0, 0.1, 60)]
+    kernel = SharedKernelGP.fit_kernel(X, Y)
+    mean, std = SharedKernelGP(kernel).fit(X, Y).predict(X[:7] + 0.01)
+    reference = GaussianProcessRegressor(kernel, normalize_y=True, optimizer=None).fit(X, Y)
+    ref_mean, ref_std = reference.predict(X[:7] + 0.01, return_std=True)
+    assert mean.shape == std.shape == (7, 2)
+    np.testing.assert_allclose(mean, ref_mean, atol=1e-8)
+    np.testing.assert_allclose(std, ref_std, atol=1e-8)
+
+
+def test_gp_elites_learns_where_gaits_are_stable_from_unstable_gaits_alone(superball):
+    """No gait told is stable, but their yaw-rate spread falls towards x0 = 1 and would pass
+    the test (5 deg/s) beyond x0 = 0.9, where no gait was told: P(stable) is high there and
+    nil where the spread is large, and the asks go there (the test's thresholds are modelled)."""
+    optimizer = make_method("gp-elites", superball, None, 0)
+    rng = np.random.default_rng(0)
+    for _ in range(40):
+        x = rng.uniform(size=optimizer.box.dim)
+        x[0] *= 0.85
+        spread = 5.0 * np.exp(3.0 * (0.9 - x[0]))  # the test's maximum at x0 = 0.9
+        outcome = GaitOutcome(
+            params=tuple(optimizer.box.from_unit(x)), seed=0, forward_velocity_m_s=0.3,
+            yaw_rate_deg_s=0.0, yaw_rate_spread_deg_s=float(spread), stable=False, bin=None,
+            diverged=False, tipped=False, transition=Transition.zero(1.0),
+        )  # fmt: skip
+        optimizer.tell(optimizer.box.from_unit(x), outcome)
+    optimizer._refit()
+    low, high = np.full((1, 5), 0.5), np.full((1, 5), 0.5)
+    low[0, 0], high[0, 0] = 0.05, 0.98
+    p_low, p_high = (optimizer.p_stable(*optimizer.model.predict(p)) for p in (low, high))
+    assert p_low[0] < 0.01 < 0.2 < p_high[0]
+    asks = [optimizer.box.to_unit(optimizer.ask(0, np.random.default_rng(i))) for i in range(5)]
+    assert min(a[0] for a in asks) > 0.85

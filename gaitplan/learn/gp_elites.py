@@ -1,30 +1,45 @@
-"""GP-Elites (ours): expected QD gain from shared velocity and yaw-rate GPs, asked around the
-elites.
+"""GP-Elites (ours): expected QD gain from GPs over every evaluated gait, stable or not,
+asked around the elites.
 
 Designed from what the committed comparisons show (tools/experiments/compare_snake7*/,
-compare_superball*/): BOkNN's per-bin GPs see only their own bin's samples, so a bin learns
-nothing from its neighbours; MAP-Elites wins by mutating elites, whose children near a bin
-edge land in the neighbouring bin; and on superball a run stays in the gait family of its
-first in-bin gait. So, on every ask:
+compare_superball*/, compare_qd/): BOkNN's per-bin GPs see only their own bin's samples, so a
+bin learns nothing from its neighbours; MAP-Elites wins by mutating elites, whose children near
+a bin edge land in the neighbouring bin; on superball, where 0.8 % of the box is stable, every
+method samples uniformly until its first stable gaits and a run stays in the gait family of
+its first in-bin gait. So:
 
 1. **Candidates** ``(N_CANDIDATES, dim)`` in the unit cube, drawn with the evaluation's own
    generator: Gaussian steps from the elites (one per filled bin; σ ∈ `ELITE_SIGMAS`, small
    trust regions as in TuRBO, and MAP-Elites' σ = 0.1), steps from any stable sample
-   (`SAMPLE_SHARE`, σ = 0.1: other gait families keep getting proposals) and uniform points
-   (`UNIFORM_SHARE`: a restart anywhere the models find promising).
-2. **Models, shared by all bins**: one GP of forward velocity (m/s) and one of yaw rate
-   (deg/s), both on every stable sample whatever its bin (capped: each bin's fastest plus the
-   most recent), hyperparameters re-fitted when the stable set has grown by `HYPEROPT_GROWTH`;
-   and the kNN fraction of stable neighbours (k = 5, Laplace-smoothed) as the probability that
-   a candidate is stable at all (the feasibility filter).
+   (`SAMPLE_SHARE`, σ = 0.1: other gait families keep getting proposals; both, before the
+   first in-bin gait, from the `N_NEAR_FEASIBLE` gaits nearest to stable and in a bin) and
+   uniform points (`UNIFORM_SHARE`: a restart anywhere the models find promising).
+2. **One model of everything measured**: a GP with one kernel (`SharedKernelGP`) of forward
+   velocity (m/s), yaw rate (deg/s) and log yaw-rate spread, trained on every gait that did not
+   diverge — an unstable gait still has a measured speed, turn and spread, and the stability
+   test is thresholds on exactly these (capped: each bin's fastest plus the most recent).
+   P(stable) = P(velocity >= the test's minimum) · P(spread <= its maximum) from the GP's
+   normal predictives (constrained BO with GP constraints, Gardner et al. 2014): unlike a kNN
+   vote it can say "almost surely unstable", and it points at the stable region from the
+   first dozen uniform samples, when no gait is stable yet. A tipped or diverged gait is told
+   as spread `VIOLATION_LOG_SPREAD` above the maximum (a diverged one also as velocity 0).
+   Hyperparameters are re-fitted when the data has grown by `HYPEROPT_GROWTH`.
 3. **Acquisition**: the expected gain of the QD score, P(stable) · Σ_k P(bin k) ·
    EI(velocity over bin k's best, or over 0 for an empty bin), with P(bin k) from the yaw
-   GP's normal predictive between bin k's edges — BOP-Elites' EJIE with models of stable gaits
-   and a feasibility factor, maximised over elite-centred candidates instead of by a global
-   pattern search, which is what keeps its ask in milliseconds.
+   prediction between bin k's edges — BOP-Elites' EJIE with a constraint model, maximised
+   over elite-centred candidates instead of by a global pattern search, which keeps an ask in
+   milliseconds. Because the velocity model has seen unstable gaits too, a region of fast but
+   unstable gaits (superball's fast family) keeps a large expected gain wherever its
+   P(stable) is not negligible.
+4. **Family search, every `MethodOptions.gp_elites_explore_every`-th ask** (3; 0 = never):
+   the greedy gain above does not value what a first gait of a faster family opens (every
+   bin's elite can then move to it), and on superball it keeps ~95 % of its asks inside the
+   first family found. So one ask in three scores P(stable) · P(in a bin) · EI(velocity over
+   the fastest elite of any bin) over uniform points and steps from the fastest nearly
+   steady gaits told, stable or not (a faster family shows first as fast unstable gaits) — a
+   portfolio of the two goals.
 
-Until `MethodOptions.gp_elites_min_stable` (6) stable samples exist it samples uniformly, like
-the other methods.
+The first `MethodOptions.gp_elites_n_initial` asks are uniform (the GP's initial design).
 Asynchronous: candidates within `PENDING_RADIUS` of a point asked and not yet told are
 penalised (so two workers do not evaluate the same optimum). The models are functions of the
 tells, so with one worker a resumed run asks what the uninterrupted run asked.
@@ -36,12 +51,11 @@ import math
 
 import numpy as np
 from scipy.special import ndtr
-from sklearn.neighbors import KDTree
 
 from gaitplan.evaluate.outcome import GaitOutcome
 from gaitplan.learn.candidates import uniform_candidates
 from gaitplan.learn.optimizer import MethodOptions, Optimizer
-from gaitplan.learn.surrogates import GPSurrogate
+from gaitplan.learn.surrogates import SharedKernelGP
 from gaitplan.robots.spec import RobotSpec
 
 N_CANDIDATES = 384
@@ -49,10 +63,13 @@ ELITE_SIGMAS = (0.03, 0.1, 0.2)  # of the unit cube
 SAMPLE_SHARE = 0.2
 UNIFORM_SHARE = 0.2
 SAMPLE_SIGMA = 0.1
-MAX_GP_POINTS = 200
-MAX_HYPEROPT_POINTS = 80
+MAX_GP_POINTS = 300
+MAX_HYPEROPT_POINTS = 100
 HYPEROPT_GROWTH = 1.5
-N_NEIGHBORS = 5
+N_NEAR_FEASIBLE = 10
+N_FASTEST = 20
+VIOLATION_LOG_SPREAD = 3.0  # a tipped/diverged gait: spread e³ ≈ 20 times the test's maximum
+MIN_SPREAD_DEG_S = 0.01  # floor before the log
 PENDING_RADIUS = 0.05
 SQRT_2PI = np.sqrt(2 * np.pi)  # the normal pdf's constant, as scipy.stats.norm has it
 
@@ -70,55 +87,45 @@ def bin_probabilities(mean: np.ndarray, std: np.ndarray, edges: np.ndarray) -> n
     return np.diff(cdf, axis=1)
 
 
-class _SharedGP:
-    """A GP over the stable samples; hyperparameters refitted only when the stable set reaches
-    the next size min_stable·growth^j (a function of the tells alone: replay-safe)."""
-
-    def __init__(self, min_stable: int):
-        self.min_stable = min_stable
-        self._kernel = None
-        self._kernel_at = 0
-        self.model: GPSurrogate | None = None
-
-    def update(self, X: np.ndarray, y: np.ndarray, stable_rows: np.ndarray, keep: np.ndarray):
-        size = self.min_stable
-        while math.ceil(size * HYPEROPT_GROWTH) <= len(stable_rows):
-            size = math.ceil(size * HYPEROPT_GROWTH)
-        if size != self._kernel_at:
-            rows = stable_rows[:size][-MAX_HYPEROPT_POINTS:]
-            self._kernel = GPSurrogate(optimize=True).fit(X[rows], y[rows]).kernel_
-            self._kernel_at = size
-        self.model = GPSurrogate(self._kernel, optimize=False).fit(X[keep], y[keep])
-
-
 class GPElites(Optimizer):
     name = "gp-elites"
 
     def __init__(self, spec: RobotSpec, options: MethodOptions | None = None, seed: int = 0):
         super().__init__(spec, options, seed)
         self.edges = np.asarray(spec.yaw_rate_bin_edges_deg_s, dtype=float)
-        self._x: list[np.ndarray] = []
-        self._stable: list[bool] = []
-        self._velocity: list[float] = []
-        self._yaw: list[float] = []
-        self._bin: list[int] = []  # -1 outside the bins or unstable
+        self.min_velocity = spec.stability.min_forward_velocity_m_s
+        self.max_log_spread = math.log(spec.stability.max_yaw_rate_deviation_deg_s)
+        # One row per tell (arrays, not lists: every ask reads all of them).
+        self._x = np.empty((0, self.box.dim))  # unit-cube points
+        self._measured = np.empty((0, 3))  # velocity m/s, yaw rate deg/s, log spread
+        self._stable = np.empty(0, dtype=bool)
+        self._bin = np.empty(0, dtype=int)  # -1 outside the bins or unstable
         self.best = np.zeros(spec.n_bins)  # m/s; 0 = empty bin (QD score counts it as 0)
         self.elites = np.full((spec.n_bins, self.box.dim), np.nan)
-        self.min_stable = max(1, self.options.gp_elites_min_stable)
-        self.velocity_gp, self.yaw_gp = _SharedGP(self.min_stable), _SharedGP(self.min_stable)
+        self.n_initial = max(2, self.options.gp_elites_n_initial)
+        self.explore_every = max(0, self.options.gp_elites_explore_every)
+        self.model: SharedKernelGP | None = None
+        self._kernel_at = 0
         self._fitted_at = -1
         self._pending: list[np.ndarray] = []  # asked this session, not told yet
 
     def tell(self, params: np.ndarray, outcome: GaitOutcome) -> int:
         channel = super().tell(params, outcome)
         x = self.box.to_unit(params)
-        stable = bool(outcome.stable) and math.isfinite(outcome.yaw_rate_deg_s)
+        finite = all(
+            math.isfinite(v)
+            for v in (
+                outcome.forward_velocity_m_s,
+                outcome.yaw_rate_deg_s,
+                outcome.yaw_rate_spread_deg_s,
+            )
+        )
+        stable = bool(outcome.stable) and finite
         k = -1 if not stable or outcome.bin is None else int(outcome.bin)
-        self._x.append(x)
-        self._stable.append(stable)
-        self._velocity.append(float(outcome.forward_velocity_m_s) if stable else 0.0)
-        self._yaw.append(float(outcome.yaw_rate_deg_s) if stable else 0.0)
-        self._bin.append(k)
+        self._x = np.vstack([self._x, x])
+        self._measured = np.vstack([self._measured, self.measured(outcome, finite)])
+        self._stable = np.append(self._stable, stable)
+        self._bin = np.append(self._bin, k)
         if k >= 0 and outcome.forward_velocity_m_s > self.best[k]:
             self.best[k] = outcome.forward_velocity_m_s
             self.elites[k] = x
@@ -128,15 +135,54 @@ class GPElites(Optimizer):
                 self._pending.pop(int(np.argmin(d)))
         return channel
 
+    def measured(self, outcome: GaitOutcome, finite: bool) -> tuple[float, float, float]:
+        """What the model learns from one outcome: velocity (m/s), yaw rate (deg/s), log spread."""
+        violated = self.max_log_spread + VIOLATION_LOG_SPREAD
+        if outcome.diverged or not finite:
+            return 0.0, 0.0, violated
+        log_spread = math.log(max(outcome.yaw_rate_spread_deg_s, MIN_SPREAD_DEG_S))
+        return (
+            float(outcome.forward_velocity_m_s),
+            float(outcome.yaw_rate_deg_s),
+            max(log_spread, violated) if outcome.tipped else log_spread,
+        )
+
     def _ask_unit(self, node, rng):
-        n_stable = int(np.sum(self._stable))
-        if n_stable < self.min_stable:
+        n = len(self._x)
+        if n < self.n_initial:
             x = uniform_candidates(rng, 1, self.box.dim)[0]
+        elif self.explore_every and n % self.explore_every == self.explore_every - 1:
+            candidates = self.explore_candidates(rng)
+            x = candidates[int(np.argmax(self.explore_acquisition(candidates)))]
         else:
             candidates = self.candidates(rng)
             x = candidates[int(np.argmax(self.acquisition(candidates)))]
         self._pending.append(x)
         return x
+
+    def explore_candidates(self, rng: np.random.Generator) -> np.ndarray:
+        """``(N_CANDIDATES, dim)``: half uniform, half steps from the `N_FASTEST` told gaits,
+        stable or not, of highest velocity × min(1, maximum spread / spread) (a faster gait
+        family shows first as fast gaits that are nearly steady)."""
+        dim = self.box.dim
+        n_step = N_CANDIDATES // 2
+        velocity, _, log_spread = self._measured.T
+        steady = np.exp(-np.maximum(log_spread - self.max_log_spread, 0.0))
+        fastest = np.argsort(-velocity * steady, kind="stable")[:N_FASTEST]
+        starts = self._x[fastest[rng.integers(len(fastest), size=n_step)]]
+        steps = starts + rng.normal(0.0, SAMPLE_SIGMA, (n_step, dim))
+        points = np.concatenate([steps, uniform_candidates(rng, N_CANDIDATES - n_step, dim)])
+        return np.clip(points, 0.0, 1.0)
+
+    def explore_acquisition(self, candidates: np.ndarray) -> np.ndarray:
+        """P(stable) · P(in a bin) · EI(velocity over the fastest elite) ``(n,)``: a gait
+        faster than every bin's best, in whichever bin."""
+        self._refit()
+        mean, std = self.model.predict(candidates)
+        gain = expected_improvement(mean[:, 0], std[:, 0], self.best.max(keepdims=True))[:, 0]
+        p_in_bins = bin_probabilities(mean[:, 1], std[:, 1], self.edges).sum(axis=1)
+        score = self.p_stable(mean, std) * p_in_bins * gain
+        return self.penalise_pending(candidates, score)
 
     def candidates(self, rng: np.random.Generator) -> np.ndarray:
         """``(N_CANDIDATES, dim)`` unit points: elite steps, sample steps and uniform points."""
@@ -145,9 +191,9 @@ class GPElites(Optimizer):
         n_sample = int(N_CANDIDATES * SAMPLE_SHARE)
         n_elite = N_CANDIDATES - n_uniform - n_sample
         elites = self.elites[~np.isnan(self.elites[:, 0])]
-        stable_x = np.asarray(self._x)[np.asarray(self._stable)]
-        if len(elites) == 0:
-            elites = stable_x
+        stable_x = self._x[self._stable]
+        if len(elites) == 0:  # no gait in a bin yet: climb from those that nearly are
+            elites = stable_x = self._x[self.nearest_to_a_bin(N_NEAR_FEASIBLE)]
         parents = elites[rng.integers(len(elites), size=n_elite)]
         sigmas = np.asarray(ELITE_SIGMAS)[rng.integers(len(ELITE_SIGMAS), size=n_elite)]
         near_elites = parents + rng.normal(size=(n_elite, dim)) * sigmas[:, None]
@@ -158,48 +204,67 @@ class GPElites(Optimizer):
         )
         return np.clip(points, 0.0, 1.0)
 
+    def nearest_to_a_bin(self, n: int) -> np.ndarray:
+        """Rows of the `n` told gaits that miss "stable and in a bin" by least: log spread and
+        log velocity beyond the stability test's limits, plus the yaw rate's distance outside
+        the bins in units of their whole range."""
+        velocity, yaw, log_spread = self._measured.T
+        low, high = self.edges[0], self.edges[-1]
+        miss = (
+            np.maximum(log_spread - self.max_log_spread, 0.0)
+            + np.maximum(np.log(self.min_velocity / np.maximum(velocity, 1e-6)), 0.0)
+            + np.maximum(np.maximum(low - yaw, yaw - high), 0.0) / (high - low)
+        )
+        return np.argsort(miss, kind="stable")[:n]
+
     def acquisition(self, candidates: np.ndarray) -> np.ndarray:
         """Expected QD-score gain ``(n,)`` of each candidate ``(n, dim)`` (m/s)."""
         self._refit()
-        v_mean, v_std = self.velocity_gp.model.predict(candidates)
-        y_mean, y_std = self.yaw_gp.model.predict(candidates)
-        gain = expected_improvement(v_mean, v_std, self.best)
-        p_bin = bin_probabilities(y_mean, y_std, self.edges)
-        score = self.p_stable(candidates) * np.sum(p_bin * gain, axis=1)
+        mean, std = self.model.predict(candidates)
+        gain = expected_improvement(mean[:, 0], std[:, 0], self.best)
+        p_bin = bin_probabilities(mean[:, 1], std[:, 1], self.edges)
+        score = self.p_stable(mean, std) * np.sum(p_bin * gain, axis=1)
+        return self.penalise_pending(candidates, score)
+
+    def penalise_pending(self, candidates: np.ndarray, score: np.ndarray) -> np.ndarray:
+        """`score` ``(n,)`` × 0.01 within `PENDING_RADIUS` of a point asked and not yet told."""
         for p in self._pending:
-            near = np.abs(candidates - p).max(axis=1) < PENDING_RADIUS
-            score[near] *= 0.01
+            score[np.abs(candidates - p).max(axis=1) < PENDING_RADIUS] *= 0.01
         return score
 
-    def p_stable(self, candidates: np.ndarray) -> np.ndarray:
-        """Laplace-smoothed fraction of stable samples among each candidate's k nearest ``(n,)``."""
-        X = np.asarray(self._x)
-        stable = np.asarray(self._stable, dtype=float)
-        k = min(N_NEIGHBORS, len(X))
-        nearest = KDTree(X).query(candidates, k=k, return_distance=False)
-        return (stable[nearest].sum(axis=1) + 0.5) / (k + 1.0)
+    def p_stable(self, mean: np.ndarray, std: np.ndarray) -> np.ndarray:
+        """P(velocity >= minimum) · P(log spread <= log maximum) ``(n,)`` from the predictives."""
+        fast_enough = ndtr((mean[:, 0] - self.min_velocity) / np.maximum(std[:, 0], 1e-9))
+        steady = ndtr((self.max_log_spread - mean[:, 2]) / np.maximum(std[:, 2], 1e-9))
+        return fast_enough * steady
 
     def _refit(self) -> None:
-        stable_rows = np.flatnonzero(self._stable)
-        n = len(stable_rows)  # unstable tells leave the GPs' data as it was
+        n = len(self._x)
         if self._fitted_at == n:
             return
-        X, velocity = np.asarray(self._x), np.asarray(self._velocity)
-        keep = self.training_rows(stable_rows, velocity)
-        self.velocity_gp.update(X, velocity, stable_rows, keep)
-        self.yaw_gp.update(X, np.asarray(self._yaw), stable_rows, keep)
+        X, Y = self._x, self._measured
+        size = self.n_initial  # hyperparameters at sizes n_initial·growth^j: replay-safe
+        while math.ceil(size * HYPEROPT_GROWTH) <= n:
+            size = math.ceil(size * HYPEROPT_GROWTH)
+        if size != self._kernel_at:
+            rows = np.arange(size)[-MAX_HYPEROPT_POINTS:]
+            self._kernel = SharedKernelGP.fit_kernel(X[rows], Y[rows])
+            self._kernel_at = size
+        keep = self.training_rows(Y[:, 0])
+        self.model = SharedKernelGP(self._kernel).fit(X[keep], Y[keep])
         self._fitted_at = n
 
-    def training_rows(self, stable_rows: np.ndarray, velocity: np.ndarray) -> np.ndarray:
-        """At most MAX_GP_POINTS stable rows: each bin's fastest, then the most recent."""
-        if len(stable_rows) <= MAX_GP_POINTS:
-            return stable_rows
-        bins = np.asarray(self._bin)[stable_rows]
+    def training_rows(self, velocity: np.ndarray) -> np.ndarray:
+        """At most MAX_GP_POINTS rows: each bin's fastest, then the most recent."""
+        n = len(velocity)
+        if n <= MAX_GP_POINTS:
+            return np.arange(n)
+        bins = self._bin
         per_bin = MAX_GP_POINTS // (2 * self.spec.n_bins)
         keep: list[int] = []
         for k in range(self.spec.n_bins):
-            rows = stable_rows[bins == k]
+            rows = np.flatnonzero(bins == k)
             keep.extend(rows[np.argsort(-velocity[rows], kind="stable")[:per_bin]])
-        rest = np.setdiff1d(stable_rows, keep)
+        rest = np.setdiff1d(np.arange(n), keep)
         keep.extend(rest[-(MAX_GP_POINTS - len(keep)) :])
         return np.sort(np.asarray(keep, dtype=int))

@@ -15,8 +15,9 @@ samples told so far and the `rng` it is handed, so replaying the same tells repr
 - `cma-mae`: pyribs' CMA-MAE, CMA-ES emitters on an annealed archive (`gaitplan.learn.cma_mae`).
 - `bop-elites`: pyribs' BOP-Elites, one GP for velocity and yaw rate, EJIE acquisition
   (`gaitplan.learn.bop_elites`, needs pymoo too).
-- `gp-elites`: ours: shared GPs for velocity and yaw rate, expected QD gain over candidates
-  around the elites, kNN feasibility (`gaitplan.learn.gp_elites`).
+- `gp-elites`: ours: one GP of velocity, yaw rate and spread over every gait (the stability
+  test as GP constraints), expected QD gain over candidates around the elites, a family
+  search every third ask (`gaitplan.learn.gp_elites`).
 """
 
 from __future__ import annotations

@@ -33,7 +33,8 @@ class MethodOptions:
     # Cross-bin transfer (not in the thesis; 0 = the thesis' design, node k sees channel k only):
     gp_transfer_bins: int = 0  # bo/boknn: node k's GP also trains on bins k-r..k+r
     anchor_transfer_bins: int = 0  # knn/boknn: proposal steps also start from bins k-r..k+r
-    gp_elites_min_stable: int = 6  # gp-elites: uniform samples until this many stable gaits
+    gp_elites_n_initial: int = 10  # gp-elites: uniform asks before its model (initial design)
+    gp_elites_explore_every: int = 3  # gp-elites: every k-th ask seeks a faster family (0: never)
 
 
 class Optimizer:

@@ -9,6 +9,7 @@ from __future__ import annotations
 import warnings
 
 import numpy as np
+import scipy.linalg
 import scipy.optimize
 from sklearn.exceptions import ConvergenceWarning
 from sklearn.gaussian_process import GaussianProcessRegressor
@@ -105,3 +106,55 @@ class BinClassifier:
     def predict(self, X: np.ndarray) -> np.ndarray:
         """Boolean ``(n,)``: predicted to land in the bin (a strict majority of neighbours)."""
         return self.predict_proba(X) > 0.5
+
+
+class SharedKernelGP:
+    """GP regression of several outputs that share one kernel, in plain numpy.
+
+    The kernel is `rbf_kernel`'s (amplitude × anisotropic RBF + white noise); its
+    hyperparameters come from a scikit-learn fit (`fit_kernel`, run rarely) and are fixed here,
+    so a refit is one Cholesky factorisation and a prediction one triangular solve for all
+    outputs together — what keeps an ask at a few milliseconds when every tell refits.
+    Outputs are normalised per column (zero mean, unit variance) as scikit-learn's
+    ``normalize_y`` does; predictive standard deviations include the noise term.
+    """
+
+    def __init__(self, kernel: Kernel):
+        params = kernel.get_params()
+        self.amplitude = float(params["k1__k1__constant_value"])
+        self.length_scales = np.atleast_1d(np.asarray(params["k1__k2__length_scale"], dtype=float))
+        self.noise = float(params["k2__noise_level"])
+
+    @staticmethod
+    def fit_kernel(X: np.ndarray, Y: np.ndarray) -> Kernel:
+        """Hyperparameters for `rbf_kernel` by marginal likelihood on ``(n, dim)``, ``(n, m)``."""
+        gp = GaussianProcessRegressor(
+            kernel=rbf_kernel(X.shape[1]), normalize_y=True, optimizer=_lbfgsb, random_state=0
+        )
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", ConvergenceWarning)
+            return gp.fit(np.asarray(X, dtype=float), np.asarray(Y, dtype=float)).kernel_
+
+    def _cross(self, A: np.ndarray, B: np.ndarray) -> np.ndarray:
+        a, b = A / self.length_scales, B / self.length_scales
+        sq = (a * a).sum(1)[:, None] + (b * b).sum(1)[None, :] - 2.0 * a @ b.T
+        return self.amplitude * np.exp(-0.5 * np.maximum(sq, 0.0))
+
+    def fit(self, X: np.ndarray, Y: np.ndarray) -> SharedKernelGP:
+        """`X` ``(n, dim)`` unit-cube points, `Y` ``(n, m)`` outputs."""
+        self.X_ = np.asarray(X, dtype=float)
+        Y = np.asarray(Y, dtype=float)
+        self.y_mean_ = Y.mean(axis=0)
+        self.y_std_ = np.where(Y.std(axis=0) > 0, Y.std(axis=0), 1.0)
+        K = self._cross(self.X_, self.X_) + (self.noise + 1e-10) * np.eye(len(self.X_))
+        self.L_ = np.linalg.cholesky(K)
+        self.alpha_ = scipy.linalg.cho_solve((self.L_, True), (Y - self.y_mean_) / self.y_std_)
+        return self
+
+    def predict(self, X: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Posterior means and standard deviations, each ``(n, m)``, in the outputs' units."""
+        Ks = self._cross(np.asarray(X, dtype=float), self.X_)
+        mean = Ks @ self.alpha_
+        v = scipy.linalg.solve_triangular(self.L_, Ks.T, lower=True)
+        var = np.maximum(self.amplitude + self.noise - (v * v).sum(axis=0), 1e-12)
+        return mean * self.y_std_ + self.y_mean_, np.sqrt(var)[:, None] * self.y_std_

@@ -26,7 +26,7 @@ from gaitplan.learn.store import DB_NAME
 
 VARIANTS = {
     "default": MethodOptions(),
-    "min-stable-2": MethodOptions(gp_elites_min_stable=2),
+    "no-family-search": MethodOptions(gp_elites_explore_every=0),
 }
 
 
