@@ -47,6 +47,7 @@ __all__ = [
 ]
 
 MAX_RETRIES = 2  # a call whose worker died is queued again this many times, then WorkerLost
+LOCAL_WORKER_NICENESS = 10  # over the driver's: the driver preempts its workers
 
 
 class WorkerLost(RuntimeError):
@@ -108,6 +109,9 @@ def _init_worker(setup: Callable[[], Any] | None, name: str) -> None:
 
 def _init_local_worker(setup: Callable[[], Any] | None) -> None:
     _die_with_parent()
+    # The driver is on the critical path (an idle worker waits for its next ask) and shares
+    # the cores with the workers: let it preempt them.
+    os.nice(LOCAL_WORKER_NICENESS)
     _init_worker(setup, f"{socket.gethostname()}:{os.getpid()}")
 
 
