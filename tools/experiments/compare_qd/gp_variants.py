@@ -1,12 +1,11 @@
 """GP-Elites variants, paired with the comparison's gp-elites trials (same run seeds).
 
-    python -m tools.experiments.compare_qd.gp_variants --robot superball --variant min-stable-2 \
+    python -m tools.experiments.compare_qd.gp_variants --robot superball --variant no-family-search \
         --trials 0,1,2,3 --budget 1000 --out tools/experiments/compare_qd/superball_variants
 
 Each trial k runs gp-elites with the variant's `MethodOptions` and the run seed of pair
-`gp-elites-t<k>` of `compare --methods cma-mae,gp-elites --seed 0` (2k + 1; for snake7's
-one-method commands, k), one worker, into OUT/<variant>/runs/gp-elites-t<k> (resumable, like a
-compare pair). A variant and the default then share every ask up to the first one where the
+`gp-elites-t<k>` of the comparison's `compare --methods gp-elites --seed 0` (k), one worker,
+into OUT/<variant>/runs/gp-elites-t<k> (resumable, like a compare pair). A variant and the default then share every ask up to the first one where the
 variant's rule differs, so a small number of trials compares them. Prints, per trial, the
 first in-bin evaluation and the QD score at the budget, next to the comparison's
 (`--baseline`, default tools/experiments/compare_qd/ROBOT).
@@ -30,9 +29,10 @@ VARIANTS = {
 }
 
 
-def pair_seed(robot: str, trial: int) -> int:
-    """The run seed of gp-elites-t<trial> in the committed comparison's command."""
-    return trial if robot == "snake7" else 2 * trial + 1
+def pair_seed(trial: int) -> int:
+    """The run seed of gp-elites-t<trial> in the committed comparison's commands (both robots;
+    before GP-Elites v2 the superball pairs had 2·trial + 1, see the README)."""
+    return trial
 
 
 def first_in_bin_and_qd(run_dir: Path, budget: int) -> tuple[str, str]:
@@ -72,7 +72,7 @@ def main() -> None:
             for t in trials:
                 with BuildSession.open(
                     out / f"gp-elites-t{t}", args.robot, "gp-elites", args.budget,
-                    seed=pair_seed(args.robot, t), options=VARIANTS[args.variant], executor=pool,
+                    seed=pair_seed(t), options=VARIANTS[args.variant], executor=pool,
                 ) as session:  # fmt: skip
                     if not session.finished:
                         session.run()
