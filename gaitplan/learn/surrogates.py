@@ -1,7 +1,9 @@
-"""Learned models over the unit cube: a GP velocity surrogate and a binary in-bin kNN classifier.
+"""Learned models over the unit cube: a GP velocity surrogate, a binary in-bin kNN classifier
+and a multi-output GP at fixed hyperparameters (GP-Elites').
 
-Both follow scikit-learn (constructor stores parameters, `fit` returns self, fitted state ends
-in `_`) and wrap scikit-learn's own estimators.
+All follow scikit-learn (constructor stores parameters, `fit` returns self, fitted state ends
+in `_`); the first two wrap scikit-learn's own estimators, `SharedKernelGP` is plain numpy
+with hyperparameters from a scikit-learn fit.
 """
 
 from __future__ import annotations
