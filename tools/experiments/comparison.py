@@ -119,9 +119,13 @@ def complete_trials(rows: list[dict], at: int | None = None) -> list[dict]:
 def title_of(robot: str, rows: list[dict]) -> str:
     """The heading `gaitplan compare` gives its summary and figure."""
     methods = list(dict.fromkeys(r["method"] for r in rows))
-    trials = max(r["trial"] for r in rows) + 1
+    counts = {m: len({r["trial"] for r in rows if r["method"] == m}) for m in methods}
     budget = max(r["evaluations"] for r in rows)
-    return f"{robot}: {', '.join(methods)}; {trials} trials x {budget} evaluations"
+    if len(set(counts.values())) == 1:
+        trials = f"{counts[methods[0]]} trials"
+    else:  # e.g. a method extended to a larger budget on some of its trials only
+        trials = "trials " + ", ".join(f"{m} {n}" for m, n in counts.items())
+    return f"{robot}: {', '.join(methods)}; {trials} x {budget} evaluations"
 
 
 def main() -> None:
