@@ -105,6 +105,7 @@ class GPElites(Optimizer):
         self.n_initial = max(2, self.options.gp_elites_n_initial)
         self.explore_every = max(0, self.options.gp_elites_explore_every)
         self.model: SharedKernelGP | None = None
+        self._kernel = None  # the GP's hyperparameters, fitted at `_kernel_at` tells
         self._kernel_at = 0
         self._fitted_at = -1
         self._pending: list[np.ndarray] = []  # asked this session, not told yet
