@@ -205,10 +205,9 @@ def test_gp_elites_learns_where_gaits_are_stable_from_unstable_gaits_alone(super
             diverged=False, tipped=False, transition=Transition.zero(1.0),
         )  # fmt: skip
         optimizer.tell(optimizer.box.from_unit(x), outcome)
-    optimizer._refit()
     low, high = np.full((1, 5), 0.5), np.full((1, 5), 0.5)
     low[0, 0], high[0, 0] = 0.05, 0.98
-    p_low, p_high = (optimizer.p_stable(*optimizer.model.predict(p)) for p in (low, high))
+    p_low, p_high = (optimizer.predict(p)[2] for p in (low, high))
     assert p_low[0] < 0.01 < 0.2 < p_high[0]
     asks = [optimizer.box.to_unit(optimizer.ask(0, np.random.default_rng(i))) for i in range(5)]
     assert min(a[0] for a in asks) > 0.85

@@ -167,9 +167,8 @@ class GPElites(Optimizer):
         family shows first as fast gaits that are nearly steady)."""
         dim = self.box.dim
         n_step = N_CANDIDATES // 2
-        velocity, _, log_spread = self._measured.T
-        steady = np.exp(-np.maximum(log_spread - self.max_log_spread, 0.0))
-        fastest = np.argsort(-velocity * steady, kind="stable")[:N_FASTEST]
+        steady = np.exp(-self.spread_excess())
+        fastest = np.argsort(-self._measured[:, 0] * steady, kind="stable")[:N_FASTEST]
         starts = self._x[fastest[rng.integers(len(fastest), size=n_step)]]
         steps = starts + rng.normal(0.0, SAMPLE_SIGMA, (n_step, dim))
         points = np.concatenate([steps, uniform_candidates(rng, N_CANDIDATES - n_step, dim)])
@@ -178,11 +177,10 @@ class GPElites(Optimizer):
     def explore_acquisition(self, candidates: np.ndarray) -> np.ndarray:
         """P(stable) · P(in a bin) · EI(velocity over the fastest elite) ``(n,)``: a gait
         faster than every bin's best, in whichever bin."""
-        self._refit()
-        mean, std = self.model.predict(candidates)
+        mean, std, p_stable = self.predict(candidates)
         gain = expected_improvement(mean[:, 0], std[:, 0], self.best.max(keepdims=True))[:, 0]
         p_in_bins = bin_probabilities(mean[:, 1], std[:, 1], self.edges).sum(axis=1)
-        score = self.p_stable(mean, std) * p_in_bins * gain
+        score = p_stable * p_in_bins * gain
         return self.penalise_pending(candidates, score)
 
     def candidates(self, rng: np.random.Generator) -> np.ndarray:
@@ -209,10 +207,10 @@ class GPElites(Optimizer):
         """Rows of the `n` told gaits that miss "stable and in a bin" by least: log spread and
         log velocity beyond the stability test's limits, plus the yaw rate's distance outside
         the bins in units of their whole range."""
-        velocity, yaw, log_spread = self._measured.T
+        velocity, yaw, _ = self._measured.T
         low, high = self.edges[0], self.edges[-1]
         miss = (
-            np.maximum(log_spread - self.max_log_spread, 0.0)
+            self.spread_excess()
             + np.maximum(np.log(self.min_velocity / np.maximum(velocity, 1e-6)), 0.0)
             + np.maximum(np.maximum(low - yaw, yaw - high), 0.0) / (high - low)
         )
@@ -220,12 +218,23 @@ class GPElites(Optimizer):
 
     def acquisition(self, candidates: np.ndarray) -> np.ndarray:
         """Expected QD-score gain ``(n,)`` of each candidate ``(n, dim)`` (m/s)."""
-        self._refit()
-        mean, std = self.model.predict(candidates)
+        mean, std, p_stable = self.predict(candidates)
         gain = expected_improvement(mean[:, 0], std[:, 0], self.best)
         p_bin = bin_probabilities(mean[:, 1], std[:, 1], self.edges)
-        score = self.p_stable(mean, std) * np.sum(p_bin * gain, axis=1)
+        score = p_stable * np.sum(p_bin * gain, axis=1)
         return self.penalise_pending(candidates, score)
+
+    def predict(self, candidates: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """The model's means and stds ``(n, 3)`` (velocity, yaw rate, log spread) at the
+        candidates, refitted to the tells first, and their P(stable) ``(n,)``."""
+        self._refit()
+        mean, std = self.model.predict(candidates)
+        return mean, std, self.p_stable(mean, std)
+
+    def spread_excess(self) -> np.ndarray:
+        """How far each told gait's log spread is above the stability test's maximum ``(n,)``
+        (0 within it)."""
+        return np.maximum(self._measured[:, 2] - self.max_log_spread, 0.0)
 
     def penalise_pending(self, candidates: np.ndarray, score: np.ndarray) -> np.ndarray:
         """`score` ``(n,)`` × 0.01 within `PENDING_RADIUS` of a point asked and not yet told."""

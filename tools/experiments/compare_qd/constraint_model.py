@@ -20,7 +20,7 @@ from pathlib import Path
 import numpy as np
 
 from gaitplan.learn import make_method
-from gaitplan.learn.gp_elites import MAX_HYPEROPT_POINTS
+from gaitplan.learn.gp_elites import MAX_HYPEROPT_POINTS, MIN_SPREAD_DEG_S
 from gaitplan.learn.surrogates import SharedKernelGP
 from gaitplan.robots import get_robot
 
@@ -46,7 +46,7 @@ def main() -> None:
             [
                 float(r["forward_velocity_m_s"]),
                 float(r["yaw_rate_deg_s"]),
-                math.log(max(float(r["yaw_rate_spread_deg_s"]), 0.01)),
+                math.log(max(float(r["yaw_rate_spread_deg_s"]), MIN_SPREAD_DEG_S)),
             ]
             for r in rows
         ]
