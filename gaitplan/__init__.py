@@ -11,6 +11,8 @@ The public API, the same as the CLI's commands (each command is a few lines over
 - planning: `load_scenario` / `make_scenario` -> `Scenario`; `solve` -> `Solution` (plan, tree,
   `.result.executed`: the MuJoCo ground truth with its trajectory ``(n, 3)``);
   `write_recording` (Rerun .rrd)
+- execution: `solve(..., execute=, disturb=, draws=)` closed-loop and in a disturbed world;
+  `load_disturbance` -> `Disturbance`; `robustness` (the robustness benchmark)
 - experiments: `compare_methods` (optimizer comparison), `benchmark` (planning benchmark)
 - errors: `GaitplanError` and its children, each one line naming the file, key or argument.
 
@@ -44,6 +46,9 @@ _LAZY = {
     "library_frame": "gaitplan.api",
     "load_robot": "gaitplan.api",
     "make_scenario": "gaitplan.api",
+    "robustness": "gaitplan.api",
+    "load_disturbance": "gaitplan.plan.disturbance",
+    "Disturbance": "gaitplan.plan.disturbance",
     "sample": "gaitplan.api",
     "solve": "gaitplan.api",
     "write_recording": "gaitplan.api",

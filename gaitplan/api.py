@@ -39,6 +39,7 @@ __all__ = [
     "library_frame",
     "load_robot",
     "make_scenario",
+    "robustness",
     "sample",
     "solve",
     "write_recording",
@@ -342,7 +343,7 @@ def solve(
     seed: int | None = None,
     heuristic_weight: float | None = None,
     heuristic: str | None = None,
-    propagation: str = "physics",
+    propagation: str | None = None,
     max_propagations: int | None = None,
     control_set: str | None = None,
     control_count: int = 15,
@@ -350,27 +351,38 @@ def solve(
     progress: Callable[[int, float], None] | None = None,
     allow_world_mismatch: bool = False,
     require_switches: bool = False,
+    execute: str = "open-loop",
+    disturb: str | Path | None = None,
+    draws: int = 1,
 ) -> Solution:
-    """Plan a gait sequence to the scenario's goal and execute it open-loop in MuJoCo.
+    """Plan a gait sequence to the scenario's goal in the nominal model, then execute it in
+    MuJoCo: with `execute` ``open-loop`` (the plan's gaits in order), ``replan`` or ``policy``
+    (closed loop: the executor sees only the observed pose), once per draw of `draws` from the
+    disturbance `disturb` (a preset ``none``, ``mild``, ``moderate``, ``severe`` or a YAML file;
+    default the model itself; draw k from ``SeedSequence([seed, k])``).
 
-    Returns a `Solution`: ``.result`` (status, counts, the plan as (gait, duration s) pairs and
-    ``.executed``, the ground truth: ``reached_goal``, ``collided``, ``trajectory`` ``(n, 3)``
-    x m, y m, heading rad), ``.tree`` (the search tree) and what a recording needs. "No plan"
-    is a status, not an exception. A library learned in another world than the scenario's
-    (its `world:` key) is refused unless `allow_world_mismatch`; then the result records the
-    mismatch (``result.world_mismatch``). The informed A*'s `heuristic` is ``grid`` (default:
-    the obstacle-aware cost-to-go, weight 2.0) or ``euclidean`` (straight line, weight 1.5).
-    It uses a version-2 library's gait-switch table for children whose gait differs from their
-    parent's; `require_switches` refuses (InputError) a control set without one.
+    Returns a `Solution`: ``.result`` (status, counts, the plan as (gait, duration s) pairs,
+    ``.executed``, the ground truth of the first draw: ``reached_goal``, ``collided``,
+    ``trajectory`` ``(n, 3)`` x m, y m, heading rad, and ``.executions``, one per draw),
+    ``.tree`` (the search tree) and what a recording needs. "No plan" is a status, not an
+    exception. A library learned in another world than the scenario's (its `world:` key) is
+    refused unless `allow_world_mismatch`; then the result records the mismatch
+    (``result.world_mismatch``). The informed A*'s `heuristic` is ``grid`` (default: the
+    obstacle-aware cost-to-go, weight 2.0) or ``euclidean`` (straight line, weight 1.5). It uses
+    a version-2 library's gait-switch table for children whose gait differs from their parent's;
+    `require_switches` refuses (InputError) a control set without one. An option the planner
+    does not read (`heuristic` for ``rrt``) is refused (PlannerError).
     """
-    from gaitplan.plan import get_planner, load_problem
+    from gaitplan.plan import load_problem
     from gaitplan.plan import solve as plan_and_execute
     from gaitplan.plan.controls import RANDOM_CONTROL_SETS
     from gaitplan.plan.controls import require_switches as check_switches
+    from gaitplan.plan.disturbance import MAX_DRAWS, load_disturbance
+    from gaitplan.plan.executors import EXECUTORS
     from gaitplan.plan.heuristic import HEURISTICS
+    from gaitplan.plan.propagation import PROPAGATIONS
+    from gaitplan.plan.solve import SolveRequest
 
-    if planner is not None:
-        get_planner(planner)
     if time_limit_s is not None:
         checks.finite(
             time_limit_s, "time_limit_s", low=0, high=checks.MAX_TIME_LIMIT_S, low_open=True
@@ -381,36 +393,36 @@ def solve(
         checks.finite(heuristic_weight, "heuristic_weight", low=1.0, high=100.0)
     if heuristic is not None:
         checks.one_of(heuristic, "heuristic", HEURISTICS)
-    checks.one_of(propagation, "propagation", ("physics", "expected"))
+    if propagation is not None:
+        checks.one_of(propagation, "propagation", PROPAGATIONS)
     if max_propagations is not None:
         checks.count(max_propagations, "max_propagations", high=checks.MAX_BUDGET)
     if control_set is not None:
         checks.one_of(control_set, "control_set", RANDOM_CONTROL_SETS)
         checks.count(control_count, "control_count", high=10_000)
         checks.seed(control_seed, "control_seed")
+    checks.one_of(execute, "execute", tuple(EXECUTORS))
+    checks.count(draws, "draws", high=MAX_DRAWS)
+    disturbance = None if disturb is None else load_disturbance(disturb)
     problem = load_problem(
         scenario, library, control_set, control_count, control_seed, allow_world_mismatch
     )
     if require_switches:
         check_switches(problem.controls)
-    name = planner or problem.default_planner
-    get_planner(name)
-    solution = plan_and_execute(
-        problem.scenario,
-        problem.controls,
-        name,
-        time_limit_s,
-        seed,
-        progress,
+    request = SolveRequest.of(
+        problem,
+        planner=planner,
+        time_limit_s=time_limit_s,
+        seed=seed,
+        executor=execute,
+        disturbance=disturbance,
+        draws=draws,
         heuristic_weight=heuristic_weight,
+        heuristic=heuristic,
         propagation=propagation,
         max_propagations=max_propagations,
-        heuristic=heuristic,
     )
-    if problem.world_mismatch is None:
-        return solution
-    result = dataclasses.replace(solution.result, world_mismatch=problem.world_mismatch)
-    return dataclasses.replace(solution, result=result)
+    return plan_and_execute(problem, request, progress)
 
 
 def write_recording(solution: Solution, path: str | Path, *, spawn: bool = False) -> Path:
@@ -469,6 +481,58 @@ def compare_methods(
         executor=executor, address=address, world=learned_in, first_trial=first_trial,
     )  # fmt: skip
     return write_outputs(spec.name, names, budget, out, pairs)
+
+
+def robustness(
+    scenarios: Sequence[str | Path],
+    executors: Sequence[str] | str,
+    disturbances: Sequence[str] | str,
+    out_dir: str | Path,
+    *,
+    draws: int = 20,
+    seed: int = 0,
+    workers: int | None = None,
+    executor: str = "local",
+    address: str | None = None,
+    on_done: Callable[[int, int], None] | None = None,
+) -> list[dict]:
+    """The robustness benchmark: every scenario × executor (``open-loop``, ``replan``,
+    ``policy``) × disturbance (presets or YAML files), `draws` draws each (draw k from
+    ``SeedSequence([seed, k])``: the same worlds for every executor), planned in the nominal
+    model. Cells run on `workers` workers of the `executor` (``local``, or ``ray`` at `address`)
+    and are kept in ``out_dir/cells`` as they finish (re-run to resume); then ``results.csv``
+    (one row per draw), ``table.md`` (success with 90 % Wilson intervals) and ``success.png``.
+    `on_done(cells_done, cells)`. Returns the rows."""
+    from gaitplan.bench.robustness import run_robustness
+    from gaitplan.plan.disturbance import MAX_DRAWS, load_disturbance
+    from gaitplan.plan.executors import EXECUTORS
+    from gaitplan.plan.scenario import load_scenario
+    from gaitplan.workers import check_executor
+
+    if isinstance(scenarios, (str, Path)) or not scenarios:
+        raise InputError("scenarios must be a non-empty list of scenario files", "scenarios")
+    for path in scenarios:
+        load_scenario(path)
+    names = checks.names(executors, "executors")
+    for name in names:
+        checks.one_of(name, "executors", tuple(EXECUTORS))
+    levels = checks.names(disturbances, "disturb")
+    for level in levels:
+        load_disturbance(level)
+    levels = [
+        lv if Path(lv).suffix not in (".yaml", ".yml") else str(Path(lv).absolute())
+        for lv in levels
+    ]
+    checks.count(draws, "draws", high=MAX_DRAWS)
+    checks.seed(seed)
+    if workers is not None:
+        checks.count(workers, "workers", high=checks.MAX_WORKERS)
+    check_executor(executor, address)
+    out = _output_dir(out_dir, "out")
+    return run_robustness(
+        [Path(p) for p in scenarios], names, levels, draws, out,
+        seed=seed, workers=workers, executor=executor, address=address, on_done=on_done,
+    )  # fmt: skip
 
 
 def benchmark(

@@ -29,6 +29,8 @@ from gaitplan.cli_options import (
     world_option,
 )
 from gaitplan.files import check_output_path
+from gaitplan.plan.executors import executor_help
+from gaitplan.plan.planners import planner_help
 
 
 @click.group(cls=GaitplanGroup)
@@ -74,15 +76,8 @@ def evaluate(robot_name: str, params: dict | None, seed: int, as_json: bool, wor
 
 @main.command()
 @click.argument("scenario_path", metavar="SCENARIO")
-@click.option(
-    "--planner", default=None, help="astar (default), astar-plain, rrt, kpiece, est or sst."
-)
-@click.option(
-    "--propagation",
-    default="physics",
-    show_default=True,
-    help="OMPL planners: physics or expected.",
-)
+@click.option("--planner", default=None, help=f"One of: {planner_help()}.")
+@click.option("--propagation", default=None, help="OMPL planners: physics (default) or expected.")
 @click.option(
     "--max-propagations", type=int, default=None, help="OMPL planners: stop after N propagations."
 )
@@ -120,19 +115,30 @@ def evaluate(robot_name: str, params: dict | None, seed: int, as_json: bool, wor
     help="Plan with a library learned in another world than the scenario's (recorded).",
 )
 @require_switches_option
+@click.option(
+    "--execute", default="open-loop", show_default=True, help=f"Executor: {executor_help()}."
+)
+@click.option(
+    "--disturb",
+    default=None,
+    help="Execution world: a preset (none, mild, moderate, severe) or a disturbance YAML file.",
+)
+@click.option("--draws", type=int, default=1, show_default=True, help="Disturbance draws.")
 def solve(scenario_path, library_path, rrd_path, out_path, spawn, **options) -> None:
     """Plan a gait sequence to the scenario's goal, execute it in MuJoCo, record it to Rerun.
 
-    Exit code 0 if the executed plan reached the goal, 2 if no plan or it missed, 1 on bad input.
+    Exit code 0 if every executed run reached the goal, 2 if no plan or one missed, 1 on bad
+    input.
     """
     from rich.console import Console
 
     from gaitplan.files import write_json_atomic
     from gaitplan.plan import get_planner, load_scenario
+    from gaitplan.plan.problem import DEFAULT_PLANNER
 
     scenario = load_scenario(scenario_path)
     planner = options.pop("planner")
-    planner = (scenario.planner_name or "astar") if planner is None else planner
+    planner = (scenario.planner_name or DEFAULT_PLANNER) if planner is None else planner
     inputs = [scenario_path, *[p for p in (library_path or scenario.library_path,) if p]]
     if out_path is not None:
         check_output_path(out_path, inputs=inputs, flag="--out")
@@ -157,9 +163,14 @@ def solve(scenario_path, library_path, rrd_path, out_path, spawn, **options) -> 
     )
     if (ex := result.executed) is not None:
         click.echo(
-            f"  plan: {len(result.plan)} gaits, {sum(d for _, d in result.plan):.1f} s | executed: "
-            f"reached_goal={ex.reached_goal} collided={ex.collided} "
+            f"  plan: {len(result.plan)} gaits, {sum(d for _, d in result.plan):.1f} s | executed "
+            f"({result.executor}): reached_goal={ex.reached_goal} collided={ex.collided} "
             f"final distance {ex.final_distance_m:.2f} m"
+        )
+    if len(result.executions) > 1 or result.disturbance is not None:
+        click.echo(
+            f"  {result.draws_reached} of {len(result.executions)} draws of "
+            f"{result.disturbance or 'none'} reached the goal ({result.executor})"
         )
     click.echo(f"  recording: {rrd}" + (f" | result: {out_path}" if out_path else ""))
     sys.exit(0 if result.reached_goal else 2)
@@ -207,6 +218,34 @@ def benchmark(scenarios, control_sets, planners, out_dir, **options) -> None:
     click.echo(
         f"{len(records)} runs ({failed} crashed or killed) -> {out_dir}/results.csv, table.md, benchmark.db"
     )
+
+
+@main.command()
+@click.argument("scenarios", nargs=-1, required=True)
+@click.option(
+    "--executors", default="open-loop,replan,policy", show_default=True,
+    help=f"Comma list of executors ({executor_help()}).",
+)  # fmt: skip
+@click.option(
+    "--disturb", "disturbances", default="none,mild,moderate,severe", show_default=True,
+    help="Comma list of disturbances: presets or YAML files.",
+)  # fmt: skip
+@click.option("--draws", type=int, default=20, show_default=True, help="Draws per cell.")
+@seed_option(help="Seed of the draws (draw k: SeedSequence([seed, k])).")
+@workers_option(help="Parallel cells [default: cores].")
+@executor_options
+@out_dir_option("Output folder (re-run to resume).")
+def robustness(scenarios, executors, disturbances, out_dir, **options) -> None:
+    """Success of every scenario × executor × disturbance over N draws: results.csv, table.md."""
+    from rich.progress import BarColumn, MofNCompleteColumn, TimeElapsedColumn
+
+    with LazyProgress(BarColumn(), MofNCompleteColumn(), TimeElapsedColumn()) as bar:
+        api.robustness(
+            scenarios, executors, disturbances, out_dir,
+            on_done=lambda done, total: bar.update(completed=done, total=total), **options,
+        )  # fmt: skip
+    click.echo((Path(out_dir) / "table.md").read_text())
+    click.echo(f"-> {out_dir}/results.csv, table.md, success.png")
 
 
 # ---------------------------------------------------------------- library building

@@ -7,7 +7,7 @@ import math
 import pytest
 
 from gaitplan.errors import PlannerError
-from gaitplan.plan import load_problem, solve
+from gaitplan.plan import SolveRequest, load_problem, solve
 from gaitplan.plan.heuristic import goal_distance_bound, grid_resolution_m
 
 TRAP = "scenarios/hard/trap.yaml"
@@ -38,15 +38,12 @@ def test_on_the_trap_the_grid_heuristic_expands_fewer_nodes_than_the_euclidean_o
     """Real physics: the grid A* solves the trap; given the same number of expansions, the
     euclidean one (today's) has not found a plan yet."""
     problem = load_problem(TRAP)
-    grid = solve(problem.scenario, problem.controls, "astar", heuristic="grid").result
+    grid = solve(problem, SolveRequest.of(problem, planner="astar", heuristic="grid")).result
     assert grid.status == "solved" and grid.reached_goal
-    euclidean = solve(
-        problem.scenario,
-        problem.controls,
-        "astar",
-        heuristic="euclidean",
-        max_expansions=grid.nodes_expanded,
-    ).result
+    request = SolveRequest.of(
+        problem, planner="astar", heuristic="euclidean", max_expansions=grid.nodes_expanded
+    )
+    euclidean = solve(problem, request).result
     assert euclidean.status == "timeout"
 
 

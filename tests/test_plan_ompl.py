@@ -14,6 +14,7 @@ from gaitplan.plan import (
     PlannerOptions,
     PlanningProblem,
     PlanningWorld,
+    SolveRequest,
     get_planner,
     library_controls,
     load_scenario,
@@ -22,6 +23,12 @@ from gaitplan.plan import (
 from gaitplan.plan.ompl.space import gait_index
 from gaitplan.viz import write_recording
 from gaitplan.viz.readback import read_recording
+
+
+def _solve(scenario, controls, planner=None, **options):
+    """`gaitplan.plan.solve` of (scenario, controls) with one request."""
+    problem = PlanningProblem.of(scenario, controls)
+    return solve(problem, SolveRequest.of(problem, planner=planner, **options))
 
 
 def test_control_rounds_to_the_nearest_gait_and_stays_in_range():
@@ -51,7 +58,7 @@ def free_goal():
 @pytest.fixture(scope="module")
 def physics_rrt(free_goal):
     scenario, controls = free_goal
-    return solve(scenario, controls, "rrt", time_limit_s=120, max_propagations=1500)
+    return _solve(scenario, controls, "rrt", time_limit_s=120, max_propagations=1500)
 
 
 @pytest.mark.slow
@@ -85,7 +92,7 @@ def test_tree_appears_in_the_recording_in_creation_order(physics_rrt, tmp_path):
 @pytest.mark.slow
 def test_expected_propagation_runs_without_physics(free_goal):
     scenario, controls = free_goal
-    sol = solve(
+    sol = _solve(
         scenario, controls, "rrt", time_limit_s=60, propagation="expected", max_propagations=3000
     )
     r = sol.result
@@ -101,7 +108,7 @@ def test_expected_propagation_runs_without_physics(free_goal):
 @pytest.mark.parametrize("planner", ["kpiece", "est"])
 def test_kpiece_and_est_solve_a_free_goal(free_goal, planner):
     scenario, controls = free_goal
-    r = solve(
+    r = _solve(
         scenario, controls, planner, time_limit_s=60, propagation="expected", max_propagations=3000
     ).result
     assert r.status == "solved" and len(r.waypoints) == len(r.plan) + 1
@@ -112,8 +119,8 @@ def test_sst_path_no_longer_than_rrt_at_equal_budget():
     scenario = load_scenario("scenarios/goal7.yaml")  # around the ring of cylinders
     controls = library_controls(scenario, None)
     budget = 3000
-    rrt = solve(scenario, controls, "rrt", propagation="expected", max_propagations=budget).result
-    sst = solve(scenario, controls, "sst", propagation="expected", max_propagations=budget).result
+    rrt = _solve(scenario, controls, "rrt", propagation="expected", max_propagations=budget).result
+    sst = _solve(scenario, controls, "sst", propagation="expected", max_propagations=budget).result
     assert rrt.status == sst.status == "solved"
     duration = lambda r: sum(d for _, d in r.plan)  # noqa: E731
     assert duration(sst) <= duration(rrt)

@@ -16,6 +16,7 @@ from gaitplan.plan import (
     PhysicsPropagator,
     PlanningProblem,
     PlanningWorld,
+    SolveRequest,
     library_controls,
     load_scenario,
     scenario_from_dict,
@@ -23,6 +24,12 @@ from gaitplan.plan import (
 )
 from gaitplan.viz.readback import read_recording
 from gaitplan.worlds import Terrain, World
+
+
+def _solve(scenario, controls, planner=None, **options):
+    """`gaitplan.plan.solve` of (scenario, controls) with one request."""
+    problem = PlanningProblem.of(scenario, controls)
+    return solve(problem, SolveRequest.of(problem, planner=planner, **options))
 
 
 @pytest.fixture(scope="module")
@@ -83,8 +90,8 @@ def test_recording_holds_every_entity_and_one_node_per_expansion(solved_goal):
 def test_free_goal_solves_and_same_seed_gives_same_plan():
     scenario = load_scenario("scenarios/free/goal3.yaml")
     controls = library_controls(scenario, None)
-    a = solve(scenario, controls).result
-    b = solve(scenario, controls).result
+    a = _solve(scenario, controls).result
+    b = _solve(scenario, controls).result
     assert a.reached_goal and not a.executed.collided
     assert a.plan == b.plan and a.waypoints == b.waypoints and a.nodes_expanded == b.nodes_expanded
 
@@ -93,7 +100,7 @@ def test_free_goal_solves_and_same_seed_gives_same_plan():
 def test_plain_astar_simulates_every_child(tmp_path):
     scenario = load_scenario("scenarios/free/goal1.yaml")
     controls = library_controls(scenario, None)
-    sol = solve(scenario, controls, planner="astar-plain")
+    sol = _solve(scenario, controls, planner="astar-plain")
     r = sol.result
     assert r.reached_goal
     assert all(n.validated or n.invalid_reason for n in sol.tree.nodes)  # nothing left unsimulated
@@ -232,7 +239,7 @@ def test_goal8_gives_the_reference_plan_and_counts():
     without a switch table): the plan, 8 expansions and 45 physics propagations of the
     reference implementation (a refactoring that changes them changed the planner's
     behaviour)."""
-    r = solve(*_goal8(pairwise=False), heuristic="euclidean").result
+    r = _solve(*_goal8(pairwise=False), heuristic="euclidean").result
     assert r.plan == ((0, 1.0), (6, 1.0), (12, 1.0), (13, 1.0))
     assert (r.nodes_expanded, r.physics_propagations) == (8, 45)
     assert r.reached_goal
@@ -242,7 +249,7 @@ def test_goal8_gives_the_reference_plan_and_counts():
 def test_goal8_with_the_default_grid_heuristic_gives_its_pinned_plan_and_counts():
     """The grid heuristic (its default weight 2.0), steady expectations: 10 expansions and 53
     propagations, one gait more than the euclidean plan (tools/experiments/planning_hard/)."""
-    r = solve(*_goal8(pairwise=False)).result
+    r = _solve(*_goal8(pairwise=False)).result
     assert r.plan == ((0, 1.0), (5, 1.0), (12, 1.0), (14, 1.0), (13, 1.0))
     assert (r.nodes_expanded, r.physics_propagations) == (10, 53)
     assert r.reached_goal
@@ -255,10 +262,10 @@ def test_goal8_with_the_switch_table_gives_its_pinned_plans_and_counts():
     euclidean heuristic with the table: 15 expansions, 65 propagations, 4 gaits
     (tools/experiments/switch_expectations/)."""
     scenario, controls = _goal8(pairwise=True)
-    grid = solve(scenario, controls).result
+    grid = _solve(scenario, controls).result
     assert grid.plan == ((0, 1.0), (6, 1.0), (12, 1.0), (14, 1.0))
     assert (grid.nodes_expanded, grid.physics_propagations) == (9, 41)
-    euclidean = solve(scenario, controls, heuristic="euclidean").result
+    euclidean = _solve(scenario, controls, heuristic="euclidean").result
     assert euclidean.plan == ((5, 1.0), (3, 1.0), (7, 1.0), (14, 1.0))
     assert (euclidean.nodes_expanded, euclidean.physics_propagations) == (15, 65)
     assert grid.reached_goal and euclidean.reached_goal

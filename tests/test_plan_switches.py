@@ -49,7 +49,9 @@ def test_astar_children_get_the_pair_expectation_after_a_switch(
 ):
     scenario, controls = goal8_with_a_skewed_table
     world = PlanningWorld(PlanningProblem.of(scenario, controls))
-    outcome = run_astar(PhysicsPropagator(world), max_expansions=3, pairwise=pairwise)
+    outcome = run_astar(
+        PhysicsPropagator(world), time_limit_s=60.0, max_expansions=3, pairwise=pairwise
+    )
     nodes = outcome.tree.nodes
     checked = {"switch": 0, "same": 0, "root": 0}
     for node in nodes[1:]:

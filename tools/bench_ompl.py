@@ -17,7 +17,7 @@ import glob
 import json
 import sys
 
-from gaitplan.plan import library_controls, load_scenario, solve
+import gaitplan
 
 
 def main() -> None:
@@ -41,14 +41,15 @@ def main() -> None:
         if planner != "rrt" and args.other_time_limit is not None:
             limit = args.other_time_limit
         for path in args.scenarios:
-            scenario = load_scenario(path)
-            controls = library_controls(scenario, args.library)
-            r = solve(scenario, controls, planner, limit, propagation=args.propagation).result
+            r = gaitplan.solve(
+                path, library=args.library, planner=planner, time_limit_s=limit,
+                propagation=args.propagation,
+            ).result  # fmt: skip
             ok = r.reached_goal and not r.executed.collided
             plan_s = sum(d for _, d in r.plan)
             summary.setdefault(planner, []).append((ok, r.wall_time_s))
             print(
-                f"{planner:<7} {scenario.name:<6} {r.status:<8} {('yes' if ok else 'no'):<9} "
+                f"{planner:<7} {r.scenario:<6} {r.status:<8} {('yes' if ok else 'no'):<9} "
                 f"{r.nodes_expanded:>8} {r.physics_propagations:>12} {plan_s:>6.0f} "
                 f"{r.wall_time_s:>7.1f}",
                 flush=True,

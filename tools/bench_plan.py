@@ -13,7 +13,7 @@ import argparse
 import glob
 import statistics
 
-from gaitplan.plan import library_controls, load_scenario, solve
+import gaitplan
 
 
 def main() -> None:
@@ -24,16 +24,14 @@ def main() -> None:
     args = parser.parse_args()
     walls, reached = [], 0
     for path in args.scenarios:
-        scenario = load_scenario(path)
-        controls = library_controls(scenario, args.library)
-        sol = solve(scenario, controls, args.planner)
+        sol = gaitplan.solve(path, library=args.library, planner=args.planner)
         r = sol.result
         physics = sol.world.simulator.physics_wall_s
         total = r.wall_time_s + (0.0 if r.executed is None else 0.0)
         walls.append(r.wall_time_s)
         reached += r.reached_goal
         print(
-            f"{scenario.name:<8} {r.status:<8} reached={r.reached_goal!s:<5} nodes {r.nodes_expanded:>5} "
+            f"{r.scenario:<8} {r.status:<8} reached={r.reached_goal!s:<5} nodes {r.nodes_expanded:>5} "
             f"propagations {r.physics_propagations:>5} wall {r.wall_time_s:7.2f} s "
             f"physics {100 * physics / max(total, 1e-9):5.1f} %"
         )

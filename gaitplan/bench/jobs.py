@@ -27,6 +27,7 @@ from gaitplan.library import load_library, write_json_atomic
 from gaitplan.plan import PLANNERS, get_planner, load_problem, load_scenario, solve
 from gaitplan.plan.controls import RANDOM_CONTROL_SETS
 from gaitplan.plan.problem import world_mismatch
+from gaitplan.plan.solve import SolveRequest
 from gaitplan.robots import get_robot
 from gaitplan.viz import write_recording
 from gaitplan.workers import WorkerLost, make_pool
@@ -188,7 +189,8 @@ def run_planning_job(job: Job, out_dir: Path) -> JobResult:
         control_set=job.control_set if random_set else None,
         control_seed=job.run,
     )
-    solution = solve(problem.scenario, problem.controls, job.planner, job.time_limit_s)
+    request = SolveRequest.of(problem, planner=job.planner, time_limit_s=job.time_limit_s)
+    solution = solve(problem, request)
     write_recording(solution, out_dir / f"{job.key}.rrd")
     result = solution.result.to_dict()
     write_json_atomic(result_path(job, out_dir), result)

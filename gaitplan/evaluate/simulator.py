@@ -308,6 +308,15 @@ class RobotSimulator:
             if model.jnt_type[j] == mujoco.mjtJoint.mjJNT_FREE:
                 data.qpos[model.jnt_qposadr[j] + 2] += dz_m
 
+    def travel_heading_rad(self, xy: np.ndarray, sample_dt_s: float) -> float | None:
+        """For a travel-direction robot, the heading (rad) at the last of the reference points
+        ``(n, 2)`` sampled every `sample_dt_s`, as a trace ending there reads it (the
+        displacement over the last half window); None for body-axes robots or one point."""
+        if self.spec.heading_kind is not HeadingKind.TRAVEL_DIRECTION or len(xy) < 2:
+            return None
+        d = self._travel_direction(np.asarray(xy)[None], sample_dt_s)[0, -1]
+        return float(np.arctan2(d[1], d[0]))
+
     def _travel_direction(self, xy: np.ndarray, sample_dt_s: float) -> np.ndarray:
         """Displacement ``(B, n, 2)`` over a centred window (shortened at the ends of the trace).
 

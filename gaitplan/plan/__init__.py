@@ -30,7 +30,7 @@ from gaitplan.plan.scenario import (
     scenario_from_dict,
 )
 from gaitplan.plan.search import Progress, SearchOutcome
-from gaitplan.plan.solve import Solution, solve
+from gaitplan.plan.solve import Solution, SolveRequest, solve
 from gaitplan.plan.tree import Node, SearchTree
 from gaitplan.plan.validity import ValidityChecker
 from gaitplan.plan.world import PlanningWorld, SimState, world_mjcf
@@ -62,6 +62,7 @@ __all__ = [
     "SearchTree",
     "SimState",
     "Solution",
+    "SolveRequest",
     "ValidityChecker",
     "controls_from_library",
     "execute_plan",

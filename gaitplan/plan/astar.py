@@ -58,7 +58,7 @@ def run_astar(
     physics: PhysicsPropagator,
     *,
     informed: bool = True,
-    time_limit_s: float = 300.0,
+    time_limit_s: float,
     max_expansions: int | None = None,
     grid: GridSpec = GridSpec(),
     progress: Progress | None = None,

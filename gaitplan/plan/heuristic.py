@@ -47,7 +47,15 @@ def grid_resolution_m(bounds_area_m2: float) -> float:
 
 
 def goal_distance_bound(problem: PlanningProblem, heuristic: str) -> DistanceBound:
-    """The named bound of the distance (m) from a point to the goal disc, built once."""
+    """The named bound of the distance (m) from a point to the goal disc, built once per
+    problem (`PlanningProblem.distance_bounds` keeps it for later searches)."""
+    cached = problem.distance_bounds.get(heuristic)
+    if cached is None:
+        cached = problem.distance_bounds[heuristic] = _distance_bound(problem, heuristic)
+    return cached
+
+
+def _distance_bound(problem: PlanningProblem, heuristic: str) -> DistanceBound:
     goal = problem.scenario.goal
     if heuristic == "euclidean":
         return goal.distance_m

@@ -35,6 +35,12 @@ class PlanningProblem:
         sc = self.scenario
         return ValidityChecker(sc.bounds, sc.obstacles, self.robot.footprint_radius_m)
 
+    @cached_property
+    def distance_bounds(self) -> dict:
+        """The heuristics' distance bounds built for this problem, by name (built once, reused by
+        every search of the problem: a re-plan's warm start)."""
+        return {}
+
     @property
     def default_planner(self) -> str:
         """The scenario's planner, else informed A*."""

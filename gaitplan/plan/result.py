@@ -26,10 +26,20 @@ class PlanResult:
     executed: Execution | None
     # library world vs scenario world, when solve was allowed to plan across them
     world_mismatch: dict | None = None
+    # every execution, one per disturbance draw (`executed` is the first)
+    executions: tuple[Execution, ...] = ()
+    executor: str = "open-loop"
+    disturbance: str | None = None  # the disturbance's name; None: the nominal model
 
     @property
     def reached_goal(self) -> bool:
-        return self.executed is not None and self.executed.reached_goal
+        """Every execution reached the goal (and there was one)."""
+        runs = self.executions or (() if self.executed is None else (self.executed,))
+        return bool(runs) and all(e.reached_goal for e in runs)
+
+    @property
+    def draws_reached(self) -> int:
+        return sum(e.reached_goal for e in self.executions)
 
     def to_dict(self) -> dict:
         executed = (
@@ -55,4 +65,26 @@ class PlanResult:
             "waypoints": [list(w) for w in self.waypoints],
             "executed": executed,
             **({} if self.world_mismatch is None else {"world_mismatch": self.world_mismatch}),
+            **self._draws_dict(),
+        }
+
+    def _draws_dict(self) -> dict:
+        if self.executor == "open-loop" and self.disturbance is None and len(self.executions) <= 1:
+            return {}
+        return {
+            "executor": self.executor,
+            "disturbance": self.disturbance,
+            "draws": [
+                {
+                    "draw": k,
+                    "reached_goal": e.reached_goal,
+                    "collided": e.collided,
+                    "tipped": e.tipped,
+                    "time_to_goal_s": e.time_to_goal_s,
+                    "min_distance_m": e.min_distance_m,
+                    "replans": e.replans,
+                    "decision_latency_s": [d.latency_s for d in e.decisions],
+                }
+                for k, e in enumerate(self.executions)
+            ],
         }

@@ -1,20 +1,87 @@
-"""One planning problem end to end: problem -> world -> planner -> execution -> result."""
+"""One planning request end to end: problem -> world -> planner -> execution(s) -> result.
+
+A `SolveRequest` is the whole request, resolved once (defaults from the scenario, each planner
+option checked against what the planner reads) by `SolveRequest.of`; `solve` carries it out: it
+plans in the nominal model, then executes with the request's executor once per disturbance draw
+(draw k from ``SeedSequence([seed, k])``; the planner never sees a draw).
+"""
 
 from __future__ import annotations
 
+import dataclasses
 import time
 from dataclasses import dataclass
 
+from gaitplan.errors import PlannerError
 from gaitplan.plan.controls import ControlSet
-from gaitplan.plan.execute import execute_plan
-from gaitplan.plan.planners import DEFAULT_TIME_LIMIT_S, PlannerOptions, get_planner
+from gaitplan.plan.disturbance import Disturbance, DisturbanceDraw, draw_disturbance
+from gaitplan.plan.execute import Execution
+from gaitplan.plan.executors import PlannedRun, get_executor, run_executor
+from gaitplan.plan.planners import (
+    DEFAULT_TIME_LIMIT_S,
+    OPTIONAL_OPTIONS,
+    PlannerOptions,
+    get_planner,
+)
 from gaitplan.plan.problem import PlanningProblem
 from gaitplan.plan.propagation import PhysicsPropagator
 from gaitplan.plan.result import PlanResult
-from gaitplan.plan.scenario import Scenario
 from gaitplan.plan.search import Progress
 from gaitplan.plan.tree import Node, SearchTree
 from gaitplan.plan.world import PlanningWorld
+
+
+@dataclass(frozen=True)
+class SolveRequest:
+    """What to plan with and how to execute: the planner by name, its options, the executor by
+    name, the disturbance of the execution world (None: the nominal model) and the number of
+    draws to execute."""
+
+    planner: str
+    options: PlannerOptions
+    executor: str = "open-loop"
+    disturbance: Disturbance | None = None
+    draws: int = 1
+
+    @classmethod
+    def of(
+        cls,
+        problem: PlanningProblem,
+        *,
+        planner: str | None = None,
+        time_limit_s: float | None = None,
+        seed: int | None = None,
+        executor: str = "open-loop",
+        disturbance: Disturbance | None = None,
+        draws: int = 1,
+        **planner_options,
+    ) -> SolveRequest:
+        """The request for `problem`: unset planner, time limit and seed from the scenario
+        (else informed A*, `DEFAULT_TIME_LIMIT_S`, 0); `planner_options` are the optional
+        knobs of `PlannerOptions` (None: unset), refused when the planner does not read them."""
+        scenario = problem.scenario
+        name = problem.default_planner if planner is None else planner
+        chosen = get_planner(name)
+        get_executor(executor)
+        given = {k: v for k, v in planner_options.items() if v is not None}
+        unknown = set(given) - set(OPTIONAL_OPTIONS)
+        if unknown:
+            raise PlannerError(f"unknown planner options {sorted(unknown)}")
+        for key in given:
+            if key not in chosen.reads and not (key == "propagation" and given[key] == "physics"):
+                raise PlannerError(
+                    f"{key}: planner {name} does not read it (it reads "
+                    f"{', '.join(sorted(chosen.reads)) or 'no optional options'})",
+                    parameter=key,
+                )
+        options = PlannerOptions(
+            time_limit_s=time_limit_s or scenario.time_limit_s or DEFAULT_TIME_LIMIT_S,
+            seed=scenario.seed if seed is None else seed,
+            **given,
+        )
+        if disturbance is not None and disturbance.is_nominal:
+            disturbance = None
+        return cls(name, options, executor, disturbance, draws)
 
 
 @dataclass
@@ -29,52 +96,26 @@ class Solution:
 
 
 def solve(
-    scenario: Scenario,
-    controls: ControlSet,
-    planner: str | None = None,
-    time_limit_s: float | None = None,
-    seed: int | None = None,
-    progress: Progress | None = None,
-    max_expansions: int | None = None,
-    heuristic_weight: float | None = None,
-    propagation: str = "physics",
-    max_propagations: int | None = None,
-    heuristic: str | None = None,
+    problem: PlanningProblem, request: SolveRequest, progress: Progress | None = None
 ) -> Solution:
-    """Plan with `planner` (default: the scenario's, else astar), then execute the plan
-    open-loop in MuJoCo (the ground truth). Unset limits and seed come from the scenario.
-    `heuristic` (informed A*: grid | euclidean) defaults to the planner's own.
-
-    `load_problem` resolves a scenario file and its control set for this call.
-    """
-    problem = PlanningProblem.of(scenario, controls)
-    name = planner or problem.default_planner
-    chosen = get_planner(name)
-    options = PlannerOptions(
-        time_limit_s=time_limit_s or scenario.time_limit_s or DEFAULT_TIME_LIMIT_S,
-        max_expansions=max_expansions,
-        seed=scenario.seed if seed is None else seed,
-        progress=progress,
-        heuristic_weight=heuristic_weight,
-        propagation=propagation,
-        max_propagations=max_propagations,
-        heuristic=heuristic,
-    )
+    """Plan `problem` as `request` says in the nominal model, then execute the plan (or the
+    executor's policy) in MuJoCo once per draw: the ground truth."""
+    chosen = get_planner(request.planner)
+    options = dataclasses.replace(request.options, progress=progress)
     world = PlanningWorld(problem, seed=options.seed)
     physics = PhysicsPropagator(world, drive_every_control=chosen.simulates_siblings)
     t0 = time.perf_counter()
     outcome = chosen.plan(physics, options)
     wall = time.perf_counter() - t0
-    plan, waypoints, executed = (), (), None
-    if outcome.goal_node is not None:
-        chain = outcome.tree.lineage(outcome.goal_node)
-        plan = tuple((n.control, controls.duration_s) for n in chain[1:])
-        waypoints = tuple(tuple(float(v) for v in n.pose.as_array()) for n in chain)
-        executed = execute_plan(world, list(plan))
+    controls = problem.controls
+    chain = [] if outcome.goal_node is None else outcome.tree.lineage(outcome.goal_node)
+    plan = tuple((n.control, controls.duration_s) for n in chain[1:])
+    waypoints = tuple(tuple(float(v) for v in n.pose.as_array()) for n in chain)
+    executions = _execute(world, chain, request, chosen)
     result = PlanResult(
-        scenario=scenario.name,
+        scenario=problem.scenario.name,
         status=outcome.status,
-        planner=name,
+        planner=request.planner,
         control_set=controls.name,
         nodes_expanded=outcome.nodes_expanded,
         physics_propagations=physics.n_propagations,
@@ -82,6 +123,42 @@ def solve(
         wall_time_s=wall,
         plan=plan,
         waypoints=waypoints,
-        executed=executed,
+        executed=executions[0] if executions else None,
+        world_mismatch=problem.world_mismatch,
+        executions=tuple(executions),
+        executor=request.executor,
+        disturbance=None if request.disturbance is None else request.disturbance.name,
     )
     return Solution(result, outcome.tree, world, controls, outcome.goal_node)
+
+
+def _execute(
+    world: PlanningWorld, chain: list[Node], request: SolveRequest, planner
+) -> list[Execution]:
+    kind = get_executor(request.executor)
+    if kind.needs_plan and not chain:
+        return []
+    options = request.options
+
+    def replan(start: PlanningWorld, budget_s: float) -> list[Node] | None:
+        again = planner.plan(
+            PhysicsPropagator(start, drive_every_control=planner.simulates_siblings),
+            dataclasses.replace(options, time_limit_s=budget_s, progress=None),
+        )
+        return None if again.goal_node is None else again.tree.lineage(again.goal_node)
+
+    make_controller, allowance_s = kind.prepare(PlannedRun(world, chain, replan))
+    return [
+        run_executor(request.executor, make_controller, allowance_s, world, draw)
+        for draw in _draws(world, request)
+    ]
+
+
+def _draws(world: PlanningWorld, request: SolveRequest) -> list[DisturbanceDraw | None]:
+    if request.disturbance is None:
+        return [None] * request.draws
+    n_actuators, n_bodies = len(world.spec.actuators), world.model.nbody
+    return [
+        draw_disturbance(request.disturbance, request.options.seed, k, n_actuators, n_bodies)
+        for k in range(request.draws)
+    ]

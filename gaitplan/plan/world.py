@@ -8,6 +8,7 @@ free rods, not only the first reference body's subtree.
 
 from __future__ import annotations
 
+import copy
 from dataclasses import dataclass
 
 import numpy as np
@@ -62,3 +63,11 @@ class PlanningWorld:
             self.simulator.cpg.initial_state(rng),
         )
         self.start_pose = self.simulator.pose_of(self.start_state.physics)
+
+    def starting_at(self, state: SimState) -> PlanningWorld:
+        """This world (same model, simulator, problem) with the robot starting from `state`:
+        what a re-plan from the middle of a run searches from."""
+        out = copy.copy(self)
+        out.start_state = state
+        out.start_pose = self.simulator.pose_of(state.physics)
+        return out

@@ -5,7 +5,10 @@ Entities (all under `world/`): `obstacles` (cylinders), `bounds`, `start`, `goal
 (simulated reference-point path of each expanded node's edge), `tree/expected` (expected arcs of
 the children generated at that expansion and never simulated), `tree/rejected` (simulated edges
 that collided, tipped or left the bounds, at their parent's expansion), `path` (the plan's simulated path), `executed` (the
-ground-truth run) and `robot/<body>` (each link's pose on the `sim_time` timeline). A tensegrity
+ground-truth run; the first disturbance draw's) and `robot/<body>` (each link's pose on the
+`sim_time` timeline); a closed-loop run adds `decisions/observed` and `decisions/true` (the
+observed and the true pose at each primitive boundary) and `decisions/replan` (each re-plan's
+waypoints from the time it was made). A tensegrity
 (SUPERball) also gets `robot/rods` (one capsule-like 2-point strip per rod, its axis' end points)
 and `robot/cables` (one strip per cable, site to site) on the `sim_time` timeline, in world
 coordinates (`gaitplan.viz.structure`); its rod bodies then carry no shape of their own.
@@ -66,6 +69,7 @@ def write_recording(solution: Solution, path: str | Path, spawn: bool = False) -
     _log_plan(rec, solution)
     if solution.result.executed is not None:
         _log_execution(rec, solution, solution.result.executed)
+        _log_decisions(rec, solution.result.executed)
     rec.flush()
     rec.disconnect()
     return path
@@ -216,6 +220,30 @@ def _log_execution(rec: rr.RecordingStream, sol: Solution, ex: Execution) -> Non
             ),
             recording=rec,
         )
+
+
+def _log_decisions(rec: rr.RecordingStream, ex: Execution) -> None:
+    """A closed-loop run's decisions on the `sim_time` timeline: the observed pose against the
+    true one at each primitive boundary, and each re-plan's waypoints at the time it was made."""
+    for d in ex.decisions:
+        rec.set_time("sim_time", duration=d.time_s)
+        k = int(np.searchsorted(ex.time_s, d.time_s - 1e-9))
+        true = ex.trajectory[min(k, len(ex.trajectory) - 1)]
+        rec.log(
+            "world/decisions/observed",
+            rr.Points3D([_xyz(np.array([d.observed[:2]]))[0]], colors=[[255, 200, 0]], radii=0.03),
+        )
+        rec.log(
+            "world/decisions/true",
+            rr.Points3D([_xyz(np.array([true[:2]]))[0]], colors=[[255, 255, 255]], radii=0.02),
+        )
+        if d.replanned:
+            xy = np.array([w[:2] for w in d.plan_waypoints])
+            rec.log(
+                "world/decisions/replan",
+                rr.LineStrips3D([_xyz(xy, 0.05)], colors=[[255, 120, 0]], radii=0.015),
+            )
+    rec.reset_time()
 
 
 def _log_structure(rec: rr.RecordingStream, st: Structure, times: rr.TimeColumn) -> None:

@@ -31,7 +31,7 @@ def run_ompl(
     physics: PhysicsPropagator,
     *,
     propagation: str = "physics",
-    time_limit_s: float = 300.0,
+    time_limit_s: float,
     max_propagations: int | None = None,
     seed: int = 0,
     progress: Progress | None = None,

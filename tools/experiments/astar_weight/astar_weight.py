@@ -16,7 +16,7 @@ import statistics
 from collections import defaultdict
 from pathlib import Path
 
-from gaitplan.plan import library_controls, load_scenario, solve
+import gaitplan
 
 
 def means_table(rows: list[dict]) -> str:
@@ -64,11 +64,13 @@ def main() -> None:
     out.mkdir(parents=True, exist_ok=True)
     rows = []
     for path in args.scenarios:
-        scenario = load_scenario(path)
-        controls = library_controls(scenario, args.library)
+        scenario = gaitplan.load_scenario(path)
         for planner in ("astar", "astar-plain"):
             for w in (float(x) for x in args.weights.split(",")):
-                r = solve(scenario, controls, planner, args.time_limit, heuristic_weight=w).result
+                r = gaitplan.solve(
+                    path, library=args.library, planner=planner, time_limit_s=args.time_limit,
+                    heuristic_weight=w,
+                ).result  # fmt: skip
                 row = {
                     "scenario": scenario.name, "planner": planner, "weight": w, "status": r.status,
                     "reached_goal": r.reached_goal, "nodes_expanded": r.nodes_expanded,

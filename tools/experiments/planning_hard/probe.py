@@ -10,17 +10,15 @@ from __future__ import annotations
 
 import sys
 
-from gaitplan.plan import load_problem, solve
+import gaitplan
 
 
 def main() -> None:
     limit, _, weight = sys.argv[1].partition(",")
     for path in sys.argv[2:]:
-        p = load_problem(path)
-        r = solve(
-            p.scenario,
-            p.controls,
-            "astar",
+        r = gaitplan.solve(
+            path,
+            planner="astar",
             time_limit_s=float(limit),
             heuristic="grid",
             heuristic_weight=float(weight) if weight else None,

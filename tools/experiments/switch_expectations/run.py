@@ -20,7 +20,7 @@ import sys
 from pathlib import Path
 
 from gaitplan.geometry import wrap_angle
-from gaitplan.plan import load_problem, solve
+from gaitplan.plan import PlanningProblem, SolveRequest, load_problem, solve
 from gaitplan.plan.controls import require_switches
 
 COLUMNS = (
@@ -40,7 +40,9 @@ def edges(scenario_path: str, time_limit_s: float) -> list[list]:
         ("pairwise", controls),
         ("steady", dataclasses.replace(controls, switch=None)),
     ):
-        solution = solve(problem.scenario, used, "astar", time_limit_s=time_limit_s)
+        used_problem = PlanningProblem.of(problem.scenario, used)
+        request = SolveRequest.of(used_problem, planner="astar", time_limit_s=time_limit_s)
+        solution = solve(used_problem, request)
         nodes = solution.tree.nodes
         for node in nodes[1:]:
             if not node.validated:

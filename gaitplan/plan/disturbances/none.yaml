@@ -1,0 +1,2 @@
+# The model itself: the executed world is the planner's.
+name: none

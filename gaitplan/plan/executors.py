@@ -1,0 +1,231 @@
+"""Executors by name: who decides, at every primitive boundary, which gait the robot runs next.
+
+An executor sees only the observed pose (`RobotRun.observe`, with the disturbance's estimate
+noise), never the simulator's state, and decides in wall-clock time that `Decision.latency_s`
+records. `register_executor` adds one; each entry prepares once per scenario (a policy is
+computed once, then every draw reuses it) and makes a fresh controller per run.
+
+- ``open-loop``: the plan's gaits in order, whatever happens (the thesis' execution).
+- ``replan``: follows the plan while the observed pose stays within a tolerance of the planned
+  one; otherwise (or when the plan runs out) it re-plans with the informed A* from the observed
+  pose, in the nominal model, the planned state at this point moved rigidly onto the observed
+  pose and the controller's own CPG state, with the search's grid cost-to-go reused (warm start)
+  and a time limit of a fraction of a primitive; a failed re-plan keeps the old plan.
+- ``policy``: the lattice policy of `gaitplan.plan.policy` (value iteration once per scenario,
+  one lookup per decision, body sweeps checked against the obstacles).
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import Protocol
+
+from gaitplan.errors import PlannerError
+from gaitplan.geometry import SE2, wrap_angle
+from gaitplan.plan.disturbance import DisturbanceDraw
+from gaitplan.plan.execute import Decision, Execution, RobotRun
+from gaitplan.plan.tree import Node
+from gaitplan.plan.world import PlanningWorld, SimState
+
+# a closed-loop run may take this many times the plan's (or the policy's) time, plus ten primitives
+TIME_ALLOWANCE = 2.0
+EXTRA_PRIMITIVES = 10
+REPLAN_TOLERANCE_M = 0.1
+REPLAN_TOLERANCE_RAD = 0.15
+REPLAN_BUDGET = 0.25  # of a primitive: the re-plan's time limit (the real-time budget)
+
+
+class Controller(Protocol):
+    def decide(self, observed: SE2, run: RobotRun) -> Decision: ...
+
+
+@dataclass
+class PlannedRun:
+    """What an executor starts from: the nominal world and the plan's nodes (root first; empty
+    when the planner found none) and how the plan was made (for re-planning)."""
+
+    world: PlanningWorld
+    chain: list[Node]
+    replan: Callable[[PlanningWorld, float], list[Node] | None] | None = None
+
+    @property
+    def duration_s(self) -> float:
+        return self.chain[-1].g_s if self.chain else 0.0
+
+
+@dataclass(frozen=True)
+class ExecutorKind:
+    name: str
+    summary: str  # one line for the CLI's help and the README
+    # once per scenario: returns (make a controller for one run, the run's time allowance s)
+    prepare: Callable[[PlannedRun], tuple[Callable[[], Controller], float]]
+    needs_plan: bool = True  # nothing to execute without the planner's plan
+
+
+EXECUTORS: dict[str, ExecutorKind] = {}
+
+
+def register_executor(kind: ExecutorKind) -> None:
+    EXECUTORS[kind.name] = kind
+
+
+def get_executor(name: str) -> ExecutorKind:
+    kind = EXECUTORS.get(name)
+    if kind is None:
+        raise PlannerError(
+            f"execute: unknown executor {name!r}; expected one of {', '.join(EXECUTORS)}",
+            parameter="execute",
+        )
+    return kind
+
+
+def executor_help() -> str:
+    return "; ".join(f"{k.name}: {k.summary}" for k in EXECUTORS.values())
+
+
+def run_executor(
+    name: str,
+    make_controller: Callable[[], Controller],
+    allowance_s: float,
+    world: PlanningWorld,
+    draw: DisturbanceDraw | None,
+) -> Execution:
+    """Execute one run: the controller decides at every primitive boundary until the run is
+    finished (goal, collision, tipped), the controller stops, or `allowance_s` has passed."""
+    run = RobotRun(world, draw)
+    controller = make_controller()
+    controls = world.problem.controls
+    decisions = []
+    while not run.finished and run.time_s < allowance_s - 1e-9:
+        decision = controller.decide(run.observe(), run)
+        decisions.append(decision)
+        if decision.control is None:
+            break
+        run.run(controls.controls[decision.control].params, controls.duration_s)
+    return run.execution(name, decisions)
+
+
+def _observed(pose: SE2) -> tuple[float, float, float]:
+    return (float(pose.x), float(pose.y), float(pose.theta))
+
+
+# ---------------------------------------------------------------- open loop
+
+
+@dataclass
+class _OpenLoop:
+    gaits: list[int]
+    k: int = 0
+
+    def decide(self, observed: SE2, run: RobotRun) -> Decision:
+        t0 = time.perf_counter()
+        control = self.gaits[self.k] if self.k < len(self.gaits) else None
+        self.k += 1
+        latency = time.perf_counter() - t0
+        return Decision(run.time_s, _observed(observed), control, latency)
+
+
+def _prepare_open_loop(planned: PlannedRun):
+    gaits = [n.control for n in planned.chain[1:]]
+    return (lambda: _OpenLoop(list(gaits))), planned.duration_s
+
+
+# ---------------------------------------------------------------- replan
+
+
+@dataclass
+class _Replan:
+    planned: PlannedRun
+    budget_s: float
+    # the plan still to run: nodes whose edges are ahead, the node the robot should be at now
+    ahead: list[Node] = field(default_factory=list)
+    here: Node | None = None
+
+    def __post_init__(self) -> None:
+        self.here, self.ahead = self.planned.chain[0], list(self.planned.chain[1:])
+
+    def decide(self, observed: SE2, run: RobotRun) -> Decision:
+        t0 = time.perf_counter()
+        expected = self.here.pose
+        off_m = math.hypot(observed.x - expected.x, observed.y - expected.y)
+        off_rad = abs(wrap_angle(observed.theta - expected.theta))
+        replanned, waypoints = False, ()
+        if not self.ahead or off_m > REPLAN_TOLERANCE_M or off_rad > REPLAN_TOLERANCE_RAD:
+            chain = self._replan(observed, run)
+            if chain is not None:
+                self.here, self.ahead = chain[0], list(chain[1:])
+                replanned = True
+                waypoints = tuple(_observed(n.pose) for n in chain)
+        control = None
+        if self.ahead:
+            self.here = self.ahead.pop(0)
+            control = self.here.control
+        latency = time.perf_counter() - t0
+        return Decision(run.time_s, _observed(observed), control, latency, replanned, waypoints)
+
+    def _replan(self, observed: SE2, run: RobotRun) -> list[Node] | None:
+        world = self.planned.world
+        state = self.here.state if self.here.state is not None else world.start_state
+        physics = world.simulator.placed_at(state.physics, observed)
+        start = world.starting_at(SimState(physics, run.cpg_state.copy()))
+        return self.planned.replan(start, self.budget_s)
+
+
+def _prepare_replan(planned: PlannedRun):
+    if planned.replan is None:
+        raise PlannerError(
+            "execute: replan needs a planner that can start from any state (an A*)",
+            parameter="execute",
+        )
+    budget = REPLAN_BUDGET * planned.world.problem.controls.duration_s
+    allowance = TIME_ALLOWANCE * planned.duration_s + EXTRA_PRIMITIVES * _dt(planned)
+    return (lambda: _Replan(planned, budget)), allowance
+
+
+# ---------------------------------------------------------------- policy
+
+
+@dataclass
+class _Policy:
+    policy: object  # LatticePolicy
+    previous: int | None = None
+
+    def decide(self, observed: SE2, run: RobotRun) -> Decision:
+        t0 = time.perf_counter()
+        control, _ = self.policy.decide(observed, self.previous)
+        self.previous = control
+        latency = time.perf_counter() - t0
+        return Decision(run.time_s, _observed(observed), control, latency)
+
+
+def _prepare_policy(planned: PlannedRun):
+    from gaitplan.plan.policy import LatticePolicy
+
+    policy = LatticePolicy.build(planned.world)
+    expected_s = policy.value_at(planned.world.start_pose)
+    if not math.isfinite(expected_s):
+        expected_s = planned.duration_s
+    allowance = TIME_ALLOWANCE * expected_s + EXTRA_PRIMITIVES * _dt(planned)
+    return (lambda: _Policy(policy)), allowance
+
+
+def _dt(planned: PlannedRun) -> float:
+    return planned.world.problem.controls.duration_s
+
+
+register_executor(
+    ExecutorKind("open-loop", "the plan's gaits in order (default)", _prepare_open_loop)
+)
+register_executor(
+    ExecutorKind(
+        "replan", "follow the plan, re-plan from the observed pose when off", _prepare_replan
+    )
+)
+register_executor(
+    ExecutorKind(
+        "policy", "value-iteration feedback policy over the library", _prepare_policy, False
+    )
+)
