@@ -354,12 +354,15 @@ def solve(
     execute: str = "open-loop",
     disturb: str | Path | None = None,
     draws: int = 1,
+    clearance_m: float = 0.0,
 ) -> Solution:
     """Plan a gait sequence to the scenario's goal in the nominal model, then execute it in
     MuJoCo: with `execute` ``open-loop`` (the plan's gaits in order), ``replan`` or ``policy``
     (closed loop: the executor sees only the observed pose), once per draw of `draws` from the
     disturbance `disturb` (a preset ``none``, ``mild``, ``moderate``, ``severe`` or a YAML file;
-    default the model itself; draw k from ``SeedSequence([seed, k])``).
+    default the model itself; draw k from ``SeedSequence([seed, k])``). The planner keeps
+    `clearance_m` from the obstacles (it plans among cylinders grown by it; the robot is
+    executed among the real ones).
 
     Returns a `Solution`: ``.result`` (status, counts, the plan as (gait, duration s) pairs,
     ``.executed``, the ground truth of the first draw: ``reached_goal``, ``collided``,
@@ -403,6 +406,7 @@ def solve(
         checks.seed(control_seed, "control_seed")
     checks.one_of(execute, "execute", tuple(EXECUTORS))
     checks.count(draws, "draws", high=MAX_DRAWS)
+    checks.finite(clearance_m, "clearance_m", low=0.0, high=10.0)
     disturbance = None if disturb is None else load_disturbance(disturb)
     problem = load_problem(
         scenario, library, control_set, control_count, control_seed, allow_world_mismatch
@@ -417,6 +421,7 @@ def solve(
         executor=execute,
         disturbance=disturbance,
         draws=draws,
+        clearance_m=clearance_m,
         heuristic_weight=heuristic_weight,
         heuristic=heuristic,
         propagation=propagation,
@@ -491,6 +496,7 @@ def robustness(
     *,
     draws: int = 20,
     seed: int = 0,
+    clearance_m: float = 0.0,
     workers: int | None = None,
     executor: str = "local",
     address: str | None = None,
@@ -499,7 +505,7 @@ def robustness(
     """The robustness benchmark: every scenario × executor (``open-loop``, ``replan``,
     ``policy``) × disturbance (presets or YAML files), `draws` draws each (draw k from
     ``SeedSequence([seed, k])``: the same worlds for every executor), planned in the nominal
-    model. Cells run on `workers` workers of the `executor` (``local``, or ``ray`` at `address`)
+    model (`clearance_m` from the obstacles, as `solve`). Cells run on `workers` workers of the `executor` (``local``, or ``ray`` at `address`)
     and are kept in ``out_dir/cells`` as they finish (re-run to resume); then ``results.csv``
     (one row per draw), ``table.md`` (success with 90 % Wilson intervals) and ``success.png``.
     `on_done(cells_done, cells)`. Returns the rows."""
@@ -525,13 +531,15 @@ def robustness(
     ]
     checks.count(draws, "draws", high=MAX_DRAWS)
     checks.seed(seed)
+    checks.finite(clearance_m, "clearance_m", low=0.0, high=10.0)
     if workers is not None:
         checks.count(workers, "workers", high=checks.MAX_WORKERS)
     check_executor(executor, address)
     out = _output_dir(out_dir, "out")
     return run_robustness(
         [Path(p) for p in scenarios], names, levels, draws, out,
-        seed=seed, workers=workers, executor=executor, address=address, on_done=on_done,
+        seed=seed, clearance_m=clearance_m, workers=workers, executor=executor, address=address,
+        on_done=on_done,
     )  # fmt: skip
 
 

@@ -124,6 +124,14 @@ def evaluate(robot_name: str, params: dict | None, seed: int, as_json: bool, wor
     help="Execution world: a preset (none, mild, moderate, severe) or a disturbance YAML file.",
 )
 @click.option("--draws", type=int, default=1, show_default=True, help="Disturbance draws.")
+@click.option(
+    "--clearance",
+    "clearance_m",
+    type=float,
+    default=0.0,
+    show_default=True,
+    help="Plan this far (m) from the obstacles (they are grown by it for the planner).",
+)
 def solve(scenario_path, library_path, rrd_path, out_path, spawn, **options) -> None:
     """Plan a gait sequence to the scenario's goal, execute it in MuJoCo, record it to Rerun.
 
@@ -231,6 +239,10 @@ def benchmark(scenarios, control_sets, planners, out_dir, **options) -> None:
     help="Comma list of disturbances: presets or YAML files.",
 )  # fmt: skip
 @click.option("--draws", type=int, default=20, show_default=True, help="Draws per cell.")
+@click.option(
+    "--clearance", "clearance_m", type=float, default=0.0, show_default=True,
+    help="Plan this far (m) from the obstacles.",
+)  # fmt: skip
 @seed_option(help="Seed of the draws (draw k: SeedSequence([seed, k])).")
 @workers_option(help="Parallel cells [default: cores].")
 @executor_options

@@ -90,8 +90,16 @@ def se2_exp(twist: np.ndarray) -> SE2:
 
 
 def arc_points(start: SE2, delta: SE2, n: int = 8) -> np.ndarray:
-    """``(n, 2)`` positions along the constant-curvature arc from `start` by `delta`."""
-    twist = se2_log(delta)
-    return np.array(
-        [start.compose(se2_exp(s * twist)).as_array()[:2] for s in np.linspace(0, 1, n)]
-    )
+    """``(n, 2)`` positions along the constant-curvature arc from `start` by `delta`: the
+    flow of `se2_log(delta)` for times 0..1, in one vectorised step."""
+    vx, vy, w = se2_log(delta)
+    s = np.linspace(0.0, 1.0, n)
+    th = s * w
+    small = np.abs(th) < 1e-9  # as se2_exp: a straight line there
+    safe = np.where(small, 1.0, th)
+    a = np.where(small, 1.0, np.sin(th) / safe) * s
+    b = np.where(small, 0.0, (1.0 - np.cos(th)) / safe) * s
+    x = a * vx - b * vy
+    y = b * vx + a * vy
+    c, si = math.cos(start.theta), math.sin(start.theta)
+    return np.column_stack([start.x + c * x - si * y, start.y + si * x + c * y])

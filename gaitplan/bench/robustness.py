@@ -28,7 +28,7 @@ from gaitplan.workers import WorkerLost, make_pool
 
 WILSON_Z = 1.6448536269514722  # two-sided 90 %
 COLUMNS = (
-    "scenario", "robot", "executor", "disturbance", "draw", "reached_goal", "collided",
+    "scenario", "robot", "executor", "disturbance", "clearance_m", "draw", "reached_goal", "collided",
     "tipped", "time_to_goal_s", "min_distance_m", "replans", "decisions", "latency_p95_s",
     "latency_max_s", "primitive_s", "plan_status", "plan_duration_s",
 )  # fmt: skip
@@ -41,6 +41,7 @@ class Cell:
     disturbance: str  # a preset name or an absolute path
     draws: int
     seed: int
+    clearance_m: float = 0.0
 
     @property
     def key(self) -> str:
@@ -70,6 +71,7 @@ def run_cell(_state, cell: Cell) -> list[dict]:
         disturb=cell.disturbance,
         draws=cell.draws,
         seed=cell.seed,
+        clearance_m=cell.clearance_m,
     )
     result = solution.result
     robot = solution.world.spec.name
@@ -85,6 +87,7 @@ def run_cell(_state, cell: Cell) -> list[dict]:
                 "robot": robot,
                 "executor": cell.executor,
                 "disturbance": Path(cell.disturbance).stem,
+                "clearance_m": cell.clearance_m,
                 "draw": k,
                 "reached_goal": bool(ex is not None and ex.reached_goal),
                 "collided": bool(ex is not None and ex.collided),
@@ -111,6 +114,7 @@ def run_robustness(
     out_dir: Path,
     *,
     seed: int = 0,
+    clearance_m: float = 0.0,
     workers: int | None = None,
     executor: str = "local",
     address: str | None = None,
@@ -124,7 +128,7 @@ def run_robustness(
     # the model itself gives the same run every draw: one draw stands for all
     nominal = {d for d in disturbances if load_disturbance(d).is_nominal}
     cells = [
-        Cell(str(Path(s).absolute()), e, d, 1 if d in nominal else draws, seed)
+        Cell(str(Path(s).absolute()), e, d, 1 if d in nominal else draws, seed, clearance_m)
         for s in scenarios
         for e in executors
         for d in disturbances

@@ -179,7 +179,10 @@ def _from_file(path: Path, source: str, parameter: str, default_name: str) -> Di
     try:
         raw = load_yaml(path)
         f = validate(_DisturbanceFile, raw, source, InputError)
-        world = None if f.world is None else _world(f.world, path.parent)
+        try:
+            world = None if f.world is None else _world(f.world, path.parent)
+        except InputError as exc:
+            raise InputError(f"{source}: {exc}") from None
     except InputError as exc:
         raise InputError(f"{parameter}: {exc}", parameter) from None
     start, pose, pushes = f.start or _Start(), f.pose_noise or _PoseNoise(), f.pushes

@@ -27,6 +27,7 @@ from gaitplan.evaluate.simulator import STATE_SPEC, RobotSimulator
 from gaitplan.geometry import SE2, wrap_angle
 from gaitplan.plan.disturbance import DisturbanceDraw
 from gaitplan.plan.drive import actuator_values, prepare_model
+from gaitplan.plan.scenario import Scenario
 from gaitplan.plan.world import PlanningWorld, world_mjcf
 from gaitplan.robots.spec import HeadingKind
 from gaitplan.worlds import compile_mjcf
@@ -67,6 +68,7 @@ class Execution:
     body_pos: np.ndarray  # (n, n_bodies, 3)
     body_quat: np.ndarray  # (n, n_bodies, 4) wxyz
     time_to_goal_s: float | None = None
+    collision_time_s: float | None = None  # first obstacle contact, s from the start
     executor: str = "open-loop"
     decisions: tuple[Decision, ...] = ()
     draw: int | None = None
@@ -80,6 +82,7 @@ class Execution:
         summary = ("reached_goal", "collided", "tipped", "final_distance_m", "min_distance_m")
         out = {name: getattr(self, name) for name in summary}
         out["time_to_goal_s"] = self.time_to_goal_s
+        out["collision_time_s"] = self.collision_time_s
         out["executor"] = self.executor
         out["trajectory"] = [[round(float(v), 5) for v in row] for row in self.trajectory]
         if self.executor != "open-loop":
@@ -103,12 +106,25 @@ class RobotRun:
     """The robot executing in the world of `draw` (None: the nominal model of `nominal`),
     started at the scenario's start plus the draw's start error, one primitive at a time."""
 
-    def __init__(self, nominal: PlanningWorld, draw: DisturbanceDraw | None = None) -> None:
+    def __init__(
+        self,
+        nominal: PlanningWorld,
+        draw: DisturbanceDraw | None = None,
+        scenario: Scenario | None = None,
+    ) -> None:
+        """`scenario` is the executed one (default: the planner's); the planner may have
+        planned among grown obstacles (`PlanningProblem.with_clearance`)."""
         self.nominal, self.draw = nominal, draw
-        spec, scenario = nominal.spec, nominal.scenario
+        spec = nominal.spec
+        self.scenario = scenario = nominal.scenario if scenario is None else scenario
         self.drive = nominal.problem.controls.drive
-        if draw is None:
+        if draw is None and scenario is nominal.scenario:
             self.model, self.simulator = nominal.model, nominal.simulator
+            physics = nominal.start_state.physics
+        elif draw is None:
+            self.model = compile_mjcf(world_mjcf(spec, scenario), scenario.world)
+            prepare_model(self.drive, self.model, spec)
+            self.simulator = RobotSimulator(spec, model=self.model, world=scenario.world)
             physics = nominal.start_state.physics
         else:
             world = draw.disturbance.world or scenario.world
@@ -138,6 +154,7 @@ class RobotRun:
         self.times, self.poses, self.pos, self.quat = [], [], [], []
         self.collided = self.tipped = False
         self.time_to_goal_s: float | None = None
+        self.collision_time_s: float | None = None
         self._step = 0
         travel = spec.heading_kind is HeadingKind.TRAVEL_DIRECTION
         sample_dt_s = SAMPLE_EVERY_STEPS * self.simulator.dt_s
@@ -197,7 +214,8 @@ class RobotRun:
             self._push()
             mujoco.mj_step(model, data)
             self._step += 1
-            self.collided |= sim.touches_obstacle(data)
+            if not self.collided and sim.touches_obstacle(data):
+                self.collided, self.collision_time_s = True, float(data.time - self.times[0])
             if self._step % SAMPLE_EVERY_STEPS == 0:
                 self._sample()
         self.tipped |= bool(data.xmat[self._body_ids[0]][8] < self.nominal.spec.stability.min_up_z)
@@ -244,13 +262,13 @@ class RobotRun:
         self.poses.append([x, y, heading])
         self.pos.append(data.xpos[self._body_ids].copy())
         self.quat.append(data.xquat[self._body_ids].copy())
-        goal = self.nominal.scenario.goal
+        goal = self.scenario.goal
         if self.time_to_goal_s is None and not self.collided and goal.contains(x, y):
             self.time_to_goal_s = self.time_s
 
     def execution(self, executor: str = "open-loop", decisions=()) -> Execution:
         trajectory = np.array(self.poses)
-        goal = self.nominal.scenario.goal
+        goal = self.scenario.goal
         distances = np.array([goal.distance_m(x, y) for x, y, _ in trajectory])
         return Execution(
             reached_goal=self.time_to_goal_s is not None,
@@ -264,6 +282,7 @@ class RobotRun:
             body_pos=np.array(self.pos),
             body_quat=np.array(self.quat),
             time_to_goal_s=self.time_to_goal_s,
+            collision_time_s=self.collision_time_s,
             executor=executor,
             decisions=tuple(decisions),
             draw=None if self.draw is None else self.draw.index,

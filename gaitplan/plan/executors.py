@@ -7,10 +7,11 @@ computed once, then every draw reuses it) and makes a fresh controller per run.
 
 - ``open-loop``: the plan's gaits in order, whatever happens (the thesis' execution).
 - ``replan``: follows the plan while the observed pose stays within a tolerance of the planned
-  one; otherwise (or when the plan runs out) it re-plans with the informed A* from the observed
+  one; otherwise (or when the plan runs out) it re-plans with the planner from the observed
   pose, in the nominal model, the planned state at this point moved rigidly onto the observed
   pose and the controller's own CPG state, with the search's grid cost-to-go reused (warm start)
-  and a time limit of a fraction of a primitive; a failed re-plan keeps the old plan.
+  and a time limit of a fraction of a primitive (the real-time budget); when that finds no plan
+  in time, the gait that steers back onto the current plan (`gaitplan.plan.tracking`).
 - ``policy``: the lattice policy of `gaitplan.plan.policy` (value iteration once per scenario,
   one lookup per decision, body sweeps checked against the obstacles).
 """
@@ -23,10 +24,14 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Protocol
 
+import numpy as np
+
 from gaitplan.errors import PlannerError
 from gaitplan.geometry import SE2, wrap_angle
 from gaitplan.plan.disturbance import DisturbanceDraw
 from gaitplan.plan.execute import Decision, Execution, RobotRun
+from gaitplan.plan.scenario import Scenario
+from gaitplan.plan.tracking import PathTracker
 from gaitplan.plan.tree import Node
 from gaitplan.plan.world import PlanningWorld, SimState
 
@@ -35,11 +40,14 @@ TIME_ALLOWANCE = 2.0
 EXTRA_PRIMITIVES = 10
 REPLAN_TOLERANCE_M = 0.1
 REPLAN_TOLERANCE_RAD = 0.15
-REPLAN_BUDGET = 0.25  # of a primitive: the re-plan's time limit (the real-time budget)
+REPLAN_BUDGET = 0.15  # of a primitive: the re-plan's time limit (decisions must fit in a quarter)
 
 
 class Controller(Protocol):
-    def decide(self, observed: SE2, run: RobotRun) -> Decision: ...
+    def decide(self, observed: SE2, time_s: float, cpg_state: np.ndarray) -> Decision:
+        """The next gait from the observed pose, the run's time (s) and the controller's own
+        CPG state (the oscillators it runs; never the simulator's state)."""
+        ...
 
 
 @dataclass
@@ -92,15 +100,17 @@ def run_executor(
     allowance_s: float,
     world: PlanningWorld,
     draw: DisturbanceDraw | None,
+    scenario: Scenario | None = None,
 ) -> Execution:
-    """Execute one run: the controller decides at every primitive boundary until the run is
-    finished (goal, collision, tipped), the controller stops, or `allowance_s` has passed."""
-    run = RobotRun(world, draw)
+    """Execute one run in `scenario` (default: the planner's): the controller decides at every
+    primitive boundary until the run is finished (goal, collision, tipped), the controller
+    stops, or `allowance_s` has passed."""
+    run = RobotRun(world, draw, scenario)
     controller = make_controller()
     controls = world.problem.controls
     decisions = []
     while not run.finished and run.time_s < allowance_s - 1e-9:
-        decision = controller.decide(run.observe(), run)
+        decision = controller.decide(run.observe(), run.time_s, run.cpg_state.copy())
         decisions.append(decision)
         if decision.control is None:
             break
@@ -120,12 +130,12 @@ class _OpenLoop:
     gaits: list[int]
     k: int = 0
 
-    def decide(self, observed: SE2, run: RobotRun) -> Decision:
+    def decide(self, observed: SE2, time_s: float, cpg_state: np.ndarray) -> Decision:
         t0 = time.perf_counter()
         control = self.gaits[self.k] if self.k < len(self.gaits) else None
         self.k += 1
         latency = time.perf_counter() - t0
-        return Decision(run.time_s, _observed(observed), control, latency)
+        return Decision(time_s, _observed(observed), control, latency)
 
 
 def _prepare_open_loop(planned: PlannedRun):
@@ -140,38 +150,51 @@ def _prepare_open_loop(planned: PlannedRun):
 class _Replan:
     planned: PlannedRun
     budget_s: float
-    # the plan still to run: nodes whose edges are ahead, the node the robot should be at now
-    ahead: list[Node] = field(default_factory=list)
-    here: Node | None = None
+    sweeps: list
+    chain: list[Node] = field(default_factory=list)
+    step: int = 0  # edges of `chain` run so far
+    previous: int | None = None
+    tracker: PathTracker | None = None
 
     def __post_init__(self) -> None:
-        self.here, self.ahead = self.planned.chain[0], list(self.planned.chain[1:])
+        self._follow(self.planned.chain)
 
-    def decide(self, observed: SE2, run: RobotRun) -> Decision:
+    def _follow(self, chain: list[Node]) -> None:
+        self.chain, self.step = chain, 0
+        waypoints = np.array([n.pose.as_array() for n in chain])
+        self.tracker = PathTracker(self.planned.world, self.sweeps, waypoints)
+
+    def decide(self, observed: SE2, time_s: float, cpg_state: np.ndarray) -> Decision:
         t0 = time.perf_counter()
-        expected = self.here.pose
+        expected = self.chain[self.step].pose
         off_m = math.hypot(observed.x - expected.x, observed.y - expected.y)
         off_rad = abs(wrap_angle(observed.theta - expected.theta))
+        on_track = off_m <= REPLAN_TOLERANCE_M and off_rad <= REPLAN_TOLERANCE_RAD
         replanned, waypoints = False, ()
-        if not self.ahead or off_m > REPLAN_TOLERANCE_M or off_rad > REPLAN_TOLERANCE_RAD:
-            chain = self._replan(observed, run)
-            if chain is not None:
-                self.here, self.ahead = chain[0], list(chain[1:])
-                replanned = True
+        if not on_track or self.step >= len(self.chain) - 1:
+            chain = self._replan(observed, cpg_state, self.budget_s - (time.perf_counter() - t0))
+            if chain is not None and len(chain) > 1:
+                self._follow(chain)
+                replanned, on_track = True, True
                 waypoints = tuple(_observed(n.pose) for n in chain)
-        control = None
-        if self.ahead:
-            self.here = self.ahead.pop(0)
-            control = self.here.control
+        if on_track and self.step < len(self.chain) - 1:
+            self.step += 1
+            control = self.chain[self.step].control
+        else:  # no plan from here in time: the gait that steers back onto the path
+            control = self.tracker.choose(observed, self.previous)
+            self.step = min(self.tracker.index + 1, len(self.chain) - 1)
+        self.previous = control
         latency = time.perf_counter() - t0
-        return Decision(run.time_s, _observed(observed), control, latency, replanned, waypoints)
+        return Decision(time_s, _observed(observed), control, latency, replanned, waypoints)
 
-    def _replan(self, observed: SE2, run: RobotRun) -> list[Node] | None:
+    def _replan(self, observed: SE2, cpg_state: np.ndarray, budget_s: float) -> list[Node] | None:
         world = self.planned.world
-        state = self.here.state if self.here.state is not None else world.start_state
+        t0 = time.perf_counter()
+        state = self.chain[self.step].state or world.start_state
         physics = world.simulator.placed_at(state.physics, observed)
-        start = world.starting_at(SimState(physics, run.cpg_state.copy()))
-        return self.planned.replan(start, self.budget_s)
+        start = world.starting_at(SimState(physics, cpg_state))
+        left_s = budget_s - (time.perf_counter() - t0)
+        return self.planned.replan(start, left_s) if left_s > 0 else None
 
 
 def _prepare_replan(planned: PlannedRun):
@@ -180,9 +203,12 @@ def _prepare_replan(planned: PlannedRun):
             "execute: replan needs a planner that can start from any state (an A*)",
             parameter="execute",
         )
+    from gaitplan.plan.sweep import body_sweeps
+
     budget = REPLAN_BUDGET * planned.world.problem.controls.duration_s
     allowance = TIME_ALLOWANCE * planned.duration_s + EXTRA_PRIMITIVES * _dt(planned)
-    return (lambda: _Replan(planned, budget)), allowance
+    sweeps = body_sweeps(planned.world)
+    return (lambda: _Replan(planned, budget, sweeps)), allowance
 
 
 # ---------------------------------------------------------------- policy
@@ -193,12 +219,12 @@ class _Policy:
     policy: object  # LatticePolicy
     previous: int | None = None
 
-    def decide(self, observed: SE2, run: RobotRun) -> Decision:
+    def decide(self, observed: SE2, time_s: float, cpg_state: np.ndarray) -> Decision:
         t0 = time.perf_counter()
         control, _ = self.policy.decide(observed, self.previous)
         self.previous = control
         latency = time.perf_counter() - t0
-        return Decision(run.time_s, _observed(observed), control, latency)
+        return Decision(time_s, _observed(observed), control, latency)
 
 
 def _prepare_policy(planned: PlannedRun):

@@ -3,13 +3,15 @@
 `LatticePolicy.build` computes V(x, y, θ), the expected time (s) to the goal disc when every
 primitive moves as its gait's steady expectation says, over a lattice of the scenario's bounds
 (`cell_m`, `n_headings`). A transition is refused when what the body sweeps (`gaitplan.plan.sweep`:
-discs along every link, not the reference point's footprint disc) comes within `margin_m` of an
-obstacle or leaves the bounds; one that carries the reference point into the goal disc ends there.
+discs along every link, not the reference point's footprint disc) touches an obstacle or leaves
+the bounds; one that carries the reference point into the goal disc ends there.
 
-A decision (`decide`) is then a one-step lookahead from the observed pose: for every gait, the
-pair expectation after the gait running now (the switch table's, when the library has one),
-the body sweep checked exactly against the cylinders, and the cost-to-go V at the expected end
-pose; the cheapest gait wins. No physics and no search at decision time: a few milliseconds.
+The lattice is optimistic (a disc is checked at the centre of the cell it rounds to, without
+margin): V is a heuristic, like the A*'s cost-to-go. A decision (`decide`) is a two-primitive
+lookahead from the observed pose: for every pair of gaits, the pair expectations after the gait
+running now (the switch table's, when the library has one; from rest, the first primitive the
+sweep simulated), each body sweep checked exactly against the cylinders with `margin_m`, then
+V at the expected end pose; the cheapest first gait wins. No physics at decision time.
 """
 
 from __future__ import annotations
@@ -22,6 +24,7 @@ import numpy as np
 from gaitplan.errors import PlannerError
 from gaitplan.geometry import SE2, arc_points
 from gaitplan.plan.sweep import Sweep, body_sweeps
+from gaitplan.plan.tracking import clearance_m, free_controls, sweep_is_free, transform
 from gaitplan.plan.world import PlanningWorld
 
 DEFAULT_MARGIN_M = 0.03
@@ -29,6 +32,7 @@ DEFAULT_HEADINGS = 32
 MIN_CELL_M = 0.05
 MAX_CELLS = 40_000  # per heading layer: 200 x 200 at 0.05 m
 MAX_SWEEPS = 500
+ARC_POINTS = 16
 
 
 @dataclass
@@ -67,10 +71,10 @@ class LatticePolicy:
         centres_x = b.xmin + (np.arange(nx) + 0.5) * cell
         centres_y = b.ymin + (np.arange(ny) + 0.5) * cell
         gx, gy = np.meshgrid(centres_x, centres_y, indexing="ij")
-        clearance = _clearance_m(world, gx, gy)  # (nx, ny), negative inside an obstacle
+        clearance = clearance_m(world, gx, gy)  # (nx, ny), negative inside an obstacle
         goal = world.scenario.goal
         in_goal = np.hypot(gx - goal.x, gy - goal.y) <= goal.radius_m
-        value = _value_iteration(controls, sweeps, clearance, in_goal, cell, n_headings, margin_m)
+        value = _value_iteration(controls, sweeps, clearance, in_goal, cell, n_headings)
         return cls(world, sweeps, value[0], cell, b.xmin, b.ymin, margin_m, value[1])
 
     @property
@@ -111,52 +115,62 @@ class LatticePolicy:
 
     def decide(self, pose: SE2, previous: int | None) -> tuple[int | None, float]:
         """The gait to run from `pose` after control `previous` (None at the start), and its
-        expected time to goal (s); (None, inf) when every gait's sweep hits something."""
+        expected time to goal (s): a two-primitive lookahead with the pair expectations (the
+        first primitive from rest when `previous` is None), every sweep checked exactly, then
+        V; a gait whose continuations are all blocked is taken only when no other is left, and
+        (None, inf) when every gait's sweep hits something."""
+        best, best_key = None, (math.inf, math.inf)
+        for first, end, reach_s in self._successors(pose, previous):
+            cost = reach_s
+            if cost is None:
+                cost = math.inf
+                for _, end2, reach2_s in self._successors(end, first):
+                    later = self.value_at(end2) if reach2_s is None else reach2_s - self.dt_s
+                    cost = min(cost, 2 * self.dt_s + later)
+            # a free first move whose every continuation is blocked still beats standing still:
+            # ranked after every finite one, by V at its end
+            key = (cost, 0.0) if math.isfinite(cost) else (math.inf, self.value_at(end))
+            if best is None or key < best_key:
+                best, best_key = first, key
+        return best, best_key[0]
+
+    @property
+    def dt_s(self) -> float:
+        return self.world.problem.controls.duration_s
+
+    def _successors(self, pose: SE2, previous: int | None):
+        """(control, expected end pose, time to goal s if its arc enters the goal disc else None)
+        for every control whose sweep from `pose` is free. An arc that enters the disc costs its
+        time to the entry plus half a primitive times how far from the centre it passes (as a
+        share of the radius): deep entries are preferred, since the arc is an expectation."""
         controls = self.world.problem.controls
         goal = self.world.scenario.goal
-        best, best_cost = None, math.inf
-        for control, sweep in zip(controls.controls, self.sweeps):
-            if not self.is_free(pose, sweep):
+        free = free_controls(self.world, pose, self.sweeps, self.margin_m)
+        for control, sweep, is_free in zip(controls.controls, self.sweeps, free):
+            if not is_free:
                 continue
             delta = (
                 sweep.from_rest if previous is None else controls.expected_delta(control, previous)
             )
-            path = arc_points(pose, delta, 16)
-            if (np.hypot(path[:, 0] - goal.x, path[:, 1] - goal.y) <= goal.radius_m).any():
-                cost = controls.duration_s
-            else:
-                cost = controls.duration_s + self.value_at(pose.compose(delta))
-            if cost < best_cost:
-                best, best_cost = control.index, cost
-        return best, best_cost
+            arc = arc_points(pose, delta, ARC_POINTS)
+            gap = np.hypot(arc[:, 0] - goal.x, arc[:, 1] - goal.y)
+            inside = np.flatnonzero(gap <= goal.radius_m)
+            reach_s = None
+            if inside.size:
+                entry_s = inside[0] / (ARC_POINTS - 1) * self.dt_s
+                reach_s = entry_s + 0.5 * self.dt_s * float(gap.min()) / goal.radius_m
+            yield control.index, pose.compose(delta), reach_s
 
     def is_free(self, pose: SE2, sweep: Sweep) -> bool:
         """Whether `sweep` started at `pose` keeps `margin_m` from every obstacle and the bounds."""
-        xy = _transform(pose, sweep.centres_m)
-        clearance = _clearance_m(self.world, xy[:, 0], xy[:, 1])
-        return bool((clearance >= sweep.radii_m + self.margin_m).all())
-
-
-def _transform(pose: SE2, xy: np.ndarray) -> np.ndarray:
-    c, s = math.cos(pose.theta), math.sin(pose.theta)
-    return xy @ np.array([[c, s], [-s, c]]) + [pose.x, pose.y]
+        return sweep_is_free(self.world, pose, sweep, self.margin_m)
 
 
 def _heading_bin(theta: float, n: int) -> int:
     return int(math.floor((theta + math.pi) / (2 * math.pi) * n + 0.5)) % n
 
 
-def _clearance_m(world: PlanningWorld, x: np.ndarray, y: np.ndarray) -> np.ndarray:
-    """Distance (m) from each point to the nearest obstacle surface or bounds edge (< 0 inside
-    an obstacle or outside the bounds)."""
-    b = world.scenario.bounds
-    out = np.minimum(np.minimum(x - b.xmin, b.xmax - x), np.minimum(y - b.ymin, b.ymax - y))
-    for c in world.scenario.obstacles:
-        out = np.minimum(out, np.hypot(x - c.x, y - c.y) - c.radius_m)
-    return out
-
-
-def _value_iteration(controls, sweeps, clearance, in_goal, cell, n_headings, margin_m):
+def _value_iteration(controls, sweeps, clearance, in_goal, cell, n_headings):
     """V ``(n_headings, nx, ny)`` and the number of sweeps until it stopped changing."""
     nx, ny = clearance.shape
     headings = -math.pi + np.arange(n_headings) * 2 * math.pi / n_headings
@@ -166,9 +180,9 @@ def _value_iteration(controls, sweeps, clearance, in_goal, cell, n_headings, mar
     for h, theta in enumerate(headings):
         rot = SE2(0.0, 0.0, float(theta))
         for k, (control, sweep) in enumerate(zip(controls.controls, sweeps)):
-            offsets = _transform(rot, sweep.centres_m) / cell
-            blocked[h, k] = _dilate(clearance, offsets, sweep.radii_m + margin_m, cell)
-            path = _transform(rot, sweep.reference_path_m) / cell
+            offsets = transform(rot, sweep.centres_m) / cell
+            blocked[h, k] = _dilate(clearance, offsets, sweep.radii_m)
+            path = transform(rot, sweep.reference_path_m) / cell
             reaching[h, k] = _dilate_mask(in_goal, path) & ~blocked[h, k]
             end = rot.compose(control.expected_delta)
             moves[h, k] = (
@@ -195,16 +209,15 @@ def _value_iteration(controls, sweeps, clearance, in_goal, cell, n_headings, mar
     return value, MAX_SWEEPS
 
 
-def _dilate(clearance: np.ndarray, offsets: np.ndarray, radii: np.ndarray, cell: float):
-    """Start cells from which some disc (offset in cells, radius m) has less than its radius of
-    clearance; the rounding of offsets to cells is paid for by half a cell diagonal more."""
+def _dilate(clearance: np.ndarray, offsets: np.ndarray, radii: np.ndarray) -> np.ndarray:
+    """Start cells from which some disc (offset in cells, rounded; radius m) has less than its
+    radius of clearance at the cell centre it lands in: optimistic by up to half a cell
+    diagonal, which the exact check of every decision (`LatticePolicy.is_free`) does not pay."""
     nx, ny = clearance.shape
-    slack = cell * math.sqrt(0.5)
     out = np.zeros((nx, ny), dtype=bool)
     cells = np.round(offsets).astype(int)
-    need = radii + slack
     order = np.lexsort((cells[:, 1], cells[:, 0]))
-    cells, need = cells[order], need[order]
+    cells, need = cells[order], radii[order]
     unique, start = np.unique(cells, axis=0, return_index=True)
     worst = np.maximum.reduceat(need, start)
     pad = int(np.abs(unique).max()) + 1

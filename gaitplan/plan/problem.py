@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
 from functools import cached_property
 from pathlib import Path
@@ -29,6 +30,20 @@ class PlanningProblem:
     @classmethod
     def of(cls, scenario: Scenario, controls: ControlSet) -> PlanningProblem:
         return cls(scenario, get_robot(scenario.robot), controls)
+
+    def with_clearance(self, clearance_m: float) -> PlanningProblem:
+        """This problem with every cylinder's radius grown by `clearance_m`: what a planner
+        that must keep that far from the real obstacles plans in (the executed robot meets the
+        real ones)."""
+        if clearance_m == 0:
+            return self
+        grown = tuple(
+            dataclasses.replace(c, radius_m=c.radius_m + clearance_m)
+            for c in self.scenario.obstacles
+        )
+        return dataclasses.replace(
+            self, scenario=dataclasses.replace(self.scenario, obstacles=grown)
+        )
 
     @cached_property
     def validity(self) -> ValidityChecker:

@@ -2,7 +2,7 @@
 
 A `SolveRequest` is the whole request, resolved once (defaults from the scenario, each planner
 option checked against what the planner reads) by `SolveRequest.of`; `solve` carries it out: it
-plans in the nominal model, then executes with the request's executor once per disturbance draw
+plans in the nominal model (among obstacles grown by the request's clearance), then executes with the request's executor once per disturbance draw
 (draw k from ``SeedSequence([seed, k])``; the planner never sees a draw).
 """
 
@@ -42,6 +42,7 @@ class SolveRequest:
     executor: str = "open-loop"
     disturbance: Disturbance | None = None
     draws: int = 1
+    clearance_m: float = 0.0  # the planner keeps this far from the obstacles (grown by it)
 
     @classmethod
     def of(
@@ -54,6 +55,7 @@ class SolveRequest:
         executor: str = "open-loop",
         disturbance: Disturbance | None = None,
         draws: int = 1,
+        clearance_m: float = 0.0,
         **planner_options,
     ) -> SolveRequest:
         """The request for `problem`: unset planner, time limit and seed from the scenario
@@ -81,7 +83,7 @@ class SolveRequest:
         )
         if disturbance is not None and disturbance.is_nominal:
             disturbance = None
-        return cls(name, options, executor, disturbance, draws)
+        return cls(name, options, executor, disturbance, draws, clearance_m)
 
 
 @dataclass
@@ -102,7 +104,7 @@ def solve(
     executor's policy) in MuJoCo once per draw: the ground truth."""
     chosen = get_planner(request.planner)
     options = dataclasses.replace(request.options, progress=progress)
-    world = PlanningWorld(problem, seed=options.seed)
+    world = PlanningWorld(problem.with_clearance(request.clearance_m), seed=options.seed)
     physics = PhysicsPropagator(world, drive_every_control=chosen.simulates_siblings)
     t0 = time.perf_counter()
     outcome = chosen.plan(physics, options)
@@ -111,7 +113,7 @@ def solve(
     chain = [] if outcome.goal_node is None else outcome.tree.lineage(outcome.goal_node)
     plan = tuple((n.control, controls.duration_s) for n in chain[1:])
     waypoints = tuple(tuple(float(v) for v in n.pose.as_array()) for n in chain)
-    executions = _execute(world, chain, request, chosen)
+    executions = _execute(world, chain, request, chosen, problem.scenario)
     result = PlanResult(
         scenario=problem.scenario.name,
         status=outcome.status,
@@ -133,7 +135,7 @@ def solve(
 
 
 def _execute(
-    world: PlanningWorld, chain: list[Node], request: SolveRequest, planner
+    world: PlanningWorld, chain: list[Node], request: SolveRequest, planner, scenario
 ) -> list[Execution]:
     kind = get_executor(request.executor)
     if kind.needs_plan and not chain:
@@ -149,7 +151,7 @@ def _execute(
 
     make_controller, allowance_s = kind.prepare(PlannedRun(world, chain, replan))
     return [
-        run_executor(request.executor, make_controller, allowance_s, world, draw)
+        run_executor(request.executor, make_controller, allowance_s, world, draw, scenario)
         for draw in _draws(world, request)
     ]
 

@@ -1,0 +1,263 @@
+"""Closed-loop execution: disturbance files and draws, the executed robot, executors, robustness."""
+
+from __future__ import annotations
+
+import math
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import gaitplan
+from gaitplan.bench.robustness import wilson_interval
+from gaitplan.geometry import SE2
+from gaitplan.plan import PlanningWorld, load_problem
+from gaitplan.plan.disturbance import (
+    DISTURBANCE_PRESETS,
+    Disturbance,
+    DisturbanceDraw,
+    draw_disturbance,
+    load_disturbance,
+)
+from gaitplan.plan.execute import RobotRun
+from gaitplan.plan.policy import LatticePolicy
+
+ROOT = Path(__file__).resolve().parents[1]
+GOAL1 = ROOT / "scenarios" / "goal1.yaml"
+GOAL8 = ROOT / "scenarios" / "goal8.yaml"
+
+
+def _cli(*args: str, cwd: Path | None = None) -> subprocess.CompletedProcess:
+    return subprocess.run(
+        [sys.executable, "-m", "gaitplan.cli", *args], capture_output=True, text=True, cwd=cwd
+    )
+
+
+# ---------------------------------------------------------------- disturbance files
+
+
+def test_presets_load_and_moderate_holds_at_least_the_acceptance_level():
+    presets = {name: load_disturbance(name) for name in DISTURBANCE_PRESETS}
+    assert presets["none"].is_nominal and not presets["mild"].is_nominal
+    m = presets["moderate"]
+    assert m.start_sigma_m == (0.03, 0.03) and m.start_sigma_theta_rad == pytest.approx(
+        math.radians(2), abs=1e-3
+    )
+    assert m.friction_scale == (0.8, 1.25) and m.actuator_scale == (0.9, 1.1)
+    assert m.mass_scale == (0.9, 1.1) and m.control_noise == 0.02
+    assert m.pose_sigma_m == 0.01 and m.pose_sigma_theta_rad == pytest.approx(
+        math.radians(1), abs=1e-3
+    )
+    levels = [presets[n] for n in ("mild", "moderate", "severe")]
+    assert [d.control_noise for d in levels] == sorted(d.control_noise for d in levels)
+
+
+@pytest.mark.parametrize(
+    ("text", "message"),
+    [
+        ("frictionscale: [0.9, 1.1]\n", "frictionscale is not a known key"),
+        ("friction_scale: [1.2, 0.8]\n", "lo <= hi"),
+        ("friction_scale: [0.9]\n", "friction_scale must have 2 items"),
+        ("control_noise: -0.1\n", "control_noise must be >= 0"),
+        ("start: {sigma_x_m: .nan}\n", "start.sigma_x_m must be a finite number"),
+        ("pushes: {force_per_kg_N: 2.0, duration_s: 0.2}\n", "pushes.rate_hz is missing"),
+        ("world: venus\n", "world: world 'venus' is neither a preset"),
+        ("- 1\n", "must be a mapping"),
+    ],
+)
+def test_a_bad_disturbance_file_is_one_line_naming_file_and_key(tmp_path, text, message):
+    path = tmp_path / "d.yaml"
+    path.write_text(text)
+    with pytest.raises(gaitplan.InputError) as exc:
+        load_disturbance(path)
+    assert message in str(exc.value) and str(path) in str(exc.value)
+    assert "\n" not in str(exc.value)
+
+
+@pytest.mark.slow
+def test_bad_execution_flags_exit_1_with_one_line_and_write_nothing(tmp_path):
+    out = tmp_path / "r.json"
+    for args, message in (
+        (["--disturb", "sever"], "--disturb: 'sever' is neither a preset"),
+        (["--disturb", str(tmp_path / "missing.yaml")], "--disturb"),
+        (["--draws", "0"], "--draws"),
+        (["--execute", "closed"], "--execute 'closed' is unknown"),
+        (["--clearance", "-1"], "--clearance"),
+    ):
+        proc = _cli("solve", str(GOAL8), "--out", str(out), "--rrd", str(tmp_path / "x.rrd"), *args)
+        assert proc.returncode == 1, (args, proc.stderr)
+        assert proc.stderr.count("\n") == 1 and message in proc.stderr, proc.stderr
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_draw_k_is_a_function_of_seed_and_k_only():
+    d = load_disturbance("severe")
+    a, b = draw_disturbance(d, 7, 3, 6, 20), draw_disturbance(d, 7, 3, 6, 20)
+    other = draw_disturbance(d, 7, 4, 6, 20)
+    assert a.start_error == b.start_error and a.friction_scale == b.friction_scale
+    np.testing.assert_array_equal(a.actuator_scales, b.actuator_scales)
+    assert a.start_error != other.start_error
+    assert (
+        0.6 <= a.friction_scale <= 1.5
+        and ((a.actuator_scales >= 0.8) & (a.actuator_scales <= 1.2)).all()
+    )
+    assert a.mass_scales[0] == 1.0  # the world body is never scaled
+
+
+# ---------------------------------------------------------------- the executed robot
+
+
+@pytest.fixture(scope="module")
+def goal1():
+    solution = gaitplan.solve(GOAL1)
+    return solution
+
+
+def _unit_draw(world: PlanningWorld, **changes) -> DisturbanceDraw:
+    fields = {
+        "start_error": (0.0, 0.0, 0.0),
+        "friction_scale": 1.0,
+        "actuator_scales": np.ones(len(world.spec.actuators)),
+        "mass_scales": np.ones(world.model.nbody),
+    }
+    fields.update(changes)
+    return DisturbanceDraw(
+        Disturbance(name="unit"),
+        0,
+        fields["start_error"],
+        fields["friction_scale"],
+        fields["actuator_scales"],
+        fields["mass_scales"],
+        np.random.default_rng(0),
+    )
+
+
+def _run_plan(world, draw, plan) -> RobotRun:
+    run = RobotRun(world, draw)
+    for gait, duration_s in plan:
+        if run.finished:
+            break
+        run.run(world.problem.controls.controls[gait].params, duration_s)
+    return run
+
+
+@pytest.mark.slow
+def test_a_draw_of_unit_factors_is_the_model_itself(goal1):
+    world, plan = goal1.world, goal1.result.plan
+    nominal = _run_plan(world, None, plan).execution()
+    unit = _run_plan(world, _unit_draw(world), plan).execution()
+    np.testing.assert_array_equal(nominal.trajectory, unit.trajectory)
+    assert unit.reached_goal and nominal.time_to_goal_s == unit.time_to_goal_s
+
+
+@pytest.mark.slow
+def test_less_friction_and_weaker_actuators_change_where_the_plan_goes(goal1):
+    world, plan = goal1.world, goal1.result.plan
+    nominal = _run_plan(world, None, plan).execution().trajectory[-1]
+    for change in (
+        {"friction_scale": 0.6},
+        {"actuator_scales": np.full(len(world.spec.actuators), 0.8)},
+    ):
+        end = _run_plan(world, _unit_draw(world, **change), plan).execution().trajectory[-1]
+        assert math.hypot(*(end[:2] - nominal[:2])) > 0.05, change
+
+
+@pytest.mark.slow
+def test_the_run_starts_at_the_start_plus_the_drawn_error(goal1):
+    world = goal1.world
+    run = RobotRun(world, _unit_draw(world, start_error=(0.05, -0.04, 0.1)))
+    pose = run.true_pose()
+    assert pose.x == pytest.approx(0.05, abs=1e-6) and pose.y == pytest.approx(-0.04, abs=1e-6)
+    assert pose.theta == pytest.approx(0.1, abs=1e-6)
+
+
+@pytest.mark.slow
+def test_the_observed_pose_carries_the_estimate_noise_and_the_truth_does_not(goal1):
+    world = goal1.world
+    d = Disturbance(name="noisy", pose_sigma_m=0.05, pose_sigma_theta_rad=0.05)
+    run = RobotRun(world, draw_disturbance(d, 0, 0, len(world.spec.actuators), world.model.nbody))
+    true = run.true_pose()
+    seen = np.array([run.observe().as_array() for _ in range(400)])
+    assert np.std(seen[:, 0] - true.x) == pytest.approx(0.05, rel=0.2)
+    assert run.true_pose() == true
+
+
+# ---------------------------------------------------------------- executors
+
+
+@pytest.mark.slow
+def test_open_loop_undisturbed_is_the_plan_as_before(goal1):
+    ex = goal1.result.executed
+    assert ex.executor == "open-loop" and ex.reached_goal and not ex.collided
+    assert [d.control for d in ex.decisions][: len(goal1.result.plan)] == [
+        g for g, _ in goal1.result.plan
+    ]
+
+
+@pytest.mark.slow
+def test_the_policy_values_the_goal_at_zero_and_picks_a_free_gait():
+    problem = load_problem(GOAL8)
+    world = PlanningWorld(problem)
+    policy = LatticePolicy.build(world)
+    goal = problem.scenario.goal
+    assert policy.value_at(SE2(goal.x, goal.y, 0.0)) == 0.0
+    start_s = policy.value_at(world.start_pose)
+    assert 2.0 <= start_s <= 10.0  # 3 m at about 1 m/s, round the ring
+    gait, cost = policy.decide(world.start_pose, None)
+    assert gait is not None and math.isfinite(cost)
+    assert policy.is_free(world.start_pose, policy.sweeps[gait])
+    # inside an obstacle nothing is free
+    c = problem.scenario.obstacles[0]
+    assert policy.decide(SE2(c.x, c.y, 0.0), None) == (None, math.inf)
+
+
+@pytest.mark.slow
+def test_replan_with_clearance_arrives_where_open_loop_collides():
+    """Real physics, moderate disturbance, the same three drawn worlds for both executors."""
+    kwargs = {"disturb": "moderate", "draws": 3, "seed": 0}
+    open_loop = gaitplan.solve(GOAL1, **kwargs).result
+    closed = gaitplan.solve(GOAL1, execute="replan", clearance_m=0.1, **kwargs).result
+    assert closed.draws_reached >= 2 and closed.draws_reached > open_loop.draws_reached
+    for ex in closed.executions:
+        assert ex.decisions and all(d.latency_s >= 0 for d in ex.decisions)
+        if ex.reached_goal:
+            assert not ex.collided and ex.time_to_goal_s is not None
+
+
+@pytest.mark.slow
+def test_a_closed_loop_recording_shows_observed_and_true_poses(tmp_path):
+    from gaitplan.viz.readback import read_recording
+
+    solution = gaitplan.solve(GOAL8, execute="policy", disturb="mild", draws=1)
+    path = gaitplan.write_recording(solution, tmp_path / "r.rrd")
+    entities = read_recording(path)
+    assert "/world/decisions/observed" in entities and "/world/decisions/true" in entities
+
+
+# ---------------------------------------------------------------- the robustness benchmark
+
+
+def test_wilson_interval_holds_the_rate_and_matches_the_closed_form_at_zero():
+    z = 1.6448536269514722
+    lo, hi = wilson_interval(0, 20)
+    assert lo == 0.0 and hi == pytest.approx(z * z / (20 + z * z))
+    lo, hi = wilson_interval(10, 20)
+    assert lo < 0.5 < hi and 0.5 - lo == pytest.approx(hi - 0.5)
+    assert wilson_interval(20, 20)[1] == 1.0
+
+
+@pytest.mark.slow
+def test_robustness_writes_one_row_per_draw_and_resumes_without_rerunning(tmp_path):
+    out = tmp_path / "rob"
+    rows = gaitplan.robustness([GOAL8], "open-loop,policy", "none,mild", out, draws=2, workers=1)
+    assert len(rows) == 2 * (1 + 2)  # none: one draw stands for all
+    text = (out / "results.csv").read_text().splitlines()
+    assert len(text) == 1 + len(rows) and text[0].startswith("scenario,robot,executor")
+    table = (out / "table.md").read_text()
+    assert "90 % CI" in table and "| snake7 | policy | mild |" in table
+    cells = sorted((out / "cells").iterdir())
+    stamps = [p.stat().st_mtime_ns for p in cells]
+    again = gaitplan.robustness([GOAL8], "open-loop,policy", "none,mild", out, draws=2, workers=1)
+    assert again == rows and [p.stat().st_mtime_ns for p in cells] == stamps
