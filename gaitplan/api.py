@@ -550,7 +550,7 @@ def benchmark(
     out_dir: str | Path,
     *,
     runs: int = 3,
-    time_limit_s: float = 300.0,
+    time_limit_s: float | None = None,
     workers: int | None = None,
     executor: str = "local",
     address: str | None = None,
@@ -577,6 +577,10 @@ def benchmark(
     sets = checks.names(control_sets, "control_sets")
     names = checks.names(planners, "planners")
     checks.count(runs, "runs", high=10_000)
+    from gaitplan.plan.planners import DEFAULT_TIME_LIMIT_S
+
+    if time_limit_s is None:
+        time_limit_s = DEFAULT_TIME_LIMIT_S
     checks.finite(time_limit_s, "time_limit_s", low=0, high=checks.MAX_TIME_LIMIT_S, low_open=True)
     if workers is not None:
         checks.count(workers, "workers", high=checks.MAX_WORKERS)

@@ -19,8 +19,13 @@ from gaitplan.cli_options import (
     GaitplanGroup,
     LazyProgress,
     ParamOverrides,
+    RegistryHelp,
+    default_time_limit_s,
+    executor_choices,
     executor_options,
+    method_choices,
     out_dir_option,
+    planner_choices,
     require_switches_option,
     robot_option,
     seed_option,
@@ -29,8 +34,6 @@ from gaitplan.cli_options import (
     world_option,
 )
 from gaitplan.files import check_output_path
-from gaitplan.plan.executors import executor_help
-from gaitplan.plan.planners import planner_help
 
 
 @click.group(cls=GaitplanGroup)
@@ -76,7 +79,7 @@ def evaluate(robot_name: str, params: dict | None, seed: int, as_json: bool, wor
 
 @main.command()
 @click.argument("scenario_path", metavar="SCENARIO")
-@click.option("--planner", default=None, help=f"One of: {planner_help()}.")
+@click.option("--planner", default=None, cls=RegistryHelp, help_of=planner_choices)
 @click.option("--propagation", default=None, help="OMPL planners: physics (default) or expected.")
 @click.option(
     "--max-propagations", type=int, default=None, help="OMPL planners: stop after N propagations."
@@ -116,7 +119,7 @@ def evaluate(robot_name: str, params: dict | None, seed: int, as_json: bool, wor
 )
 @require_switches_option
 @click.option(
-    "--execute", default="open-loop", show_default=True, help=f"Executor: {executor_help()}."
+    "--execute", default="open-loop", show_default=True, cls=RegistryHelp, help_of=executor_choices
 )
 @click.option(
     "--disturb",
@@ -200,11 +203,15 @@ def view(rrd_path) -> None:
     required=True,
     help="Comma list: random-torque, random-cpg and/or library files.",
 )
-@click.option("--planners", default="astar", show_default=True, help="Comma list of planners.")
+@click.option(
+    "--planners", default="astar", show_default=True, cls=RegistryHelp,
+    help_of=lambda: "Comma list. " + planner_choices(),
+)  # fmt: skip
 @click.option("--runs", type=int, default=3, show_default=True, help="Runs per random control set.")
 @click.option(
-    "--time-limit", "time_limit_s", type=float, default=300.0, show_default=True, help="Per run, s."
-)
+    "--time-limit", "time_limit_s", type=float, default=None, cls=RegistryHelp,
+    help_of=lambda: f"Per run, s [default: {default_time_limit_s():g}].",
+)  # fmt: skip
 @workers_option(help="Parallel runs [default: cores].")
 @executor_options
 @out_dir_option("Output folder.")
@@ -231,8 +238,8 @@ def benchmark(scenarios, control_sets, planners, out_dir, **options) -> None:
 @main.command()
 @click.argument("scenarios", nargs=-1, required=True)
 @click.option(
-    "--executors", default="open-loop,replan,policy", show_default=True,
-    help=f"Comma list of executors ({executor_help()}).",
+    "--executors", default="open-loop,replan,policy", show_default=True, cls=RegistryHelp,
+    help_of=lambda: "Comma list. " + executor_choices(),
 )  # fmt: skip
 @click.option(
     "--disturb", "disturbances", default="none,mild,moderate,severe", show_default=True,
@@ -265,11 +272,7 @@ def robustness(scenarios, executors, disturbances, out_dir, **options) -> None:
 
 @main.command("build-library")
 @robot_option()
-@click.option(
-    "--method",
-    default=None,
-    help="mc, knn, bo, boknn, boknn-transfer, map-elites, cma-mae, bop-elites or gp-elites.",
-)
+@click.option("--method", default=None, cls=RegistryHelp, help_of=method_choices)
 @click.option(
     "--budget", type=int, default=None, help="Evaluations in total [required unless --resume]."
 )
@@ -335,8 +338,9 @@ def show(library_path: str, robot_name: str | None) -> None:
 @main.command()
 @robot_option()
 @click.option(
-    "--methods", default="mc,knn,bo,boknn", show_default=True, help="Comma list of methods."
-)
+    "--methods", default="mc,knn,bo,boknn", show_default=True, cls=RegistryHelp,
+    help_of=lambda: "Comma list. " + method_choices(),
+)  # fmt: skip
 @click.option("--trials", type=int, default=10, show_default=True)
 @click.option("--first-trial", type=int, default=0, help="Run trials K..TRIALS-1 only [0].")
 @click.option(

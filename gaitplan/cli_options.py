@@ -20,6 +20,11 @@ from gaitplan.errors import GaitplanError, GaitplanWarning
 from gaitplan.files import short
 
 __all__ = [
+    "RegistryHelp",
+    "default_time_limit_s",
+    "executor_choices",
+    "method_choices",
+    "planner_choices",
     "GaitplanGroup",
     "LazyProgress",
     "ParamOverrides",
@@ -32,6 +37,43 @@ __all__ = [
     "workers_option",
     "world_option",
 ]
+
+
+class RegistryHelp(click.Option):
+    """An option whose help lists a registry's entries, read when help is shown (so the
+    registry's module is imported only then): ``help_of`` returns the text."""
+
+    def __init__(self, *args, help_of, **kwargs):
+        super().__init__(*args, **kwargs)
+        self.help_of = help_of
+
+    def get_help_record(self, ctx):
+        self.help = self.help_of()
+        return super().get_help_record(ctx)
+
+
+def default_time_limit_s() -> float:
+    from gaitplan.plan.planners import DEFAULT_TIME_LIMIT_S
+
+    return DEFAULT_TIME_LIMIT_S
+
+
+def planner_choices() -> str:
+    from gaitplan.plan.planners import planner_help
+
+    return f"Planner, one of: {planner_help()}."
+
+
+def executor_choices() -> str:
+    from gaitplan.plan.executors import executor_help
+
+    return f"Executor, one of: {executor_help()}."
+
+
+def method_choices() -> str:
+    from gaitplan.learn.methods import METHODS
+
+    return f"Method, one of: {', '.join(METHODS)}."
 
 
 def _flag_of(ctx: click.Context, parameter: str) -> str:

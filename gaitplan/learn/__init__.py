@@ -1,4 +1,4 @@
-"""Library building (thesis ch. 4): six methods as ask/tell optimisers, an asynchronous loop
+"""Library building (thesis ch. 4): the methods of `METHODS` as ask/tell optimisers, an asynchronous loop
 over W workers, N + 1 publish channels, an SQLite run store that survives kill -9, and the
 `BuildSession` that starts, resumes and extends a run."""
 

@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# The robustness study: every command that made this folder's data (run from the repository root).
+# Each `gaitplan robustness` resumes from its cells/ when re-run, and then rewrites results.csv,
+# table.md and success.png from them without simulating anything again.
+set -euo pipefail
+D=tools/experiments/robustness
+# snake7: the 8 ring goals and the 6 hard scenes, planned 0.1 m clear of the cylinders
+gaitplan robustness scenarios/goal?.yaml scenarios/hard/*.yaml \
+  --executors open-loop,replan,policy --disturb none,moderate --draws 20 --clearance 0.1 \
+  --workers 1 --out $D/snake7
+# the Ant: its legs reach 0.8 m from the torso, planned 0.3 m clear
+gaitplan robustness scenarios/ant/goal.yaml \
+  --executors open-loop,replan,policy --disturb none,moderate --draws 20 --clearance 0.3 \
+  --workers 1 --out $D/ant
+# SUPERball: goal2 and goal8, planned 0.1 m clear
+gaitplan robustness scenarios/superball/goal2.yaml scenarios/superball/goal8.yaml \
+  --executors open-loop,replan,policy --disturb none,moderate --draws 20 --clearance 0.1 \
+  --workers 1 --out $D/superball
