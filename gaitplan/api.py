@@ -355,6 +355,7 @@ def solve(
     disturb: str | Path | None = None,
     draws: int = 1,
     clearance_m: float = 0.0,
+    adapt: str = "none",
 ) -> Solution:
     """Plan a gait sequence to the scenario's goal in the nominal model, then execute it in
     MuJoCo: with `execute` ``open-loop`` (the plan's gaits in order), ``replan`` or ``policy``
@@ -362,7 +363,9 @@ def solve(
     disturbance `disturb` (a preset ``none``, ``mild``, ``moderate``, ``severe`` or a YAML file;
     default the model itself; draw k from ``SeedSequence([seed, k])``). The planner keeps
     `clearance_m` from the obstacles (it plans among cylinders grown by it; the robot is
-    executed among the real ones).
+    executed among the real ones). A closed-loop executor corrects the library's expectations
+    from every executed primitive with the model `adapt` (``none``, ``per-gait``: a Bayesian
+    correction per gait, ``gp``: a GP over the gaits' CPG parameters).
 
     Returns a `Solution`: ``.result`` (status, counts, the plan as (gait, duration s) pairs,
     ``.executed``, the ground truth of the first draw: ``reached_goal``, ``collided``,
@@ -378,6 +381,7 @@ def solve(
     """
     from gaitplan.plan import load_problem
     from gaitplan.plan import solve as plan_and_execute
+    from gaitplan.plan.adapt import ADAPTATIONS
     from gaitplan.plan.controls import RANDOM_CONTROL_SETS
     from gaitplan.plan.controls import require_switches as check_switches
     from gaitplan.plan.disturbance import MAX_DRAWS, load_disturbance
@@ -407,6 +411,9 @@ def solve(
     checks.one_of(execute, "execute", tuple(EXECUTORS))
     checks.count(draws, "draws", high=MAX_DRAWS)
     checks.finite(clearance_m, "clearance_m", low=0.0, high=10.0)
+    checks.one_of(adapt, "adapt", ADAPTATIONS)
+    if adapt != "none" and execute == "open-loop":
+        raise InputError("adapt: open-loop decides nothing; adapt with replan or policy", "adapt")
     disturbance = None if disturb is None else load_disturbance(disturb)
     problem = load_problem(
         scenario, library, control_set, control_count, control_seed, allow_world_mismatch
@@ -422,6 +429,7 @@ def solve(
         disturbance=disturbance,
         draws=draws,
         clearance_m=clearance_m,
+        adapt=adapt,
         heuristic_weight=heuristic_weight,
         heuristic=heuristic,
         propagation=propagation,
@@ -497,6 +505,7 @@ def robustness(
     draws: int = 20,
     seed: int = 0,
     clearance_m: float = 0.0,
+    adapt: Sequence[str] | str = "none",
     workers: int | None = None,
     executor: str = "local",
     address: str | None = None,
@@ -505,11 +514,13 @@ def robustness(
     """The robustness benchmark: every scenario × executor (``open-loop``, ``replan``,
     ``policy``) × disturbance (presets or YAML files), `draws` draws each (draw k from
     ``SeedSequence([seed, k])``: the same worlds for every executor), planned in the nominal
-    model (`clearance_m` from the obstacles, as `solve`). Cells run on `workers` workers of the `executor` (``local``, or ``ray`` at `address`)
+    model (`clearance_m` from the obstacles, as `solve`), each closed-loop executor once per
+    adaptation model of `adapt` (``none``, ``per-gait``, ``gp``). Cells run on `workers` workers of the `executor` (``local``, or ``ray`` at `address`)
     and are kept in ``out_dir/cells`` as they finish (re-run to resume); then ``results.csv``
     (one row per draw), ``table.md`` (success with 90 % Wilson intervals) and ``success.png``.
     `on_done(cells_done, cells)`. Returns the rows."""
     from gaitplan.bench.robustness import run_robustness
+    from gaitplan.plan.adapt import ADAPTATIONS
     from gaitplan.plan.disturbance import MAX_DRAWS, load_disturbance
     from gaitplan.plan.executors import EXECUTORS
     from gaitplan.plan.scenario import load_scenario
@@ -532,13 +543,16 @@ def robustness(
     checks.count(draws, "draws", high=MAX_DRAWS)
     checks.seed(seed)
     checks.finite(clearance_m, "clearance_m", low=0.0, high=10.0)
+    adapts = checks.names(adapt, "adapt")
+    for name in adapts:
+        checks.one_of(name, "adapt", ADAPTATIONS)
     if workers is not None:
         checks.count(workers, "workers", high=checks.MAX_WORKERS)
     check_executor(executor, address)
     out = _output_dir(out_dir, "out")
     return run_robustness(
         [Path(p) for p in scenarios], names, levels, draws, out,
-        seed=seed, clearance_m=clearance_m, workers=workers, executor=executor, address=address,
+        seed=seed, clearance_m=clearance_m, adapts=adapts, workers=workers, executor=executor, address=address,
         on_done=on_done,
     )  # fmt: skip
 

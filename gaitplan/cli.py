@@ -135,6 +135,10 @@ def evaluate(robot_name: str, params: dict | None, seed: int, as_json: bool, wor
     show_default=True,
     help="Plan this far (m) from the obstacles (they are grown by it for the planner).",
 )
+@click.option(
+    "--adapt", default="none", show_default=True,
+    help="Correct the expectations online: none, per-gait or gp (replan/policy only).",
+)  # fmt: skip
 def solve(scenario_path, library_path, rrd_path, out_path, spawn, **options) -> None:
     """Plan a gait sequence to the scenario's goal, execute it in MuJoCo, record it to Rerun.
 
@@ -254,6 +258,10 @@ def benchmark(scenarios, control_sets, planners, out_dir, **options) -> None:
 @workers_option(help="Parallel cells [default: cores].")
 @executor_options
 @out_dir_option("Output folder (re-run to resume).")
+@click.option(
+    "--adapt", default="none", show_default=True,
+    help="Comma list of adaptation models for the closed-loop executors: none, per-gait, gp.",
+)  # fmt: skip
 def robustness(scenarios, executors, disturbances, out_dir, **options) -> None:
     """Success of every scenario × executor × disturbance over N draws: results.csv, table.md."""
     from rich.progress import BarColumn, MofNCompleteColumn, TimeElapsedColumn

@@ -30,7 +30,8 @@ WILSON_Z = 1.6448536269514722  # two-sided 90 %
 COLUMNS = (
     "scenario", "robot", "executor", "disturbance", "clearance_m", "draw", "reached_goal", "collided",
     "tipped", "time_to_goal_s", "min_distance_m", "replans", "decisions", "latency_p95_s",
-    "latency_max_s", "primitive_s", "plan_status", "plan_duration_s",
+    "latency_max_s", "primitive_s", "plan_status", "plan_duration_s", "first_error_m",
+    "halving_primitives",
 )  # fmt: skip
 
 
@@ -42,13 +43,18 @@ class Cell:
     draws: int
     seed: int
     clearance_m: float = 0.0
+    adapt: str = "none"
 
     @property
     def key(self) -> str:
         name = Path(self.scenario).stem
         dist = Path(self.disturbance).stem
-        digest = hashlib.sha256(json.dumps(self.__dict__, sort_keys=True).encode()).hexdigest()
-        return f"{name}-{self.executor}-{dist}-{digest[:10]}"
+        executor = self.executor if self.adapt == "none" else f"{self.executor}+{self.adapt}"
+        identity = dict(self.__dict__)
+        if identity["adapt"] == "none":  # cells made before adaptation keep their names
+            del identity["adapt"]
+        digest = hashlib.sha256(json.dumps(identity, sort_keys=True).encode()).hexdigest()
+        return f"{name}-{executor}-{dist}-{digest[:10]}"
 
 
 def wilson_interval(successes: int, n: int, z: float = WILSON_Z) -> tuple[float, float]:
@@ -72,6 +78,7 @@ def run_cell(_state, cell: Cell) -> list[dict]:
         draws=cell.draws,
         seed=cell.seed,
         clearance_m=cell.clearance_m,
+        adapt=cell.adapt,
     )
     result = solution.result
     robot = solution.world.spec.name
@@ -85,7 +92,9 @@ def run_cell(_state, cell: Cell) -> list[dict]:
             {
                 "scenario": result.scenario,
                 "robot": robot,
-                "executor": cell.executor,
+                "executor": cell.executor
+                if cell.adapt == "none"
+                else f"{cell.executor}+{cell.adapt}",
                 "disturbance": Path(cell.disturbance).stem,
                 "clearance_m": cell.clearance_m,
                 "draw": k,
@@ -101,9 +110,21 @@ def run_cell(_state, cell: Cell) -> list[dict]:
                 "primitive_s": primitive_s,
                 "plan_status": result.status,
                 "plan_duration_s": plan_s,
+                **_halving(ex),
             }
         )
     return rows
+
+
+def _halving(ex) -> dict:
+    """The first primitive's prediction error (m) and how many primitives later the error of
+    the corrected prediction first fell to half of it (None: never, or not adapting)."""
+    errors = [] if ex is None else [d.prediction_error_m for d in ex.decisions]
+    errors = [e for e in errors if e is not None]
+    if not errors:
+        return {"first_error_m": None, "halving_primitives": None}
+    later = [k for k, e in enumerate(errors) if e <= errors[0] / 2]
+    return {"first_error_m": errors[0], "halving_primitives": later[0] if later else None}
 
 
 def run_robustness(
@@ -115,6 +136,7 @@ def run_robustness(
     *,
     seed: int = 0,
     clearance_m: float = 0.0,
+    adapts: Sequence[str] = ("none",),
     workers: int | None = None,
     executor: str = "local",
     address: str | None = None,
@@ -128,9 +150,10 @@ def run_robustness(
     # the model itself gives the same run every draw: one draw stands for all
     nominal = {d for d in disturbances if load_disturbance(d).is_nominal}
     cells = [
-        Cell(str(Path(s).absolute()), e, d, 1 if d in nominal else draws, seed, clearance_m)
+        Cell(str(Path(s).absolute()), e, d, 1 if d in nominal else draws, seed, clearance_m, a)
         for s in scenarios
         for e in executors
+        for a in (("none",) if e == "open-loop" else adapts)
         for d in disturbances
     ]
     rows_of: dict[Cell, list[dict]] = {}

@@ -20,10 +20,16 @@ Keys (every one optional; absent means "as the model"):
   direction, ``force_per_kg_N`` (N per kg of robot mass, so one file suits robots of 1 and
   30 kg), ``duration_s`` and ``rate_hz`` (Poisson arrivals).
 - ``world``: execute in another world than the scenario's (a preset or a world file).
+- ``damage``: the robot is not the model — ``dead_actuators`` (no force), ``locked_joints`` (held
+  at their reference position), ``cut_tendons`` (no stiffness, damping or limit; actuators on
+  them dead) and ``removed_bodies`` (deleted with everything below them; the actuators that drove
+  them become zero-gain placeholders, so the controller's outputs for them go nowhere). Names
+  are checked against the robot when a run starts.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass, field
 from importlib import resources
@@ -40,6 +46,7 @@ from gaitplan.worlds import World, load_world
 
 __all__ = [
     "DISTURBANCE_PRESETS",
+    "Damage",
     "Disturbance",
     "DisturbanceDraw",
     "draw_disturbance",
@@ -73,6 +80,28 @@ class _Pushes(FileModel):
 ScaleRange = Annotated[list[Scale], Field(min_length=2, max_length=2)]
 
 
+Names = Annotated[
+    list[Annotated[str, StringConstraints(min_length=1, max_length=200)]], Field(max_length=1000)
+]
+
+
+class _Damage(FileModel):
+    dead_actuators: Names = []
+    locked_joints: Names = []
+    cut_tendons: Names = []
+    removed_bodies: Names = []
+
+
+@dataclass(frozen=True)
+class Damage:
+    """What is broken: names of actuators, joints, tendons and bodies in the robot's MJCF."""
+
+    dead_actuators: tuple[str, ...] = ()
+    locked_joints: tuple[str, ...] = ()
+    cut_tendons: tuple[str, ...] = ()
+    removed_bodies: tuple[str, ...] = ()
+
+
 class _DisturbanceFile(FileModel):
     name: Annotated[str, StringConstraints(min_length=1, max_length=100)] | None = None
     start: _Start | None = None
@@ -83,6 +112,7 @@ class _DisturbanceFile(FileModel):
     pose_noise: _PoseNoise | None = None
     pushes: _Pushes | None = None
     world: Annotated[str, StringConstraints(min_length=1, max_length=4096)] | None = None
+    damage: _Damage | None = None
 
     @model_validator(mode="after")
     def _ordered_ranges(self) -> _DisturbanceFile:
@@ -110,6 +140,7 @@ class Disturbance:
     push_duration_s: float = 0.0
     push_rate_hz: float = 0.0
     world: World | None = None  # None: the scenario's own
+    damage: Damage | None = None
     source: str = "preset none"
 
     @property
@@ -139,6 +170,7 @@ class Disturbance:
                 "rate_hz": self.push_rate_hz,
             },
             "world": None if self.world is None else self.world.name,
+            "damage": None if self.damage is None else dataclasses.asdict(self.damage),
         }
 
 
@@ -200,6 +232,7 @@ def _from_file(path: Path, source: str, parameter: str, default_name: str) -> Di
         push_duration_s=0.0 if pushes is None else pushes.duration_s,
         push_rate_hz=0.0 if pushes is None else pushes.rate_hz,
         world=world,
+        damage=None if f.damage is None else Damage(**{k: tuple(v) for k, v in f.damage}),
         source=source,
     )
 

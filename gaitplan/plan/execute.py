@@ -25,6 +25,7 @@ import numpy as np
 
 from gaitplan.evaluate.simulator import STATE_SPEC, RobotSimulator
 from gaitplan.geometry import SE2, wrap_angle
+from gaitplan.plan.damage import compile_damaged
 from gaitplan.plan.disturbance import DisturbanceDraw
 from gaitplan.plan.drive import actuator_values, prepare_model
 from gaitplan.plan.scenario import Scenario
@@ -47,6 +48,10 @@ class Decision:
     latency_s: float
     replanned: bool = False
     plan_waypoints: tuple[tuple[float, float, float], ...] = ()
+    # adapting: the error (m) of the corrected prediction of the primitive that just ended,
+    # and every gait's corrected expected end pose from here (x m, y m, θ rad)
+    prediction_error_m: float | None = None
+    expected_ends: tuple[tuple[float, float, float], ...] = ()
 
 
 @dataclass(frozen=True)
@@ -94,6 +99,7 @@ class Execution:
                     "gait": d.control,
                     "latency_s": d.latency_s,
                     "replanned": d.replanned,
+                    "prediction_error_m": d.prediction_error_m,
                 }
                 for d in self.decisions
             ]
@@ -128,7 +134,13 @@ class RobotRun:
             physics = nominal.start_state.physics
         else:
             world = draw.disturbance.world or scenario.world
-            self.model = compile_mjcf(world_mjcf(spec, scenario), world)
+            damage = draw.disturbance.damage
+            xml = world_mjcf(spec, scenario)
+            self.model = (
+                compile_mjcf(xml, world)
+                if damage is None
+                else compile_damaged(xml, world, damage, spec)
+            )
             prepare_model(self.drive, self.model, spec)
             self._apply_scales(draw)
             self.simulator = RobotSimulator(spec, model=self.model, world=world)

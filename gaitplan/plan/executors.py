@@ -28,6 +28,7 @@ import numpy as np
 
 from gaitplan.errors import PlannerError
 from gaitplan.geometry import SE2, wrap_angle
+from gaitplan.plan.adapt import Predictor, make_correction
 from gaitplan.plan.disturbance import DisturbanceDraw
 from gaitplan.plan.execute import Decision, Execution, RobotRun
 from gaitplan.plan.scenario import Scenario
@@ -58,6 +59,7 @@ class PlannedRun:
     world: PlanningWorld
     chain: list[Node]
     replan: Callable[[PlanningWorld, float], list[Node] | None] | None = None
+    adapt: str = "none"  # the adaptation model (`gaitplan.plan.adapt`)
 
     @property
     def duration_s(self) -> float:
@@ -139,8 +141,60 @@ class _OpenLoop:
 
 
 def _prepare_open_loop(planned: PlannedRun):
+    if planned.adapt != "none":
+        raise PlannerError(
+            "adapt: open-loop does not decide anything; adapt with replan or policy",
+            parameter="adapt",
+        )
     gaits = [n.control for n in planned.chain[1:]]
     return (lambda: _OpenLoop(list(gaits))), planned.duration_s
+
+
+# ---------------------------------------------------------------- experience
+
+
+@dataclass
+class _Experience:
+    """What a closed-loop controller learns from: the observed motion of each primitive it ran,
+    fed to the adaptation model behind its `predictor`."""
+
+    predictor: Predictor
+    adapting: bool
+    pose: SE2 | None = None
+    control: int | None = None
+    previous: int | None = None
+
+    def update(self, observed: SE2) -> float | None:
+        """Learn from the primitive that just ended; the error (m) of its corrected prediction."""
+        if self.control is None:
+            return None
+        return self.predictor.learn(self.control, self.previous, self.pose.relative(observed))
+
+    def ran(self, observed: SE2, control: int | None, previous: int | None) -> None:
+        self.pose, self.control, self.previous = observed, control, previous
+
+    def expected_ends(self, observed: SE2, previous: int | None) -> tuple:
+        """Every gait's corrected expected end pose from `observed` (for the recording)."""
+        if not self.adapting:
+            return ()
+        n = len(self.predictor.from_rest)
+        return tuple(
+            _observed(observed.compose(self.predictor.motion(k, previous))) for k in range(n)
+        )
+
+
+def _predictor(planned: PlannedRun, sweeps: list) -> Callable[[], _Experience]:
+    controls, spec = planned.world.problem.controls, planned.world.spec
+    low, high = np.asarray(spec.lower_bounds), np.asarray(spec.upper_bounds)
+    unit = np.array([(c.params - low) / (high - low) for c in controls.controls])
+    from_rest = [s.from_rest for s in sweeps]
+    make_correction(planned.adapt, unit)  # an unknown name fails here, once
+
+    def fresh() -> _Experience:
+        model = make_correction(planned.adapt, unit)
+        return _Experience(Predictor(controls, from_rest, model), planned.adapt != "none")
+
+    return fresh
 
 
 # ---------------------------------------------------------------- replan
@@ -151,6 +205,7 @@ class _Replan:
     planned: PlannedRun
     budget_s: float
     sweeps: list
+    experience: _Experience
     chain: list[Node] = field(default_factory=list)
     step: int = 0  # edges of `chain` run so far
     previous: int | None = None
@@ -166,6 +221,7 @@ class _Replan:
 
     def decide(self, observed: SE2, time_s: float, cpg_state: np.ndarray) -> Decision:
         t0 = time.perf_counter()
+        error_m = self.experience.update(observed)
         expected = self.chain[self.step].pose
         off_m = math.hypot(observed.x - expected.x, observed.y - expected.y)
         off_rad = abs(wrap_angle(observed.theta - expected.theta))
@@ -181,11 +237,15 @@ class _Replan:
             self.step += 1
             control = self.chain[self.step].control
         else:  # no plan from here in time: the gait that steers back onto the path
-            control = self.tracker.choose(observed, self.previous)
+            control = self.tracker.choose(observed, self.previous, self.experience.predictor)
             self.step = min(self.tracker.index + 1, len(self.chain) - 1)
+        ends = self.experience.expected_ends(observed, self.previous)
+        self.experience.ran(observed, control, self.previous)
         self.previous = control
         latency = time.perf_counter() - t0
-        return Decision(time_s, _observed(observed), control, latency, replanned, waypoints)
+        return Decision(
+            time_s, _observed(observed), control, latency, replanned, waypoints, error_m, ends
+        )
 
     def _replan(self, observed: SE2, cpg_state: np.ndarray, budget_s: float) -> list[Node] | None:
         world = self.planned.world
@@ -208,7 +268,8 @@ def _prepare_replan(planned: PlannedRun):
     budget = REPLAN_BUDGET * planned.world.problem.controls.duration_s
     allowance = TIME_ALLOWANCE * planned.duration_s + EXTRA_PRIMITIVES * _dt(planned)
     sweeps = body_sweeps(planned.world)
-    return (lambda: _Replan(planned, budget, sweeps)), allowance
+    experience = _predictor(planned, sweeps)
+    return (lambda: _Replan(planned, budget, sweeps, experience())), allowance
 
 
 # ---------------------------------------------------------------- policy
@@ -217,14 +278,18 @@ def _prepare_replan(planned: PlannedRun):
 @dataclass
 class _Policy:
     policy: object  # LatticePolicy
+    experience: _Experience
     previous: int | None = None
 
     def decide(self, observed: SE2, time_s: float, cpg_state: np.ndarray) -> Decision:
         t0 = time.perf_counter()
-        control, _ = self.policy.decide(observed, self.previous)
+        error_m = self.experience.update(observed)
+        control, _ = self.policy.decide(observed, self.previous, self.experience.predictor)
+        ends = self.experience.expected_ends(observed, self.previous)
+        self.experience.ran(observed, control, self.previous)
         self.previous = control
         latency = time.perf_counter() - t0
-        return Decision(time_s, _observed(observed), control, latency)
+        return Decision(time_s, _observed(observed), control, latency, False, (), error_m, ends)
 
 
 def _prepare_policy(planned: PlannedRun):
@@ -235,7 +300,8 @@ def _prepare_policy(planned: PlannedRun):
     if not math.isfinite(expected_s):
         expected_s = planned.duration_s
     allowance = TIME_ALLOWANCE * expected_s + EXTRA_PRIMITIVES * _dt(planned)
-    return (lambda: _Policy(policy)), allowance
+    experience = _predictor(planned, policy.sweeps)
+    return (lambda: _Policy(policy, experience())), allowance
 
 
 def _dt(planned: PlannedRun) -> float:

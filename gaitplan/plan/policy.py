@@ -23,6 +23,7 @@ import numpy as np
 
 from gaitplan.errors import PlannerError
 from gaitplan.geometry import SE2, arc_points
+from gaitplan.plan.adapt import NoCorrection, Predictor
 from gaitplan.plan.sweep import Sweep, body_sweeps
 from gaitplan.plan.tracking import clearance_m, free_controls, sweep_is_free, transform
 from gaitplan.plan.world import PlanningWorld
@@ -113,18 +114,22 @@ class LatticePolicy:
             weight_sum += w
         return total / weight_sum
 
-    def decide(self, pose: SE2, previous: int | None) -> tuple[int | None, float]:
+    def decide(
+        self, pose: SE2, previous: int | None, predictor: Predictor | None = None
+    ) -> tuple[int | None, float]:
         """The gait to run from `pose` after control `previous` (None at the start), and its
         expected time to goal (s): a two-primitive lookahead with the pair expectations (the
         first primitive from rest when `previous` is None), every sweep checked exactly, then
         V; a gait whose continuations are all blocked is taken only when no other is left, and
         (None, inf) when every gait's sweep hits something."""
+        if predictor is None:
+            predictor = self.predictor()
         best, best_key = None, (math.inf, math.inf)
-        for first, end, reach_s in self._successors(pose, previous):
+        for first, end, reach_s in self._successors(pose, previous, predictor):
             cost = reach_s
             if cost is None:
                 cost = math.inf
-                for _, end2, reach2_s in self._successors(end, first):
+                for _, end2, reach2_s in self._successors(end, first, predictor):
                     later = self.value_at(end2) if reach2_s is None else reach2_s - self.dt_s
                     cost = min(cost, 2 * self.dt_s + later)
             # a free first move whose every continuation is blocked still beats standing still:
@@ -134,11 +139,16 @@ class LatticePolicy:
                 best, best_key = first, key
         return best, best_key[0]
 
+    def predictor(self, model=None) -> Predictor:
+        """The library's expectations (corrected by `model`, an adaptation model, if given)."""
+        controls = self.world.problem.controls
+        return Predictor(controls, [s.from_rest for s in self.sweeps], model or NoCorrection())
+
     @property
     def dt_s(self) -> float:
         return self.world.problem.controls.duration_s
 
-    def _successors(self, pose: SE2, previous: int | None):
+    def _successors(self, pose: SE2, previous: int | None, predictor: Predictor):
         """(control, expected end pose, time to goal s if its arc enters the goal disc else None)
         for every control whose sweep from `pose` is free. An arc that enters the disc costs its
         time to the entry plus half a primitive times how far from the centre it passes (as a
@@ -146,12 +156,10 @@ class LatticePolicy:
         controls = self.world.problem.controls
         goal = self.world.scenario.goal
         free = free_controls(self.world, pose, self.sweeps, self.margin_m)
-        for control, sweep, is_free in zip(controls.controls, self.sweeps, free):
+        for control, is_free in zip(controls.controls, free):
             if not is_free:
                 continue
-            delta = (
-                sweep.from_rest if previous is None else controls.expected_delta(control, previous)
-            )
+            delta = predictor.motion(control.index, previous)
             arc = arc_points(pose, delta, ARC_POINTS)
             gap = np.hypot(arc[:, 0] - goal.x, arc[:, 1] - goal.y)
             inside = np.flatnonzero(gap <= goal.radius_m)

@@ -43,6 +43,7 @@ class SolveRequest:
     disturbance: Disturbance | None = None
     draws: int = 1
     clearance_m: float = 0.0  # the planner keeps this far from the obstacles (grown by it)
+    adapt: str = "none"  # the executor's online correction of the expectations
 
     @classmethod
     def of(
@@ -56,6 +57,7 @@ class SolveRequest:
         disturbance: Disturbance | None = None,
         draws: int = 1,
         clearance_m: float = 0.0,
+        adapt: str = "none",
         **planner_options,
     ) -> SolveRequest:
         """The request for `problem`: unset planner, time limit and seed from the scenario
@@ -83,7 +85,7 @@ class SolveRequest:
         )
         if disturbance is not None and disturbance.is_nominal:
             disturbance = None
-        return cls(name, options, executor, disturbance, draws, clearance_m)
+        return cls(name, options, executor, disturbance, draws, clearance_m, adapt)
 
 
 @dataclass
@@ -149,7 +151,7 @@ def _execute(
         )
         return None if again.goal_node is None else again.tree.lineage(again.goal_node)
 
-    make_controller, allowance_s = kind.prepare(PlannedRun(world, chain, replan))
+    make_controller, allowance_s = kind.prepare(PlannedRun(world, chain, replan, request.adapt))
     return [
         run_executor(request.executor, make_controller, allowance_s, world, draw, scenario)
         for draw in _draws(world, request)

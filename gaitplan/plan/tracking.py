@@ -16,6 +16,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from gaitplan.geometry import SE2, arc_points, wrap_angle
+from gaitplan.plan.adapt import Predictor
 from gaitplan.plan.sweep import Sweep
 from gaitplan.plan.world import PlanningWorld
 
@@ -69,7 +70,7 @@ class PathTracker:
     waypoints: np.ndarray
     index: int = 0
 
-    def choose(self, pose: SE2, previous: int | None) -> int:
+    def choose(self, pose: SE2, previous: int | None, predictor: Predictor) -> int:
         """The gait to run next from `pose` after control `previous` (None at the start); when
         every gait's sweep touches an obstacle, the one whose sweep stays clearest."""
         ahead = self.waypoints[self.index :, :2]
@@ -77,7 +78,7 @@ class PathTracker:
         last = len(self.waypoints) - 1
         targets = [self.waypoints[min(self.index + k, last)] for k in (1, 2)]
         best, best_cost = None, math.inf
-        for first, end, reached in self._successors(pose, previous):
+        for first, end, reached in self._successors(pose, previous, predictor):
             if best is None:
                 best = first
             cost = 0.0 if reached else self._error(end, targets[0])
@@ -85,7 +86,7 @@ class PathTracker:
                 cost += min(
                     (
                         0.0 if reached2 else self._error(end2, targets[1])
-                        for _, end2, reached2 in self._successors(end, first)
+                        for _, end2, reached2 in self._successors(end, first, predictor)
                     ),
                     default=math.inf,
                 )
@@ -105,18 +106,16 @@ class PathTracker:
         position = math.hypot(pose.x - target[0], pose.y - target[1])
         return position + HEADING_WEIGHT_M * abs(wrap_angle(pose.theta - target[2]))
 
-    def _successors(self, pose: SE2, previous: int | None):
+    def _successors(self, pose: SE2, previous: int | None, predictor: Predictor):
         """(control, expected end pose, whether its arc enters the goal disc) for every control
         whose sweep from `pose` is free."""
         controls = self.world.problem.controls
         goal = self.world.scenario.goal
         free = free_controls(self.world, pose, self.sweeps, MARGIN_M)
-        for control, sweep, is_free in zip(controls.controls, self.sweeps, free):
+        for control, is_free in zip(controls.controls, free):
             if not is_free:
                 continue
-            delta = (
-                sweep.from_rest if previous is None else controls.expected_delta(control, previous)
-            )
+            delta = predictor.motion(control.index, previous)
             arc = arc_points(pose, delta, ARC_POINTS)
             reached = bool(
                 (np.hypot(arc[:, 0] - goal.x, arc[:, 1] - goal.y) <= goal.radius_m).any()

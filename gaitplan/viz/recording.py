@@ -7,8 +7,9 @@ the children generated at that expansion and never simulated), `tree/rejected` (
 that collided, tipped or left the bounds, at their parent's expansion), `path` (the plan's simulated path), `executed` (the
 ground-truth run; the first disturbance draw's) and `robot/<body>` (each link's pose on the
 `sim_time` timeline); a closed-loop run adds `decisions/observed` and `decisions/true` (the
-observed and the true pose at each primitive boundary) and `decisions/replan` (each re-plan's
-waypoints from the time it was made). A tensegrity
+observed and the true pose at each primitive boundary), `decisions/replan` (each re-plan's
+waypoints from the time it was made) and, when adapting, `decisions/expected` (every gait's
+corrected expected motion from the observed pose, as it changes). A tensegrity
 (SUPERball) also gets `robot/rods` (one capsule-like 2-point strip per rod, its axis' end points)
 and `robot/cables` (one strip per cable, site to site) on the `sim_time` timeline, in world
 coordinates (`gaitplan.viz.structure`); its rod bodies then carry no shape of their own.
@@ -26,7 +27,7 @@ import rerun.blueprint as rrb
 
 from gaitplan.errors import GaitplanError, InputError
 from gaitplan.files import read_bytes
-from gaitplan.geometry import arc_points
+from gaitplan.geometry import SE2, arc_points
 from gaitplan.plan.execute import Execution
 from gaitplan.plan.solve import Solution
 from gaitplan.viz.structure import Structure, structure_of
@@ -237,6 +238,17 @@ def _log_decisions(rec: rr.RecordingStream, ex: Execution) -> None:
             "world/decisions/true",
             rr.Points3D([_xyz(np.array([true[:2]]))[0]], colors=[[255, 255, 255]], radii=0.02),
         )
+        if d.expected_ends:  # adapting: every gait's corrected expected motion from here
+            arcs = [
+                arc_points(SE2(*d.observed), SE2(*d.observed).relative(SE2(*end)), 8)
+                for end in d.expected_ends
+            ]
+            rec.log(
+                "world/decisions/expected",
+                rr.LineStrips3D(
+                    [_xyz(a, 0.05) for a in arcs], colors=[[120, 200, 255]], radii=0.006
+                ),
+            )
         if d.replanned:
             xy = np.array([w[:2] for w in d.plan_waypoints])
             rec.log(
