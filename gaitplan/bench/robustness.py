@@ -271,8 +271,8 @@ def _plot(rows: list[dict], path: Path, levels: Sequence[str]) -> None:
                 a, b = wilson_interval(k, n)
                 xs.append(i)
                 ys.append(k / n)
-                lo.append(k / n - a)
-                hi.append(b - k / n)
+                lo.append(max(0.0, k / n - a))  # rounding may leave -1e-17
+                hi.append(max(0.0, b - k / n))
             ax.errorbar(xs, ys, yerr=[lo, hi], marker="o", capsize=3, label=executor)
         ax.set_xticks(range(len(levels)), levels)
         ax.set_ylim(-0.05, 1.05)

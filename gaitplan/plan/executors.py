@@ -10,8 +10,9 @@ computed once, then every draw reuses it) and makes a fresh controller per run.
   one; otherwise (or when the plan runs out) it re-plans with the planner from the observed
   pose, in the nominal model, the planned state at this point moved rigidly onto the observed
   pose and the controller's own CPG state, with the search's grid cost-to-go reused (warm start)
-  and a time limit of a fraction of a primitive (the real-time budget); when that finds no plan
-  in time, the gait that steers back onto the current plan (`gaitplan.plan.tracking`).
+  within what is left of `DECISION_BUDGET` (a fifth of a primitive) after it has chosen the gait
+  that steers back onto the current plan (`gaitplan.plan.tracking`), which it runs when the
+  re-plan finds nothing in time.
 - ``policy``: the lattice policy of `gaitplan.plan.policy` (value iteration once per scenario,
   one lookup per decision, body sweeps checked against the obstacles).
 """
@@ -41,7 +42,7 @@ TIME_ALLOWANCE = 2.0
 EXTRA_PRIMITIVES = 10
 REPLAN_TOLERANCE_M = 0.1
 REPLAN_TOLERANCE_RAD = 0.15
-REPLAN_BUDGET = 0.15  # of a primitive: the re-plan's time limit (decisions must fit in a quarter)
+DECISION_BUDGET = 0.2  # of a primitive: a decision's time, tracker and re-plan together
 
 
 class Controller(Protocol):
@@ -227,18 +228,18 @@ class _Replan:
         off_rad = abs(wrap_angle(observed.theta - expected.theta))
         on_track = off_m <= REPLAN_TOLERANCE_M and off_rad <= REPLAN_TOLERANCE_RAD
         replanned, waypoints = False, ()
-        if not on_track or self.step >= len(self.chain) - 1:
-            chain = self._replan(observed, cpg_state, self.budget_s - (time.perf_counter() - t0))
-            if chain is not None and len(chain) > 1:
-                self._follow(chain)
-                replanned, on_track = True, True
-                waypoints = tuple(_observed(n.pose) for n in chain)
         if on_track and self.step < len(self.chain) - 1:
             self.step += 1
             control = self.chain[self.step].control
-        else:  # no plan from here in time: the gait that steers back onto the path
+        else:  # the gait that steers back onto the path, unless a re-plan fits the budget
             control = self.tracker.choose(observed, self.previous, self.experience.predictor)
             self.step = min(self.tracker.index + 1, len(self.chain) - 1)
+            chain = self._replan(observed, cpg_state, self.budget_s - (time.perf_counter() - t0))
+            if chain is not None and len(chain) > 1:
+                self._follow(chain)
+                self.step = 1
+                control = chain[1].control
+                replanned, waypoints = True, tuple(_observed(n.pose) for n in chain)
         ends = self.experience.expected_ends(observed, self.previous)
         self.experience.ran(observed, control, self.previous)
         self.previous = control
@@ -265,7 +266,7 @@ def _prepare_replan(planned: PlannedRun):
         )
     from gaitplan.plan.sweep import body_sweeps
 
-    budget = REPLAN_BUDGET * planned.world.problem.controls.duration_s
+    budget = DECISION_BUDGET * planned.world.problem.controls.duration_s
     allowance = TIME_ALLOWANCE * planned.duration_s + EXTRA_PRIMITIVES * _dt(planned)
     sweeps = body_sweeps(planned.world)
     experience = _predictor(planned, sweeps)

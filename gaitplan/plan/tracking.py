@@ -3,7 +3,8 @@
 `PathTracker.choose` picks, from the observed pose, the gait whose two-primitive expected motion
 (pair expectations, as the informed A* uses them; every body sweep checked against the obstacles
 with a margin) ends closest to the plan's next two waypoints — position error in metres plus
-`HEADING_WEIGHT_M` per radian of heading error — where "next" is counted from the waypoint
+`HEADING_WEIGHT_M` per radian of heading error; the second primitive is tried after the
+`SECOND_LEVEL` best first ones only — where "next" is counted from the waypoint
 nearest the robot, so a robot that runs slow (more friction) or fast is not asked to catch up
 with a clock. An arc that enters the goal disc ends the lookahead at no further cost.
 """
@@ -21,6 +22,7 @@ from gaitplan.plan.sweep import Sweep
 from gaitplan.plan.world import PlanningWorld
 
 HEADING_WEIGHT_M = 0.3  # metres of position error one radian of heading error counts as
+SECOND_LEVEL = 5  # the first moves closest to the next waypoint that get a second primitive
 MARGIN_M = 0.0  # beyond the clearance the planner already grew the obstacles by
 ARC_POINTS = 16
 
@@ -77,11 +79,13 @@ class PathTracker:
         self.index += int(np.argmin(np.hypot(ahead[:, 0] - pose.x, ahead[:, 1] - pose.y)))
         last = len(self.waypoints) - 1
         targets = [self.waypoints[min(self.index + k, last)] for k in (1, 2)]
-        best, best_cost = None, math.inf
-        for first, end, reached in self._successors(pose, previous, predictor):
-            if best is None:
-                best = first
-            cost = 0.0 if reached else self._error(end, targets[0])
+        firsts = [
+            (0.0 if reached else self._error(end, targets[0]), first, end, reached)
+            for first, end, reached in self._successors(pose, previous, predictor)
+        ]
+        firsts.sort(key=lambda f: f[0])
+        best, best_cost = (firsts[0][1], math.inf) if firsts else (None, math.inf)
+        for cost, first, end, reached in firsts[:SECOND_LEVEL]:
             if not reached:
                 cost += min(
                     (

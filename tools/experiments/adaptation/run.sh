@@ -1,0 +1,13 @@
+#!/usr/bin/env bash
+# The adaptation study: every command that made this folder's data (run from the repository root).
+# A re-run resumes from cells/ and rewrites results.csv, table.md and success.png.
+set -euo pipefail
+D=tools/experiments/adaptation
+gaitplan robustness scenarios/goal1.yaml \
+  --executors open-loop,replan --adapt none,per-gait,gp \
+  --disturb $D/damage/snake_j3_dead.yaml,$D/damage/snake_wheels_locked.yaml,$D/damage/friction_half.yaml,$D/damage/mars.yaml \
+  --draws 20 --clearance 0.1 --workers 1 --out $D/snake7
+gaitplan robustness scenarios/ant/goal.yaml \
+  --executors open-loop,replan --adapt none,per-gait,gp \
+  --disturb $D/damage/ant_leg_removed.yaml \
+  --draws 20 --clearance 0.3 --workers 1 --out $D/ant
