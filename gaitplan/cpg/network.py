@@ -3,7 +3,8 @@
 Oscillator i runs the `OscillatorNetwork` dynamics with frequency ν_i and target amplitude R_i
 (expressions of the parameters) and, for every coupling (a, b) of the file, C_ab = C_ba = 1 with
 phase biases Φ_ab = bias, Φ_ba = −bias, so the limit cycle has θ_b − θ_a = bias. Actuator k is
-driven by one oscillator: setpoint_k = offset_k + gain_k · r · cos θ (offset an expression).
+driven by one oscillator: setpoint_k = offset_k + gain_k · r · cos θ (offset an expression),
+or by none: a constant output, setpoint_k = offset_k.
 So a new robot usually needs no Python: its file names the oscillators, couplings and outputs.
 """
 
@@ -31,8 +32,11 @@ class NetworkCPG(OscillatorCPG):
             a, b = index[c.a], index[c.b]
             coupling[a, b] = coupling[b, a] = 1.0
             self._pairs.append((a, b, c.phase_bias_rad))
-        self._output_oscillator = np.array([index[o.oscillator] for o in network.outputs])
-        self._gain = np.array([o.gain for o in network.outputs])
+        # a constant output (no oscillator) reads oscillator 0 with gain 0: its offset alone
+        self._output_oscillator = np.array([index.get(o.oscillator, 0) for o in network.outputs])
+        self._gain = np.array(
+            [0.0 if o.oscillator is None else o.gain for o in network.outputs]
+        )
         self.n_outputs = len(network.outputs)
         self.network = OscillatorNetwork(
             coupling,

@@ -122,9 +122,15 @@ class _Coupling(FileModel):
 
 class _Output(FileModel):
     actuator: Name
-    oscillator: Name
+    oscillator: Name | None = None  # none: a constant output, the offset alone
     offset: ExpressionText = 0.0
-    gain: Annotated[float, Field(ge=-1e6, le=1e6)] = 1.0
+    gain: Annotated[float, Field(ge=-1e6, le=1e6)] | None = None
+
+    @model_validator(mode="after")
+    def _constant(self) -> _Output:
+        if self.oscillator is None and self.gain is not None:
+            raise ValueError("gain needs an oscillator (without one the output is the offset)")
+        return self
 
 
 class _Network(FileModel):
@@ -329,9 +335,9 @@ def _network(f: _RobotFile, names: list[str], where: str) -> NetworkSpec | None:
     outputs = tuple(
         OutputSpec(
             o.actuator,
-            oscillator(o.oscillator, f"outputs[{i}].oscillator"),
+            None if o.oscillator is None else oscillator(o.oscillator, f"outputs[{i}].oscillator"),
             expr(o.offset, f"outputs[{i}].offset"),
-            o.gain,
+            1.0 if o.gain is None else o.gain,
         )
         for i, o in enumerate(n.outputs)
     )

@@ -32,10 +32,11 @@ class CouplingSpec:
 
 @dataclass(frozen=True)
 class OutputSpec:
-    """Actuator setpoint = offset + gain · r · cos θ of one oscillator (offset an expression)."""
+    """Actuator setpoint = offset + gain · r · cos θ of one oscillator (offset an expression);
+    `oscillator` None: a constant output, the offset alone."""
 
     actuator: str
-    oscillator: str
+    oscillator: str | None
     offset: Expression
     gain: float = 1.0
 
