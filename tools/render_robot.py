@@ -54,7 +54,10 @@ def main() -> None:
     frames_s = (1.0, 2.0, 3.0)
     n = sim.steps(max(frames_s))
     setpoints, _ = sim.cpg.run(
-        sim.cpg.initial_state(np.random.default_rng(0))[None], spec.default_params[None], n, sim.dt_s
+        sim.cpg.initial_state(np.random.default_rng(0))[None],
+        spec.default_params[None],
+        n,
+        sim.dt_s,
     )
     bottom = []
     for k in range(n):

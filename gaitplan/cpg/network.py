@@ -34,9 +34,7 @@ class NetworkCPG(OscillatorCPG):
             self._pairs.append((a, b, c.phase_bias_rad))
         # a constant output (no oscillator) reads oscillator 0 with gain 0: its offset alone
         self._output_oscillator = np.array([index.get(o.oscillator, 0) for o in network.outputs])
-        self._gain = np.array(
-            [0.0 if o.oscillator is None else o.gain for o in network.outputs]
-        )
+        self._gain = np.array([0.0 if o.oscillator is None else o.gain for o in network.outputs])
         self.n_outputs = len(network.outputs)
         self.network = OscillatorNetwork(
             coupling,

@@ -22,7 +22,9 @@ import mujoco.rollout
 import numpy as np
 
 from gaitplan.cpg import make_cpg
+from gaitplan.errors import InputError
 from gaitplan.geometry import SE2
+from gaitplan.robots.roots import find_roots, move_roots
 from gaitplan.robots.spec import HeadingKind, RobotSpec
 from gaitplan.worlds import EARTH, World
 
@@ -60,6 +62,15 @@ class RolloutResult:
     setpoints: np.ndarray  # (B, n_steps, n_actuators)
 
 
+def robot_geoms(model: mujoco.MjModel, roots) -> np.ndarray:
+    """Ids of the geoms of every body below one of `roots` (`gaitplan.robots.roots.Roots`)."""
+    bodies = roots.bodies(model)
+    return np.array(
+        [g for g in range(model.ngeom) if int(model.body_rootid[model.geom_bodyid[g]]) in bodies],
+        dtype=int,
+    )
+
+
 class RobotSimulator:
     """MuJoCo model + CPG of one robot, with `n_threads` MjData for batched rollouts."""
 
@@ -76,6 +87,17 @@ class RobotSimulator:
         self.model = model if model is not None else spec.load_model(self.world)
         self.cpg = make_cpg(spec)
         self.n_threads = n_threads
+        self.roots = find_roots(self.model, f"robot {spec.name}")
+        if self.roots.planar and self.world.terrain is not None:
+            joints = ", ".join(
+                self.model.joint(int(j)).name
+                for r in self.roots.planar
+                for j in (*r.slides, r.hinge)
+            )
+            raise InputError(
+                f"world {self.world.name}: robot {spec.name} has a planar root (joints {joints}) "
+                f"that cannot follow terrain; use a world without terrain"
+            )
         self._datas = [mujoco.MjData(self.model) for _ in range(n_threads)]
         self.dt_s = float(self.model.opt.timestep)
         m = self.model
@@ -223,26 +245,21 @@ class RobotSimulator:
         )
 
     def placed_at(self, physics_state: np.ndarray, target: SE2) -> np.ndarray:
-        """`physics_state` with every free body moved/rotated rigidly about z so that the robot's
-        pose becomes `target`; velocities rotate with it."""
+        """`physics_state` with every root (free joints, planar roots: `gaitplan.robots.roots`)
+        moved/rotated rigidly about z so that the robot's pose becomes `target`; velocities
+        rotate with it."""
         model = self.model
         current = self.pose_of(physics_state)
-        delta = target.theta - current.theta
-        c, s = np.cos(delta), np.sin(delta)
-        rot = np.array([[c, -s], [s, c]])
-        qz = np.array([np.cos(delta / 2), 0.0, 0.0, np.sin(delta / 2)])
         data = mujoco.MjData(model)
         mujoco.mj_setState(model, data, physics_state, STATE_SPEC)
-        for j in range(model.njnt):
-            if model.jnt_type[j] != mujoco.mjtJoint.mjJNT_FREE:
-                continue
-            a, v = model.jnt_qposadr[j], model.jnt_dofadr[j]
-            p = data.qpos[a : a + 2] - [current.x, current.y]
-            data.qpos[a : a + 2] = rot @ p + [target.x, target.y]
-            quat = np.empty(4)
-            mujoco.mju_mulQuat(quat, qz, data.qpos[a + 3 : a + 7].copy())
-            data.qpos[a + 3 : a + 7] = quat
-            data.qvel[v : v + 2] = rot @ data.qvel[v : v + 2]
+        move_roots(
+            model,
+            data,
+            self.roots,
+            np.array([current.x, current.y]),
+            target.theta - current.theta,
+            np.array([target.x, target.y]),
+        )
         if self.world.terrain is not None:
             # Conservative: every point was above the lowest ground under the old pose; lift so
             # the robot's lowest point clears the highest ground under the new one.
@@ -261,17 +278,8 @@ class RobotSimulator:
 
     @cached_property
     def _robot_geoms(self) -> np.ndarray:
-        """Geoms of the bodies that hang from a free joint (not the floor, not obstacles)."""
-        m = self.model
-        free_roots = {
-            int(m.body_rootid[m.jnt_bodyid[j]])
-            for j in range(m.njnt)
-            if m.jnt_type[j] == mujoco.mjtJoint.mjJNT_FREE
-        }
-        return np.array(
-            [g for g in range(m.ngeom) if int(m.body_rootid[m.geom_bodyid[g]]) in free_roots],
-            dtype=int,
-        )
+        """Geoms of the bodies that hang from a root (not the floor, not obstacles)."""
+        return robot_geoms(self.model, self.roots)
 
     def _free_body_centre_xy(self, data: mujoco.MjData) -> tuple[float, float]:
         """Mean x, y of the robot's geoms (before the reference sensors are trusted), m."""

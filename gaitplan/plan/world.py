@@ -3,7 +3,9 @@
 Obstacles are real geoms in a static body `obstacles`; a contact sensor between that body and
 every other body (the world's subtree: only the robot moves, and static geoms never touch each
 other) tells a simulated edge whether any part of the robot touched one — all six of SUPERball's
-free rods, not only the first reference body's subtree.
+free rods, not only the first reference body's subtree. The obstacles collide with every robot
+geom whatever its contype/conaffinity (`gaitplan.plan.contacts`); `PlanningWorld.obstacle_contacts`
+says what that changed, if anything.
 """
 
 from __future__ import annotations
@@ -12,7 +14,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from gaitplan.evaluate.simulator import TOUCH_SENSOR, RobotSimulator
+from gaitplan.evaluate.simulator import TOUCH_SENSOR, RobotSimulator, robot_geoms
+from gaitplan.plan.contacts import ALL_BITS, make_obstacles_collide
 from gaitplan.plan.drive import prepare_model
 from gaitplan.plan.problem import PlanningProblem
 from gaitplan.plan.scenario import Scenario
@@ -27,7 +30,7 @@ def world_mjcf(spec: RobotSpec, scenario: Scenario) -> str:
     xml = spec.mjcf_text()
     geoms = "".join(
         f'<geom name="obstacle{i}" type="cylinder" pos="{c.x} {c.y} {c.height_m / 2}" '
-        f'size="{c.radius_m} {c.height_m / 2}" contype="1" conaffinity="3" rgba="{OBSTACLE_RGBA}"/>'
+        f'size="{c.radius_m} {c.height_m / 2}" contype="{ALL_BITS}" conaffinity="{ALL_BITS}" rgba="{OBSTACLE_RGBA}"/>'
         for i, c in enumerate(scenario.obstacles)
     )
     if geoms:
@@ -56,6 +59,17 @@ class PlanningWorld:
         self.model = compile_mjcf(world_mjcf(self.spec, self.scenario), self.scenario.world)
         prepare_model(problem.controls.drive, self.model, self.spec)
         self.simulator = RobotSimulator(self.spec, model=self.model, world=self.scenario.world)
+        obstacles = np.array(
+            [self.model.geom(f"obstacle{i}").id for i in range(len(self.scenario.obstacles))],
+            dtype=int,
+        )
+        # what was changed so that the obstacles collide with every robot geom (None: nothing)
+        self.obstacle_contacts = make_obstacles_collide(
+            self.model,
+            robot_geoms(self.model, self.simulator.roots),
+            obstacles,
+            f"robot {self.spec.name}",
+        )
         rng = np.random.default_rng(self.scenario.seed if seed is None else seed)
         self.start_state = SimState(
             self.simulator.placed_at(self.simulator.rest_state, self.scenario.start),

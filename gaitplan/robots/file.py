@@ -31,6 +31,7 @@ from gaitplan.robots.network import (
     OutputSpec,
     PDServos,
 )
+from gaitplan.robots.roots import find_roots
 from gaitplan.robots.spec import HeadingKind, ParamSpec, RobotSpec, StabilitySpec
 from gaitplan.validation import FileModel, validate
 
@@ -236,6 +237,7 @@ def load_robot_file(path: str | Path, source: str = "file") -> RobotSpec:
     )
     model = _compile(spec, where)
     _check_names(spec, model, f, where)
+    find_roots(model, where)
     return spec
 
 

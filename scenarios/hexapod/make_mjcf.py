@@ -90,10 +90,10 @@ def main() -> None:
     <body name="torso" pos="0 0 {stand_z:.4f}">
       <freejoint name="root"/>
       <geom name="torso" type="box" size="{half_l} {BODY_WIDTH_END_M / 2:.4f} {half_h}" mass="{BODY_MASS_KG * 0.6:.4f}" rgba="0.2 0.3 0.5 1"/>
-      <geom name="torso_mid" type="box" size="{half_l / 3:.4f} {BODY_WIDTH_MID_M / 2 - LINK_RADIUS_M:.4f} {half_h}" mass="{BODY_MASS_KG * 0.4:.4f}" rgba="0.2 0.3 0.5 1"/>{"".join(leg(*l) for l in LEGS)}
+      <geom name="torso_mid" type="box" size="{half_l / 3:.4f} {BODY_WIDTH_MID_M / 2 - LINK_RADIUS_M:.4f} {half_h}" mass="{BODY_MASS_KG * 0.4:.4f}" rgba="0.2 0.3 0.5 1"/>{"".join(leg(*row) for row in LEGS)}
     </body>
   </worldbody>
-  <actuator>{"".join(actuators(l[0]) for l in LEGS)}
+  <actuator>{"".join(actuators(row[0]) for row in LEGS)}
   </actuator>
   <sensor>
     <framepos name="com_torso" objtype="body" objname="torso"/>
