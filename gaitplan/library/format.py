@@ -276,7 +276,9 @@ def library_from_dict(d, source: str = "library", spec: RobotSpec | None = None)
             spec = get_robot(f.robot)
         except GaitplanError:
             raise LibraryFormatError(
-                f"{source}: robot {f.robot!r} is not a registered robot"
+                f"{source}: robot {f.robot!r} is not a registered robot (gaitplan robots lists "
+                f"them); a library built from a robot file needs that file: "
+                f"gaitplan show LIBRARY --robot FILE"
             ) from None
     elif f.robot != spec.name:
         raise LibraryFormatError(

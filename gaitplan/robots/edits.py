@@ -1,11 +1,18 @@
 """The MjSpec edits a robot file states (`ModelEdits`), applied to its MJCF: never silent.
 
 Each edit is one function here; `edited_mjcf` applies them in a fixed order and returns MjSpec's
-XML, which is what the simulator and the planner's world both compile.
+XML, which is what the simulator and the planner's world both compile. Asset files (meshes,
+textures, heightfields, skins) are given absolute paths and includes are resolved relative to
+the MJCF, so that XML compiles from any working directory.
+
+Drives are checked against what the actuators are (`actuator_kind`): PD servos and the torque
+drive are made from torque motors (joint or tendon transmission), position servos must be the
+MJCF's own position actuators.
 """
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from pathlib import Path
 
@@ -13,9 +20,16 @@ import mujoco
 import numpy as np
 
 from gaitplan.errors import InputError
+from gaitplan.robots import mujoco_log  # noqa: F401  (MuJoCo's warnings: no MUJOCO_LOG.TXT)
 from gaitplan.robots.network import ModelEdits, PDServos
 
-__all__ = ["edited_mjcf", "mjcf_error_line"]
+__all__ = [
+    "actuator_kind",
+    "actuators_removed_with",
+    "edited_mjcf",
+    "mjcf_error_line",
+    "model_files",
+]
 
 INTEGRATORS = {
     "Euler": mujoco.mjtIntegrator.mjINT_EULER,
@@ -31,11 +45,58 @@ def mjcf_error_line(exc: Exception) -> str:
 
 
 def load_mjspec(mjcf_path: Path, source: str) -> mujoco.MjSpec:
-    """The robot's MJCF as an MjSpec (from its file, so relative assets resolve)."""
+    """The robot's MJCF as an MjSpec (from its file, so includes resolve relative to it), with
+    every asset file's path made absolute (so its XML compiles from any working directory)."""
     try:
-        return mujoco.MjSpec.from_file(str(mjcf_path))
+        mj = mujoco.MjSpec.from_file(str(mjcf_path))
     except Exception as exc:  # MuJoCo raises ValueError with a multi-line message
         raise InputError(f"{source}: mjcf does not load: {mjcf_error_line(exc)}") from None
+    for path_attr, element in _asset_files(mj, Path(mjcf_path).parent):
+        setattr(element, path_attr[0], str(path_attr[1]))
+    mj.meshdir = mj.texturedir = ""
+    return mj
+
+
+def _asset_files(mj: mujoco.MjSpec, base: Path):
+    """((attribute, absolute path), element) of every file-backed asset of `mj`."""
+    mesh_dir = base / (mj.meshdir or "")
+    texture_dir = base / (mj.texturedir or "")
+    for elements, folder in (
+        (mj.meshes, mesh_dir),
+        (mj.hfields, mesh_dir),
+        (mj.skins, mesh_dir),
+        (mj.textures, texture_dir),
+    ):
+        for element in elements:
+            if element.file:
+                yield ("file", (folder / element.file).resolve()), element
+
+
+def model_files(mjcf_path: Path, source: str) -> list[Path]:
+    """Every file besides `mjcf_path` that its model reads: included MJCFs (recursively,
+    relative to the MJCF, as MuJoCo resolves them) and asset files, sorted."""
+    mjcf_path = Path(mjcf_path)
+    files = set(_includes(mjcf_path, mjcf_path.parent, set()))
+    if files or "file=" in mjcf_path.read_text():
+        mj = mujoco.MjSpec.from_file(str(mjcf_path)) if files else load_mjspec(mjcf_path, source)
+        files |= {path for (_, path), _ in _asset_files(mj, mjcf_path.parent)}
+    return sorted(files)
+
+
+def _includes(path: Path, base: Path, seen: set[Path]) -> list[Path]:
+    import xml.etree.ElementTree as ET
+
+    try:
+        root = ET.parse(path).getroot()
+    except (ET.ParseError, OSError):
+        return []  # MuJoCo's own load reports it
+    found = []
+    for element in root.iter("include"):
+        file = (base / element.get("file", "")).resolve()
+        if file.is_file() and file not in seen:
+            seen.add(file)
+            found += [file, *_includes(file, base, seen)]
+    return found
 
 
 def edited_mjcf(
@@ -50,9 +111,16 @@ def edited_mjcf(
     if edits is not None:
         if edits.name_actuators_after_joints:
             _name_actuators_after_joints(mj)
+        if edits.remove_bodies:
+            remove_bodies(mj, edits.remove_bodies, reference_bodies, source)
+        if edits.pd_servos is not None or edits.torque_fraction:
+            _check_actuators_exist(mj, actuators, edits, source)
         if edits.pd_servos is not None:
             _pd_servos(mj, edits.pd_servos, actuators, source)
+        if edits.torque_fraction:
+            _torque_fraction(mj, actuators, source)
         if edits.add_reference_sensors:
+            _check_bodies_exist(mj, reference_bodies, source)
             for body in reference_bodies:
                 _add_frame_sensor(mj, mujoco.mjtSensor.mjSENS_FRAMEPOS, f"com_{body}", body)
                 _add_frame_sensor(mj, mujoco.mjtSensor.mjSENS_FRAMEXAXIS, f"xaxis_{body}", body)
@@ -75,20 +143,90 @@ def _name_actuators_after_joints(mj: mujoco.MjSpec) -> None:
             act.name = act.target
 
 
-def _pd_servos(mj: mujoco.MjSpec, pd: PDServos, actuators: Sequence[str], source: str) -> None:
-    """Turn the robot's actuators (torque motors on hinge joints) into PD position servos."""
-    by_name = {a.name: a for a in mj.actuators}
-    joints = {j.name: j for j in mj.joints}
-    for name in actuators:
-        act = by_name.get(name)
-        if act is None or act.trntype != mujoco.mjtTrn.mjTRN_JOINT or act.target not in joints:
+def actuator_kind(gaintype, biastype, dyntype, gainprm, biasprm) -> str:
+    """What an actuator is, from its gain, bias and dynamics (an MjSpec's or a model's)."""
+    if int(dyntype) != int(mujoco.mjtDyn.mjDYN_NONE):
+        return "actuator with activation dynamics (a muscle, filter or integrator)"
+    if int(gaintype) != int(mujoco.mjtGain.mjGAIN_FIXED):
+        return "actuator with a non-fixed gain"
+    if int(biastype) == int(mujoco.mjtBias.mjBIAS_NONE):
+        return "torque motor"
+    if int(biastype) == int(mujoco.mjtBias.mjBIAS_AFFINE):
+        kp, b0, b1, b2 = float(gainprm[0]), float(biasprm[0]), float(biasprm[1]), float(biasprm[2])
+        if kp > 0 and b0 == 0 and math.isclose(b1, -kp, rel_tol=1e-9):
+            return "position servo"
+        if b1 == 0 and b2 < 0:
+            return "velocity servo"
+    return "general actuator"
+
+
+def _kind_of(act) -> str:
+    return actuator_kind(act.gaintype, act.biastype, act.dyntype, act.gainprm, act.biasprm)
+
+
+def missing_actuator(name: str, index: int, n_unnamed: int, naming: bool, where: str) -> str:
+    """The one line for `actuators[index]` naming no actuator of the MJCF."""
+    hint = ""
+    if n_unnamed and not naming:
+        hint = (
+            f" (the MJCF has {n_unnamed} unnamed actuators: "
+            f"model_edits.name_actuators_after_joints: true names each after its joint)"
+        )
+    return f"{where}: actuators[{index}] {name!r} is not an actuator of the MJCF{hint}"
+
+
+def _check_actuators_exist(mj, actuators: Sequence[str], edits: ModelEdits, source: str) -> None:
+    names = {a.name for a in mj.actuators}
+    unnamed = sum(1 for a in mj.actuators if not a.name)
+    for i, name in enumerate(actuators):
+        if name not in names:
             raise InputError(
-                f"{source}: model_edits.pd_servos: actuator {name!r} is not a joint actuator"
+                missing_actuator(name, i, unnamed, edits.name_actuators_after_joints, source)
             )
+
+
+def _check_bodies_exist(mj: mujoco.MjSpec, bodies: Sequence[str], source: str) -> None:
+    known = [b.name for b in mj.bodies if b.name and b.name != "world"]
+    for i, name in enumerate(bodies):
+        if mj.body(name) is None:
+            raise InputError(
+                f"{source}: reference_bodies[{i}] {name!r} is not a body of the MJCF; "
+                f"expected one of {', '.join(known[:20])}{' ...' if len(known) > 20 else ''}"
+            )
+
+
+def _motor(mj: mujoco.MjSpec, name: str, drive: str, source: str):
+    """The actuator `name`, a torque motor on a joint or a tendon; InputError otherwise."""
+    act = next(a for a in mj.actuators if a.name == name)
+    kind = _kind_of(act)
+    if kind != "torque motor":
+        other = " (drive.kind position-servos drives it as it is)" if kind == "position servo" else ""
+        raise InputError(
+            f"{source}: drive.kind {drive}: actuator {name!r} is a {kind}, "
+            f"not a torque motor{other}"
+        )
+    if act.trntype not in (mujoco.mjtTrn.mjTRN_JOINT, mujoco.mjtTrn.mjTRN_TENDON):
+        raise InputError(
+            f"{source}: drive.kind {drive}: actuator {name!r} acts through a "
+            f"{act.trntype.name.removeprefix('mjTRN_').lower()}; expected a joint or a tendon"
+        )
+    return act
+
+
+def _pd_servos(mj: mujoco.MjSpec, pd: PDServos, actuators: Sequence[str], source: str) -> None:
+    """Turn the robot's actuators (torque motors on joints or tendons) into PD position servos;
+    on a tendon the setpoint is its length (m) and the gains are per metre."""
+    joints = {j.name: j for j in mj.joints}
+    tendons = {t.name: t for t in mj.tendons}
+    for name in actuators:
+        act = _motor(mj, name, "pd-on-torque-motors", source)
         limit = pd.torque_limit_N_m
         if limit is None:
             limit = abs(float(act.gear[0])) * float(np.max(np.abs(act.ctrlrange)))
-        joint = joints[act.target]
+        if act.trntype == mujoco.mjtTrn.mjTRN_TENDON:
+            joint = tendons[act.target]  # its range (m) limits the setpoint like a joint's
+        else:
+            joint = joints[act.target]
         act.gear[0] = 1.0
         act.gaintype = mujoco.mjtGain.mjGAIN_FIXED
         act.gainprm[:3] = [pd.kp_N_m_rad, 0.0, 0.0]
@@ -104,8 +242,73 @@ def _pd_servos(mj: mujoco.MjSpec, pd: PDServos, actuators: Sequence[str], source
             act.ctrllimited = mujoco.mjtLimited.mjLIMITED_FALSE
 
 
+def _torque_fraction(mj: mujoco.MjSpec, actuators: Sequence[str], source: str) -> None:
+    """The torque drive: each actuator a torque motor whose control is the fraction of its
+    largest torque, in [-1, 1] (gear scaled by the control limit c, control range divided by c)."""
+    for name in actuators:
+        act = _motor(mj, name, "torque", source)
+        if act.ctrllimited == mujoco.mjtLimited.mjLIMITED_FALSE or not (
+            act.ctrlrange[0] < act.ctrlrange[1]
+        ):
+            raise InputError(
+                f"{source}: drive.kind torque: actuator {name!r} has no control range, so a "
+                f"torque fraction means nothing; give it ctrlrange or use pd-on-torque-motors"
+            )
+        c = float(np.max(np.abs(act.ctrlrange)))
+        act.gear[0] = float(act.gear[0]) * c
+        act.ctrlrange = [float(act.ctrlrange[0]) / c, float(act.ctrlrange[1]) / c]
+
+
+def remove_bodies(
+    mj: mujoco.MjSpec, names: Sequence[str], reference_bodies: Sequence[str], source: str
+) -> list[str]:
+    """Delete the bodies `names` with everything below them, and every actuator, sensor,
+    contact pair/exclude, equality and keyframe that refers to them; the removed actuators'
+    names."""
+    removed: set[str] = set()
+    for i, name in enumerate(names):
+        body = mj.body(name)
+        if body is None or name == "world":
+            raise InputError(f"{source}: model_edits.remove_bodies[{i}] {name!r} is not a body of the MJCF")
+        if name in reference_bodies:
+            raise InputError(
+                f"{source}: model_edits.remove_bodies[{i}] {name!r} is a reference body; "
+                f"the robot's pose is read from it"
+            )
+        removed.add(name)
+        for kind in (mujoco.mjtObj.mjOBJ_BODY, mujoco.mjtObj.mjOBJ_JOINT, mujoco.mjtObj.mjOBJ_GEOM, mujoco.mjtObj.mjOBJ_SITE):
+            removed |= {e.name for e in body.find_all(kind) if e.name}
+    gone_actuators = [a for a in mj.actuators if a.target in removed]
+    removed |= {a.name for a in gone_actuators if a.name}
+    doomed = list(gone_actuators)
+    doomed += [s for s in mj.sensors if s.objname in removed or s.refname in removed]
+    doomed += [e for e in mj.excludes if removed & {e.bodyname1, e.bodyname2}]
+    doomed += [p for p in mj.pairs if removed & {p.geomname1, p.geomname2}]
+    doomed += [e for e in mj.equalities if removed & {e.name1, e.name2}]
+    doomed += list(mj.keys)  # a keyframe's qpos no longer fits
+    names_out = [a.name for a in gone_actuators]
+    for element in doomed:
+        mj.delete(element)
+    for name in names:
+        if mj.body(name) is not None:  # not already gone with a removed parent
+            mj.delete(mj.body(name))
+    return names_out
+
+
+def actuators_removed_with(
+    mjcf_path: Path, bodies: Sequence[str], naming: bool, reference_bodies: Sequence[str], source: str
+) -> set[str]:
+    """Names of the actuators `model_edits.remove_bodies` removes with `bodies`."""
+    mj = load_mjspec(mjcf_path, source)
+    if naming:
+        _name_actuators_after_joints(mj)
+    return set(remove_bodies(mj, bodies, reference_bodies, source))
+
+
 def _joint_range_rad(mj: mujoco.MjSpec, joint) -> list[float]:
     low, high = float(joint.range[0]), float(joint.range[1])
+    if isinstance(joint, mujoco.MjsTendon):
+        return [low, high]  # metres
     if mj.compiler.degree:
         low, high = np.deg2rad(low), np.deg2rad(high)
     return [low, high]

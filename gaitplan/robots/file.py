@@ -8,9 +8,11 @@ documented in the README's "Robots" section; `scenarios/ant/robot.yaml` is a wor
 
 from __future__ import annotations
 
+import dataclasses
 import importlib.util
 import math
 import os
+import sys
 from importlib import resources
 from importlib.metadata import entry_points
 from pathlib import Path
@@ -21,7 +23,14 @@ from pydantic import Field, StringConstraints, field_validator, model_validator
 
 from gaitplan.errors import InputError
 from gaitplan.files import load_yaml
-from gaitplan.robots.edits import INTEGRATORS, load_mjspec, mjcf_error_line
+from gaitplan.robots.edits import (
+    INTEGRATORS,
+    actuator_kind,
+    actuators_removed_with,
+    load_mjspec,
+    missing_actuator,
+    mjcf_error_line,
+)
 from gaitplan.robots.expressions import parse_expression
 from gaitplan.robots.network import (
     CouplingSpec,
@@ -32,7 +41,13 @@ from gaitplan.robots.network import (
     PDServos,
 )
 from gaitplan.robots.roots import find_roots
-from gaitplan.robots.spec import HeadingKind, ParamSpec, RobotSpec, StabilitySpec
+from gaitplan.robots.spec import (
+    SAMPLE_STRIDE_STEPS,
+    HeadingKind,
+    ParamSpec,
+    RobotSpec,
+    StabilitySpec,
+)
 from gaitplan.validation import FileModel, validate
 
 __all__ = ["BUILT_IN_CPG_KINDS", "CPG_ENTRY_POINT_GROUP", "NETWORK_KIND", "load_robot_file"]
@@ -81,7 +96,7 @@ class _Stability(FileModel):
 
 
 class _Drive(FileModel):
-    kind: Literal["position-servos", "pd-on-torque-motors"]
+    kind: Literal["position-servos", "pd-on-torque-motors", "torque"]
     kp_N_m_rad: Gain | None = None
     kd_N_m_s_rad: Gain | None = None
     torque_limit_N_m: Annotated[float, Field(gt=0)] | None = None
@@ -96,7 +111,8 @@ class _Drive(FileModel):
             v is not None for v in (self.kp_N_m_rad, self.kd_N_m_s_rad, self.torque_limit_N_m)
         ):
             raise ValueError(
-                "gains are for kind pd-on-torque-motors; position servos keep the MJCF's"
+                "gains are for kind pd-on-torque-motors; position servos keep the MJCF's, "
+                "and the torque drive has none"
             )
         return self
 
@@ -106,6 +122,7 @@ class _ModelEdits(FileModel):
     add_reference_sensors: bool = False
     timestep_s: Annotated[float, Field(gt=0, le=0.1)] | None = None
     integrator: Literal[tuple(INTEGRATORS)] | None = None  # type: ignore[valid-type]
+    remove_bodies: Annotated[list[Name], Field(max_length=1000)] = []
 
 
 class _Oscillator(FileModel):
@@ -205,13 +222,15 @@ def load_robot_file(path: str | Path, source: str = "file") -> RobotSpec:
     absolute = Path(os.path.abspath(path))
     mjcf_package, mjcf_file = _mjcf_location(f.mjcf, absolute.parent, where)
     param_names = [p.name for p in f.params]
+    network = _network(f, param_names, where)
+    actuators, network = _without_removed(f, network, mjcf_package, mjcf_file, where)
     spec = RobotSpec(
         name=f.name,
         description=f.description,
         mjcf_file=mjcf_file,
         mjcf_package=mjcf_package,
         cpg=f.cpg.kind,
-        actuators=tuple(f.actuators),
+        actuators=actuators,
         reference_bodies=tuple(f.reference_bodies),
         reference_point=f.reference_point,
         heading=f.heading,
@@ -230,7 +249,7 @@ def load_robot_file(path: str | Path, source: str = "file") -> RobotSpec:
         heading_kind=HeadingKind(f.heading_kind),
         heading_window_s=f.heading_window_s,
         n_starts=f.n_starts,
-        cpg_network=_network(f, param_names, where),
+        cpg_network=network,
         model_edits=_model_edits(f),
         source=source,
         definition_file=str(absolute),
@@ -241,13 +260,43 @@ def load_robot_file(path: str | Path, source: str = "file") -> RobotSpec:
     return spec
 
 
+def _without_removed(f: _RobotFile, network, package, file, where: str):
+    """The actuators and network outputs that remain after `model_edits.remove_bodies`: an
+    actuator on a removed joint leaves both (its oscillators stay, still coupled)."""
+    if not f.model_edits.remove_bodies:
+        return tuple(f.actuators), network
+    path = Path(file) if package is None else Path(str(resources.files(package).joinpath(file)))
+    gone = actuators_removed_with(
+        path,
+        f.model_edits.remove_bodies,
+        f.model_edits.name_actuators_after_joints,
+        f.reference_bodies,
+        where,
+    )
+    kept = tuple(a for a in f.actuators if a not in gone)
+    if not kept:
+        raise InputError(f"{where}: model_edits.remove_bodies removes every actuator the CPG drives")
+    if gone & set(f.actuators) and network is None:
+        raise InputError(
+            f"{where}: model_edits.remove_bodies removes actuators "
+            f"{', '.join(sorted(gone & set(f.actuators)))}, which cpg.kind {f.cpg.kind} cannot "
+            f"leave out (a {NETWORK_KIND} can)"
+        )
+    if network is not None:
+        outputs = tuple(o for o in network.outputs if o.actuator not in gone)
+        network = dataclasses.replace(network, outputs=outputs)
+    return kept, network
+
+
 def _mjcf_location(mjcf, base: Path, where: str) -> tuple[str | None, str]:
     """(package, resource) or (None, absolute path) of the MJCF; InputError if it is missing."""
     if isinstance(mjcf, _Resource):
         if importlib.util.find_spec(mjcf.package) is None:
+            extra = " (or pip install 'gaitplan[ant]')" if mjcf.package == "gymnasium" else ""
             raise InputError(
-                f"{where}: mjcf.package {mjcf.package!r} is not installed "
-                f"(for Gymnasium's robots: pip install 'gaitplan[ant]')"
+                f"{where}: mjcf.package {mjcf.package!r} is not importable by this Python "
+                f"({sys.executable}): install the package that provides it, e.g. "
+                f"pip install {mjcf.package.replace('_', '-')}{extra}"
             )
         if not resources.files(mjcf.package).joinpath(mjcf.resource).is_file():
             raise InputError(
@@ -274,6 +323,8 @@ def _model_edits(f: _RobotFile) -> ModelEdits | None:
         add_reference_sensors=e.add_reference_sensors,
         timestep_s=e.timestep_s,
         integrator=e.integrator,
+        remove_bodies=tuple(e.remove_bodies),
+        torque_fraction=f.drive.kind == "torque",
     )
     return None if edits == ModelEdits() else edits
 
@@ -372,15 +423,29 @@ def _check_names(spec: RobotSpec, model: mujoco.MjModel, f: _RobotFile, where: s
     def exists(kind: mujoco.mjtObj, name: str) -> bool:
         return mujoco.mj_name2id(model, kind, name) >= 0
 
+    unnamed = sum(1 for a in range(model.nu) if not model.actuator(a).name)
     for i, name in enumerate(spec.actuators):
         if not exists(mujoco.mjtObj.mjOBJ_ACTUATOR, name):
+            naming = f.model_edits.name_actuators_after_joints
+            raise InputError(missing_actuator(name, i, unnamed, naming, where))
+        a = model.actuator(name).id
+        kind = actuator_kind(
+            model.actuator_gaintype[a],
+            model.actuator_biastype[a],
+            model.actuator_dyntype[a],
+            model.actuator_gainprm[a],
+            model.actuator_biasprm[a],
+        )
+        if f.drive.kind == "position-servos" and kind != "position servo":
+            hint = (
+                "; a torque motor takes drive.kind pd-on-torque-motors (CPG setpoints in rad) or "
+                "torque (CPG output = torque fraction)"
+                if kind == "torque motor"
+                else ""
+            )
             raise InputError(
-                f"{where}: actuators[{i}] {name!r} is not an actuator of the MJCF"
-                + (
-                    ""
-                    if f.model_edits.name_actuators_after_joints
-                    else " (unnamed actuators: model_edits.name_actuators_after_joints: true)"
-                )
+                f"{where}: drive.kind position-servos: actuators[{i}] {name!r} is a {kind}, "
+                f"not a position servo{hint}"
             )
     for i, name in enumerate(spec.reference_bodies):
         if not exists(mujoco.mjtObj.mjOBJ_BODY, name):
@@ -401,6 +466,14 @@ def _check_names(spec: RobotSpec, model: mujoco.MjModel, f: _RobotFile, where: s
             f"{where}: integrator: the model runs {runs}, "
             f"the file says {f.integrator} (model_edits.integrator changes the model's)"
         )
+    for key in ("settle_duration_s", "measure_duration_s", "primitive_duration_s"):
+        steps = getattr(f, key) / model.opt.timestep
+        if abs(steps - round(steps)) > 1e-6 or round(steps) % SAMPLE_STRIDE_STEPS:
+            raise InputError(
+                f"{where}: {key}: {getattr(f, key):g} s is {steps:g} steps of "
+                f"{model.opt.timestep:g} s; rollouts sample every {SAMPLE_STRIDE_STEPS} steps, "
+                f"so it must be a whole multiple of {SAMPLE_STRIDE_STEPS * model.opt.timestep:g} s"
+            )
     if not math.isclose(model.opt.timestep, f.timestep_s, rel_tol=1e-9):
         raise InputError(
             f"{where}: timestep_s: the model steps {model.opt.timestep:g} s, the file says "

@@ -6,7 +6,7 @@ Expressions are `gaitplan.robots.expressions.Expression` of the robot's paramete
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 
 from gaitplan.robots.expressions import Expression
 
@@ -66,7 +66,7 @@ class PDServos:
     torque_limit_N_m: float | None = None
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, repr=False)
 class ModelEdits:
     """MjSpec edits applied to the MJCF before compiling, each stated in the robot file."""
 
@@ -75,3 +75,16 @@ class ModelEdits:
     add_reference_sensors: bool = False  # framepos com_<b>, framexaxis xaxis_<b>, framezaxis up_<b>
     timestep_s: float | None = None
     integrator: str | None = None
+    remove_bodies: tuple[str, ...] = ()  # deleted with their subtrees and what refers to them
+    torque_fraction: bool = False  # the torque drive: motor controls scaled to [-1, 1]
+
+    def __repr__(self) -> str:
+        # the model hash reads this repr: the edits added after the first libraries were built
+        # appear only when used, so those libraries' hashes stay valid
+        shown = [f.name for f in fields(self) if f.name not in _LATER_EDITS]
+        shown += [n for n in _LATER_EDITS if getattr(self, n) != _DEFAULTS[n]]
+        return f"ModelEdits({', '.join(f'{n}={getattr(self, n)!r}' for n in shown)})"
+
+
+_LATER_EDITS = ("remove_bodies", "torque_fraction")
+_DEFAULTS = {"remove_bodies": (), "torque_fraction": False}

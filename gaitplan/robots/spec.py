@@ -13,9 +13,12 @@ import mujoco
 import numpy as np
 
 from gaitplan.errors import InputError
-from gaitplan.robots.edits import edited_mjcf
+from gaitplan.robots.edits import edited_mjcf, load_mjspec, model_files
 from gaitplan.robots.network import ModelEdits, NetworkSpec
 from gaitplan.worlds import World, compile_mjcf
+
+
+SAMPLE_STRIDE_STEPS = 4  # rollouts sample every this many steps: durations are multiples of it
 
 
 @dataclass(frozen=True)
@@ -139,10 +142,14 @@ class RobotSpec:
         return self.mjcf_path().read_text()
 
     def mjcf_text(self) -> str:
-        """The robot's MJCF: the file itself, or MjSpec's XML of it after the model edits."""
-        if self.model_edits is None:
-            return self.source_mjcf_text()
+        """The robot's MJCF: the file itself, or MjSpec's XML of it after the model edits (or,
+        for a file that includes others or reads asset files, with its includes inlined and
+        asset paths absolute), which compiles from any working directory."""
         source = self.definition_file or self.name
+        if self.model_edits is None:
+            if not model_files(self.mjcf_path(), source):
+                return self.source_mjcf_text()
+            return load_mjspec(self.mjcf_path(), source).to_xml()
         return edited_mjcf(
             self.mjcf_path(), self.model_edits, self.actuators, self.reference_bodies, source
         )
@@ -152,9 +159,15 @@ class RobotSpec:
         return compile_mjcf(self.mjcf_text(), world)
 
     def model_hash(self) -> str:
-        """sha256 over the MJCF file's text and everything in the spec that changes an outcome
-        (for a robot file: every key but name-independent documentation, model edits included)."""
+        """sha256 over the MJCF file's text, every file it reads (includes, meshes, textures,
+        heightfields, skins: path relative to the MJCF and content) and everything in the spec
+        that changes an outcome (for a robot file: every key but name-independent
+        documentation, model edits included)."""
         h = hashlib.sha256(self.source_mjcf_text().encode())
+        base = self.mjcf_path().parent.resolve()
+        for file in model_files(self.mjcf_path(), self.definition_file or self.name):
+            name = file.relative_to(base) if file.is_relative_to(base) else file
+            h.update(f"\0{name}\0".encode() + file.read_bytes())
         h.update(repr(self._outcome_fields()).encode())
         return h.hexdigest()[:16]
 

@@ -2,7 +2,7 @@
      et al. 2018 (IROS): written by scenarios/hexapod/make_mjcf.py, dimensions in its README. -->
 <mujoco model="hexapod">
   <compiler angle="radian" autolimits="true"/>
-  <option timestep="0.004" integrator="implicitfast"/>
+  <option timestep="0.005" integrator="implicitfast"/>
   <default>
     <geom contype="1" conaffinity="1" condim="3" friction="1.0 0.005 0.0001" rgba="0.75 0.6 0.3 1"/>
     <joint damping="0.05" armature="0.005"/>
