@@ -67,7 +67,7 @@ BAD = [
     (_set("mjcf", "no-such.xml"), "mjcf 'no-such.xml' is not a file"),
     (
         _set("mjcf", {"package": "no_such_package_xyz", "resource": "a.xml"}),
-        "mjcf.package 'no_such_package_xyz' is not installed",
+        "mjcf.package 'no_such_package_xyz' is not importable",
     ),
     (_set("timestep_s", 0.01), "timestep_s: the model steps 0.005 s, the file says 0.01 s"),
     (_set("integrator", "RK4"), "integrator: the model runs implicitfast, the file says RK4"),

@@ -87,7 +87,7 @@ def test_the_torque_drive_makes_the_cpg_output_a_fraction_of_each_motors_torque(
 
 def test_pd_servos_on_a_tendon_motor_servo_the_tendon_length(tmp_path):
     (tmp_path / "arm.xml").write_text(
-        """<mujoco><worldbody><geom name="floor" type="plane" size="5 5 .1"/>
+        """<mujoco><compiler angle="radian"/><worldbody><geom name="floor" type="plane" size="5 5 .1"/>
         <body name="base" pos="0 0 0.2"><freejoint/><geom type="box" size=".2 .2 .05"/>
           <body name="arm" pos=".2 0 0"><joint name="j" axis="0 1 0" range="-1 1"/>
             <geom type="capsule" fromto="0 0 0 .2 0 0" size=".02"/></body></body></worldbody>
@@ -197,7 +197,7 @@ def test_includes_resolve_relative_to_the_mjcf_from_any_working_directory(
     path = _included_model(tmp_path / "model")
     if edited:
         raw = yaml.safe_load(path.read_text())
-        raw["model_edits"] = {"timestep_s": 0.004}  # an edit that changes nothing
+        raw["model_edits"] = {"timestep_s": 0.005}  # an edit that changes nothing
         path.write_text(yaml.safe_dump(raw, sort_keys=False))
     elsewhere = tmp_path / "elsewhere"
     elsewhere.mkdir()
@@ -251,7 +251,10 @@ def test_a_misspelt_reference_body_is_named_with_the_bodies_there_are(tmp_path):
         raw["reference_bodies"] = ["torso", "head"]
 
     message = _refusal(_variant(tmp_path, SWIMMER, "sw-head", edit))
-    assert "reference_bodies[1] 'head' is not a body of the MJCF; expected one of torso, mid, back" in message
+    assert (
+        "reference_bodies[1] 'head' is not a body of the MJCF; expected one of torso, mid, back"
+        in message
+    )
 
 
 def test_gaitplan_robots_lists_the_files_it_is_given():

@@ -26,6 +26,8 @@ class PlanResult:
     executed: Execution | None
     # library world vs scenario world, when solve was allowed to plan across them
     world_mismatch: dict | None = None
+    # what was changed so that the obstacles collide with every robot geom (PlanningWorld's)
+    obstacle_contacts: str | None = None
 
     @property
     def reached_goal(self) -> bool:
@@ -55,4 +57,9 @@ class PlanResult:
             "waypoints": [list(w) for w in self.waypoints],
             "executed": executed,
             **({} if self.world_mismatch is None else {"world_mismatch": self.world_mismatch}),
+            **(
+                {}
+                if self.obstacle_contacts is None
+                else {"obstacle_contacts": self.obstacle_contacts}
+            ),
         }

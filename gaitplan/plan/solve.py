@@ -83,5 +83,6 @@ def solve(
         plan=plan,
         waypoints=waypoints,
         executed=executed,
+        obstacle_contacts=world.obstacle_contacts,
     )
     return Solution(result, outcome.tree, world, controls, outcome.goal_node)

@@ -200,7 +200,9 @@ def _motor(mj: mujoco.MjSpec, name: str, drive: str, source: str):
     act = next(a for a in mj.actuators if a.name == name)
     kind = _kind_of(act)
     if kind != "torque motor":
-        other = " (drive.kind position-servos drives it as it is)" if kind == "position servo" else ""
+        other = (
+            " (drive.kind position-servos drives it as it is)" if kind == "position servo" else ""
+        )
         raise InputError(
             f"{source}: drive.kind {drive}: actuator {name!r} is a {kind}, "
             f"not a torque motor{other}"
@@ -269,14 +271,21 @@ def remove_bodies(
     for i, name in enumerate(names):
         body = mj.body(name)
         if body is None or name == "world":
-            raise InputError(f"{source}: model_edits.remove_bodies[{i}] {name!r} is not a body of the MJCF")
+            raise InputError(
+                f"{source}: model_edits.remove_bodies[{i}] {name!r} is not a body of the MJCF"
+            )
         if name in reference_bodies:
             raise InputError(
                 f"{source}: model_edits.remove_bodies[{i}] {name!r} is a reference body; "
                 f"the robot's pose is read from it"
             )
         removed.add(name)
-        for kind in (mujoco.mjtObj.mjOBJ_BODY, mujoco.mjtObj.mjOBJ_JOINT, mujoco.mjtObj.mjOBJ_GEOM, mujoco.mjtObj.mjOBJ_SITE):
+        for kind in (
+            mujoco.mjtObj.mjOBJ_BODY,
+            mujoco.mjtObj.mjOBJ_JOINT,
+            mujoco.mjtObj.mjOBJ_GEOM,
+            mujoco.mjtObj.mjOBJ_SITE,
+        ):
             removed |= {e.name for e in body.find_all(kind) if e.name}
     gone_actuators = [a for a in mj.actuators if a.target in removed]
     removed |= {a.name for a in gone_actuators if a.name}
@@ -296,7 +305,11 @@ def remove_bodies(
 
 
 def actuators_removed_with(
-    mjcf_path: Path, bodies: Sequence[str], naming: bool, reference_bodies: Sequence[str], source: str
+    mjcf_path: Path,
+    bodies: Sequence[str],
+    naming: bool,
+    reference_bodies: Sequence[str],
+    source: str,
 ) -> set[str]:
     """Names of the actuators `model_edits.remove_bodies` removes with `bodies`."""
     mj = load_mjspec(mjcf_path, source)

@@ -275,7 +275,9 @@ def _without_removed(f: _RobotFile, network, package, file, where: str):
     )
     kept = tuple(a for a in f.actuators if a not in gone)
     if not kept:
-        raise InputError(f"{where}: model_edits.remove_bodies removes every actuator the CPG drives")
+        raise InputError(
+            f"{where}: model_edits.remove_bodies removes every actuator the CPG drives"
+        )
     if gone & set(f.actuators) and network is None:
         raise InputError(
             f"{where}: model_edits.remove_bodies removes actuators "

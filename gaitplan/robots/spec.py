@@ -17,7 +17,6 @@ from gaitplan.robots.edits import edited_mjcf, load_mjspec, model_files
 from gaitplan.robots.network import ModelEdits, NetworkSpec
 from gaitplan.worlds import World, compile_mjcf
 
-
 SAMPLE_STRIDE_STEPS = 4  # rollouts sample every this many steps: durations are multiples of it
 
 

@@ -9,6 +9,8 @@ ground-truth run) and `robot/<body>` (each link's pose on the `sim_time` timelin
 (SUPERball) also gets `robot/rods` (one capsule-like 2-point strip per rod, its axis' end points)
 and `robot/cables` (one strip per cable, site to site) on the `sim_time` timeline, in world
 coordinates (`gaitplan.viz.structure`); its rod bodies then carry no shape of their own.
+Outside `world/`: `notes/obstacle_contacts`, when robot geoms that collide with nothing by
+default were made to collide with the obstacles (`PlanningWorld.obstacle_contacts`).
 """
 
 from __future__ import annotations
@@ -114,6 +116,10 @@ def _log_world(rec: rr.RecordingStream, sol: Solution) -> None:
         rr.LineStrips3D([_xyz(circle)], colors=[[40, 200, 60]], radii=0.015),
         static=True,
     )
+    if sol.world.obstacle_contacts is not None:  # what makes every robot geom hit the obstacles
+        rec.log(
+            "notes/obstacle_contacts", rr.TextDocument(sol.world.obstacle_contacts), static=True
+        )
 
 
 def _log_tree(rec: rr.RecordingStream, sol: Solution) -> None:
