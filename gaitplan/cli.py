@@ -39,13 +39,15 @@ def main() -> None:
 
 @main.command()
 @click.argument("files", nargs=-1, metavar="[FILE]...")
+@click.option("--robot", "robot_files", multiple=True, hidden=True)  # as the other commands say
 @click.option("--json", "as_json", is_flag=True, help="Print the specs as JSON.")
-def robots(files: tuple[str, ...], as_json: bool) -> None:
+def robots(files: tuple[str, ...], robot_files: tuple[str, ...], as_json: bool) -> None:
     """List every robot (built-in, plugin, files read) with its source, parameters, bins,
-    thresholds; with robot FILEs, read and list those."""
+    thresholds; with robot FILEs (or --robot FILE), read and list those."""
     from gaitplan.robots import all_robots
     from gaitplan.robots.listing import describe
 
+    files = files + robot_files
     specs = [api.load_robot(f) for f in files] if files else all_robots().values()
     if as_json:
         click.echo(json.dumps([spec.to_dict() for spec in specs], indent=2))

@@ -155,7 +155,7 @@ def test_removing_a_hexapod_leg_removes_its_actuators_and_it_still_walks(tmp_pat
     from gaitplan.api import evaluate_gait
 
     outcome = evaluate_gait(get_robot(str(spec.definition_file)))
-    assert outcome.forward_velocity_m_s > 0.1  # five legs still walk (0.26 m/s measured)
+    assert outcome.forward_velocity_m_s > 0.1  # five legs still walk (0.267 m/s measured)
     whole = evaluate_gait(get_robot(str(HEXAPOD)))
     assert outcome.forward_velocity_m_s < whole.forward_velocity_m_s
 
@@ -257,8 +257,12 @@ def test_a_misspelt_reference_body_is_named_with_the_bodies_there_are(tmp_path):
     )
 
 
-def test_gaitplan_robots_lists_the_files_it_is_given():
-    result = CliRunner().invoke(main, ["robots", str(SWIMMER), str(HEXAPOD)])
+@pytest.mark.parametrize("form", ["arguments", "--robot"])
+def test_gaitplan_robots_lists_the_files_it_is_given(form):
+    args = [str(SWIMMER), str(HEXAPOD)]
+    if form == "--robot":
+        args = ["--robot", args[0], "--robot", args[1]]
+    result = CliRunner().invoke(main, ["robots", *args])
     assert result.exit_code == 0, result.output
     assert result.output.startswith("swimmer: ") and "\nhexapod: " in result.output
     assert "snake7" not in result.output
