@@ -4,12 +4,15 @@ geoms' contype/conaffinity (Gymnasium's Swimmer: all zero)."""
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 import mujoco
 import numpy as np
 import pytest
+from click.testing import CliRunner
 
+from gaitplan.cli import main
 from gaitplan.errors import InputError
 from gaitplan.evaluate import STATE_SPEC, RobotSimulator
 from gaitplan.evaluate.simulator import robot_geoms
@@ -180,3 +183,21 @@ def test_a_root_that_cannot_be_placed_is_refused_at_load_naming_its_joints(tmp_p
     with pytest.raises(InputError, match=f"joints {named}, which cannot be placed") as info:
         load_robot_file(_swimmer_variant(tmp_path, edit))
     assert "\n" not in str(info.value)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("robot", ["swimmer", "hexapod"])
+def test_the_new_robots_solve_their_goal_scenarios_in_mujoco(tmp_path, robot):
+    out = tmp_path / "result.json"
+    scenario = ROOT / "scenarios" / robot / "goal.yaml"
+    result = CliRunner().invoke(
+        main, ["solve", str(scenario), "--rrd", str(tmp_path / "a.rrd"), "--out", str(out)]
+    )
+    assert result.exit_code == 0, result.output
+    answer = json.loads(out.read_text())
+    executed = answer["executed"]
+    assert executed["reached_goal"] and not executed["collided"]
+    x, y, _ = executed["trajectory"][0]
+    assert abs(x) < 1e-4 and abs(y) < 1e-4  # from the scenario's start (0, 0)
+    # the Swimmer's geoms were made to collide with the posts, and the result says so
+    assert ("obstacle_contacts" in answer) == (robot == "swimmer")
