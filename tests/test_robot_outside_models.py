@@ -155,7 +155,7 @@ def test_removing_a_hexapod_leg_removes_its_actuators_and_it_still_walks(tmp_pat
     from gaitplan.api import evaluate_gait
 
     outcome = evaluate_gait(get_robot(str(spec.definition_file)))
-    assert outcome.forward_velocity_m_s > 0.1  # five legs still walk (0.267 m/s measured)
+    assert outcome.forward_velocity_m_s > 0.1  # five legs still walk (0.205 m/s measured)
     whole = evaluate_gait(get_robot(str(HEXAPOD)))
     assert outcome.forward_velocity_m_s < whole.forward_velocity_m_s
 

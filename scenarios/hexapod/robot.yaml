@@ -73,10 +73,10 @@ cpg:
 params:
   - name: nu
     unit: Hz
-    low: 0.5
-    high: 3.0
-    default: 1.5
-    doc: "stepping frequency of every oscillator"
+    low: 0.25
+    high: 1.5
+    default: 1.0
+    doc: "stepping frequency; ≤ 1.5 Hz keeps a 0.6 rad swing under the MX-28's 5.8 rad/s"
   - name: A_hip
     unit: rad
     low: 0.0
