@@ -13,8 +13,11 @@ import numpy as np
 import pytest
 import yaml
 from click.testing import CliRunner
+from PIL import Image
 
+from gaitplan.api import evaluate_gait
 from gaitplan.cli import main
+from gaitplan.cpg import make_cpg
 from gaitplan.errors import GaitplanError, InputError
 from gaitplan.evaluate import RobotSimulator
 from gaitplan.library import load_library
@@ -122,8 +125,6 @@ def test_pd_servos_on_a_tendon_motor_servo_the_tendon_length(tmp_path):
 
 def test_a_constant_output_is_its_offset_and_takes_no_gain(tmp_path):
     spec = get_robot(str(HEXAPOD))
-    from gaitplan.cpg import make_cpg
-
     cpg = make_cpg(spec)
     params = spec.params_from_mapping({"ankle_offset": 0.25})[None]
     setpoints, _ = cpg.run(cpg.initial_state()[None], params, 200, 0.004)
@@ -152,8 +153,6 @@ def test_removing_a_hexapod_leg_removes_its_actuators_and_it_still_walks(tmp_pat
     model = spec.load_model()
     assert mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, "lf_tibia") == -1
     assert model.nu == 15
-    from gaitplan.api import evaluate_gait
-
     outcome = evaluate_gait(get_robot(str(spec.definition_file)))
     assert outcome.forward_velocity_m_s > 0.1  # five legs still walk (0.205 m/s measured)
     whole = evaluate_gait(get_robot(str(HEXAPOD)))
@@ -183,6 +182,17 @@ def _included_model(folder: Path) -> Path:
     start, end = hexapod.index("<actuator>"), hexapod.index("</actuator>") + len("</actuator>")
     (folder / "parts" / "actuators.xml").write_text(f"<mujoco>{hexapod[start:end]}</mujoco>")
     main_xml = hexapod[:start] + '<include file="parts/actuators.xml"/>' + hexapod[end:]
+    # an asset file under the compiler's texturedir, used by the floor's material
+    (folder / "textures").mkdir()
+    Image.new("RGB", (8, 8), (200, 120, 40)).save(folder / "textures" / "floor.png")
+    main_xml = main_xml.replace(
+        '<compiler angle="radian" autolimits="true"/>',
+        '<compiler angle="radian" autolimits="true" texturedir="textures"/>',
+    ).replace(
+        '<material name="grid" texture="grid" texrepeat="40 40"/>',
+        '<texture name="file" type="2d" file="floor.png"/>'
+        '<material name="grid" texture="file" texrepeat="40 40"/>',
+    )
     (folder / "hexapod.xml").write_text(main_xml)
     raw = yaml.safe_load(HEXAPOD.read_text())
     raw["name"] = "hexapod-included"
@@ -205,9 +215,13 @@ def test_includes_resolve_relative_to_the_mjcf_from_any_working_directory(
     spec = load_robot_file(path)
     assert spec.load_model().nu == 18
     before = spec.model_hash()
+    assert spec.load_model().ntex >= 2  # the texture file was read
     included = tmp_path / "model" / "parts" / "actuators.xml"
     included.write_text(included.read_text().replace('kp="8.0"', 'kp="9.0"'))
-    assert load_robot_file(path).model_hash() != before  # the included file is in the hash
+    after_include = load_robot_file(path).model_hash()
+    assert after_include != before  # the included file is in the hash
+    Image.new("RGB", (8, 8), (10, 10, 10)).save(tmp_path / "model" / "textures" / "floor.png")
+    assert load_robot_file(path).model_hash() != after_include  # and so is the asset file
 
 
 def test_mujoco_warnings_write_no_log_into_the_working_directory(tmp_path, monkeypatch):
