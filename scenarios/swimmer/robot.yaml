@@ -51,9 +51,9 @@ params:
   - name: A
     unit: rad
     low: 0.0
-    high: 1.5
+    high: 1.745
     default: 1.0
-    doc: "joint amplitude (the joints' range is ±1.75 rad)"
+    doc: "joint amplitude, up to the joints' range ±1.745 rad (±100°; turn + A beyond it is clipped)"
   - name: dphi
     unit: rad
     low: -3.141592653589793
