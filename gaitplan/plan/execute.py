@@ -29,7 +29,7 @@ from gaitplan.plan.damage import compile_damaged
 from gaitplan.plan.disturbance import DisturbanceDraw
 from gaitplan.plan.drive import actuator_values, prepare_model
 from gaitplan.plan.scenario import Scenario
-from gaitplan.plan.world import PlanningWorld, world_mjcf
+from gaitplan.plan.world import PlanningWorld, obstacles_collide, world_mjcf
 from gaitplan.robots.spec import HeadingKind
 from gaitplan.worlds import compile_mjcf
 
@@ -131,6 +131,7 @@ class RobotRun:
             self.model = compile_mjcf(world_mjcf(spec, scenario), scenario.world)
             prepare_model(self.drive, self.model, spec)
             self.simulator = RobotSimulator(spec, model=self.model, world=scenario.world)
+            obstacles_collide(self.model, self.simulator, scenario)
             physics = nominal.start_state.physics
         else:
             world = draw.disturbance.world or scenario.world
@@ -144,6 +145,7 @@ class RobotRun:
             prepare_model(self.drive, self.model, spec)
             self._apply_scales(draw)
             self.simulator = RobotSimulator(spec, model=self.model, world=world)
+            obstacles_collide(self.model, self.simulator, scenario)
             dx, dy, dtheta = draw.start_error
             s = scenario.start
             start = SE2(s.x + dx, s.y + dy, wrap_angle(s.theta + dtheta))

@@ -30,6 +30,8 @@ class PlanResult:
     executions: tuple[Execution, ...] = ()
     executor: str = "open-loop"
     disturbance: str | None = None  # the disturbance's name; None: the nominal model
+    # what was changed so that the obstacles collide with every robot geom (PlanningWorld's)
+    obstacle_contacts: str | None = None
 
     @property
     def reached_goal(self) -> bool:
@@ -65,6 +67,11 @@ class PlanResult:
             "waypoints": [list(w) for w in self.waypoints],
             "executed": executed,
             **({} if self.world_mismatch is None else {"world_mismatch": self.world_mismatch}),
+            **(
+                {}
+                if self.obstacle_contacts is None
+                else {"obstacle_contacts": self.obstacle_contacts}
+            ),
             **self._draws_dict(),
         }
 

@@ -132,6 +132,7 @@ def solve(
         executions=tuple(executions),
         executor=request.executor,
         disturbance=None if request.disturbance is None else request.disturbance.name,
+        obstacle_contacts=world.obstacle_contacts,
     )
     return Solution(result, outcome.tree, world, controls, outcome.goal_node)
 
