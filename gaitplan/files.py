@@ -2,20 +2,26 @@
 
 Readers refuse what is not a regular file, what is larger than `MAX_INPUT_BYTES`, what is not
 UTF-8, YAML aliases (alias bombs), duplicate YAML keys and nesting deeper than `MAX_NESTING`, each
-with one line that names the file. The writer never replaces an input of the same command, never
-replaces a FIFO, device or directory, and leaves the usual permissions (0666 minus the umask).
+with one line that names the file. Every file gaitplan writes goes through the writers here
+(`write_atomic`, `write_via`, `open_append`, `open_lock`): none follows a symbolic link, none
+replaces an input of the same command, a FIFO, device or directory, and each leaves the usual
+permissions (0666 minus the umask). Within `command_inputs()` (a CLI command) every file read
+through `read_bytes` or named to `note_input` is an input no output may replace.
 """
 
 from __future__ import annotations
 
+import contextlib
 import errno
+import fcntl
 import functools
 import json
 import os
 import stat
 import tempfile
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable, Iterator
 from pathlib import Path
+from typing import IO
 
 import yaml
 
@@ -25,13 +31,19 @@ __all__ = [
     "MAX_INPUT_BYTES",
     "MAX_NESTING",
     "check_output_path",
+    "command_inputs",
     "load_json",
+    "note_input",
+    "open_append",
+    "open_lock",
+    "refuse_link",
     "load_yaml",
     "read_bytes",
     "read_text",
     "short",
     "write_atomic",
     "write_json_atomic",
+    "write_via",
 ]
 
 MAX_INPUT_BYTES = 64 * 1024 * 1024  # a library of 1,000 gaits is about 1 MB
@@ -79,13 +91,49 @@ def _check_path_text(path: str | Path, error: type[Exception]) -> str:
     return text
 
 
+# ---------------------------------------------------------------- the running command's inputs
+
+_inputs: set[tuple[int, int]] | None = None  # (device, inode) of every input, inside a command
+
+
+@contextlib.contextmanager
+def command_inputs() -> Iterator[None]:
+    """Inside this block (one CLI command) every file read is an input no output may replace."""
+    global _inputs
+    outer = _inputs
+    _inputs = set() if outer is None else outer
+    try:
+        yield
+    finally:
+        _inputs = outer
+
+
+def note_input(path: str | Path | os.stat_result) -> None:
+    """Record a file (or its `os.stat` result) as an input of the running command."""
+    if _inputs is None:
+        return
+    try:
+        info = path if isinstance(path, os.stat_result) else os.stat(path)
+    except (OSError, ValueError):
+        return
+    _inputs.add((info.st_dev, info.st_ino))
+
+
+def _is_input(info: os.stat_result) -> bool:
+    return _inputs is not None and (info.st_dev, info.st_ino) in _inputs
+
+
 def read_bytes(
     path: str | Path,
     *,
     error: type[Exception] = InputError,
     max_bytes: int = MAX_INPUT_BYTES,
+    is_input: bool = True,
 ) -> bytes:
-    """The first `max_bytes` + 1 bytes of a regular file, or `error` with one line."""
+    """The first `max_bytes` + 1 bytes of a regular file, or `error` with one line.
+
+    The file is an input of the running command (`note_input`) unless `is_input` is False: a
+    file the command itself writes and reads back (a study's CSV it appends to)."""
     text_path = _check_path_text(path, error)
     try:
         fd = os.open(text_path, os.O_RDONLY | os.O_NONBLOCK)
@@ -95,6 +143,8 @@ def read_bytes(
         info = os.fstat(fd)
         if not stat.S_ISREG(info.st_mode):
             raise error(f"{text_path}: expected a regular file, got {_kind(info.st_mode)}")
+        if is_input:
+            note_input(info)
         with os.fdopen(fd, "rb", closefd=False) as f:
             return f.read(max_bytes + 1)
     except OSError as exc:
@@ -108,9 +158,10 @@ def read_text(
     *,
     error: type[Exception] = InputError,
     max_bytes: int = MAX_INPUT_BYTES,
+    is_input: bool = True,
 ) -> str:
     """The UTF-8 text of a regular file of at most `max_bytes`, or `error` with one line."""
-    raw = read_bytes(path, error=error, max_bytes=max_bytes)
+    raw = read_bytes(path, error=error, max_bytes=max_bytes, is_input=is_input)
     if len(raw) > max_bytes:
         raise error(f"{os.fspath(path)}: over the limit of {max_bytes} bytes")
     try:
@@ -217,7 +268,8 @@ def check_output_path(
 
     Call before any work starts, so a bad `--out` costs nothing: `inputs` are the command's
     input files and its other outputs (the same file twice is refused even before it exists),
-    and the nearest existing folder must accept a new file (probed with a temporary one).
+    besides every input the running command has read (`command_inputs`); the nearest existing
+    folder must accept a new file (probed with a temporary one).
     """
     if issubclass(error, InputError) and not flag.startswith("-"):
         error = functools.partial(InputError, parameter=flag)  # the CLI shows it as its flag
@@ -231,10 +283,12 @@ def check_output_path(
         raise error(f"{flag} {_describe_os_error(text, exc)}") from None
     if info is not None and not stat.S_ISREG(info.st_mode):
         raise error(f"{flag} {text}: expected a regular file to write, got {_kind(info.st_mode)}")
+    if info is not None and _is_input(info):
+        raise error(f"{flag} {text}: is an input of this command (gaitplan never replaces one)")
     for source in inputs:
         try:
             same = os.path.samefile(target, source)
-        except OSError:
+        except (OSError, ValueError):
             same = os.path.realpath(target) == os.path.realpath(source)
         if same:
             raise error(f"{flag} {text}: is an input or another output of this command")
@@ -251,40 +305,120 @@ def check_output_path(
     return target
 
 
-def write_atomic(path: str | Path, data: str | bytes) -> None:
-    """Write to a temp file beside `path`, fsync, then rename it over `path`.
+def _new_file_mode(target: Path) -> int:
+    """The mode of the regular file at `target` (not of a link's target), or 0666 - umask."""
+    try:
+        info = os.lstat(target)
+        if stat.S_ISREG(info.st_mode):
+            return stat.S_IMODE(info.st_mode)
+    except FileNotFoundError:
+        pass
+    umask = os.umask(0)
+    os.umask(umask)
+    return 0o666 & ~umask
 
-    Readers see the old or the new file, never a part. The new file has the mode of the file it
-    replaces, or 0666 minus the umask. A FIFO, device or directory at `path` is refused.
-    """
+
+def write_via(path: str | Path, produce: Callable[[Path], None]) -> Path:
+    """`produce(tmp)` writes a new file at `tmp` beside `path`; it is fsynced and renamed over
+    `path`, so readers see the old or the new file and a link at `path` is replaced, never
+    followed. For tools that write files themselves (matplotlib, Rerun, OMPL's converter);
+    `tmp` ends with `path`'s suffix. A FIFO, device, directory or input at `path` is refused."""
     target = check_output_path(path)
     try:
         target.parent.mkdir(parents=True, exist_ok=True)
     except OSError as exc:
         raise InputError(_describe_os_error(str(target.parent), exc)) from None
+    mode = _new_file_mode(target)
     try:
-        mode = stat.S_IMODE(os.stat(target).st_mode)
-    except FileNotFoundError:
-        umask = os.umask(0)
-        os.umask(umask)
-        mode = 0o666 & ~umask
-    payload = data.encode() if isinstance(data, str) else data
-    try:
-        fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=target.parent)
+        fd, tmp = tempfile.mkstemp(
+            prefix=f".{target.name}.", suffix=f".tmp{target.suffix}", dir=target.parent
+        )
     except OSError as exc:
         raise InputError(_describe_os_error(str(target), exc)) from None
+    os.close(fd)
     try:
-        with os.fdopen(fd, "wb") as f:
-            f.write(payload)
-            f.flush()
-            os.fsync(f.fileno())
+        produce(Path(tmp))
+        fd = os.open(tmp, os.O_RDONLY | os.O_NOFOLLOW)
+        try:
+            os.fsync(fd)
+        finally:
+            os.close(fd)
         os.chmod(tmp, mode)
         os.replace(tmp, target)
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise
+    return target
+
+
+def write_atomic(path: str | Path, data: str | bytes) -> None:
+    """Write to a temp file beside `path`, fsync, then rename it over `path`.
+
+    Readers see the old or the new file, never a part. The new file has the mode of the file it
+    replaces, or 0666 minus the umask. A FIFO, device, directory or input at `path` is refused;
+    a symbolic link at `path` is replaced, its target left alone.
+    """
+    payload = data.encode() if isinstance(data, str) else data
+    write_via(path, lambda tmp: tmp.write_bytes(payload))
 
 
 def write_json_atomic(path: str | Path, payload: object) -> None:
     """`payload` as indented JSON (no NaN), written with `write_atomic`."""
     write_atomic(path, json.dumps(payload, indent=1, allow_nan=False) + "\n")
+
+
+def _open_no_follow(path: Path, flags: int, what: str) -> int:
+    """`os.open` that neither follows a link nor blocks on a FIFO; a regular file or InputError."""
+    try:
+        fd = os.open(path, flags | os.O_NOFOLLOW | os.O_NONBLOCK | os.O_CLOEXEC, 0o666)
+    except OSError as exc:
+        if exc.errno == errno.ELOOP:
+            raise InputError(
+                f"{path}: is a symbolic link; gaitplan does not write {what} through one"
+            ) from None
+        if exc.errno == errno.ENXIO:
+            raise InputError(f"{path}: expected a regular file to write, got a FIFO") from None
+        raise InputError(_describe_os_error(str(path), exc)) from None
+    info = os.fstat(fd)
+    if not stat.S_ISREG(info.st_mode):
+        os.close(fd)
+        raise InputError(f"{path}: expected a regular file to write, got {_kind(info.st_mode)}")
+    fcntl.fcntl(fd, fcntl.F_SETFL, fcntl.fcntl(fd, fcntl.F_GETFL) & ~os.O_NONBLOCK)
+    return fd
+
+
+def open_append(path: str | Path) -> IO[str]:
+    """`path` opened to append text (created if missing), never through a link or a FIFO."""
+    target = check_output_path(path)
+    fd = _open_no_follow(target, os.O_WRONLY | os.O_APPEND | os.O_CREAT, "a file")
+    return os.fdopen(fd, "a", newline="")
+
+
+def open_lock(path: str | Path) -> int:
+    """A lock file's descriptor: created with O_EXCL|O_NOFOLLOW, or an existing regular file
+    (a stale lock) opened without following a link. The caller `flock`s it."""
+    target = Path(path)
+    try:
+        fd = os.open(
+            target, os.O_RDWR | os.O_CREAT | os.O_EXCL | os.O_NOFOLLOW | os.O_CLOEXEC, 0o644
+        )
+    except FileExistsError:
+        return _open_no_follow(target, os.O_RDWR, "a lock")
+    except OSError as exc:
+        raise InputError(_describe_os_error(str(target), exc)) from None
+    return fd
+
+
+def refuse_link(path: str | Path) -> None:
+    """InputError if `path` is a symbolic link or exists as anything but a regular file (for
+    files a library opens itself, such as SQLite's database and its -wal and -shm)."""
+    try:
+        info = os.lstat(path)
+    except FileNotFoundError:
+        return
+    except OSError as exc:
+        raise InputError(_describe_os_error(str(path), exc)) from None
+    if stat.S_ISLNK(info.st_mode):
+        raise InputError(f"{path}: is a symbolic link; gaitplan does not write through one")
+    if not stat.S_ISREG(info.st_mode):
+        raise InputError(f"{path}: expected a regular file, got {_kind(info.st_mode)}")

@@ -4,6 +4,7 @@ OMPL benchmark logs turned into the SQLite database Planner Arena opens."""
 from __future__ import annotations
 
 import csv
+import io
 import platform
 import subprocess
 import sys
@@ -14,6 +15,7 @@ from pathlib import Path
 
 from gaitplan import __version__
 from gaitplan.bench.jobs import RunRecord
+from gaitplan.files import write_atomic, write_via
 
 CSV_COLUMNS = (
     "scenario", "world", "control_set", "planner", "run", "ok", "failure", "status", "reached_goal", "collided",
@@ -63,18 +65,19 @@ def write_outputs(records: list[RunRecord], out_dir: Path, time_limit_s: float) 
     """results.csv, table.md, ompl-logs/ and benchmark.db in `out_dir`; returns the table."""
     write_csv(records, out_dir / "results.csv")
     table = markdown_table(records)
-    (out_dir / "table.md").write_text(table + "\n")
+    write_atomic(out_dir / "table.md", table + "\n")
     (out_dir / "ompl-logs").mkdir(parents=True, exist_ok=True)
     ompl_database(ompl_logs(records, out_dir / "ompl-logs", time_limit_s), out_dir / "benchmark.db")
     return table
 
 
 def write_csv(records: list[RunRecord], path: Path) -> None:
-    with path.open("w", newline="") as f:
-        writer = csv.DictWriter(f, fieldnames=CSV_COLUMNS)
-        writer.writeheader()
-        for r in records:
-            writer.writerow(row(r))
+    buffer = io.StringIO()
+    writer = csv.DictWriter(buffer, fieldnames=CSV_COLUMNS)
+    writer.writeheader()
+    for r in records:
+        writer.writerow(row(r))
+    write_atomic(path, buffer.getvalue())
 
 
 def markdown_table(records: list[RunRecord]) -> str:
@@ -180,23 +183,25 @@ def ompl_logs(records: list[RunRecord], out_dir: Path, time_limit_s: float) -> l
                 lines.append("".join(f"{v}; " for v in values))
             lines.append(".")
         path = out_dir / f"ompl-log-{scenario}.log"
-        path.write_text("\n".join(lines) + "\n")
+        write_atomic(path, "\n".join(lines) + "\n")
         paths.append(path)
     return paths
 
 
 def ompl_database(logs: list[Path], database: Path) -> None:
     """Convert logs with OMPL's own `ompl_benchmark_statistics` (what Planner Arena reads)."""
-    database.unlink(missing_ok=True)
-    subprocess.run(
-        [
-            sys.executable,
-            "-m",
-            "ompl.ompl_benchmark_statistics",
-            *map(str, logs),
-            "-d",
-            str(database),
-        ],
-        check=True,
-        capture_output=True,
+    write_via(
+        database,
+        lambda tmp: subprocess.run(
+            [
+                sys.executable,
+                "-m",
+                "ompl.ompl_benchmark_statistics",
+                *map(str, logs),
+                "-d",
+                str(tmp),
+            ],
+            check=True,
+            capture_output=True,
+        ),
     )

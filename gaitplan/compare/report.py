@@ -7,6 +7,7 @@ counts 0); coverage = fraction of bins filled. Bands are 90 % t-intervals over t
 from __future__ import annotations
 
 import csv
+import io
 import math
 from pathlib import Path
 
@@ -17,20 +18,23 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from scipy import stats  # noqa: E402
 
+from gaitplan.files import read_text, write_atomic, write_via  # noqa: E402
+
 CSV_COLUMNS = ("method", "trial", "evaluations", "bin", "best_velocity_m_s")
 RISING_FRACTION = 0.01  # a trial whose aggregate rose more than 1 % over the last quarter
 
 
 def write_tidy_csv(rows: list[dict], path: Path) -> None:
-    with path.open("w", newline="") as f:
-        writer = csv.DictWriter(f, fieldnames=CSV_COLUMNS)
-        writer.writeheader()
-        writer.writerows(rows)
+    buffer = io.StringIO()
+    writer = csv.DictWriter(buffer, fieldnames=CSV_COLUMNS)
+    writer.writeheader()
+    writer.writerows(rows)
+    write_atomic(path, buffer.getvalue())
 
 
 def read_tidy_csv(path: Path) -> list[dict]:
     """Rows written by `write_tidy_csv`, with trial, evaluations and bin as integers."""
-    with Path(path).open() as f:
+    with io.StringIO(read_text(path), newline="") as f:
         return [
             {
                 **r,
@@ -98,7 +102,7 @@ def plot(rows: list[dict], n_bins: int, bin_edges, path: Path, title: str) -> in
         ax.grid(alpha=0.3)
     fig.suptitle(title)
     fig.tight_layout()
-    fig.savefig(path, dpi=90)
+    write_via(path, lambda tmp: fig.savefig(tmp, dpi=90))
     plt.close(fig)
     return n_panels
 

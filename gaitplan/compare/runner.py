@@ -17,6 +17,7 @@ each pair's store counts those retries in its meta ``worker_retries``.
 from __future__ import annotations
 
 import csv
+import io
 import os
 import threading
 from collections import deque
@@ -25,7 +26,7 @@ from pathlib import Path
 
 from gaitplan.compare.report import plot, summary_markdown, write_tidy_csv
 from gaitplan.errors import InputError
-from gaitplan.files import write_atomic
+from gaitplan.files import read_text, write_atomic
 from gaitplan.learn import BuildSession, EvaluatorFactory, make_executor
 from gaitplan.learn.loop import SERIES_FILE
 from gaitplan.learn.methods import METHODS, MethodOptions
@@ -240,7 +241,7 @@ def read_series(out_dir: Path, pairs: list[Pair]) -> list[dict]:
     rows = []
     for pair in pairs:
         path = out_dir / "runs" / pair.name / SERIES_FILE
-        with path.open() as f:
+        with io.StringIO(read_text(path, is_input=False), newline="") as f:
             for record in csv.DictReader(f):
                 for key, value in record.items():
                     if key.startswith("bin_"):

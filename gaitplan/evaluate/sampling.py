@@ -9,6 +9,7 @@ it stopped (`run.json` pins the robot model, N and seed it belongs to). `summari
 from __future__ import annotations
 
 import csv
+import io
 import json
 from collections.abc import Callable
 from functools import partial
@@ -18,6 +19,7 @@ import numpy as np
 
 from gaitplan.errors import InputError
 from gaitplan.evaluate.evaluator import Evaluator, combine_starts, start_is_stable
+from gaitplan.files import load_json, open_append, read_text, write_atomic, write_via
 from gaitplan.robots import RobotSpec, get_robot
 from gaitplan.workers import make_pool
 from gaitplan.worlds import EARTH, World
@@ -88,8 +90,8 @@ def _num(x: float) -> str:
 
 def _check_run_file(out: Path, run: dict) -> None:
     path = out / "run.json"
-    if path.exists():
-        previous = json.loads(path.read_text())
+    if path.exists() or path.is_symlink():
+        previous = load_json(path)
         if previous != run:
             raise InputError(
                 f"{path}: this folder holds a different study ({previous}); "
@@ -97,7 +99,7 @@ def _check_run_file(out: Path, run: dict) -> None:
                 parameter="out",
             )
     else:
-        path.write_text(json.dumps(run, indent=2) + "\n")
+        write_atomic(path, json.dumps(run, indent=2) + "\n")
 
 
 def _open_study(spec: RobotSpec, n: int, seed: int, out: Path, world: World = EARTH) -> Path:
@@ -108,15 +110,29 @@ def _open_study(spec: RobotSpec, n: int, seed: int, out: Path, world: World = EA
         run["world"] = world.record()
     _check_run_file(out, run)
     csv_path = out / "samples.csv"
-    if not csv_path.exists():
-        with open(csv_path, "w", newline="") as f:
-            csv.writer(f).writerow(["index", "seed", *spec.param_names, *OUTCOME_COLUMNS])
+    if not (csv_path.exists() or csv_path.is_symlink()):
+        header = io.StringIO()
+        csv.writer(header).writerow(["index", "seed", *spec.param_names, *OUTCOME_COLUMNS])
+        write_atomic(csv_path, header.getvalue())
     return csv_path
 
 
 def read_samples(path: Path) -> list[dict]:
-    with open(path, newline="") as f:
-        return list(csv.DictReader(f))
+    """The rows of a study's samples.csv (a regular file; a FIFO or a link loop is refused)."""
+    text = read_text(path, is_input=False)  # the study's own output, appended to
+    return list(csv.DictReader(io.StringIO(text, newline="")))
+
+
+def _indices(rows: list[dict], path: Path) -> set[int]:
+    """The sample indices in `rows` of `path`, or InputError for a damaged CSV."""
+    try:
+        return {int(r["index"]) for r in rows}
+    except (KeyError, TypeError, ValueError):
+        raise InputError(
+            f"{path}: not a samples CSV of gaitplan (an index column of integers); "
+            "use another out folder or delete it",
+            parameter="out",
+        ) from None
 
 
 def run_sampling(
@@ -142,14 +158,14 @@ def run_sampling(
     setup = partial(_robot_evaluator, spec.reference, world)
     with make_pool(executor, workers, setup, address) as pool:  # before any write
         csv_path = _open_study(spec, n, seed, out, world)
-        done = {int(r["index"]) for r in read_samples(csv_path)}
+        done = _indices(read_samples(csv_path), csv_path)
         todo = np.array([i for i in range(n) if i not in done], dtype=int)
         if progress:
             progress(len(done), n)
         for k in range(0, len(todo), chunk):
             c = todo[k : k + chunk]
             pool.submit(_evaluate_chunk, c, params[c], seeds[c])
-        with open(csv_path, "a", newline="") as f:
+        with open_append(csv_path) as f:
             writer = csv.writer(f)
             while pool.n_pending:
                 for result in pool.wait_any():
@@ -355,7 +371,7 @@ def plot_scatter(spec: RobotSpec, rows: list[dict], summary: dict, path: Path) -
         fontsize=9,
     )
     fig.tight_layout()
-    fig.savefig(path, dpi=120)
+    write_via(path, lambda tmp: fig.savefig(tmp, dpi=120))
     plt.close(fig)
 
 
@@ -365,8 +381,8 @@ def write_report(spec: RobotSpec, out: Path) -> dict:
     if not rows:
         raise InputError(f"{out / 'samples.csv'}: no samples yet")
     summary = summarise(spec, rows)
-    (out / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
-    (out / "summary.md").write_text(summary_markdown(summary))
+    write_atomic(out / "summary.json", json.dumps(summary, indent=2) + "\n")
+    write_atomic(out / "summary.md", summary_markdown(summary))
     plot_scatter(spec, rows, summary, out / "scatter.png")
     return summary
 

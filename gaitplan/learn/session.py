@@ -100,13 +100,14 @@ class BuildSession:
         executor: str | Executor = "local",
         address: str | None = None,
         world: World | None = None,
+        parameter: str = "resume",
     ) -> BuildSession:
         """Continue the run in `run_dir` (see the module's budget rule), in its stored world.
 
         `robot`, `method`, `seed`, `options` and `world`, when given, must equal the stored ones;
-        `workers` defaults to the run's own worker count.
+        `workers` defaults to the run's own worker count; `parameter` names `run_dir` in errors.
         """
-        store = RunStore.open(run_dir)
+        store = RunStore.open(run_dir, parameter)
         try:
             stored = resume_settings(store)
             if robot is not None:
@@ -165,7 +166,9 @@ class BuildSession:
         (library at ``RUN_DIR/library.json``)."""
         given = dict(seed=seed, options=options or MethodOptions(), executor=executor, world=world)
         if (Path(run_dir) / DB_NAME).exists():
-            return cls.resume(run_dir, budget=budget, robot=robot, method=method, **given)
+            return cls.resume(
+                run_dir, budget=budget, robot=robot, method=method, parameter="run_dir", **given
+            )
         return cls.start(robot, method, budget, run_dir=run_dir, **given)
 
     @property

@@ -24,6 +24,7 @@ import numpy as np
 
 from gaitplan.errors import InputError
 from gaitplan.evaluate.outcome import GaitOutcome, Transition
+from gaitplan.files import open_lock, refuse_link
 
 DB_NAME = "run.sqlite"
 LOCK_NAME = "run.lock"
@@ -118,11 +119,12 @@ class RunStore:
         return store
 
     @classmethod
-    def open(cls, run_dir: str | Path) -> RunStore:
+    def open(cls, run_dir: str | Path, parameter: str = "run_dir") -> RunStore:
+        """The store in `run_dir`, locked (`parameter`: what named it, for the lock's message)."""
         run_dir = Path(run_dir)
         if not (run_dir / DB_NAME).is_file():
             raise InputError(f"{run_dir}: no run to resume (no {DB_NAME} in it)")
-        lock_fd = _lock(run_dir)
+        lock_fd = _lock(run_dir, parameter)
         try:
             store = cls(run_dir, _connect(run_dir / DB_NAME, create=False), lock_fd)
             missing = [k for k in REQUIRED_META if k not in store.meta()]
@@ -215,17 +217,18 @@ class RunStore:
             self._lock_fd = -1
 
 
-def _lock(run_dir: Path) -> int:
-    """An exclusive lock on the run directory, or InputError naming the process that holds it."""
-    fd = os.open(run_dir / LOCK_NAME, os.O_RDWR | os.O_CREAT, 0o644)
+def _lock(run_dir: Path, parameter: str = "run_dir") -> int:
+    """An exclusive lock on the run directory, or InputError naming the process that holds it
+    (`parameter`: the argument that named the directory, run_dir or resume)."""
+    fd = open_lock(run_dir / LOCK_NAME)
     try:
         fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
     except BlockingIOError:
         holder = os.pread(fd, 200, 0).decode(errors="replace").strip() or "another process"
         os.close(fd)
         raise InputError(
-            f"run_dir {run_dir} is in use by {holder}; wait for it or use another run_dir",
-            parameter="run_dir",
+            f"{parameter} {run_dir} is in use by {holder}; wait for it or use another run_dir",
+            parameter=parameter,
         ) from None
     os.ftruncate(fd, 0)
     os.pwrite(fd, f"process {os.getpid()} on {socket.gethostname()}\n".encode(), 0)
@@ -234,6 +237,8 @@ def _lock(run_dir: Path) -> int:
 
 def _connect(path: Path, create: bool) -> sqlite3.Connection:
     """The database, with its tables made (`create`) or checked (InputError if not a store)."""
+    for member in (path, Path(f"{path}-wal"), Path(f"{path}-shm")):
+        refuse_link(member)  # SQLite would write through a link
     try:
         db = sqlite3.connect(path)
         if not create:

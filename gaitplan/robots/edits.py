@@ -6,6 +6,8 @@ XML, which is what the simulator and the planner's world both compile.
 
 from __future__ import annotations
 
+import os
+import xml.etree.ElementTree as ET
 from collections.abc import Sequence
 from pathlib import Path
 
@@ -13,9 +15,13 @@ import mujoco
 import numpy as np
 
 from gaitplan.errors import InputError
+from gaitplan.files import note_input, read_bytes
 from gaitplan.robots.network import ModelEdits, PDServos
 
-__all__ = ["edited_mjcf", "mjcf_error_line"]
+__all__ = ["edited_mjcf", "mjcf_error_line", "mjcf_files"]
+
+MAX_MJCF_FILES = 10_000  # an MJCF and what it includes and loads (a model of many meshes)
+_ASSET_TAGS = {"mesh": "meshdir", "skin": "meshdir", "hfield": "meshdir", "texture": "texturedir"}
 
 INTEGRATORS = {
     "Euler": mujoco.mjtIntegrator.mjINT_EULER,
@@ -30,12 +36,60 @@ def mjcf_error_line(exc: Exception) -> str:
     return " ".join(str(exc).split())
 
 
+def mjcf_files(mjcf_path: Path) -> list[Path]:
+    """The MJCF file and every file it names, as MuJoCo resolves them: ``<include>``s
+    (recursively) relative to the MJCF's folder, meshes, skins, height fields and textures
+    relative to it and the compiler's meshdir/texturedir; each is an input of the running
+    command (`gaitplan.files.note_input`). A missing file or one that does not parse adds
+    nothing (MuJoCo's own message reports it when the model loads); a FIFO or device is
+    InputError (MuJoCo would block reading it)."""
+    base = Path(os.path.abspath(mjcf_path)).parent
+    dirs = {"meshdir": "", "texturedir": ""}
+    found, todo = [Path(os.path.abspath(mjcf_path))], [Path(os.path.abspath(mjcf_path))]
+    while todo and len(found) < MAX_MJCF_FILES:
+        path = todo.pop()
+        try:
+            root = ET.fromstring(read_bytes(path))
+        except InputError:
+            if path.exists() and not path.is_file():
+                raise
+            continue
+        except ET.ParseError:
+            continue
+        for element in root.iter():
+            if element.tag == "compiler":
+                assetdir = element.get("assetdir")
+                for key in dirs:
+                    dirs[key] = element.get(key, assetdir if assetdir is not None else dirs[key])
+            name = element.get("file")
+            if name is None or element.tag not in ("include", *_ASSET_TAGS):
+                continue
+            folder = "" if element.tag == "include" else dirs[_ASSET_TAGS[element.tag]]
+            path = Path(os.path.abspath(base / folder / name))
+            if path not in found:
+                found.append(path)
+                if element.tag == "include":
+                    todo.append(path)
+                else:
+                    note_input(path)
+    return found
+
+
+def names_files(mjcf_path: Path) -> bool:
+    """Whether the MJCF includes or loads other files (then only MjSpec resolves them right)."""
+    return len(mjcf_files(mjcf_path)) > 1
+
+
 def load_mjspec(mjcf_path: Path, source: str) -> mujoco.MjSpec:
-    """The robot's MJCF as an MjSpec (from its file, so relative assets resolve)."""
+    """The robot's MJCF as an MjSpec, from its file so includes resolve relative to it, with
+    its mesh and texture folders made absolute so its XML (`to_xml`) compiles from anywhere."""
     try:
-        return mujoco.MjSpec.from_file(str(mjcf_path))
+        mj = mujoco.MjSpec.from_file(str(mjcf_path))
     except Exception as exc:  # MuJoCo raises ValueError with a multi-line message
         raise InputError(f"{source}: mjcf does not load: {mjcf_error_line(exc)}") from None
+    mj.meshdir = os.path.join(mj.modelfiledir, mj.meshdir)  # an absolute meshdir stays
+    mj.texturedir = os.path.join(mj.modelfiledir, mj.texturedir)
+    return mj
 
 
 def edited_mjcf(

@@ -8,10 +8,8 @@ documented in the README's "Robots" section; `scenarios/ant/robot.yaml` is a wor
 
 from __future__ import annotations
 
-import importlib.util
 import math
 import os
-from importlib import resources
 from importlib.metadata import entry_points
 from pathlib import Path
 from typing import Annotated, Literal
@@ -31,6 +29,7 @@ from gaitplan.robots.network import (
     OutputSpec,
     PDServos,
 )
+from gaitplan.robots.packages import package_file
 from gaitplan.robots.spec import HeadingKind, ParamSpec, RobotSpec, StabilitySpec
 from gaitplan.validation import FileModel, validate
 
@@ -234,18 +233,9 @@ def load_robot_file(path: str | Path, source: str = "file") -> RobotSpec:
 
 
 def _mjcf_location(mjcf, base: Path, where: str) -> tuple[str | None, str]:
-    """(package, resource) or (None, absolute path) of the MJCF; InputError if it is missing."""
-    if isinstance(mjcf, _Resource):
-        if importlib.util.find_spec(mjcf.package) is None:
-            raise InputError(
-                f"{where}: mjcf.package {mjcf.package!r} is not installed "
-                f"(for Gymnasium's robots: pip install 'gaitplan[ant]')"
-            )
-        if not resources.files(mjcf.package).joinpath(mjcf.resource).is_file():
-            raise InputError(
-                f"{where}: mjcf.resource {mjcf.resource!r} is not a file of package {mjcf.package}"
-            )
-        return mjcf.package, mjcf.resource
+    """(None, absolute path) of the MJCF, a package's file or a path; InputError if missing."""
+    if isinstance(mjcf, _Resource):  # located without importing the package
+        return None, str(package_file(mjcf.package, mjcf.resource, where))
     file = Path(mjcf)
     file = file if file.is_absolute() else base / file
     if not file.is_file():

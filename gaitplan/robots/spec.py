@@ -13,7 +13,7 @@ import mujoco
 import numpy as np
 
 from gaitplan.errors import InputError
-from gaitplan.robots.edits import edited_mjcf
+from gaitplan.robots.edits import edited_mjcf, names_files
 from gaitplan.robots.network import ModelEdits, NetworkSpec
 from gaitplan.worlds import World, compile_mjcf
 
@@ -139,8 +139,10 @@ class RobotSpec:
         return self.mjcf_path().read_text()
 
     def mjcf_text(self) -> str:
-        """The robot's MJCF: the file itself, or MjSpec's XML of it after the model edits."""
-        if self.model_edits is None:
+        """The robot's MJCF: the file itself, or MjSpec's XML of it after the model edits (also
+        with none when it includes or loads files: resolved relative to it, not the working
+        directory)."""
+        if self.model_edits is None and not names_files(self.mjcf_path()):
             return self.source_mjcf_text()
         source = self.definition_file or self.name
         return edited_mjcf(

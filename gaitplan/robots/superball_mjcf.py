@@ -34,6 +34,7 @@ from pathlib import Path
 
 import numpy as np
 
+from gaitplan.files import write_atomic
 from gaitplan.robots.superball import (
     CABLE_DAMPING_N_S_M,
     CABLE_MAX_TENSION_N,
@@ -275,7 +276,7 @@ def main() -> None:
         if OUT.read_text() != text:
             sys.exit(f"{OUT} is out of date; run python -m gaitplan.robots.superball_mjcf")
         return
-    OUT.write_text(text)
+    write_atomic(OUT, text)
     print(f"wrote {OUT}")
 
 

@@ -22,7 +22,7 @@ import rerun as rr
 import rerun.blueprint as rrb
 
 from gaitplan.errors import GaitplanError, InputError
-from gaitplan.files import read_bytes
+from gaitplan.files import read_bytes, write_via
 from gaitplan.geometry import arc_points
 from gaitplan.plan.execute import Execution
 from gaitplan.plan.solve import Solution
@@ -54,21 +54,28 @@ def blueprint() -> rrb.Blueprint:
 
 
 def write_recording(solution: Solution, path: str | Path, spawn: bool = False) -> Path:
-    """Save the solve as an .rrd file (and open the viewer if `spawn`)."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
+    """Save the solve as an .rrd file (and open the viewer if `spawn`), written beside `path`
+    and renamed over it (`gaitplan.files.write_via`: no link followed, no input replaced)."""
+    if not isinstance(solution, Solution):
+        raise InputError(
+            f"solution must be a Solution (from gaitplan.api.solve), got {type(solution).__name__}",
+            parameter="solution",
+        )
     rec = rr.RecordingStream(f"gaitplan-{solution.result.scenario}-{solution.result.planner}")
     if spawn:
         rec.spawn(default_blueprint=blueprint())
-    rec.save(path, default_blueprint=blueprint())
-    _log_world(rec, solution)
-    _log_tree(rec, solution)
-    _log_plan(rec, solution)
-    if solution.result.executed is not None:
-        _log_execution(rec, solution, solution.result.executed)
-    rec.flush()
-    rec.disconnect()
-    return path
+
+    def record(tmp: Path) -> None:
+        rec.save(tmp, default_blueprint=blueprint())
+        _log_world(rec, solution)
+        _log_tree(rec, solution)
+        _log_plan(rec, solution)
+        if solution.result.executed is not None:
+            _log_execution(rec, solution, solution.result.executed)
+        rec.flush()
+        rec.disconnect()
+
+    return write_via(path, record)
 
 
 def _log_world(rec: rr.RecordingStream, sol: Solution) -> None:
