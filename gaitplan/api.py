@@ -14,7 +14,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from gaitplan import checks
+from gaitplan import arguments, checks
 from gaitplan.errors import InputError
 from gaitplan.files import check_output_path
 
@@ -53,7 +53,10 @@ def load_robot(robot: str | RobotSpec) -> RobotSpec:
     from gaitplan.robots import get_robot
     from gaitplan.robots.spec import RobotSpec
 
-    return robot if isinstance(robot, RobotSpec) else get_robot(robot)
+    arguments.check_load_robot(robot)
+    spec = robot if isinstance(robot, RobotSpec) else get_robot(str(robot))
+    arguments.robot_files(spec)  # inputs of the running command: no output may replace them
+    return spec
 
 
 def evaluate_gait(
@@ -70,6 +73,7 @@ def evaluate_gait(
     velocity (m/s), yaw rate (°/s), stability, bin and expected SE(2) transition per primitive.
     `world` (a preset, a world file or a `World`; default Earth) is where it is simulated.
     """
+    arguments.check_evaluate_gait(robot, params, seed, world)
     spec = load_robot(robot)
     return evaluate_gaits(spec, np.atleast_2d(_params(spec, params)), [seed], world=world)[0]
 
@@ -81,10 +85,12 @@ def evaluate_gaits(
     *,
     world: str | Path | World | None = None,
 ) -> list[GaitOutcome]:
-    """Outcomes of many gaits at once: `params` ``(n, n_params)``, one seed per row."""
+    """Outcomes of many gaits at once: `params` ``(n, n_params)``, one seed per row; simulated
+    `arguments.MAX_ROWS_PER_CHUNK` rows at a time, so memory stays bounded for any n."""
     from gaitplan.evaluate import Evaluator
     from gaitplan.worlds import resolve_world
 
+    arguments.check_evaluate_gaits(robot, params, seeds, world)
     spec = load_robot(robot)
     params = np.atleast_2d(np.asarray(params, dtype=float))
     if params.ndim != 2 or params.shape[1] != spec.n_params:
@@ -97,7 +103,12 @@ def evaluate_gaits(
         raise InputError(f"seeds: need one per row ({len(params)}), got {len(seeds)}", "seeds")
     for row in params:
         spec.check_params(row, "params")
-    return Evaluator(spec, world=resolve_world(world)).evaluate_batch(params, seeds)
+    evaluator, size = Evaluator(spec, world=resolve_world(world)), arguments.MAX_ROWS_PER_CHUNK
+    return [
+        outcome
+        for k in range(0, len(params), size)
+        for outcome in evaluator.evaluate_batch(params[k : k + size], seeds[k : k + size])
+    ]
 
 
 def _params(spec: RobotSpec, params) -> np.ndarray:
@@ -130,6 +141,7 @@ def sample(
     from gaitplan.workers import check_executor
     from gaitplan.worlds import resolve_world
 
+    arguments.check_sample(robot, out_dir, progress, world)
     spec = load_robot(robot)
     simulated_in = resolve_world(world)
     checks.count(n_samples, "n", high=checks.MAX_BUDGET)
@@ -137,6 +149,7 @@ def sample(
     checks.count(workers, "workers", high=checks.MAX_WORKERS)
     check_executor(executor, address)
     out = _output_dir(out_dir, "out")
+    arguments.check_outputs(out, SAMPLE_FILES, [spec, world])
     run_sampling(
         spec, n_samples, seed, out, workers, progress=progress,
         executor=executor, address=address, world=simulated_in,
@@ -177,6 +190,9 @@ def build_library(
     """
     from gaitplan.worlds import resolve_world
 
+    arguments.check_build_library(
+        robot, method, run_dir, out, resume, progress, switch_progress, world, switches
+    )
     learned_in = None if world is None else resolve_world(world)  # fails fast, before imports
     from gaitplan.learn import BuildSession
 
@@ -209,10 +225,11 @@ def build_library(
             raise InputError("method and budget are required (or resume RUN_DIR)", "method")
         if run_dir is not None and Path(run_dir).exists() and not Path(run_dir).is_dir():
             raise InputError(f"run_dir {run_dir}: exists and is not a directory", "run_dir")
+        spec = load_robot(robot)
         if out is not None:
-            check_output_path(out, flag="out")
+            check_output_path(out, inputs=build_inputs(spec, world, run_dir), flag="out")
         session = BuildSession.start(
-            load_robot(robot), method, budget, seed=seed or 0, run_dir=run_dir, out=out,
+            spec, method, budget, seed=seed or 0, run_dir=run_dir, out=out,
             world=learned_in or resolve_world(None), **pool,
         )  # fmt: skip
     with session:
@@ -253,11 +270,13 @@ def add_switches(
     from gaitplan.library.switch import add_switches as with_switches
     from gaitplan.workers import check_executor
 
+    arguments.check_add_switches(library, out, robot, progress)
     spec = None if robot is None else load_robot(robot)
     if workers is not None:
         checks.count(workers, "workers", high=checks.MAX_WORKERS)
     check_executor(executor, address)
     inputs = [library] if isinstance(library, str | Path) else []
+    inputs += arguments.input_files(spec)
     if out is not None:
         check_output_path(out, inputs=inputs, flag="out")
     if isinstance(library, str | Path):
@@ -276,6 +295,7 @@ def library_frame(library: GaitLibrary | str | Path) -> pandas.DataFrame:
     ``gaitplan[frames]`` extra)."""
     from gaitplan.library import load_library
 
+    arguments.check_library_frame(library)
     try:
         import pandas as pd
     except ImportError:
@@ -316,6 +336,7 @@ def make_scenario(
     radius m), `bounds` (xmin, xmax, ymin, ymax m), `obstacles` cylinders (x, y, radius, height m)."""
     from gaitplan.plan.scenario import scenario_from_dict
 
+    arguments.check_make_scenario(name, robot, start, goal, bounds, obstacles, library, seed)
     raw = {
         "name": name,
         "robot": robot,
@@ -369,6 +390,7 @@ def solve(
     from gaitplan.plan.controls import require_switches as check_switches
     from gaitplan.plan.heuristic import HEURISTICS
 
+    arguments.check_solve(scenario, library, progress)
     if planner is not None:
         get_planner(planner)
     if time_limit_s is not None:
@@ -418,6 +440,7 @@ def write_recording(solution: Solution, path: str | Path, *, spawn: bool = False
     expansion order, the plan and the executed robot motion."""
     from gaitplan.viz import write_recording as record
 
+    arguments.check_write_recording(solution, path)
     return record(solution, path, spawn=spawn)
 
 
@@ -447,6 +470,7 @@ def compare_methods(
     (markdown)."""
     from gaitplan.worlds import resolve_world
 
+    arguments.check_compare_methods(robot, out_dir, progress, world)
     learned_in = resolve_world(world)  # before the heavy imports: a bad world fails fast
     from gaitplan.compare import check_methods, run_experiment, write_outputs
     from gaitplan.workers import check_executor
@@ -462,6 +486,7 @@ def compare_methods(
         checks.count(workers, "workers", high=checks.MAX_WORKERS)
     check_executor(executor, address)
     out = _output_dir(out_dir, "out")
+    arguments.check_outputs(out, COMPARE_FILES, [spec, world])
     total = len(names) * trials * budget
     bar = None if progress is None else (lambda done, pair, rate: progress(done, total, pair, rate))
     pairs = run_experiment(
@@ -496,6 +521,7 @@ def benchmark(
     `world:`); a library learned in another world is refused. Returns the typed run records."""
     from gaitplan.worlds import resolve_world
 
+    arguments.check_benchmark(scenarios, out_dir, on_done, world)
     runs_in = None if world is None else resolve_world(world)  # a bad world fails fast
     from gaitplan.bench import make_jobs, run_jobs, write_outputs
     from gaitplan.workers import check_executor
@@ -510,6 +536,7 @@ def benchmark(
         checks.count(workers, "workers", high=checks.MAX_WORKERS)
     check_executor(executor, address)
     out = _output_dir(out_dir, "out")
+    arguments.check_outputs(out, BENCHMARK_FILES, [*scenarios, *sets, world])
     jobs = make_jobs([str(s) for s in scenarios], sets, names, runs, time_limit_s, runs_in)
     if require_switches:
         from gaitplan.plan import load_problem
@@ -539,6 +566,22 @@ def benchmark(
     )
     write_outputs(records, out, time_limit_s)
     return records
+
+
+SAMPLE_FILES = ("run.json", "samples.csv", "summary.json", "summary.md", "scatter.png")
+COMPARE_FILES = ("best_per_bin.csv", "compare.png", "summary.md")
+BENCHMARK_FILES = ("results.csv", "table.md", "benchmark.db")
+
+
+def build_inputs(spec: RobotSpec, world, run_dir) -> list:
+    """What a new build's library may not replace: the robot's files, the world file and the
+    run directory's own files (its store, lock and best-per-bin series)."""
+    from gaitplan.learn.loop import SERIES_FILE
+    from gaitplan.learn.store import DB_NAME, LOCK_NAME
+
+    members = [DB_NAME, f"{DB_NAME}-wal", f"{DB_NAME}-shm", LOCK_NAME, SERIES_FILE]
+    run = [] if run_dir is None else [Path(run_dir) / m for m in members]
+    return [*arguments.input_files(spec, world), *run]
 
 
 def _output_dir(path: str | Path, parameter: str) -> Path:

@@ -14,6 +14,7 @@ from pathlib import Path
 import click
 
 from gaitplan import api
+from gaitplan.arguments import input_files
 from gaitplan.cli_library import library as library_commands
 from gaitplan.cli_options import (
     GaitplanGroup,
@@ -134,6 +135,7 @@ def solve(scenario_path, library_path, rrd_path, out_path, spawn, **options) -> 
     planner = options.pop("planner")
     planner = (scenario.planner_name or "astar") if planner is None else planner
     inputs = [scenario_path, *[p for p in (library_path or scenario.library_path,) if p]]
+    inputs += input_files(scenario, library_path)  # the robot's files too (issue 35)
     if out_path is not None:
         check_output_path(out_path, inputs=inputs, flag="--out")
     rrd = Path(rrd_path or Path("runs") / scenario.name / f"{planner}.rrd")

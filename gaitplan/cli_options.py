@@ -17,7 +17,7 @@ import warnings
 import click
 
 from gaitplan.errors import GaitplanError, GaitplanWarning
-from gaitplan.files import short
+from gaitplan.files import command_inputs, short
 
 __all__ = [
     "GaitplanGroup",
@@ -73,7 +73,10 @@ class GaitplanCommand(click.Command):
             previous = warnings.showwarning
             warnings.showwarning = _show_warning(previous)
             try:
-                return super().invoke(ctx)
+                with command_inputs():  # every file the command reads is an input
+                    return super().invoke(ctx)
+            except KeyboardInterrupt:  # before click's own handler prints a blank line
+                _fail("aborted")
             except GaitplanError as exc:
                 _fail(error_text(ctx, exc))
             except OSError as exc:  # a path the checks at the door could not foresee
@@ -107,15 +110,19 @@ class LazyProgress:
 
         self._progress = Progress(*columns, console=Console(file=sys.stderr))
         self._task = self._progress.add_task("", total=None, **fields)
+        self._started = False
 
     def __enter__(self) -> LazyProgress:
         return self
 
     def __exit__(self, *exc) -> None:
-        self._progress.stop()
+        if self._started:  # a bar never shown prints nothing (not even a line end)
+            self._progress.stop()
 
     def update(self, **fields) -> None:
-        self._progress.start()
+        if not self._started:
+            self._progress.start()
+            self._started = True
         self._progress.update(self._task, **fields)
 
     def count(self, done: int, total: int) -> None:

@@ -83,7 +83,11 @@ def _kind(mode: int) -> str:
 
 
 def _check_path_text(path: str | Path, error: type[Exception]) -> str:
+    if not isinstance(path, str | os.PathLike) or isinstance(path, bytes):
+        raise error(f"expected a file path (a str or pathlib.Path), got {type(path).__name__}")
     text = os.fspath(path)
+    if not isinstance(text, str):
+        raise error(f"expected a file path (a str or pathlib.Path), got {type(text).__name__}")
     if text == "":
         raise error("an empty path was given where a file was expected")
     if "\0" in text:

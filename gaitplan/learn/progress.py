@@ -30,15 +30,19 @@ class RichProgress:
         self._task = self._progress.add_task(
             description, total=total, completed=done, rate=0.0, best=""
         )
+        self._started = False
 
     def __enter__(self):
         return self  # the bar appears with the first update, after the inputs were checked
 
     def __exit__(self, *exc) -> None:
-        self._progress.stop()
+        if self._started:  # a bar never shown prints nothing (a bad input's error stays 1 line)
+            self._progress.stop()
 
     def update(self, done: int, total: int, rate: float, velocities: list[float | None]) -> None:
-        self._progress.start()
+        if not self._started:
+            self._progress.start()
+            self._started = True
         self._progress.update(
             self._task, completed=done, total=total, rate=rate, best=format_best(velocities)
         )

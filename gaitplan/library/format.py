@@ -426,5 +426,13 @@ def _checked_world(record: dict | None, source: str) -> dict | None:
 
 
 def load_library(path: str | Path, spec: RobotSpec | None = None) -> GaitLibrary:
-    """Read and validate a library file; `spec` pins the robot it must be for."""
+    """Read and validate a library file; `spec` (a `RobotSpec` or a registered robot's name)
+    pins the robot it must be for."""
+    if isinstance(spec, str) and spec:
+        spec = get_robot(spec)
+    elif spec is not None and not isinstance(spec, RobotSpec):
+        raise InputError(
+            f"spec must be a RobotSpec, a robot's name or None, got {type(spec).__name__}",
+            parameter="spec",
+        )
     return library_from_dict(load_json(path, error=LibraryFormatError), str(path), spec)
