@@ -250,9 +250,11 @@ def check_make_scenario(name, robot_, start, goal, bounds, obstacles, library_, 
     numbers_of(bounds, "bounds", 4)
     if isinstance(obstacles, str | bytes) or not isinstance(obstacles, Sequence):
         raise _fail("obstacles", "a sequence of (x, y, radius, height) cylinders", obstacles)
-    if len(obstacles) > checks.MAX_COUNT:
+    from gaitplan.plan.scenario import MAX_OBSTACLES
+
+    if len(obstacles) > MAX_OBSTACLES:
         raise InputError(
-            f"obstacles must have at most {checks.MAX_COUNT} cylinders, got {len(obstacles)}",
+            f"obstacles must have at most {MAX_OBSTACLES} cylinders, got {len(obstacles)}",
             parameter="obstacles",
         )
     for i, o in enumerate(obstacles):

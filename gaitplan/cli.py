@@ -170,7 +170,9 @@ def solve(scenario_path, library_path, rrd_path, out_path, spawn, **options) -> 
 @main.command()
 @click.argument("rrd_path", metavar="FILE.rrd")
 def view(rrd_path) -> None:
-    """Open a saved recording in the Rerun viewer shipped with rerun-sdk (localhost only)."""
+    """Open a saved recording in the Rerun viewer shipped with rerun-sdk (localhost only).
+
+    The viewer keeps anonymous usage analytics; `python -m rerun analytics disable` stops them."""
     from gaitplan.viz import view as open_viewer
 
     open_viewer(rrd_path)

@@ -176,6 +176,8 @@ class ParamOverrides(click.ParamType):
                 number = math.nan
             if not math.isfinite(number):
                 self.fail(f"{name} must be a finite number, got {short(raw)}", param, ctx)
+            if name in values:
+                self.fail(f"{name} is given twice", param, ctx)
             values[name] = number
         return values
 

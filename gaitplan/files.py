@@ -30,6 +30,7 @@ from gaitplan.errors import InputError
 __all__ = [
     "MAX_INPUT_BYTES",
     "MAX_NESTING",
+    "MAX_YAML_BYTES",
     "check_output_path",
     "command_inputs",
     "load_json",
@@ -48,6 +49,7 @@ __all__ = [
 
 MAX_INPUT_BYTES = 64 * 1024 * 1024  # a library of 1,000 gaits is about 1 MB
 MAX_NESTING = 32  # scenarios and libraries nest 4 levels deep
+MAX_YAML_BYTES = 256 * 1024  # robot, world, scenario files: a few kB; PyYAML parses ~70 kB/s
 
 
 def short(value: object, limit: int = 40) -> str:
@@ -216,13 +218,18 @@ class _StrictLoader(yaml.SafeLoader):
 
 
 def load_yaml(path: str | Path, *, error: type[Exception] = InputError) -> object:
-    """Parse a YAML file through the bounded reader and the strict loader."""
-    text = read_text(path, error=error)
+    """Parse a YAML file (at most `MAX_YAML_BYTES`) through the bounded reader and the strict
+    loader."""
+    text = read_text(path, error=error, max_bytes=MAX_YAML_BYTES)
     try:
         return yaml.load(text, Loader=_StrictLoader)  # noqa: S506 - a SafeLoader subclass
     except yaml.YAMLError as exc:
         first = str(exc).strip().splitlines()
         raise error(f"{os.fspath(path)}: not valid YAML: {' '.join(first[:1])}") from None
+    except (ValueError, OverflowError):  # PyYAML's int() of more than 4,300 digits
+        raise error(
+            f"{os.fspath(path)}: not valid YAML: a number of more than 4300 digits"
+        ) from None
 
 
 # ---------------------------------------------------------------- JSON

@@ -95,6 +95,8 @@ _BOUNDS = {
 def _describe(model: type[BaseModel], err: dict) -> str:
     loc, kind, ctx = tuple(err["loc"]), err["type"], err.get("ctx") or {}
     key, got = _key(loc), short(err.get("input"))
+    if not loc:  # the whole file: name its type, never quote it (--robot /etc/passwd)
+        got = f"a {type(err.get('input')).__name__}"
     if kind == "missing":
         return f"{key} is missing"
     if kind == "extra_forbidden":
@@ -107,7 +109,12 @@ def _describe(model: type[BaseModel], err: dict) -> str:
         return f"{key} must be {_BOUNDS[kind]} {shown}, got {got}"
     if kind in ("too_short", "too_long"):
         n_min, n_max = ctx.get("min_length"), ctx.get("max_length")
-        size = n_min if n_min == n_max or n_max is None else f"{n_min} to {n_max}"
+        if n_max is None or n_min == n_max:
+            size = f"at least {n_min}" if kind == "too_short" and n_max is None else n_min
+        elif not n_min:
+            size = f"at most {n_max}"
+        else:
+            size = f"{n_min} to {n_max}"
         return f"{key} must have {size} items, got {ctx.get('actual_length')}"
     if kind == "string_too_long":
         return f"{key} must be at most {ctx.get('max_length')} characters"

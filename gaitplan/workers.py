@@ -32,7 +32,8 @@ from contextlib import contextmanager
 from dataclasses import dataclass
 from typing import Any
 
-from gaitplan.errors import InputError
+from gaitplan.errors import GaitplanError, InputError
+from gaitplan.files import short
 
 __all__ = [
     "LocalPool",
@@ -50,8 +51,9 @@ MAX_RETRIES = 2  # a call whose worker died is queued again this many times, the
 LOCAL_WORKER_NICENESS = 10  # over the driver's: the driver preempts its workers
 
 
-class WorkerLost(RuntimeError):
-    """The worker running a call died more often than the pool retries a call."""
+class WorkerLost(GaitplanError, RuntimeError):
+    """The worker running a call died more often than the pool retries a call (one line on the
+    command line, exit 1: what finished is kept, a build's run store resumes)."""
 
 
 @dataclass(frozen=True)
@@ -404,9 +406,25 @@ def check_executor(kind: str, address: str | None = None) -> None:
         if address is not None:
             raise InputError("address only applies to the ray executor", parameter="address")
         return
+    if address is not None:
+        _check_address_form(address)
     ray = _import_ray()
     if address is not None and not ray.is_initialized():
         _check_reachable(address)
+
+
+def _check_address_form(address: object) -> None:
+    """``auto``, HOST:PORT or ray://HOST:PORT (PORT in 1..65535); InputError otherwise (an
+    empty address would quietly start a private Ray)."""
+    text = address if isinstance(address, str) else ""
+    host, sep, port = text.removeprefix("ray://").rpartition(":")
+    if text == "auto" or (sep and host and port.isdigit() and 1 <= int(port) <= 65535):
+        return
+    raise InputError(
+        f"address must be auto, HOST:PORT or ray://HOST:PORT (PORT 1 to 65535), "
+        f"got {short(address)}",
+        parameter="address",
+    )
 
 
 @contextmanager

@@ -29,6 +29,7 @@ from pydantic import Field, field_validator
 
 from gaitplan.errors import InputError
 from gaitplan.files import load_yaml
+from gaitplan.mujoco_log import quiet_mujoco
 from gaitplan.validation import FileModel, validate
 
 __all__ = [
@@ -43,6 +44,8 @@ __all__ = [
     "world_from_dict",
     "world_from_record",
 ]
+
+quiet_mujoco()  # every process that compiles a model: no WARNING lines, no MUJOCO_LOG.TXT
 
 GRAVITY_PRESETS_M_S2 = {"earth": 9.81, "moon": 1.62, "mars": 3.71}
 FLOOR_GEOM = "floor"  # every robot file names its ground plane so
@@ -170,6 +173,8 @@ class World:
         if self.is_default:
             return
         spec.option.gravity = [0.0, 0.0, -self.gravity_m_s2]
+        if self.friction is None and self.terrain is None:
+            return  # gravity alone: no floor to edit
         floor = spec.geom(FLOOR_GEOM)
         if floor is None:
             raise InputError(

@@ -95,10 +95,20 @@ def discretise(
     )
 
 
+MIN_RESOLUTION_M = 1e-3  # the file writes it with 6 decimals; a lattice cell under 1 mm is a typo
+MAX_RESOLUTION_M = 100.0
+
+
 def library_mprim(library: GaitLibrary, resolution_m: float, n_angles: int) -> MprimFile:
     """Every gait from every start angle; `resolution_m` > 0, 1 ≤ `n_angles` ≤ `MAX_ANGLES`."""
-    if not (math.isfinite(resolution_m) and resolution_m > 0):
-        raise InputError(f"--resolution must be a finite number > 0 m, got {resolution_m!r}")
+    low, high = MIN_RESOLUTION_M, MAX_RESOLUTION_M
+    if not (math.isfinite(resolution_m) and low <= resolution_m <= high) or not math.isclose(
+        round(resolution_m, 6), resolution_m, rel_tol=1e-9
+    ):
+        raise InputError(
+            f"--resolution must be a finite number in [{low:g}, {high:g}] m with at most 6 "
+            f"decimals (what an .mprim file holds), got {resolution_m!r}"
+        )
     if not (1 <= n_angles <= MAX_ANGLES):
         raise InputError(f"--angles must be between 1 and {MAX_ANGLES}, got {n_angles!r}")
     if not library.gaits:

@@ -81,6 +81,7 @@ class Scenario:
 
 
 MAX_COORDINATE_M = 1e4  # scenarios are robot-scale; beyond this a typo is likelier than a map
+MAX_OBSTACLES = 2000  # each is a MuJoCo geom of the planning world (the hard scenarios: <= 48)
 
 
 Coordinate = Annotated[float, Field(ge=-MAX_COORDINATE_M, le=MAX_COORDINATE_M)]
@@ -135,7 +136,7 @@ class _ScenarioFile(FileModel):
     start: _Pose
     goal: _Goal
     bounds: _Bounds
-    obstacles: Annotated[list[_Cylinder], Field(max_length=100_000)] | None = None
+    obstacles: Annotated[list[_Cylinder], Field(max_length=MAX_OBSTACLES)] | None = None
     planner: _Planner | None = None
     seed: Annotated[int, Field(ge=0, lt=2**63)] = 0
     # a preset (earth, moon, mars), a world YAML file (relative to the scenario) or its mapping

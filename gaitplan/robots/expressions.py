@@ -53,6 +53,17 @@ class Expression:
             result = _evaluate(self.tree, values)
         return np.broadcast_to(np.asarray(result, dtype=float), (batch,)).copy()
 
+    def check_finite(self, values: Mapping[str, np.ndarray]) -> None:
+        """ValueError unless the expression is finite at every row of `values` (names to
+        ``(B,)`` arrays: a robot file checks its parameters' lows, defaults and highs)."""
+        batch = len(next(iter(values.values()))) if values else 1
+        result = self.evaluate(values, batch)
+        if not np.all(np.isfinite(result)):
+            raise ValueError(
+                f"{self.text!r} is not a finite number at the parameters' bounds and defaults "
+                f"(got {result[~np.isfinite(result)][0]})"
+            )
+
     def __repr__(self) -> str:  # the hash and error messages show the text, not the tree
         return repr(self.text)
 
@@ -79,6 +90,12 @@ def _check(node: ast.AST, names: set[str], text: str) -> None:
     if isinstance(node, ast.Constant):
         if isinstance(node.value, bool) or not isinstance(node.value, int | float):
             raise ValueError(f"{text!r}: only numbers may appear as constants")
+        try:
+            finite = math.isfinite(float(node.value))
+        except OverflowError:  # an integer of hundreds of digits
+            finite = False
+        if not finite:
+            raise ValueError(f"{text!r}: a constant must be a finite float (at most 1.8e308)")
         return
     if isinstance(node, ast.Name):
         if node.id not in names and node.id not in _CONSTANTS:

@@ -15,6 +15,7 @@ from pathlib import Path
 from typing import Annotated, Literal
 
 import mujoco
+import numpy as np
 from pydantic import Field, StringConstraints, field_validator, model_validator
 
 from gaitplan.errors import InputError
@@ -40,6 +41,12 @@ NETWORK_KIND = "phase-oscillator-network"
 # through which installed packages add more
 BUILT_IN_CPG_KINDS = ("snake-double-chain", "superball-ring-and-sides", NETWORK_KIND)
 CPG_ENTRY_POINT_GROUP = "gaitplan.cpgs"
+# bounds on the work one evaluation may ask for (the shipped robots use a small part of each)
+MAX_STEPS_PER_EVALUATION = 100_000  # physics steps over all starts (memory: a state per step)
+MAX_OSCILLATORS = 256
+MAX_COUPLINGS = 4096  # every ordered pair of 64 oscillators
+SAMPLE_STRIDE_STEPS = 4  # the evaluator samples every 4th step (gaitplan.evaluate.simulator)
+MIN_MEASURE_MARGIN_S = 0.5  # two transition windows, 0.25 s apart, and three yaw windows
 
 Name = Annotated[str, StringConstraints(min_length=1, max_length=64, pattern=r"^[A-Za-z0-9_.-]+$")]
 Text = Annotated[str, StringConstraints(min_length=1, max_length=2000)]
@@ -127,8 +134,8 @@ class _Output(FileModel):
 
 
 class _Network(FileModel):
-    oscillators: Annotated[list[_Oscillator], Field(min_length=1, max_length=1000)]
-    couplings: Annotated[list[_Coupling], Field(max_length=100_000)] = []
+    oscillators: Annotated[list[_Oscillator], Field(min_length=1, max_length=MAX_OSCILLATORS)]
+    couplings: Annotated[list[_Coupling], Field(max_length=MAX_COUPLINGS)] = []
     outputs: Annotated[list[_Output], Field(min_length=1, max_length=1000)]
     coupling_weight_per_s: Annotated[float, Field(gt=0, le=1e4)] = 10.0
     amplitude_rate_per_s: Annotated[float, Field(gt=0, le=1e4)] = 20.0
@@ -183,7 +190,37 @@ class _RobotFile(FileModel):
                 raise ValueError(f"{key} names must be unique, {sorted(dup)[0]!r} repeats")
         if self.heading_kind == "travel-direction" and self.heading_window_s is None:
             raise ValueError("heading_kind travel-direction needs heading_window_s")
+        _check_timing(self)
         return self
+
+
+def _check_timing(f: _RobotFile) -> None:
+    """Durations the evaluator can measure, and at most `MAX_STEPS_PER_EVALUATION` steps."""
+    sample_s = SAMPLE_STRIDE_STEPS * f.timestep_s
+    for key in ("settle_duration_s", "measure_duration_s", "primitive_duration_s"):
+        samples = getattr(f, key) / sample_s
+        if abs(samples - round(samples)) > 1e-6 * max(1.0, samples):
+            raise ValueError(
+                f"{key} {getattr(f, key):g} must be a whole number of samples "
+                f"({SAMPLE_STRIDE_STEPS} steps of timestep_s {f.timestep_s:g} = {sample_s:g} s)"
+            )
+    if f.measure_duration_s < f.primitive_duration_s + MIN_MEASURE_MARGIN_S:
+        raise ValueError(
+            f"measure_duration_s {f.measure_duration_s:g} must be at least primitive_duration_s "
+            f"+ {MIN_MEASURE_MARGIN_S:g} s (two primitive windows to estimate a transition)"
+        )
+    steps = f.n_starts * (f.settle_duration_s + f.measure_duration_s) / f.timestep_s
+    if steps > MAX_STEPS_PER_EVALUATION:
+        raise ValueError(
+            f"an evaluation would take n_starts x (settle_duration_s + measure_duration_s) / "
+            f"timestep_s = {steps:.3g} physics steps, over the limit of "
+            f"{MAX_STEPS_PER_EVALUATION:,} (snake7: 3,200; superball: 4,800)"
+        )
+    if f.rest_settle_s / f.timestep_s > MAX_STEPS_PER_EVALUATION:
+        raise ValueError(
+            f"rest_settle_s / timestep_s = {f.rest_settle_s / f.timestep_s:.3g} steps, over the "
+            f"limit of {MAX_STEPS_PER_EVALUATION:,}"
+        )
 
 
 def load_robot_file(path: str | Path, source: str = "file") -> RobotSpec:
@@ -281,9 +318,15 @@ def _network(f: _RobotFile, names: list[str], where: str) -> NetworkSpec | None:
     if n is None:
         raise InputError(f"{where}: cpg.network is missing (cpg.kind {NETWORK_KIND} needs it)")
 
+    corners = {  # each parameter at its low, its default and its high
+        p.name: np.array([p.low, p.default, p.high], dtype=float) for p in f.params
+    }
+
     def expr(value, key: str):
         try:
-            return parse_expression(value, names)
+            parsed = parse_expression(value, names)
+            parsed.check_finite(corners)
+            return parsed
         except ValueError as exc:
             raise InputError(f"{where}: cpg.network.{key} {exc}") from None
 
@@ -347,7 +390,12 @@ def _compile(spec: RobotSpec, where: str) -> mujoco.MjModel:
             return mujoco.MjModel.from_xml_string(spec.mjcf_text())
         except Exception as exc:
             raise InputError(f"{where}: mjcf does not compile: {mjcf_error_line(exc)}") from None
-    return mujoco.MjModel.from_xml_string(spec.mjcf_text())
+    try:
+        return mujoco.MjModel.from_xml_string(spec.mjcf_text())
+    except ValueError as exc:  # MjSpec's XML of an edited model MuJoCo's compiler refuses
+        raise InputError(
+            f"{where}: mjcf does not compile after the model edits: {mjcf_error_line(exc)}"
+        ) from None
 
 
 def _check_names(spec: RobotSpec, model: mujoco.MjModel, f: _RobotFile, where: str) -> None:

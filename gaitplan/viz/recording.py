@@ -272,7 +272,10 @@ def _log_body_shape(rec: rr.RecordingStream, model: mujoco.MjModel, body: str, e
 
 def view(path: str | Path) -> None:
     """Open a saved recording in the viewer that ships with rerun-sdk, listening on localhost
-    only. InputError unless `path` is a readable .rrd file; GaitplanError if the viewer fails."""
+    only. InputError unless `path` is a readable .rrd file; GaitplanError if the viewer fails.
+    Recordings gaitplan writes send nothing; Rerun's viewer keeps anonymous usage analytics
+    under the user's home unless turned off once with ``python -m rerun analytics disable``."""
+    import os
     import subprocess
     import sys
 
@@ -284,7 +287,8 @@ def view(path: str | Path) -> None:
             f"{path}: not a Rerun recording (no {RRD_MAGIC.decode()} header)", "rrd_path"
         )
     viewer = subprocess.run(
-        [sys.executable, "-m", "rerun", "--bind", "127.0.0.1", str(path)],
+        # absolute: a file named like a flag (--help.rrd) stays a file
+        [sys.executable, "-m", "rerun", "--bind", "127.0.0.1", os.path.abspath(path)],
         check=False,
         stderr=subprocess.PIPE,
         text=True,
