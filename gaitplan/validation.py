@@ -109,8 +109,8 @@ def _describe(model: type[BaseModel], err: dict) -> str:
         return f"{key} must be {_BOUNDS[kind]} {shown}, got {got}"
     if kind in ("too_short", "too_long"):
         n_min, n_max = ctx.get("min_length"), ctx.get("max_length")
-        if n_max is None or n_min == n_max:
-            size = f"at least {n_min}" if kind == "too_short" and n_max is None else n_min
+        if n_max is None or n_min == n_max:  # pydantic's too_short names only the minimum
+            size = n_min
         elif not n_min:
             size = f"at most {n_max}"
         else:

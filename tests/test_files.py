@@ -110,3 +110,75 @@ def test_an_output_aimed_at_an_input_is_refused(tmp_path):
     blocker.write_text("")
     with pytest.raises(InputError, match="not a directory"):
         check_output_path(blocker / "out.json", flag="--out")
+
+
+# ---------------------------------------------------------------- no write follows a link (issue 35)
+
+
+def test_every_writer_replaces_or_refuses_a_link_and_leaves_its_target(tmp_path):
+    from gaitplan.files import open_append, open_lock, refuse_link, write_via
+
+    victim = tmp_path / "victim.txt"
+    victim.write_text("precious\n")
+    for name in ("atomic.json", "via.png"):
+        (tmp_path / name).symlink_to(victim)
+    write_atomic(tmp_path / "atomic.json", "{}\n")
+    write_via(tmp_path / "via.png", lambda tmp: tmp.write_bytes(b"png"))
+    for name, content in (("atomic.json", "{}\n"), ("via.png", "png")):
+        assert not (tmp_path / name).is_symlink() and (tmp_path / name).read_text() == content
+    for name, opener in (("append.csv", open_append), ("run.lock", open_lock)):
+        (tmp_path / name).symlink_to(victim)
+        with pytest.raises(InputError, match="symbolic link") as exc:
+            opener(tmp_path / name)
+        _one_line(exc)
+    (tmp_path / "db.sqlite-wal").symlink_to(victim)
+    with pytest.raises(InputError, match="symbolic link"):
+        refuse_link(tmp_path / "db.sqlite-wal")
+    assert victim.read_text() == "precious\n"
+
+
+def test_a_lock_is_created_exclusively_or_reopened_when_stale(tmp_path):
+    from gaitplan.files import open_lock
+
+    fd = open_lock(tmp_path / "run.lock")
+    os.write(fd, b"process 1\n")
+    os.close(fd)
+    again = open_lock(tmp_path / "run.lock")  # a stale lock of a killed build: reused
+    assert os.read(again, 100) == b"process 1\n"
+    os.close(again)
+    os.mkfifo(tmp_path / "fifo.lock")
+    with pytest.raises(InputError, match="FIFO"):
+        open_lock(tmp_path / "fifo.lock")
+
+
+def test_an_appended_fifo_is_refused_without_blocking(tmp_path):
+    from gaitplan.files import open_append
+
+    os.mkfifo(tmp_path / "samples.csv")
+    with pytest.raises(InputError, match="FIFO"):
+        open_append(tmp_path / "samples.csv")
+
+
+def test_inside_a_command_no_output_replaces_a_file_it_read(tmp_path):
+    from gaitplan.files import command_inputs
+    from gaitplan.files import load_yaml as read
+
+    world = tmp_path / "w.yaml"
+    world.write_text("gravity: earth\n")
+    write_atomic(tmp_path / "w.yaml", "gravity: moon\n")  # outside a command: allowed
+    (tmp_path / "alias.yaml").symlink_to(world)
+    os.link(world, tmp_path / "hardlink.yaml")
+    with command_inputs():
+        read(tmp_path / "alias.yaml")
+        for name in ("w.yaml", "alias.yaml", "hardlink.yaml"):
+            with pytest.raises(InputError, match="is an input") as exc:
+                write_atomic(tmp_path / name, "gravity: 0\n")
+            _one_line(exc)
+    write_atomic(tmp_path / "w.yaml", "gravity: mars\n")  # the command is over
+    assert world.read_text() == "gravity: mars\n"
+
+
+def test_a_path_that_is_not_a_path_is_one_line(tmp_path):
+    for value in (123, None, b"bytes", 1.5):
+        with pytest.raises(InputError, match="expected a file path"):
+            read_text(value)
