@@ -11,6 +11,7 @@ from __future__ import annotations
 import math
 import numbers
 import os
+import re
 from collections.abc import Iterable, Mapping, Sequence
 from pathlib import Path
 
@@ -43,8 +44,11 @@ MAX_ROWS_PER_CHUNK = 64  # evaluate_gaits simulates this many rows at once (boun
 
 
 def _fail(parameter: str, expected: str, value: object) -> InputError:
+    """`parameter` may name a part (``start items``, ``params['nu']``); the error names the
+    argument (``start``, ``params``)."""
     shown = type(value).__name__ if not isinstance(value, str | int | float) else short(value)
-    return InputError(f"{parameter} must be {expected}, got {shown}", parameter=parameter)
+    argument = re.match(r"\w+", parameter).group()
+    return InputError(f"{parameter} must be {expected}, got {shown}", parameter=argument)
 
 
 def _is_path(value: object) -> bool:
@@ -115,7 +119,8 @@ def numbers_of(value: object, parameter: str, size: int | None = None) -> None:
     )
     if size is not None and len(items) != size:
         raise InputError(
-            f"{parameter} must have {size} numbers, got {len(items)}", parameter=parameter
+            f"{parameter} must have {size} numbers, got {len(items)}",
+            parameter=re.match(r"\w+", parameter).group(),
         )
     for item in items:
         if not _real(item) or not math.isfinite(float(item)):
@@ -199,7 +204,10 @@ def check_evaluate_gaits(robot_: object, params_: object, seeds: object, world_:
     robot(robot_)
     if isinstance(params_, str | bytes | Mapping) or not isinstance(params_, Sequence | np.ndarray):
         raise _fail("params", "an array of shape (n, n_params)", params_)
-    rows = len(params_)
+    try:
+        rows = len(np.asarray(params_, dtype=float).reshape(len(params_), -1))
+    except (TypeError, ValueError):
+        raise _fail("params", "an array of numbers of shape (n, n_params)", params_) from None
     if not 1 <= rows <= checks.MAX_BUDGET:
         raise InputError(
             f"params must have 1 to {checks.MAX_BUDGET} rows, got {rows}", parameter="params"
