@@ -11,6 +11,7 @@ import signal
 from pathlib import Path
 
 import pytest
+import yaml
 from click.testing import CliRunner
 
 from gaitplan.cli import main
@@ -71,7 +72,60 @@ def files(tmp_path_factory):
     for name, text in worlds.items():
         (d / f"{name}.yaml").write_text(text)
     (d / "moon.yaml").write_text((d / "goal8.yaml").read_text() + "world: moon\n")
+    _robot_files(d)
+    (d / "garbage").mkdir()
+    (d / "garbage" / "run.json").write_text("{{{ not json")
+    many = [
+        {"type": "cylinder", "x": 5.0, "y": i / 1000, "radius": 0.1, "height": 0.3}
+        for i in range(2001)
+    ]
+    scenario = yaml.safe_load((d / "goal8.yaml").read_text())
+    (d / "crowded.yaml").write_text(yaml.safe_dump({**scenario, "obstacles": many}))
     return d
+
+
+def _robot_files(d: Path) -> None:
+    """Hostile robot files (issue 35): work beyond the bounds, modules named as packages,
+    non-finite expressions, huge integers."""
+    snake = yaml.safe_load((ROOT / "gaitplan" / "robots" / "snake7.yaml").read_text())
+    snake.update(name="hostile-snake", mjcf=str(ROOT / "gaitplan" / "robots" / "snake7.xml"))
+    network = {
+        "kind": "phase-oscillator-network",
+        "network": {
+            "oscillators": [{"name": "o", "frequency_hz": "nu", "amplitude": 0.5}],
+            "outputs": [{"actuator": f"j{k}", "oscillator": "o"} for k in range(1, 7)],
+        },
+    }
+    many = {**network, "network": {**network["network"], "oscillators": [
+        {"name": f"o{i}", "frequency_hz": 1.0, "amplitude": 0.5} for i in range(1000)
+    ] + [{"name": "o", "frequency_hz": 1.0, "amplitude": 0.5}]}}  # fmt: skip
+
+    def expression(text: str) -> dict:
+        oscillator = {"name": "o", "frequency_hz": text, "amplitude": 0.5}
+        return {**network, "network": {**network["network"], "oscillators": [oscillator]}}
+
+    robots = {
+        "r-timestep": {"timestep_s": 1e-12},
+        "r-rest-settle": {"rest_settle_s": 3600.0},
+        "r-starts": {"n_starts": 100, "settle_duration_s": 3600.0},
+        "r-samples": {"settle_duration_s": 2.01},
+        "r-measure": {"measure_duration_s": 0.04},
+        "r-package-this": {"mjcf": {"package": "this", "resource": "x.xml"}},
+        "r-package-os": {"mjcf": {"package": "os", "resource": "x.xml"}},
+        "r-package-dotted": {"mjcf": {"package": "os.path", "resource": "x.xml"}},
+        "r-oscillators": {"cpg": many},
+        "r-nan": {"cpg": expression("nu * 1e999")},
+        "r-power": {"cpg": expression("9 ** 9 ** 9")},
+        "r-digits": {"cpg": expression("1" + "0" * 400)},
+        "r-torque": {"drive": {"kind": "pd-on-torque-motors", "kp_N_m_rad": 1.0,
+                               "kd_N_m_s_rad": 0.1, "torque_limit_N_m": 1e-300}},
+    }  # fmt: skip
+    for name, changes in robots.items():
+        (d / f"{name}.yaml").write_text(yaml.safe_dump({**snake, **changes}))
+    text = yaml.safe_dump(snake).replace("n_starts: 1", "n_starts: " + "9" * 5000)
+    (d / "r-big-int.yaml").write_text(
+        text if "n_starts" in text else text + "n_starts: " + "9" * 5000 + "\n"
+    )
 
 
 _LONG_JOBS = (
@@ -520,6 +574,73 @@ def _cases():
                 ("key", "{d}/w-key.yaml", "sky"),
                 ("mismatch", "moon", "learned in world"),
             )
+        ),  # fmt: skip
+        # issue 35: robot files asking for unbounded work, naming modules, non-finite numbers
+        *(
+            (f"robot-{name}", ["evaluate", "--robot", f"{{d}}/r-{name}.yaml"], fragment)
+            for name, fragment in (
+                ("timestep", "over the limit of 100,000"),
+                ("rest-settle", "rest_settle_s / timestep_s"),
+                ("starts", "over the limit of 100,000"),
+                ("samples", "whole number of samples"),
+                ("measure", "at least primitive_duration_s"),
+                ("package-this", "mjcf.package 'this' is not installed"),
+                ("package-os", "mjcf.package 'os' is not installed"),
+                ("package-dotted", "mjcf.package 'os.path' is not installed"),
+                ("oscillators", "at most 256 items"),
+                ("nan", "constant must be a finite float"),
+                ("power", "not a finite number"),
+                ("digits", "constant must be a finite float"),
+                ("torque", "does not compile"),
+                ("big-int", "4300 digits"),
+            )
+        ),
+        ("robot-passwd", ["evaluate", "--robot", "/etc/passwd"], "must be a mapping, got a str"),
+        ("eval-params-twice", ["evaluate", "--params", "nu=1,nu=2"], "nu is given twice"),
+        ("solve-obstacles", ["solve", "{d}/crowded.yaml"], "at most 2000 items"),
+        (
+            "sample-garbage-run-json",
+            ["sample", "--robot", "snake7", "-n", "2", "--out", "{d}/garbage"],
+            "not valid JSON",
+        ),
+        *(
+            (
+                f"mprim-resolution-{name}",
+                [
+                    "export-mprim",
+                    lib,
+                    "--resolution",
+                    value,
+                    "--angles",
+                    "8",
+                    "--out",
+                    "{d}/o.mprim",
+                ],
+                "--resolution",
+            )
+            for name, value in (
+                ("tiny", "1e-9"),
+                ("denormal", "5e-324"),
+                ("digits", "0.0123456789"),
+            )
+        ),
+        *(
+            (
+                f"build-address-{name}",
+                [
+                    "build-library",
+                    "--method",
+                    "mc",
+                    "--budget",
+                    "5",
+                    "--executor",
+                    "ray",
+                    "--address",
+                    value,
+                ],
+                "--address must be auto, HOST:PORT",
+            )
+            for name, value in (("empty", ""), ("port-text", "localhost:abc"), ("port-zero", "h:0"))
         ),  # fmt: skip
         # after the build and compare cases, which pay for those commands' imports
         (

@@ -15,6 +15,7 @@ from hypothesis import strategies as st
 from gaitplan.errors import GaitplanError
 from gaitplan.library import load_library
 from gaitplan.plan import load_scenario
+from gaitplan.robots.file import load_robot_file
 from gaitplan.worlds import load_world
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -91,6 +92,7 @@ def test_random_bytes_never_crash_the_loaders(tmp_path, raw):
     _loads_or_input_error(load_scenario, path)
     _loads_or_input_error(load_library, path)
     _loads_or_input_error(load_world, path)
+    _loads_or_input_error(load_robot_file, path)
 
 
 @pytest.mark.slow
@@ -102,6 +104,7 @@ def test_random_documents_never_crash_the_loaders(tmp_path, value):
     _loads_or_input_error(load_scenario, tmp_path / "s.yaml")
     _loads_or_input_error(load_library, tmp_path / "l.json")
     _loads_or_input_error(load_world, tmp_path / "s.yaml")
+    _loads_or_input_error(load_robot_file, tmp_path / "s.yaml")
 
 
 @pytest.mark.slow
@@ -167,3 +170,34 @@ def test_mutated_switch_tables_load_or_fail_in_one_line(tmp_path, data):
     path = tmp_path / "l.json"
     path.write_text(json.dumps(_mutated(LIBRARY, data, under=("switch",))))
     _loads_or_input_error(load_library, path)
+
+
+ROBOT = yaml.safe_load((ROOT / "gaitplan" / "robots" / "snake7.yaml").read_text())
+ROBOT["mjcf"] = str(ROOT / "gaitplan" / "robots" / "snake7.xml")
+NETWORK_ROBOT = {  # the same snake driven by a phase-oscillator network: expressions to damage
+    **ROBOT,
+    "cpg": {
+        "kind": "phase-oscillator-network",
+        "network": {
+            "oscillators": [
+                {"name": f"o{k}", "frequency_hz": "nu", "amplitude": "A_L * (1 + bias)"}
+                for k in range(6)
+            ],
+            "couplings": [
+                {"a": f"o{k}", "b": f"o{k + 1}", "phase_bias_rad": "dphi"} for k in range(5)
+            ],
+            "outputs": [{"actuator": f"j{k + 1}", "oscillator": f"o{k}"} for k in range(6)],
+        },
+    },
+}
+
+
+@pytest.mark.slow
+@FUZZ
+@given(st.data(), st.sampled_from([ROBOT, NETWORK_ROBOT]))
+def test_mutated_robot_files_load_or_fail_in_one_line(tmp_path, data, robot):
+    """A robot file with one leaf replaced, one key removed or added: a RobotSpec (its MJCF
+    compiled, its names checked) or InputError naming the file, never another exception."""
+    path = tmp_path / "robot.yaml"
+    path.write_text(yaml.safe_dump(_mutated(robot, data)))
+    _loads_or_input_error(load_robot_file, path)
