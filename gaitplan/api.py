@@ -144,6 +144,7 @@ def sample(
     arguments.check_sample(robot, out_dir, progress, world)
     spec = load_robot(robot)
     simulated_in = resolve_world(world)
+    arguments.robot_in_world(spec, simulated_in)
     checks.count(n_samples, "n", high=checks.MAX_BUDGET)
     checks.seed(seed)
     checks.count(workers, "workers", high=checks.MAX_WORKERS)
@@ -226,6 +227,7 @@ def build_library(
         if run_dir is not None and Path(run_dir).exists() and not Path(run_dir).is_dir():
             raise InputError(f"run_dir {run_dir}: exists and is not a directory", "run_dir")
         spec = load_robot(robot)
+        arguments.robot_in_world(spec, learned_in)
         if out is not None:
             check_output_path(out, inputs=build_inputs(spec, world, run_dir), flag="out")
         session = BuildSession.start(
@@ -476,6 +478,7 @@ def compare_methods(
     from gaitplan.workers import check_executor
 
     spec = load_robot(robot)
+    arguments.robot_in_world(spec, learned_in)
     names = checks.names(methods, "methods")
     check_methods(names)
     checks.count(trials, "trials", high=1000)

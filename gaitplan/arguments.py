@@ -38,6 +38,7 @@ __all__ = [
     "check_write_recording",
     "input_files",
     "robot_files",
+    "robot_in_world",
 ]
 
 MAX_ROWS_PER_CHUNK = 64  # evaluate_gaits simulates this many rows at once (bounded memory)
@@ -177,6 +178,13 @@ def _scenario_robot(scenario):
 
     base = Path(scenario.source).parent if Path(scenario.source).is_file() else None
     return get_robot(scenario.robot, base)
+
+
+def robot_in_world(spec, world_) -> None:
+    """InputError, in this process and before any worker starts, if the robot's model does not
+    compile in `world_` (a friction or terrain world needs the MJCF's ``floor`` geom)."""
+    if world_ is not None and not world_.is_default:
+        spec.load_model(world_)
 
 
 def check_outputs(folder: str | Path, names: Iterable[str], inputs: Iterable[object] = ()) -> None:

@@ -337,3 +337,18 @@ def test_a_bar_never_shown_prints_nothing(capfd):
     with LazyProgress(), RichProgress():
         pass
     assert capfd.readouterr().err == ""
+
+
+def test_a_robot_without_a_floor_geom_runs_on_the_moon_and_is_refused_friction_at_the_door(
+    folder,
+):
+    include = folder / "parts" / "snake.xml"
+    include.write_text(include.read_text().replace('name="floor"', 'name="ground"'))
+    cwd = os.getcwd()
+    os.chdir(folder)
+    try:
+        moon = CliRunner().invoke(main, ["evaluate", "--robot", "R.yaml", "--world", "moon"])
+    finally:
+        os.chdir(cwd)
+    assert moon.exit_code == 0 and "m/s" in moon.output, moon.output  # gravity needs no floor
+    _refused(folder, [*BUILD, "--world", "W.yaml", "--run-dir", "run"], "no geom named 'floor'")

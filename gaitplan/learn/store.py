@@ -24,7 +24,7 @@ import numpy as np
 
 from gaitplan.errors import InputError
 from gaitplan.evaluate.outcome import GaitOutcome, Transition
-from gaitplan.files import open_lock, refuse_link
+from gaitplan.files import note_input, open_lock, refuse_link
 
 DB_NAME = "run.sqlite"
 LOCK_NAME = "run.lock"
@@ -125,6 +125,7 @@ class RunStore:
         if not (run_dir / DB_NAME).is_file():
             raise InputError(f"{run_dir}: no run to resume (no {DB_NAME} in it)")
         lock_fd = _lock(run_dir, parameter)
+        note_input(run_dir / DB_NAME)  # an input of the command too: no output replaces it
         try:
             store = cls(run_dir, _connect(run_dir / DB_NAME, create=False), lock_fd)
             missing = [k for k in REQUIRED_META if k not in store.meta()]
