@@ -150,7 +150,7 @@ def sample(
     checks.count(workers, "workers", high=checks.MAX_WORKERS)
     check_executor(executor, address)
     out = _output_dir(out_dir, "out")
-    arguments.check_outputs(out, SAMPLE_FILES, [spec, world])
+    arguments.check_outputs(out, "sample", [spec, world])
     run_sampling(
         spec, n_samples, seed, out, workers, progress=progress,
         executor=executor, address=address, world=simulated_in,
@@ -229,7 +229,7 @@ def build_library(
         spec = load_robot(robot)
         arguments.robot_in_world(spec, learned_in)
         if out is not None:
-            check_output_path(out, inputs=build_inputs(spec, world, run_dir), flag="out")
+            check_output_path(out, inputs=arguments.build_inputs(spec, world, run_dir), flag="out")
         session = BuildSession.start(
             spec, method, budget, seed=seed or 0, run_dir=run_dir, out=out,
             world=learned_in or resolve_world(None), **pool,
@@ -489,7 +489,7 @@ def compare_methods(
         checks.count(workers, "workers", high=checks.MAX_WORKERS)
     check_executor(executor, address)
     out = _output_dir(out_dir, "out")
-    arguments.check_outputs(out, COMPARE_FILES, [spec, world])
+    arguments.check_outputs(out, "compare", [spec, world])
     total = len(names) * trials * budget
     bar = None if progress is None else (lambda done, pair, rate: progress(done, total, pair, rate))
     pairs = run_experiment(
@@ -539,7 +539,7 @@ def benchmark(
         checks.count(workers, "workers", high=checks.MAX_WORKERS)
     check_executor(executor, address)
     out = _output_dir(out_dir, "out")
-    arguments.check_outputs(out, BENCHMARK_FILES, [*scenarios, *sets, world])
+    arguments.check_outputs(out, "benchmark", [*scenarios, *sets, world])
     jobs = make_jobs([str(s) for s in scenarios], sets, names, runs, time_limit_s, runs_in)
     if require_switches:
         from gaitplan.plan import load_problem
@@ -569,22 +569,6 @@ def benchmark(
     )
     write_outputs(records, out, time_limit_s)
     return records
-
-
-SAMPLE_FILES = ("run.json", "samples.csv", "summary.json", "summary.md", "scatter.png")
-COMPARE_FILES = ("best_per_bin.csv", "compare.png", "summary.md")
-BENCHMARK_FILES = ("results.csv", "table.md", "benchmark.db")
-
-
-def build_inputs(spec: RobotSpec, world, run_dir) -> list:
-    """What a new build's library may not replace: the robot's files, the world file and the
-    run directory's own files (its store, lock and best-per-bin series)."""
-    from gaitplan.learn.loop import SERIES_FILE
-    from gaitplan.learn.store import DB_NAME, LOCK_NAME
-
-    members = [DB_NAME, f"{DB_NAME}-wal", f"{DB_NAME}-shm", LOCK_NAME, SERIES_FILE]
-    run = [] if run_dir is None else [Path(run_dir) / m for m in members]
-    return [*arguments.input_files(spec, world), *run]
 
 
 def _output_dir(path: str | Path, parameter: str) -> Path:

@@ -23,6 +23,8 @@ from gaitplan.files import check_output_path, note_input, short
 
 __all__ = [
     "MAX_ROWS_PER_CHUNK",
+    "OUTPUT_FILES",
+    "build_inputs",
     "check_add_switches",
     "check_benchmark",
     "check_build_library",
@@ -187,11 +189,30 @@ def robot_in_world(spec, world_) -> None:
         spec.load_model(world_)
 
 
-def check_outputs(folder: str | Path, names: Iterable[str], inputs: Iterable[object] = ()) -> None:
-    """Each file `names` of output folder `folder`: not a FIFO, device, folder or input."""
+OUTPUT_FILES = {  # the files each command writes in its output folder
+    "sample": ("run.json", "samples.csv", "summary.json", "summary.md", "scatter.png"),
+    "compare": ("best_per_bin.csv", "compare.png", "summary.md"),
+    "benchmark": ("results.csv", "table.md", "benchmark.db"),
+}
+
+
+def check_outputs(folder: str | Path, command: str, inputs: Iterable[object] = ()) -> None:
+    """Each file `command` writes in output folder `folder`: not a FIFO, device, folder or
+    one of `inputs` (checked before any work, so a bad folder costs nothing)."""
     files = input_files(*inputs)
-    for name in names:
+    for name in OUTPUT_FILES[command]:
         check_output_path(Path(folder) / name, inputs=files, flag="out")
+
+
+def build_inputs(spec, world_, run_dir) -> list[Path]:
+    """What a new build's library may not replace: the robot's files, the world file and the
+    run directory's own files (its store, lock and best-per-bin series)."""
+    from gaitplan.learn.loop import SERIES_FILE
+    from gaitplan.learn.store import DB_NAME, LOCK_NAME
+
+    members = [DB_NAME, f"{DB_NAME}-wal", f"{DB_NAME}-shm", LOCK_NAME, SERIES_FILE]
+    run = [] if run_dir is None else [Path(run_dir) / m for m in members]
+    return [*input_files(spec, world_), *run]
 
 
 # ---------------------------------------------------------------- one per public function
