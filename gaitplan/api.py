@@ -85,8 +85,8 @@ def evaluate_gaits(
     *,
     world: str | Path | World | None = None,
 ) -> list[GaitOutcome]:
-    """Outcomes of many gaits at once: `params` ``(n, n_params)``, one seed per row; simulated
-    `arguments.MAX_ROWS_PER_CHUNK` rows at a time, so memory stays bounded for any n."""
+    """Outcomes of many gaits at once: `params` ``(n, n_params)``, one seed per row (simulated
+    64 rows at a time: memory stays bounded for any n)."""
     from gaitplan.evaluate import Evaluator
     from gaitplan.worlds import resolve_world
 

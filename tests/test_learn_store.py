@@ -45,7 +45,7 @@ def test_a_second_build_on_a_run_directory_is_refused_naming_the_holder(finished
         code, lines = _resume(run_dir)
         assert code == 1 and len(lines) == 1
         assert f"is in use by process {os.getpid()} on {socket.gethostname()}" in lines[0]
-        assert lines[0].startswith(f"error: --run-dir {run_dir}")
+        assert lines[0].startswith(f"error: --resume {run_dir}")  # the flag that named it
     code, lines = _resume(run_dir)  # the lock went with the session
     assert code == 0, lines
 

@@ -228,7 +228,8 @@ def _lock(run_dir: Path, parameter: str = "run_dir") -> int:
         holder = os.pread(fd, 200, 0).decode(errors="replace").strip() or "another process"
         os.close(fd)
         raise InputError(
-            f"{parameter} {run_dir} is in use by {holder}; wait for it or use another run_dir",
+            f"{parameter} {run_dir} is in use by {holder}; wait for it"
+            + (" or use another run_dir" if parameter == "run_dir" else ""),
             parameter=parameter,
         ) from None
     os.ftruncate(fd, 0)

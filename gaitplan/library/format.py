@@ -425,7 +425,7 @@ def _checked_world(record: dict | None, source: str) -> dict | None:
     return record
 
 
-def load_library(path: str | Path, spec: RobotSpec | None = None) -> GaitLibrary:
+def load_library(path: str | Path, spec: RobotSpec | str | None = None) -> GaitLibrary:
     """Read and validate a library file; `spec` (a `RobotSpec` or a registered robot's name)
     pins the robot it must be for."""
     if isinstance(spec, str) and spec:
