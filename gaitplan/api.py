@@ -2,7 +2,8 @@
 
 Every function checks its arguments before any work starts and raises the project's typed errors
 (`InputError`, `ScenarioError`, `LibraryFormatError`, …) with the same one-line messages the CLI
-prints. Imports of the heavy stages happen inside the functions, so ``import gaitplan`` stays fast.
+prints; a wrong type is an `InputError` naming the argument (`gaitplan.arguments`), and no
+output replaces a file the call reads. Imports of the heavy stages happen inside the functions, so ``import gaitplan`` stays fast.
 """
 
 from __future__ import annotations

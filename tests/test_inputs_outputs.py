@@ -352,3 +352,23 @@ def test_a_robot_without_a_floor_geom_runs_on_the_moon_and_is_refused_friction_a
         os.chdir(cwd)
     assert moon.exit_code == 0 and "m/s" in moon.output, moon.output  # gravity needs no floor
     _refused(folder, [*BUILD, "--world", "W.yaml", "--run-dir", "run"], "no geom named 'floor'")
+
+
+@pytest.mark.slow
+def test_solve_replaces_a_symlinked_default_recording_never_its_target(folder):
+    victim = folder / "victim.txt"
+    victim.write_text("precious\n")
+    (folder / "runs" / "goal8").mkdir(parents=True)
+    (folder / "runs" / "goal8" / "astar.rrd").symlink_to(victim)
+    earth = (folder / "S.yaml").read_text().replace("world: W.yaml\n", "")
+    (folder / "S0.yaml").write_text(earth)
+    cwd = os.getcwd()
+    os.chdir(folder)
+    try:
+        result = CliRunner().invoke(main, ["solve", "S0.yaml", "--time-limit", "60"])
+    finally:
+        os.chdir(cwd)
+    assert result.exit_code in (0, 2), result.output
+    recording = folder / "runs" / "goal8" / "astar.rrd"
+    assert not recording.is_symlink() and recording.read_bytes()[:4] == b"RRF2"
+    assert victim.read_text() == "precious\n"
