@@ -14,6 +14,7 @@ from pathlib import Path
 import click
 
 from gaitplan import api
+from gaitplan.arguments import input_files
 from gaitplan.cli_library import library as library_commands
 from gaitplan.cli_options import (
     GaitplanGroup,
@@ -159,6 +160,7 @@ def solve(scenario_path, library_path, rrd_path, out_path, spawn, **options) -> 
     planner = options.pop("planner")
     planner = (scenario.planner_name or DEFAULT_PLANNER) if planner is None else planner
     inputs = [scenario_path, *[p for p in (library_path or scenario.library_path,) if p]]
+    inputs += input_files(scenario, library_path)  # the robot's files too (issue 35)
     if out_path is not None:
         check_output_path(out_path, inputs=inputs, flag="--out")
     rrd = Path(rrd_path or Path("runs") / scenario.name / f"{planner}.rrd")
@@ -198,7 +200,9 @@ def solve(scenario_path, library_path, rrd_path, out_path, spawn, **options) -> 
 @main.command()
 @click.argument("rrd_path", metavar="FILE.rrd")
 def view(rrd_path) -> None:
-    """Open a saved recording in the Rerun viewer shipped with rerun-sdk (localhost only)."""
+    """Open a saved recording in the Rerun viewer shipped with rerun-sdk (localhost only).
+
+    The viewer keeps anonymous usage analytics; `python -m rerun analytics disable` stops them."""
     from gaitplan.viz import view as open_viewer
 
     open_viewer(rrd_path)

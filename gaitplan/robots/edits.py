@@ -13,6 +13,8 @@ MJCF's own position actuators.
 from __future__ import annotations
 
 import math
+import os
+import xml.etree.ElementTree as ET
 from collections.abc import Sequence
 from pathlib import Path
 
@@ -20,6 +22,7 @@ import mujoco
 import numpy as np
 
 from gaitplan.errors import InputError
+from gaitplan.files import note_input, read_bytes
 from gaitplan.robots import mujoco_log  # noqa: F401  (MuJoCo's warnings: no MUJOCO_LOG.TXT)
 from gaitplan.robots.network import ModelEdits, PDServos
 
@@ -28,8 +31,12 @@ __all__ = [
     "actuators_removed_with",
     "edited_mjcf",
     "mjcf_error_line",
+    "mjcf_files",
     "model_files",
 ]
+
+MAX_MJCF_FILES = 10_000  # an MJCF and what it includes and loads (a model of many meshes)
+_ASSET_TAGS = {"mesh": "meshdir", "skin": "meshdir", "hfield": "meshdir", "texture": "texturedir"}
 
 INTEGRATORS = {
     "Euler": mujoco.mjtIntegrator.mjINT_EULER,
@@ -44,59 +51,67 @@ def mjcf_error_line(exc: Exception) -> str:
     return " ".join(str(exc).split())
 
 
+def mjcf_files(mjcf_path: Path) -> list[Path]:
+    """The MJCF file and every file it names, as MuJoCo resolves them: ``<include>``s
+    (recursively) relative to the MJCF's folder, meshes, skins, height fields and textures
+    relative to it and the compiler's meshdir/texturedir; each is an input of the running
+    command (`gaitplan.files.note_input`). A missing file or one that does not parse adds
+    nothing (MuJoCo's own message reports it when the model loads); a FIFO or device is
+    InputError (MuJoCo would block reading it)."""
+    base = Path(os.path.abspath(mjcf_path)).parent
+    dirs = {"meshdir": "", "texturedir": ""}
+    found, todo = [Path(os.path.abspath(mjcf_path))], [Path(os.path.abspath(mjcf_path))]
+    while todo and len(found) < MAX_MJCF_FILES:
+        path = todo.pop()
+        try:
+            root = ET.fromstring(read_bytes(path))
+        except InputError:
+            if path.exists() and not path.is_file():
+                raise
+            continue
+        except ET.ParseError:
+            continue
+        for element in root.iter():
+            if element.tag == "compiler":
+                assetdir = element.get("assetdir")
+                for key in dirs:
+                    dirs[key] = element.get(key, assetdir if assetdir is not None else dirs[key])
+            name = element.get("file")
+            if name is None or element.tag not in ("include", *_ASSET_TAGS):
+                continue
+            folder = "" if element.tag == "include" else dirs[_ASSET_TAGS[element.tag]]
+            path = Path(os.path.abspath(base / folder / name))
+            if path not in found:
+                found.append(path)
+                if element.tag == "include":
+                    todo.append(path)
+                else:
+                    note_input(path)
+    return found
+
+
+def names_files(mjcf_path: Path) -> bool:
+    """Whether the MJCF includes or loads other files (then only MjSpec resolves them right)."""
+    return len(mjcf_files(mjcf_path)) > 1
+
+
 def load_mjspec(mjcf_path: Path, source: str) -> mujoco.MjSpec:
-    """The robot's MJCF as an MjSpec (from its file, so includes resolve relative to it), with
-    every asset file's path made absolute (so its XML compiles from any working directory)."""
+    """The robot's MJCF as an MjSpec, from its file so includes resolve relative to it, with
+    its mesh and texture folders made absolute so its XML (`to_xml`) compiles from anywhere."""
     try:
         mj = mujoco.MjSpec.from_file(str(mjcf_path))
     except Exception as exc:  # MuJoCo raises ValueError with a multi-line message
         raise InputError(f"{source}: mjcf does not load: {mjcf_error_line(exc)}") from None
-    for path_attr, element in _asset_files(mj, Path(mjcf_path).parent):
-        setattr(element, path_attr[0], str(path_attr[1]))
-    mj.meshdir = mj.texturedir = ""
+    mj.meshdir = os.path.join(mj.modelfiledir, mj.meshdir)  # an absolute meshdir stays
+    mj.texturedir = os.path.join(mj.modelfiledir, mj.texturedir)
     return mj
 
 
-def _asset_files(mj: mujoco.MjSpec, base: Path):
-    """((attribute, absolute path), element) of every file-backed asset of `mj`."""
-    mesh_dir = base / (mj.meshdir or "")
-    texture_dir = base / (mj.texturedir or "")
-    for elements, folder in (
-        (mj.meshes, mesh_dir),
-        (mj.hfields, mesh_dir),
-        (mj.skins, mesh_dir),
-        (mj.textures, texture_dir),
-    ):
-        for element in elements:
-            if element.file:
-                yield ("file", (folder / element.file).resolve()), element
-
-
 def model_files(mjcf_path: Path, source: str) -> list[Path]:
-    """Every file besides `mjcf_path` that its model reads: included MJCFs (recursively,
-    relative to the MJCF, as MuJoCo resolves them) and asset files, sorted."""
-    mjcf_path = Path(mjcf_path)
-    files = set(_includes(mjcf_path, mjcf_path.parent, set()))
-    if files or "file=" in mjcf_path.read_text():
-        mj = mujoco.MjSpec.from_file(str(mjcf_path)) if files else load_mjspec(mjcf_path, source)
-        files |= {path for (_, path), _ in _asset_files(mj, mjcf_path.parent)}
-    return sorted(files)
-
-
-def _includes(path: Path, base: Path, seen: set[Path]) -> list[Path]:
-    import xml.etree.ElementTree as ET
-
-    try:
-        root = ET.parse(path).getroot()
-    except (ET.ParseError, OSError):
-        return []  # MuJoCo's own load reports it
-    found = []
-    for element in root.iter("include"):
-        file = (base / element.get("file", "")).resolve()
-        if file.is_file() and file not in seen:
-            seen.add(file)
-            found += [file, *_includes(file, base, seen)]
-    return found
+    """Every file besides `mjcf_path` that its model reads (`mjcf_files`: included MJCFs and
+    asset files), sorted: what the model hash covers beside the MJCF itself."""
+    first, *rest = mjcf_files(mjcf_path)
+    return sorted(rest)
 
 
 def edited_mjcf(

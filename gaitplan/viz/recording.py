@@ -28,7 +28,7 @@ import rerun as rr
 import rerun.blueprint as rrb
 
 from gaitplan.errors import GaitplanError, InputError
-from gaitplan.files import read_bytes
+from gaitplan.files import read_bytes, write_via
 from gaitplan.geometry import SE2, arc_points
 from gaitplan.plan.execute import Execution
 from gaitplan.plan.solve import Solution
@@ -60,22 +60,29 @@ def blueprint() -> rrb.Blueprint:
 
 
 def write_recording(solution: Solution, path: str | Path, spawn: bool = False) -> Path:
-    """Save the solve as an .rrd file (and open the viewer if `spawn`)."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
+    """Save the solve as an .rrd file (and open the viewer if `spawn`), written beside `path`
+    and renamed over it (`gaitplan.files.write_via`: no link followed, no input replaced)."""
+    if not isinstance(solution, Solution):
+        raise InputError(
+            f"solution must be a Solution (from gaitplan.api.solve), got {type(solution).__name__}",
+            parameter="solution",
+        )
     rec = rr.RecordingStream(f"gaitplan-{solution.result.scenario}-{solution.result.planner}")
     if spawn:
         rec.spawn(default_blueprint=blueprint())
-    rec.save(path, default_blueprint=blueprint())
-    _log_world(rec, solution)
-    _log_tree(rec, solution)
-    _log_plan(rec, solution)
-    if solution.result.executed is not None:
-        _log_execution(rec, solution, solution.result.executed)
-        _log_decisions(rec, solution.result.executed)
-    rec.flush()
-    rec.disconnect()
-    return path
+
+    def record(tmp: Path) -> None:
+        rec.save(tmp, default_blueprint=blueprint())
+        _log_world(rec, solution)
+        _log_tree(rec, solution)
+        _log_plan(rec, solution)
+        if solution.result.executed is not None:
+            _log_execution(rec, solution, solution.result.executed)
+            _log_decisions(rec, solution.result.executed)
+        rec.flush()
+        rec.disconnect()
+
+    return write_via(path, record)
 
 
 def _log_world(rec: rr.RecordingStream, sol: Solution) -> None:
@@ -311,7 +318,10 @@ def _log_body_shape(rec: rr.RecordingStream, model: mujoco.MjModel, body: str, e
 
 def view(path: str | Path) -> None:
     """Open a saved recording in the viewer that ships with rerun-sdk, listening on localhost
-    only. InputError unless `path` is a readable .rrd file; GaitplanError if the viewer fails."""
+    only. InputError unless `path` is a readable .rrd file; GaitplanError if the viewer fails.
+    Recordings gaitplan writes send nothing; Rerun's viewer keeps anonymous usage analytics
+    under the user's home unless turned off once with ``python -m rerun analytics disable``."""
+    import os
     import subprocess
     import sys
 
@@ -323,7 +333,8 @@ def view(path: str | Path) -> None:
             f"{path}: not a Rerun recording (no {RRD_MAGIC.decode()} header)", "rrd_path"
         )
     viewer = subprocess.run(
-        [sys.executable, "-m", "rerun", "--bind", "127.0.0.1", str(path)],
+        # absolute: a file named like a flag (--help.rrd) stays a file
+        [sys.executable, "-m", "rerun", "--bind", "127.0.0.1", os.path.abspath(path)],
         check=False,
         stderr=subprocess.PIPE,
         text=True,
