@@ -69,17 +69,20 @@ def wilson_interval(successes: int, n: int, z: float = WILSON_Z) -> tuple[float,
 
 def run_cell(_state, cell: Cell) -> list[dict]:
     """Plan and execute one cell; one row per draw (the pool's call)."""
-    from gaitplan.api import solve
+    from gaitplan.plan import SolveRequest, load_problem, solve
+    from gaitplan.plan.disturbance import load_disturbance
 
-    solution = solve(
-        cell.scenario,
-        execute=cell.executor,
-        disturb=cell.disturbance,
+    problem = load_problem(cell.scenario)
+    request = SolveRequest.of(
+        problem,
+        executor=cell.executor,
+        disturbance=load_disturbance(cell.disturbance),
         draws=cell.draws,
         seed=cell.seed,
         clearance_m=cell.clearance_m,
         adapt=cell.adapt,
     )
+    solution = solve(problem, request)
     result = solution.result
     robot = solution.world.spec.name
     primitive_s = solution.controls.duration_s
