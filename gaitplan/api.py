@@ -24,6 +24,7 @@ if TYPE_CHECKING:
     from gaitplan.evaluate.outcome import GaitOutcome
     from gaitplan.learn.loop import BuildReport
     from gaitplan.library.format import GaitLibrary
+    from gaitplan.library.lattice import LatticeFile
     from gaitplan.plan.scenario import Scenario
     from gaitplan.plan.solve import Solution
     from gaitplan.robots.spec import RobotSpec
@@ -36,6 +37,7 @@ __all__ = [
     "compare_methods",
     "evaluate_gait",
     "evaluate_gaits",
+    "export_lattice",
     "library_frame",
     "load_robot",
     "make_scenario",
@@ -269,6 +271,30 @@ def add_switches(
     if out is not None:
         upgraded.save(out)
     return upgraded
+
+
+def export_lattice(
+    library: GaitLibrary | str | Path,
+    out: str | Path,
+    *,
+    resolution_m: float = 0.05,
+    n_angles: int = 16,
+    robot: str | RobotSpec | None = None,
+) -> LatticeFile:
+    """`library` (a `GaitLibrary` or a library file) as a Nav2 Smac state-lattice control set
+    (JSON) at `out` (written atomically; never the library; checked before any work): every
+    gait from each of `n_angles` uniform headings on a `resolution_m` grid, snapped to the
+    lattice as `export-mprim` snaps (`gaitplan.library.lattice` documents the format and where
+    it is published). `robot` pins the robot (a file robot's path for its libraries)."""
+    from gaitplan.library import load_library
+    from gaitplan.library.lattice import write_lattice
+
+    spec = None if robot is None else load_robot(robot)
+    inputs = [library] if isinstance(library, str | Path) else []
+    check_output_path(out, inputs=inputs, flag="out")
+    if isinstance(library, str | Path):
+        library = load_library(library, spec)
+    return write_lattice(library, resolution_m, n_angles, out)
 
 
 def library_frame(library: GaitLibrary | str | Path) -> pandas.DataFrame:

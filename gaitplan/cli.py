@@ -320,6 +320,27 @@ def export_mprim(library_path: str, resolution_m: float, n_angles: int, out_path
     )
 
 
+@main.command("export-lattice")
+@click.argument("library_path", metavar="LIBRARY")
+@click.option("--resolution", "resolution_m", type=float, default=0.05, show_default=True,
+              help="Lattice cell (the costmap's), m.")  # fmt: skip
+@click.option("--angles", "n_angles", type=int, default=16, show_default=True, help="Headings.")
+@click.option("--out", "out_path", required=True, help="The control-set JSON to write.")
+@robot_option(default=None)
+def export_lattice(
+    library_path: str, resolution_m: float, n_angles: int, out_path: str, robot_name: str | None
+) -> None:
+    """Write the library's expected motions as a Nav2 Smac state-lattice control set (JSON)."""
+    lattice = api.export_lattice(
+        library_path, out_path, resolution_m=resolution_m, n_angles=n_angles, robot=robot_name
+    )
+    click.echo(
+        f"{out_path}: {len(lattice.primitives)} primitives ({n_angles} headings, "
+        f"{resolution_m:g} m, turning radius {lattice.turning_radius_m:.3f} m; "
+        f"{lattice.n_dropped} left out: they end where they start)"
+    )
+
+
 @main.command()
 @click.argument("library_path", metavar="LIBRARY")
 @robot_option(default=None)

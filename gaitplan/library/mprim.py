@@ -21,16 +21,19 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from gaitplan.errors import InputError
+from gaitplan.evaluate.outcome import Transition
 from gaitplan.files import check_output_path, write_atomic
 from gaitplan.library.format import GaitLibrary, load_library
 
 __all__ = [
     "MprimFile",
+    "check_lattice_args",
     "export_mprim",
     "Primitive",
     "discretise",
     "library_mprim",
     "parse_mprim",
+    "snapped_arc",
     "write_mprim",
 ]
 
@@ -95,39 +98,53 @@ def discretise(
     )
 
 
-def library_mprim(library: GaitLibrary, resolution_m: float, n_angles: int) -> MprimFile:
-    """Every gait from every start angle; `resolution_m` > 0, 1 ≤ `n_angles` ≤ `MAX_ANGLES`."""
+def check_lattice_args(library: GaitLibrary, resolution_m: float, n_angles: int) -> None:
+    """InputError (naming ``--resolution`` / ``--angles``) unless a lattice can be exported."""
     if not (math.isfinite(resolution_m) and resolution_m > 0):
         raise InputError(f"--resolution must be a finite number > 0 m, got {resolution_m!r}")
-    if not (1 <= n_angles <= MAX_ANGLES):
+    if isinstance(n_angles, bool) or not (1 <= n_angles <= MAX_ANGLES):
         raise InputError(f"--angles must be between 1 and {MAX_ANGLES}, got {n_angles!r}")
     if not library.gaits:
         raise InputError("the library holds no gaits: nothing to export")
-    step = 2 * math.pi / n_angles
+
+
+def library_mprim(library: GaitLibrary, resolution_m: float, n_angles: int) -> MprimFile:
+    """Every gait from every start angle; `resolution_m` > 0, 1 ≤ `n_angles` ≤ `MAX_ANGLES`."""
+    check_lattice_args(library, resolution_m, n_angles)
     primitives = []
     for k in range(n_angles):
-        start = k * step
         for g, gait in enumerate(library.gaits):
-            t = gait.transition
-            arc = [
-                _arc_pose(t.dx_m, t.dy_m, t.dtheta_rad, s / (INTERMEDIATE_POSES - 1), start)
-                for s in range(INTERMEDIATE_POSES)
-            ]
-            end_x, end_y = round(arc[-1][0] / resolution_m), round(arc[-1][1] / resolution_m)
-            end_theta_c = round((start + t.dtheta_rad) / step)
-            snapped = (end_x * resolution_m, end_y * resolution_m, end_theta_c * step)
-            drift = [snapped[i] - arc[-1][i] for i in range(3)]
-            poses = tuple(
-                (
-                    arc[s][0] + drift[0] * s / (INTERMEDIATE_POSES - 1),
-                    arc[s][1] + drift[1] * s / (INTERMEDIATE_POSES - 1),
-                    _wrap(arc[s][2] + drift[2] * s / (INTERMEDIATE_POSES - 1)),
-                )
-                for s in range(INTERMEDIATE_POSES)
-            )
-            end_c = (end_x, end_y, end_theta_c % n_angles)
+            poses, end = snapped_arc(gait.transition, k, n_angles, resolution_m, INTERMEDIATE_POSES)
+            end_c = (end[0], end[1], end[2] % n_angles)
             primitives.append(Primitive(g, k, end_c, 1, poses))
     return MprimFile(resolution_m, n_angles, tuple(primitives))
+
+
+def snapped_arc(
+    transition: Transition, start_c: int, n_angles: int, resolution_m: float, n_poses: int
+) -> tuple[tuple[tuple[float, float, float], ...], tuple[int, int, int]]:
+    """`transition` from start heading bin `start_c` (of `n_angles`) on a `resolution_m` lattice:
+    `n_poses` ≥ 2 poses (x m, y m, θ rad in [0, 2π)) from the origin at heading ``2π·start_c/K``
+    along the constant-twist arc, its drift to the snapped end spread linearly along it, and the
+    end (x cells, y cells, θ bins) — θ not wrapped, so ``end[2] - start_c`` is the bins turned."""
+    step = 2 * math.pi / n_angles
+    start = start_c * step
+    last = n_poses - 1
+    t = transition
+    arc = [_arc_pose(t.dx_m, t.dy_m, t.dtheta_rad, s / last, start) for s in range(n_poses)]
+    end_x, end_y = round(arc[-1][0] / resolution_m), round(arc[-1][1] / resolution_m)
+    end_theta_c = round((start + t.dtheta_rad) / step)
+    snapped = (end_x * resolution_m, end_y * resolution_m, end_theta_c * step)
+    drift = [snapped[i] - arc[-1][i] for i in range(3)]
+    poses = tuple(
+        (
+            arc[s][0] + drift[0] * s / last,
+            arc[s][1] + drift[1] * s / last,
+            _wrap(arc[s][2] + drift[2] * s / last),
+        )
+        for s in range(n_poses)
+    )
+    return poses, (end_x, end_y, end_theta_c)
 
 
 def _arc_pose(
