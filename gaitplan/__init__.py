@@ -7,7 +7,8 @@ The public API, the same as the CLI's commands (each command is a few lines over
   expected `Transition` per primitive); `sample` (the sparsity study)
 - libraries: `build_library` (start/resume, progress callback, local or Ray executor) ->
   `BuildReport`; `load_library` -> `GaitLibrary` (`.save(path)`); `library_frame` (pandas);
-  `add_switches` (the gait-switch table of library schema version 2)
+  `add_switches` (the gait-switch table of library schema version 2); `export_lattice` (Nav2's
+  state-lattice control set); `score_library` (a library's planning score on a suite)
 - planning: `load_scenario` / `make_scenario` -> `Scenario`; `solve` -> `Solution` (plan, tree,
   `.result.executed`: the MuJoCo ground truth with its trajectory ``(n, 3)``);
   `write_recording` (Rerun .rrd)
@@ -43,6 +44,7 @@ _LAZY = {
     "compare_methods": "gaitplan.api",
     "evaluate_gait": "gaitplan.api",
     "evaluate_gaits": "gaitplan.api",
+    "export_lattice": "gaitplan.api",
     "library_frame": "gaitplan.api",
     "load_robot": "gaitplan.api",
     "make_scenario": "gaitplan.api",
@@ -50,6 +52,7 @@ _LAZY = {
     "load_disturbance": "gaitplan.plan.disturbance",
     "Disturbance": "gaitplan.plan.disturbance",
     "sample": "gaitplan.api",
+    "score_library": "gaitplan.api",
     "solve": "gaitplan.api",
     "write_recording": "gaitplan.api",
     "load_library": "gaitplan.library.format",

@@ -21,6 +21,7 @@ from gaitplan.files import check_output_path
 if TYPE_CHECKING:
     import pandas
 
+    from gaitplan.bench.library_score import LibraryScore, ScenarioScore
     from gaitplan.evaluate.outcome import GaitOutcome
     from gaitplan.learn.loop import BuildReport
     from gaitplan.library.format import GaitLibrary
@@ -43,6 +44,7 @@ __all__ = [
     "make_scenario",
     "robustness",
     "sample",
+    "score_library",
     "solve",
     "write_recording",
 ]
@@ -454,6 +456,75 @@ def solve(
         max_propagations=max_propagations,
     )
     return plan_and_execute(problem, request, progress)
+
+
+def score_library(
+    library: str | Path,
+    suite: str | Path | Sequence[str | Path],
+    out_dir: str | Path | None = None,
+    *,
+    planner: str | None = None,
+    time_limit_s: float | None = None,
+    seed: int | None = None,
+    execute: str = "open-loop",
+    disturb: str | Path | None = None,
+    draws: int = 1,
+    clearance_m: float = 0.0,
+    failure_penalty_s: float | None = None,
+    allow_world_mismatch: bool = False,
+    on_done: Callable[[int, int, ScenarioScore], None] | None = None,
+) -> LibraryScore:
+    """A library's planning score: every scenario of `suite` (scenario files, or folders: the
+    files their ``suite.yaml`` lists, else their ``*.yaml``) solved with `library` and executed
+    (`solve`'s `planner`, `time_limit_s`, `seed`, `execute`, `disturb`, `draws`, `clearance_m`;
+    unset: each scenario's own). Per scenario: the planner's status, nodes expanded, physics
+    propagations, planning wall time, and per draw whether the executed robot reached the goal
+    and when. The summary, ``.mean_score_s``: the mean executed time to goal (s), a missed goal
+    counted at `failure_penalty_s` (default: 2 × the scenario's planning time limit), next to
+    ``.goals_reached``. With `out_dir`: ``score.csv`` and ``score.md`` there. Every scenario
+    and the library are loaded and checked before the first solve; `on_done(done, total,
+    score)` follows the scenarios."""
+    from gaitplan.bench.library_score import (
+        PENALTY_TIME_LIMITS,
+        LibraryScore,
+        scenario_score,
+        suite_scenarios,
+    )
+    from gaitplan.plan import load_problem
+    from gaitplan.plan.planners import DEFAULT_TIME_LIMIT_S
+
+    if failure_penalty_s is not None:
+        checks.finite(failure_penalty_s, "failure_penalty_s", low=0, high=1e9, low_open=True)
+    out = None if out_dir is None else _output_dir(out_dir, "out")
+    paths = suite_scenarios(suite)
+    library_file = Path(library)
+    if not library_file.is_file():
+        raise InputError(f"library {library}: no such file", "library")
+    problems = [
+        load_problem(p, library_file, allow_world_mismatch=allow_world_mismatch) for p in paths
+    ]
+    scores = []
+    for path, problem in zip(paths, problems):
+        solution = solve(
+            path, library=library_file, planner=planner, time_limit_s=time_limit_s, seed=seed,
+            allow_world_mismatch=allow_world_mismatch, execute=execute, disturb=disturb,
+            draws=draws, clearance_m=clearance_m,
+        )  # fmt: skip
+        limit_s = time_limit_s or problem.scenario.time_limit_s or DEFAULT_TIME_LIMIT_S
+        penalty_s = failure_penalty_s or PENALTY_TIME_LIMITS * limit_s
+        scores.append(scenario_score(solution.result, path, limit_s, penalty_s))
+        if on_done is not None:
+            on_done(len(scores), len(paths), scores[-1])
+    penalty = (
+        f"a missed goal counted at {failure_penalty_s:g} s"
+        if failure_penalty_s is not None
+        else f"a missed goal counted at {PENALTY_TIME_LIMITS:g} × the scenario's time limit"
+    )
+    dist = None if disturb is None else Path(disturb).stem
+    score = LibraryScore(str(library), tuple(scores), penalty, execute, dist)
+    if out is not None:
+        score.write(out)
+    return score
 
 
 def write_recording(solution: Solution, path: str | Path, *, spawn: bool = False) -> Path:

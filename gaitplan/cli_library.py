@@ -7,8 +7,12 @@ import click
 from gaitplan import api
 from gaitplan.cli_options import (
     GaitplanGroup,
+    RegistryHelp,
+    executor_choices,
     executor_options,
+    planner_choices,
     robot_option,
+    seed_option,
     switch_bar,
     workers_option,
 )
@@ -38,3 +42,55 @@ def add_switches(library_path: str, out_path: str, robot_name: str | None, **opt
         f"{s.n_starts} start(s) × {s.n_snapshots} snapshots, {s.n_simulated} primitives "
         f"simulated, {s.n_dropped} diverged switches left out"
     )
+
+
+@library.command("score")
+@click.argument("library_path", metavar="LIB")
+@click.argument("scenarios", nargs=-1, metavar="[SCENARIO]...")
+@click.option(
+    "--suite", "suites", multiple=True, metavar="DIR|SCENARIO",
+    help="A suite folder (its suite.yaml, else its *.yaml) or a scenario file; repeatable.",
+)  # fmt: skip
+@click.option("--out", "out_dir", default=None, help="Write score.csv and score.md here.")
+@click.option("--planner", default=None, cls=RegistryHelp, help_of=planner_choices)
+@click.option(
+    "--time-limit", "time_limit_s", type=float, default=None,
+    help="Planning time limit per scenario, s [default: the scenario's].",
+)  # fmt: skip
+@seed_option(default=None, help="Overrides each scenario's seed.")
+@click.option(
+    "--execute", default="open-loop", show_default=True, cls=RegistryHelp, help_of=executor_choices
+)
+@click.option("--disturb", default=None, help="Execution world: a preset or a disturbance YAML.")
+@click.option("--draws", type=int, default=1, show_default=True, help="Disturbance draws.")
+@click.option(
+    "--clearance", "clearance_m", type=float, default=0.0, show_default=True,
+    help="Plan this far (m) from the obstacles.",
+)  # fmt: skip
+@click.option(
+    "--failure-penalty", "failure_penalty_s", type=float, default=None,
+    help="Seconds a missed goal counts [default: 2 × the scenario's time limit].",
+)  # fmt: skip
+@click.option(
+    "--allow-world-mismatch", is_flag=True,
+    help="Plan with a library learned in another world than a scenario's.",
+)  # fmt: skip
+def score(
+    library_path: str, scenarios: tuple[str, ...], suites: tuple[str, ...], **options
+) -> None:
+    """Solve and execute every scenario of a suite with a library: per scenario success,
+    executed time to goal, nodes, propagations and planning wall time, and the mean executed
+    time to goal with each missed goal at a penalty (exit 0 when scored, missed goals
+    included; 1 on bad input)."""
+
+    def done(k: int, n: int, s) -> None:
+        time = "missed" if s.time_to_goal_s is None else f"{s.time_to_goal_s:.2f} s"
+        click.echo(
+            f"[{k}/{n}] {s.scenario}: {s.status}, reached {s.reached}/{s.draws}, {time}, "
+            f"{s.nodes_expanded} nodes, {s.physics_propagations} propagations, "
+            f"{s.wall_time_s:.1f} s wall",
+            err=True,
+        )
+
+    result = api.score_library(library_path, [*suites, *scenarios], on_done=done, **options)
+    click.echo(result.markdown())
