@@ -177,7 +177,7 @@ def build_library(
     it, and a resumed run must be given its own world or none. After the evaluations the
     library's gait-switch table is simulated (`add_switches`: primitives outside the budget,
     counted in ``library.switch.n_simulated``; `switch_progress(rows_done, rows)`) and the
-    library is written as schema version 2; with `switches` False it stays schema version 1
+    library is written as schema version 3 (pairs and the from-rest row); with `switches` False it stays schema version 1
     (`add_switches` adds the table later).
     """
     from gaitplan.worlds import resolve_world
@@ -247,11 +247,12 @@ def add_switches(
     address: str | None = None,
     progress: SwitchProgress | None = None,
 ) -> GaitLibrary:
-    """`library` (a `GaitLibrary` or a version 1 or 2 file) with its gait-switch table: for
+    """`library` (a `GaitLibrary` or a version 1, 2 or 3 file) with its gait-switch table: for
     every ordered pair of gaits (i → j), the expected SE(2) motion (mean, covariance) of gait
-    j's first primitive right after gait i ran at steady state, simulated in the library's world
-    with the evaluator's start policy (`gaitplan.library.switch`). Written to `out` (schema
-    version 2, atomically; checked before any work) when given. `robot` pins the robot (a file
+    j's first primitive right after gait i ran at steady state, and of each gait's first
+    primitive from rest, simulated in the library's world with the evaluator's start policy
+    (`gaitplan.library.switch`). Written to `out` (schema version 3, atomically; checked before
+    any work) when given. `robot` pins the robot (a file
     robot's path for its libraries); the rows run on `workers` workers (default: one per core)
     of the `executor` (``local`` or ``ray`` at `address`); `progress(rows_done, rows)`."""
     from gaitplan.library import load_library

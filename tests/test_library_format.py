@@ -39,7 +39,7 @@ def write(tmp_path, payload, text=None):
 @pytest.mark.parametrize(
     "mutate, fragment",
     [
-        (lambda d: d.update(schema_version=3), "schema_version must be 1 or 2"),
+        (lambda d: d.update(schema_version=4), "schema_version must be 1, 2 or 3"),
         (lambda d: d.update(schema_version=2), "switch is missing (schema_version 2 has one)"),
         (
             lambda d: d.update(model_hash="0123456789abcdef"),
@@ -57,8 +57,8 @@ def write(tmp_path, payload, text=None):
         ),
         (lambda d: d["gaits"][0].update(bin=99), "gaits[0].bin must be an integer < 15"),
         (lambda d: d.update(robot="snake9"), "robot 'snake9' is not a registered robot"),
-        (lambda d: d.update(schema_version=True), "schema_version must be 1 or 2"),
-        (lambda d: d.update(schema_version=1.0), "schema_version must be 1 or 2"),
+        (lambda d: d.update(schema_version=True), "schema_version must be 1, 2 or 3"),
+        (lambda d: d.update(schema_version=1.0), "schema_version must be 1, 2 or 3"),
         (
             lambda d: d["param_bounds"][0].__setitem__(0, -9.0),
             "param_bounds must be the snake7 bounds",
@@ -183,3 +183,53 @@ def test_non_finite_switch_entries_are_refused(tmp_path, library_v2):
     text = json.dumps(library_v2.to_dict()).replace("0.45", "Infinity")
     with pytest.raises(LibraryFormatError, match="Infinity is not a number JSON allows"):
         load_library(write(tmp_path, None, text))
+
+
+@pytest.fixture()
+def library_v3(library_v2):
+    r0 = Transition(0.2, 0.0, -0.05, 1.0, ((1e-3, 0, 0), (0, 1e-3, 0), (0, 0, 1e-2)))
+    r1 = Transition(0.25, 0.01, -0.01, 1.0, ((2e-3, 0, 0), (0, 1e-3, 0), (0, 0, 2e-2)))
+    table = dataclasses.replace(library_v2.switch, from_rest=(r0, r1), n_rest_starts=8)
+    return dataclasses.replace(library_v2, switch=table)
+
+
+def test_v3_round_trips_and_v2_files_stay_v2(tmp_path, library_v2, library_v3, snake7):
+    library_v3.save(tmp_path / "v3.json")
+    raw = json.loads((tmp_path / "v3.json").read_text())
+    assert raw["schema_version"] == 3 and raw["switch"]["n_rest_starts"] == 8
+    assert len(raw["switch"]["from_rest"]) == 2
+    v3 = load_library(tmp_path / "v3.json", snake7)
+    assert v3 == library_v3 and v3.switch.from_rest[1] == library_v3.switch.from_rest[1]
+    library_v2.save(tmp_path / "v2.json")
+    raw2 = json.loads((tmp_path / "v2.json").read_text())
+    assert raw2["schema_version"] == 2 and "from_rest" not in raw2["switch"]
+    assert load_library(tmp_path / "v2.json").switch.from_rest is None
+
+
+@pytest.mark.parametrize(
+    "mutate, fragment",
+    [
+        (lambda d: d.update(schema_version=2), "switch.from_rest is not part of schema_version 2"),
+        (lambda d: d["switch"].pop("from_rest"), "switch.from_rest is missing (schema_version 3 has it)"),
+        (lambda d: d["switch"].pop("n_rest_starts"), "switch.n_rest_starts is missing"),
+        (lambda d: d["switch"]["from_rest"].pop(), "switch.from_rest must be 2 entries, one per gait"),
+        (lambda d: d["switch"].update(n_rest_starts=1), "switch.n_rest_starts must be >= 2"),
+        (lambda d: d["switch"].update(from_rest=None), "switch.from_rest is missing"),
+        (
+            lambda d: d["switch"]["from_rest"][1].update(duration_s=2.0),
+            "switch.from_rest[1].duration_s must be primitive_duration_s 1",
+        ),
+        (
+            lambda d: d["switch"]["from_rest"][0].update(dy_m="left"),
+            "switch.from_rest[0].dy_m must be a finite number",
+        ),
+        (lambda d: d.pop("switch"), "switch is missing (schema_version 3 has one)"),
+    ],
+)  # fmt: skip
+def test_bad_from_rest_rows_are_refused_by_key(tmp_path, library_v3, mutate, fragment):
+    d = library_v3.to_dict()
+    mutate(d)
+    with pytest.raises(LibraryFormatError) as err:
+        load_library(write(tmp_path, d))
+    assert fragment in str(err.value)
+    assert "\n" not in str(err.value)

@@ -15,7 +15,13 @@ from gaitplan.evaluate.measure import transition_from_windows
 from gaitplan.evaluate.simulator import RobotSimulator
 from gaitplan.geometry import relative_pose
 from gaitplan.library import load_library
-from gaitplan.library.switch import compute_switches, n_snapshots
+from gaitplan.library.switch import (
+    FROM_REST_STARTS,
+    _end_pose,
+    compute_switches,
+    from_rest_row,
+    n_snapshots,
+)
 
 ROOT = Path(__file__).resolve().parents[1]
 TURN_BIN, STRAIGHT_BIN = 0, 7  # snake7: the hardest right turn and straight ahead
@@ -50,7 +56,9 @@ def _direct_switch(spec, simulator, turn, straight, seed):
 @pytest.mark.slow
 def test_switch_table_matches_a_direct_simulation_and_differs_from_steady(snake7, tiny):
     table = compute_switches(tiny, snake7, workers=1)
-    assert table.n_simulated == n_snapshots(snake7) * 2 * 2 and table.n_dropped == 0
+    # the pairs' chains and switches, and the from-rest row
+    assert table.n_simulated == n_snapshots(snake7) * 2 * 2 + 2 * FROM_REST_STARTS
+    assert table.n_dropped == 0 and len(table.from_rest) == 2
     assert table.transitions[0][0] is None and table.transitions[1][1] is None
     pair = table.transitions[0][1]  # turn -> straight
     simulator = RobotSimulator(snake7)
@@ -75,7 +83,7 @@ def test_add_switches_keeps_the_gaits_and_writes_v2(tmp_path, snake7, tiny):
     tiny.save(tmp_path / "v1.json")
     upgraded = api.add_switches(tmp_path / "v1.json", tmp_path / "v2.json", workers=1)
     again = load_library(tmp_path / "v2.json", snake7)
-    assert again == upgraded and again.schema_version == 2
+    assert again == upgraded and again.schema_version == 3
     cli = CliRunner().invoke(
         main,
         [
@@ -89,8 +97,30 @@ def test_add_switches_keeps_the_gaits_and_writes_v2(tmp_path, snake7, tiny):
         ],
     )
     assert cli.exit_code == 0, cli.output
-    assert "switch table 2×2" in cli.output and "48 primitives simulated" in cli.output
+    assert "switch table 2×2" in cli.output and "64 primitives simulated" in cli.output
     assert (
         load_library(tmp_path / "cli.json", snake7) == upgraded
     )  # one worker or another: the same
     assert again.gaits == tiny.gaits and again.provenance == tiny.provenance
+
+
+@pytest.mark.slow
+def test_the_from_rest_row_predicts_a_planners_first_edge_and_steady_does_not(snake7, tiny):
+    simulator = RobotSimulator(snake7)
+    params = np.array([g.params for g in tiny.gaits])
+    row = from_rest_row(simulator, params, tiny.provenance.seed)
+    assert row.n_simulated == 2 * FROM_REST_STARTS and row.n_dropped == 0
+    rest = simulator.pose_of(simulator.rest_state)
+    start = np.array([[rest.x, rest.y, rest.theta]])
+    for j, gait in enumerate(tiny.gaits):
+        t, steady = row.transitions[j], gait.transition
+        sd_theta = np.sqrt(t.cov[2][2])
+        for seed in (1, 2, 3):  # planners' starts: CPG draws the row did not use
+            cpg = simulator.cpg.initial_state(np.random.default_rng(seed))
+            run = simulator.rollout(simulator.rest_state, cpg, params[j], simulator.steps(1.0))
+            dx, dy, dtheta = relative_pose(start, _end_pose(run.trace))[0]
+            assert np.hypot(dx - t.dx_m, dy - t.dy_m) < 0.1
+            assert abs(dtheta - t.dtheta_rad) < 3 * sd_theta + 0.05
+            # physics: from rest with fresh oscillators the gait covers far less than steady
+            assert np.hypot(dx - steady.dx_m, dy - steady.dy_m) > 0.25
+        assert np.hypot(t.dx_m, t.dy_m) < 0.7 * np.hypot(steady.dx_m, steady.dy_m)

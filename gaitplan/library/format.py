@@ -1,11 +1,13 @@
-"""Gait-library file: JSON, `schema_version` 1 or 2, validated on load, written atomically.
+"""Gait-library file: JSON, `schema_version` 1, 2 or 3, validated on load, written atomically.
 
 A library holds at most one gait per yaw-rate bin of its robot, each with its CPG parameters,
 measured steady-state motion and expected SE(2) transition per primitive. Version 2 adds the
 `switch` table: the expected transition of gait j's first primitive right after gait i ran at
-steady state, for every ordered pair of gaits (`gaitplan.library.switch` computes it). A library
-with a switch table is written as version 2, one without as version 1. `libraries/README.md`
-documents every key.
+steady state, for every ordered pair of gaits (`gaitplan.library.switch` computes it). Version 3
+adds the table's from-rest row (`switch.from_rest`): the expected transition of each gait's first
+primitive from the settled rest state, what a plan's first edge does. A library is written as
+the lowest version that holds it: 1 without a table, 2 with pairs only, 3 with the from-rest
+row. `libraries/README.md` documents every key.
 """
 
 from __future__ import annotations
@@ -26,8 +28,8 @@ from gaitplan.robots.spec import RobotSpec
 from gaitplan.validation import FileModel, validate
 from gaitplan.worlds import EARTH, World, world_from_record
 
-SCHEMA_VERSION = 2  # what a library with a switch table is written as
-READ_VERSIONS = (1, 2)  # 1: no switch table; 2: with one
+SCHEMA_VERSION = 3  # what a library with a full switch table (pairs and from rest) is written as
+READ_VERSIONS = (1, 2, 3)  # 1: no switch table; 2: pairs only; 3: pairs and the from-rest row
 
 
 @dataclass(frozen=True)
@@ -77,7 +79,9 @@ class SwitchTable:
     (bin order); the diagonal is None: i → i is gait i's own steady `transition` (derived, not
     stored). Each entry pools `n_starts` × `n_snapshots` simulated switches; `n_simulated` counts
     the primitives the table took (outside any build's evaluation budget) and `n_dropped` the
-    switches left out because the simulation diverged.
+    switches left out because the simulation diverged. `from_rest[j]` (version 3; None before)
+    is gait j's first primitive from the settled rest state, in the rest pose's frame, pooled over
+    `n_rest_starts` CPG starts.
     """
 
     seed: int
@@ -86,8 +90,16 @@ class SwitchTable:
     n_simulated: int
     n_dropped: int
     transitions: tuple[tuple[Transition | None, ...], ...]
+    from_rest: tuple[Transition, ...] | None = None
+    n_rest_starts: int | None = None
 
     def to_dict(self) -> dict:
+        rest = {}
+        if self.from_rest is not None:
+            rest = {
+                "n_rest_starts": self.n_rest_starts,
+                "from_rest": [t.to_dict() for t in self.from_rest],
+            }
         return {
             "seed": self.seed,
             "n_starts": self.n_starts,
@@ -97,6 +109,7 @@ class SwitchTable:
             "transitions": [
                 [None if t is None else t.to_dict() for t in row] for row in self.transitions
             ],
+            **rest,
         }
 
 
@@ -141,7 +154,9 @@ class GaitLibrary:
 
     @property
     def schema_version(self) -> int:
-        return 1 if self.switch is None else 2
+        if self.switch is None:
+            return 1
+        return 2 if self.switch.from_rest is None else 3
 
     def switch_transition(self, i: int, j: int) -> Transition:
         """Expected transition of gait `j` (index into `gaits`) right after gait `i`: the switch
@@ -218,6 +233,8 @@ class _SwitchFile(FileModel):
     n_simulated: Annotated[int, Field(ge=0)]
     n_dropped: Annotated[int, Field(ge=0)]
     transitions: Annotated[list[list[_TransitionFile | None]], Field(max_length=10_000)]
+    n_rest_starts: Annotated[int, Field(ge=2, le=1000)] | None = None  # version 3
+    from_rest: Annotated[list[_TransitionFile], Field(max_length=10_000)] | None = None  # v3
 
 
 class _GaitFile(FileModel):
@@ -266,7 +283,8 @@ def library_from_dict(d, source: str = "library", spec: RobotSpec | None = None)
             raise _fail(
                 source,
                 "schema_version",
-                " or ".join(map(str, READ_VERSIONS))
+                ", ".join(map(str, READ_VERSIONS[:-1]))
+                + f" or {READ_VERSIONS[-1]}"
                 + f" (this gaitplan reads versions {', '.join(map(str, READ_VERSIONS))})",
                 version,
             )
@@ -350,8 +368,8 @@ def library_from_dict(d, source: str = "library", spec: RobotSpec | None = None)
     gaits = sorted(gaits, key=lambda g: g.bin)
     if [g.bin for g in gaits] != [g.bin for g in f.gaits] and f.switch is not None:
         raise LibraryFormatError(
-            f"{source}: gaits must be sorted by bin in a schema_version 2 library (the switch "
-            "table's rows and columns follow them)"
+            f"{source}: gaits must be sorted by bin in a schema_version {f.schema_version} "
+            "library (the switch table's rows and columns follow them)"
         )
     return GaitLibrary(
         robot=f.robot,
@@ -379,7 +397,10 @@ def _checked_switch(f: _LibraryFile, source: str) -> SwitchTable | None:
         return None
     s = f.switch
     if s is None:
-        raise LibraryFormatError(f"{source}: switch is missing (schema_version 2 has one)")
+        raise LibraryFormatError(
+            f"{source}: switch is missing (schema_version {f.schema_version} has one)"
+        )
+    from_rest = _checked_from_rest(f, source)
     n = len(f.gaits)
     if len(s.transitions) != n:
         raise _fail(
@@ -405,7 +426,41 @@ def _checked_switch(f: _LibraryFile, source: str) -> SwitchTable | None:
                 )
             entries.append(None if t is None else _transition(t))
         rows.append(tuple(entries))
-    return SwitchTable(s.seed, s.n_starts, s.n_snapshots, s.n_simulated, s.n_dropped, tuple(rows))
+    return SwitchTable(
+        s.seed, s.n_starts, s.n_snapshots, s.n_simulated, s.n_dropped, tuple(rows), from_rest,
+        s.n_rest_starts,
+    )  # fmt: skip
+
+
+def _checked_from_rest(f: _LibraryFile, source: str) -> tuple[Transition, ...] | None:
+    """The from-rest row: present exactly in version 3 (with `n_rest_starts`), one entry per
+    gait, each one primitive long (LibraryFormatError naming the key)."""
+    s = f.switch
+    present = [key for key in ("from_rest", "n_rest_starts") if getattr(s, key) is not None]
+    if f.schema_version == 2:
+        if present:
+            raise LibraryFormatError(
+                f"{source}: switch.{present[0]} is not part of schema_version 2 (a library with "
+                "the from-rest row is schema_version 3)"
+            )
+        return None
+    for key in ("from_rest", "n_rest_starts"):
+        if key not in present:
+            raise LibraryFormatError(f"{source}: switch.{key} is missing (schema_version 3 has it)")
+    n = len(f.gaits)
+    if len(s.from_rest) != n:
+        raise _fail(
+            source, "switch.from_rest", f"{n} entries, one per gait", f"{len(s.from_rest)} entries"
+        )
+    for j, t in enumerate(s.from_rest):
+        if t.duration_s != f.primitive_duration_s:
+            raise _fail(
+                source,
+                f"switch.from_rest[{j}].duration_s",
+                f"primitive_duration_s {f.primitive_duration_s:g}",
+                t.duration_s,
+            )
+    return tuple(_transition(t) for t in s.from_rest)
 
 
 def _transition(t: _TransitionFile) -> Transition:

@@ -17,6 +17,12 @@ starts with perturbed phases, here from ``SeedSequence([seed, bin of i])``):
 
 One row (gait i) is one task on the `gaitplan.workers` pool: 1 settle rollout, K chained
 primitives and one batched rollout of K × n_starts × (n − 1) primitives.
+
+The from-rest row (schema version 3) is what a plan's first edge does: from the settled rest
+state, each gait j for one primitive, from `FROM_REST_STARTS` CPG starts (``initial_state`` drawn
+from ``SeedSequence([seed, REST_STREAM])``, as a planner's start is one such draw); the entry is
+the mean and covariance of the relative pose from the rest pose to the primitive's end. It is
+one more task: one batched rollout of n × `FROM_REST_STARTS` primitives.
 """
 
 from __future__ import annotations
@@ -37,7 +43,20 @@ from gaitplan.robots.spec import RobotSpec
 from gaitplan.workers import make_pool
 
 SwitchProgress = Callable[[int, int], None]
-"""``progress(rows_done, rows_total)``: one row = every switch out of one gait."""
+"""``progress(rows_done, rows_total)``: one row = every switch out of one gait, and the
+from-rest row."""
+
+FROM_REST_STARTS = 8  # CPG starts per gait in the from-rest row (a covariance needs 2 or more)
+REST_STREAM = 2**32  # the from-rest row's seed stream (a pair row's is its gait's bin)
+
+
+@dataclasses.dataclass(frozen=True)
+class RestRow:
+    """Every gait's first primitive from rest: `transitions[j]`, and what it cost."""
+
+    transitions: tuple[Transition, ...]
+    n_simulated: int
+    n_dropped: int
 
 
 @dataclasses.dataclass(frozen=True)
@@ -114,6 +133,35 @@ def switch_row(
     return SwitchRow(i, tuple(row), k * spec.n_starts * (1 + len(others)), dropped)
 
 
+def from_rest_row(simulator: RobotSimulator, params: np.ndarray, seed: int) -> RestRow:
+    """Every gait of `params` ``(n, n_params)`` for one primitive from `simulator`'s rest state
+    (see the module docstring)."""
+    spec = simulator.spec
+    n, k = len(params), FROM_REST_STARTS
+    rng = np.random.default_rng(np.random.SeedSequence([seed, REST_STREAM]))
+    cpg = np.stack([simulator.cpg.initial_state(rng) for _ in range(k)])
+    rest = simulator.rest_state
+    run = simulator.rollout(
+        rest, np.tile(cpg, (n, 1)), np.repeat(params, k, axis=0),
+        simulator.steps(spec.primitive_duration_s),
+    )  # fmt: skip
+    trace = run.trace
+    pose = simulator.pose_of(rest)
+    start = np.tile([pose.x, pose.y, pose.theta], (n * k, 1))
+    end = _end_pose(trace)
+    first_heading = trace.heading_rad[:, 0]
+    end[:, 2] = start[:, 2] + wrap_angle(first_heading - start[:, 2]) + (end[:, 2] - first_heading)
+    rel = relative_pose(start, end, wrap=False)
+    row, dropped = [], 0
+    for j in range(n):
+        keep = ~trace.diverged[j * k : (j + 1) * k]
+        dropped += int((~keep).sum())
+        row.append(
+            transition_from_windows(rel[j * k : (j + 1) * k][keep], spec.primitive_duration_s)
+        )
+    return RestRow(tuple(row), n * k, dropped)
+
+
 def _simulator(robot: str, world_record: dict | None) -> RobotSimulator:
     """A pool worker's simulator: the library's robot in the world it was learned in."""
     from gaitplan.worlds import EARTH, world_from_record
@@ -136,44 +184,52 @@ def compute_switches(
     per task on `workers` workers (default: one per core) of the `executor` (``local`` or
     ``ray`` at `address`); `seed` defaults to the library's run seed. The result does not
     depend on the executor or the worker count. A pair all of whose switches diverged gets a
-    zero transition (counted in `n_dropped`)."""
+    zero transition (counted in `n_dropped`). The table has its from-rest row (one more task,
+    counted in `progress` as a row)."""
     spec = spec if spec is not None else get_robot(library.robot)
     seed = library.provenance.seed if seed is None else seed
     n = len(library.gaits)
     params = np.array([g.params for g in library.gaits], dtype=float).reshape(n, spec.n_params)
     bins = tuple(g.bin for g in library.gaits)
     rows: list[SwitchRow | None] = [None] * n
+    rest = RestRow((), 0, 0)
+    if n == 1:
+        rows[0] = SwitchRow(0, (None,), 0, 0)
+    tasks = n + 1 if n > 1 else n  # the pair rows and the from-rest row
     if progress is not None:
-        progress(0, n)
-    if n > 1:
+        progress(0, tasks)
+    if n:
         setup = partial(_simulator, spec.reference, library.world)
-        size = None if workers is None else min(workers, n)  # None: the executor's default
+        size = None if workers is None else min(workers, tasks)  # None: the executor's default
         with make_pool(executor, size, setup, address) as pool:
-            for i in range(n):
+            pool.submit(from_rest_row, params, seed)
+            for i in range(n if n > 1 else 0):
                 pool.submit(switch_row, params, bins, i, seed)
             done = 0
             while pool.n_pending:
                 for result in pool.wait_any():
                     row = result.value()
-                    rows[row.i] = row
+                    if isinstance(row, RestRow):
+                        rest = row
+                    else:
+                        rows[row.i] = row
                     done += 1
                     if progress is not None:
-                        progress(done, n)
-    elif n == 1:
-        rows[0] = SwitchRow(0, (None,), 0, 0)
-        if progress is not None:
-            progress(1, 1)
+                        progress(done, tasks)
     return SwitchTable(
         seed=seed,
         n_starts=spec.n_starts,
         n_snapshots=n_snapshots(spec),
-        n_simulated=sum(r.n_simulated for r in rows),
-        n_dropped=sum(r.n_dropped for r in rows),
+        n_simulated=sum(r.n_simulated for r in rows) + rest.n_simulated,
+        n_dropped=sum(r.n_dropped for r in rows) + rest.n_dropped,
         transitions=tuple(r.transitions for r in rows),
+        from_rest=rest.transitions,
+        n_rest_starts=FROM_REST_STARTS,
     )
 
 
 def add_switches(library: GaitLibrary, spec: RobotSpec | None = None, **options) -> GaitLibrary:
-    """`library` with its switch table computed (schema version 2); its gaits unchanged.
+    """`library` with its switch table computed (schema version 3: the pairs and the from-rest
+    row); its gaits unchanged.
     `options` (seed, workers, executor, address, progress) as `compute_switches`'."""
     return dataclasses.replace(library, switch=compute_switches(library, spec, **options))

@@ -2,8 +2,9 @@
 
 `astar` (informed): children get the control set's expected SE(2) transition — with a switch
 table (library schema 2, `pairwise`), the pair expectation of the child's gait right after its
-parent's when the two differ (`ControlSet.expected_delta`); the root's children and same-gait
-children get the steady one — and are ranked by
+parent's when the two differ (`ControlSet.expected_delta`), the root's children from rest the
+table's from-rest row when it has one (schema 3); a re-plan's root and same-gait children get
+the steady one — and are ranked by
 f = g + h (g elapsed seconds, h = a lower bound of the distance to the goal disc / top expected
 speed; the bound is `gaitplan.plan.heuristic`'s, obstacle-aware `grid` by default). An edge is
 simulated only when its node is popped; the simulated pose replaces the expected one and the node
@@ -141,8 +142,7 @@ def run_astar(
         for control in controls.controls:
             g = node.g_s + controls.duration_s
             if informed:
-                after = node.control if pairwise else None
-                delta = controls.expected_delta(control, after)
+                delta = controls.expected_delta(control, _after(node, control, pairwise, world))
                 pose = node.pose.compose(delta)
                 if not problem.validity.inside_bounds(pose.x, pose.y) or grid.key(pose) in closed:
                     continue
@@ -158,3 +158,14 @@ def run_astar(
                     continue
             heapq.heappush(heap, (child.f_s, next(counter), child.id))
     return SearchOutcome("failed", tree, None, expanded, time.perf_counter() - t0)
+
+
+def _after(node: Node, control, pairwise: bool, world) -> int | None:
+    """The control `control`'s expectation follows: the parent's (a pair), None for a child of
+    a root at rest (the from-rest row), or itself (steady) without `pairwise` or after a
+    re-plan's root (whose previous gait the tree does not hold)."""
+    if not pairwise:
+        return control.index
+    if node.control is None:
+        return None if world.at_rest else control.index
+    return node.control

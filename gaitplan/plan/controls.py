@@ -1,7 +1,8 @@
 """Control sets a planner composes: one CPG parameter vector per control, with or without an
 expected SE(2) transition (a library has them; random control sets do not), and, from a
 version-2 library, the expected transition of each control right after each other one (the
-switch table): `ControlSet.expected_delta(control, after)` is the one place that picks."""
+switch table) and, from a version-3 one, of each control's first primitive from rest (the
+table's from-rest row): `ControlSet.expected_delta(control, after)` is the one place that picks."""
 
 from __future__ import annotations
 
@@ -41,6 +42,9 @@ class ControlSet:
     # switch[i][j]: expected transition of control j right after control i (None on the
     # diagonal); None: no switch table (steady expectations only)
     switch: tuple[tuple[Transition | None, ...], ...] | None = None
+    # from_rest[j]: expected transition of control j's first primitive from the settled rest
+    # state (a plan's first edge); None: not measured (steady expectation at the root)
+    from_rest: tuple[Transition, ...] | None = None
 
     @property
     def has_expectations(self) -> bool:
@@ -50,13 +54,19 @@ class ControlSet:
     def has_switches(self) -> bool:
         return self.switch is not None
 
-    def expected_delta(self, control: Control, after: int | None) -> SE2:
+    def expected_delta(self, control: Control, after: int | None = None) -> SE2:
         """Expected SE(2) motion of `control` applied right after control index `after`: the
         switch table's pair expectation when `after` is another control and the set has a
-        table; the steady one after itself, at the root (`after` None) or without a table."""
-        if after is None or after == control.index or self.switch is None:
+        table; at the root from rest (`after` None) the table's from-rest row when it has one;
+        the steady one after itself, or without a table (or row)."""
+        if after is None:
+            if self.from_rest is None:
+                return control.expected_delta
+            t = self.from_rest[control.index]
+        elif after == control.index or self.switch is None:
             return control.expected_delta
-        t = self.switch[after][control.index]
+        else:
+            t = self.switch[after][control.index]
         return SE2(t.dx_m, t.dy_m, t.dtheta_rad)
 
     @property
@@ -78,8 +88,12 @@ def controls_from_library(library: GaitLibrary, name: str = "library") -> Contro
         Control(i, f"bin{g.bin}", np.array(g.params), g.transition)
         for i, g in enumerate(library.gaits)
     )
-    switch = None if library.switch is None else library.switch.transitions
-    return ControlSet(name, controls, library.primitive_duration_s, switch=switch)
+    table = library.switch
+    switch = None if table is None else table.transitions
+    from_rest = None if table is None else table.from_rest
+    return ControlSet(
+        name, controls, library.primitive_duration_s, switch=switch, from_rest=from_rest
+    )
 
 
 def require_switches(controls: ControlSet) -> None:

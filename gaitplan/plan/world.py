@@ -63,6 +63,9 @@ class PlanningWorld:
             self.simulator.cpg.initial_state(rng),
         )
         self.start_pose = self.simulator.pose_of(self.start_state.physics)
+        self.at_rest = (
+            True  # the start is the settled rest state (a plan's first edge is from rest)
+        )
 
     def starting_at(self, state: SimState) -> PlanningWorld:
         """This world (same model, simulator, problem) with the robot starting from `state`:
@@ -70,4 +73,5 @@ class PlanningWorld:
         out = copy.copy(self)
         out.start_state = state
         out.start_pose = self.simulator.pose_of(state.physics)
+        out.at_rest = False
         return out
