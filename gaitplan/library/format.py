@@ -348,13 +348,7 @@ def library_from_dict(d, source: str = "library", spec: RobotSpec | None = None)
                 source, f"{key}.yaw_rate_deg_s", f"in its bin [{low:g}, {high:g})", g.yaw_rate_deg_s
             )
         t = g.transition
-        if t.duration_s != f.primitive_duration_s:
-            raise _fail(
-                source,
-                f"{key}.transition.duration_s",
-                f"primitive_duration_s {f.primitive_duration_s:g}",
-                t.duration_s,
-            )
+        _one_primitive(t, f, source, f"{key}.transition")
         gaits.append(
             Gait(
                 bin=g.bin,
@@ -417,13 +411,8 @@ def _checked_switch(f: _LibraryFile, source: str) -> SwitchTable | None:
             if (t is None) != (i == j):
                 expected = "null (i -> i is the gait's own transition)" if i == j else "an object"
                 raise _fail(source, where, expected, None if t is None else "an object")
-            if t is not None and t.duration_s != f.primitive_duration_s:
-                raise _fail(
-                    source,
-                    f"{where}.duration_s",
-                    f"primitive_duration_s {f.primitive_duration_s:g}",
-                    t.duration_s,
-                )
+            if t is not None:
+                _one_primitive(t, f, source, where)
             entries.append(None if t is None else _transition(t))
         rows.append(tuple(entries))
     return SwitchTable(
@@ -453,14 +442,19 @@ def _checked_from_rest(f: _LibraryFile, source: str) -> tuple[Transition, ...] |
             source, "switch.from_rest", f"{n} entries, one per gait", f"{len(s.from_rest)} entries"
         )
     for j, t in enumerate(s.from_rest):
-        if t.duration_s != f.primitive_duration_s:
-            raise _fail(
-                source,
-                f"switch.from_rest[{j}].duration_s",
-                f"primitive_duration_s {f.primitive_duration_s:g}",
-                t.duration_s,
-            )
+        _one_primitive(t, f, source, f"switch.from_rest[{j}]")
     return tuple(_transition(t) for t in s.from_rest)
+
+
+def _one_primitive(t: _TransitionFile, f: _LibraryFile, source: str, where: str) -> None:
+    """LibraryFormatError unless transition `t` (at key `where`) lasts one primitive."""
+    if t.duration_s != f.primitive_duration_s:
+        raise _fail(
+            source,
+            f"{where}.duration_s",
+            f"primitive_duration_s {f.primitive_duration_s:g}",
+            t.duration_s,
+        )
 
 
 def _transition(t: _TransitionFile) -> Transition:
