@@ -246,6 +246,7 @@ def add_switches(
     executor: str = "local",
     address: str | None = None,
     progress: SwitchProgress | None = None,
+    from_rest_only: bool = False,
 ) -> GaitLibrary:
     """`library` (a `GaitLibrary` or a version 1, 2 or 3 file) with its gait-switch table: for
     every ordered pair of gaits (i → j), the expected SE(2) motion (mean, covariance) of gait
@@ -254,8 +255,11 @@ def add_switches(
     (`gaitplan.library.switch`). Written to `out` (schema version 3, atomically; checked before
     any work) when given. `robot` pins the robot (a file
     robot's path for its libraries); the rows run on `workers` workers (default: one per core)
-    of the `executor` (``local`` or ``ray`` at `address`); `progress(rows_done, rows)`."""
+    of the `executor` (``local`` or ``ray`` at `address`); `progress(rows_done, rows)`. With
+    `from_rest_only` a version-2 library keeps its pair table and gains only the from-rest row
+    (n × 8 primitives)."""
     from gaitplan.library import load_library
+    from gaitplan.library.switch import add_from_rest
     from gaitplan.library.switch import add_switches as with_switches
     from gaitplan.workers import check_executor
 
@@ -268,7 +272,8 @@ def add_switches(
         check_output_path(out, inputs=inputs, flag="out")
     if isinstance(library, str | Path):
         library = load_library(library, spec)
-    upgraded = with_switches(
+    upgrade = add_from_rest if from_rest_only else with_switches
+    upgraded = upgrade(
         library, spec, workers=workers, executor=executor, address=address, progress=progress
     )
     if out is not None:

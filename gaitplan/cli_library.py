@@ -29,6 +29,10 @@ def library() -> None:
 @robot_option(default=None)
 @workers_option(help="Parallel gaits [default: cores].")
 @executor_options
+@click.option(
+    "--from-rest-only", is_flag=True,
+    help="Keep a version-2 library's pair table; add only the from-rest row (n × 8 primitives).",
+)  # fmt: skip
 def add_switches(library_path: str, out_path: str, robot_name: str | None, **options) -> None:
     """Simulate a library's gait-switch table (every ordered pair of gaits, and each gait's
     first primitive from rest) and write it as schema version 3; the gaits are copied unchanged."""

@@ -18,6 +18,7 @@ from gaitplan.library import load_library
 from gaitplan.library.switch import (
     FROM_REST_STARTS,
     _end_pose,
+    add_from_rest,
     compute_switches,
     from_rest_row,
     n_snapshots,
@@ -59,6 +60,12 @@ def test_switch_table_matches_a_direct_simulation_and_differs_from_steady(snake7
     # the pairs' chains and switches, and the from-rest row
     assert table.n_simulated == n_snapshots(snake7) * 2 * 2 + 2 * FROM_REST_STARTS
     assert table.n_dropped == 0 and len(table.from_rest) == 2
+    # a version-2 table gains the same from-rest row alone (what --from-rest-only writes)
+    v2 = dataclasses.replace(
+        table, from_rest=None, n_rest_starts=None, n_simulated=n_snapshots(snake7) * 2 * 2
+    )
+    upgraded = add_from_rest(dataclasses.replace(tiny, switch=v2), snake7)
+    assert upgraded.switch == table and upgraded.schema_version == 3
     assert table.transitions[0][0] is None and table.transitions[1][1] is None
     pair = table.transitions[0][1]  # turn -> straight
     simulator = RobotSimulator(snake7)

@@ -33,6 +33,7 @@ from functools import partial
 
 import numpy as np
 
+from gaitplan.errors import InputError
 from gaitplan.evaluate.measure import transition_from_windows
 from gaitplan.evaluate.outcome import Transition
 from gaitplan.evaluate.simulator import RobotSimulator, Trace
@@ -226,6 +227,48 @@ def compute_switches(
         from_rest=rest.transitions,
         n_rest_starts=FROM_REST_STARTS,
     )
+
+
+def add_from_rest(
+    library: GaitLibrary,
+    spec: RobotSpec | None = None,
+    *,
+    executor: str = "local",
+    address: str | None = None,
+    progress: SwitchProgress | None = None,
+    **_unused,
+) -> GaitLibrary:
+    """A version-2 `library` (its pair table kept) with the from-rest row added: schema version
+    3 for n × `FROM_REST_STARTS` primitives instead of the whole table's (one task, on the
+    `executor`; the row is the one `compute_switches` computes, same seed)."""
+    table = library.switch
+    if table is None:
+        raise InputError(
+            "from_rest_only: the library has no switch table to keep", "from_rest_only"
+        )
+    spec = spec if spec is not None else get_robot(library.robot)
+    n = len(library.gaits)
+    params = np.array([g.params for g in library.gaits], dtype=float).reshape(n, spec.n_params)
+    rest = RestRow((), 0, 0)
+    if progress is not None:
+        progress(0, 1)
+    if n:
+        setup = partial(_simulator, spec.reference, library.world)
+        with make_pool(executor, 1, setup, address) as pool:
+            pool.submit(from_rest_row, params, table.seed)
+            while pool.n_pending:
+                for result in pool.wait_any():
+                    rest = result.value()
+    if progress is not None:
+        progress(1, 1)
+    upgraded = dataclasses.replace(
+        table,
+        n_simulated=table.n_simulated + rest.n_simulated,
+        n_dropped=table.n_dropped + rest.n_dropped,
+        from_rest=rest.transitions,
+        n_rest_starts=FROM_REST_STARTS,
+    )
+    return dataclasses.replace(library, switch=upgraded)
 
 
 def add_switches(library: GaitLibrary, spec: RobotSpec | None = None, **options) -> GaitLibrary:
