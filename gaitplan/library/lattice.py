@@ -177,7 +177,8 @@ def library_lattice(
             if end[:2] == (0, 0) and end[2] % n_angles == k:
                 dropped += 1
                 continue
-            exact_end = (end[0] * resolution_m, end[1] * resolution_m, poses[-1][2])
+            yaw = (end[2] % n_angles) * 2 * math.pi / n_angles  # heading_angles[end bin]
+            exact_end = (end[0] * resolution_m, end[1] * resolution_m, yaw)
             poses = poses[1:-1] + (exact_end,)
             primitives.append(_primitive(len(primitives), k, end, n_angles, poses, gait.bin))
             kept += 1
