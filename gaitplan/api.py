@@ -22,9 +22,11 @@ from gaitplan.files import check_output_path
 if TYPE_CHECKING:
     import pandas
 
+    from gaitplan.bench.library_score import LibraryScore, ScenarioScore
     from gaitplan.evaluate.outcome import GaitOutcome
     from gaitplan.learn.loop import BuildReport
     from gaitplan.library.format import GaitLibrary
+    from gaitplan.library.lattice import LatticeFile
     from gaitplan.plan.scenario import Scenario
     from gaitplan.plan.solve import Solution
     from gaitplan.robots.spec import RobotSpec
@@ -37,11 +39,13 @@ __all__ = [
     "compare_methods",
     "evaluate_gait",
     "evaluate_gaits",
+    "export_lattice",
     "library_frame",
     "load_robot",
     "make_scenario",
     "robustness",
     "sample",
+    "score_library",
     "solve",
     "write_recording",
 ]
@@ -188,7 +192,7 @@ def build_library(
     it, and a resumed run must be given its own world or none. After the evaluations the
     library's gait-switch table is simulated (`add_switches`: primitives outside the budget,
     counted in ``library.switch.n_simulated``; `switch_progress(rows_done, rows)`) and the
-    library is written as schema version 2; with `switches` False it stays schema version 1
+    library is written as schema version 3 (pairs and the from-rest row); with `switches` False it stays schema version 1
     (`add_switches` adds the table later).
     """
     from gaitplan.worlds import resolve_world
@@ -262,15 +266,20 @@ def add_switches(
     executor: str = "local",
     address: str | None = None,
     progress: SwitchProgress | None = None,
+    from_rest_only: bool = False,
 ) -> GaitLibrary:
-    """`library` (a `GaitLibrary` or a version 1 or 2 file) with its gait-switch table: for
+    """`library` (a `GaitLibrary` or a version 1, 2 or 3 file) with its gait-switch table: for
     every ordered pair of gaits (i → j), the expected SE(2) motion (mean, covariance) of gait
-    j's first primitive right after gait i ran at steady state, simulated in the library's world
-    with the evaluator's start policy (`gaitplan.library.switch`). Written to `out` (schema
-    version 2, atomically; checked before any work) when given. `robot` pins the robot (a file
+    j's first primitive right after gait i ran at steady state, and of each gait's first
+    primitive from rest, simulated in the library's world with the evaluator's start policy
+    (`gaitplan.library.switch`). Written to `out` (schema version 3, atomically; checked before
+    any work) when given. `robot` pins the robot (a file
     robot's path for its libraries); the rows run on `workers` workers (default: one per core)
-    of the `executor` (``local`` or ``ray`` at `address`); `progress(rows_done, rows)`."""
+    of the `executor` (``local`` or ``ray`` at `address`); `progress(rows_done, rows)`. With
+    `from_rest_only` a version-2 library keeps its pair table and gains only the from-rest row
+    (n × 8 primitives)."""
     from gaitplan.library import load_library
+    from gaitplan.library.switch import add_from_rest
     from gaitplan.library.switch import add_switches as with_switches
     from gaitplan.workers import check_executor
 
@@ -285,12 +294,37 @@ def add_switches(
         check_output_path(out, inputs=inputs, flag="out")
     if isinstance(library, str | Path):
         library = load_library(library, spec)
-    upgraded = with_switches(
+    upgrade = add_from_rest if from_rest_only else with_switches
+    upgraded = upgrade(
         library, spec, workers=workers, executor=executor, address=address, progress=progress
     )
     if out is not None:
         upgraded.save(out)
     return upgraded
+
+
+def export_lattice(
+    library: GaitLibrary | str | Path,
+    out: str | Path,
+    *,
+    resolution_m: float = 0.05,
+    n_angles: int = 16,
+    robot: str | RobotSpec | None = None,
+) -> LatticeFile:
+    """`library` (a `GaitLibrary` or a library file) as a Nav2 Smac state-lattice control set
+    (JSON) at `out` (written atomically; never the library; checked before any work): every
+    gait from each of `n_angles` uniform headings on a `resolution_m` grid, snapped to the
+    lattice as `export-mprim` snaps (`gaitplan.library.lattice` documents the format and where
+    it is published). `robot` pins the robot (a file robot's path for its libraries)."""
+    from gaitplan.library import load_library
+    from gaitplan.library.lattice import write_lattice
+
+    spec = None if robot is None else load_robot(robot)
+    inputs = [library] if isinstance(library, str | Path) else []
+    check_output_path(out, inputs=inputs, flag="out")
+    if isinstance(library, str | Path):
+        library = load_library(library, spec)
+    return write_lattice(library, resolution_m, n_angles, out)
 
 
 def library_frame(library: GaitLibrary | str | Path) -> pandas.DataFrame:
@@ -461,6 +495,75 @@ def solve(
         max_propagations=max_propagations,
     )
     return plan_and_execute(problem, request, progress)
+
+
+def score_library(
+    library: str | Path,
+    suite: str | Path | Sequence[str | Path],
+    out_dir: str | Path | None = None,
+    *,
+    planner: str | None = None,
+    time_limit_s: float | None = None,
+    seed: int | None = None,
+    execute: str = "open-loop",
+    disturb: str | Path | None = None,
+    draws: int = 1,
+    clearance_m: float = 0.0,
+    failure_penalty_s: float | None = None,
+    allow_world_mismatch: bool = False,
+    on_done: Callable[[int, int, ScenarioScore], None] | None = None,
+) -> LibraryScore:
+    """A library's planning score: every scenario of `suite` (scenario files, or folders: the
+    files their ``suite.yaml`` lists, else their ``*.yaml``) solved with `library` and executed
+    (`solve`'s `planner`, `time_limit_s`, `seed`, `execute`, `disturb`, `draws`, `clearance_m`;
+    unset: each scenario's own). Per scenario: the planner's status, nodes expanded, physics
+    propagations, planning wall time, and per draw whether the executed robot reached the goal
+    and when. The summary, ``.mean_score_s``: the mean executed time to goal (s), a missed goal
+    counted at `failure_penalty_s` (default: 2 × the scenario's planning time limit), next to
+    ``.goals_reached``. With `out_dir`: ``score.csv`` and ``score.md`` there. Every scenario
+    and the library are loaded and checked before the first solve; `on_done(done, total,
+    score)` follows the scenarios."""
+    from gaitplan.bench.library_score import (
+        PENALTY_TIME_LIMITS,
+        LibraryScore,
+        scenario_score,
+        suite_scenarios,
+    )
+    from gaitplan.plan import load_problem
+    from gaitplan.plan.planners import DEFAULT_TIME_LIMIT_S
+
+    if failure_penalty_s is not None:
+        checks.finite(failure_penalty_s, "failure_penalty_s", low=0, high=1e9, low_open=True)
+    out = None if out_dir is None else _output_dir(out_dir, "out")
+    paths = suite_scenarios(suite)
+    library_file = Path(library)
+    if not library_file.is_file():
+        raise InputError(f"library {library}: no such file", "library")
+    problems = [
+        load_problem(p, library_file, allow_world_mismatch=allow_world_mismatch) for p in paths
+    ]
+    scores = []
+    for path, problem in zip(paths, problems):
+        solution = solve(
+            path, library=library_file, planner=planner, time_limit_s=time_limit_s, seed=seed,
+            allow_world_mismatch=allow_world_mismatch, execute=execute, disturb=disturb,
+            draws=draws, clearance_m=clearance_m,
+        )  # fmt: skip
+        limit_s = time_limit_s or problem.scenario.time_limit_s or DEFAULT_TIME_LIMIT_S
+        penalty_s = failure_penalty_s or PENALTY_TIME_LIMITS * limit_s
+        scores.append(scenario_score(solution.result, path, limit_s, penalty_s))
+        if on_done is not None:
+            on_done(len(scores), len(paths), scores[-1])
+    penalty = (
+        f"a missed goal counted at {failure_penalty_s:g} s"
+        if failure_penalty_s is not None
+        else f"a missed goal counted at {PENALTY_TIME_LIMITS:g} × the scenario's time limit"
+    )
+    dist = None if disturb is None else Path(disturb).stem
+    score = LibraryScore(str(library), tuple(scores), penalty, execute, dist)
+    if out is not None:
+        score.write(out)
+    return score
 
 
 def write_recording(solution: Solution, path: str | Path, *, spawn: bool = False) -> Path:
