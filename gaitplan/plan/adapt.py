@@ -136,15 +136,18 @@ def prediction_error_m(predicted: SE2, observed: SE2) -> float:
 @dataclass
 class Predictor:
     """The motion (SE(2) in the start frame) a gait is expected to make next: the library's
-    pair expectation after the gait running now, or from rest its first primitive (simulated
-    with the sweeps), plus the adaptation model's correction."""
+    pair expectation after the gait running now, or from rest its first primitive (the
+    library's from-rest row, or as the sweeps simulated it), plus the adaptation model's
+    correction."""
 
     controls: object  # ControlSet
     from_rest: list[SE2]  # per control
     model: object = field(default_factory=NoCorrection)
 
     def base(self, control: int, previous: int | None) -> SE2:
-        if previous is None:
+        if previous is None:  # the library's from-rest row (schema 3), else the sweep's
+            if self.controls.from_rest is not None:
+                return self.controls.expected_delta(self.controls.controls[control], None)
             return self.from_rest[control]
         return self.controls.expected_delta(self.controls.controls[control], previous)
 
