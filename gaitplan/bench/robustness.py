@@ -261,10 +261,13 @@ def _plot(rows: list[dict], path: Path, levels: Sequence[str]) -> None:
     import matplotlib.pyplot as plt
 
     robots = sorted({r["robot"] for r in rows})
-    fig, axes = plt.subplots(1, len(robots), figsize=(4.5 * len(robots), 3.6), squeeze=False)
+    width = max(4.5, 1.1 * len(levels) + 1.5)
+    fig, axes = plt.subplots(1, len(robots), figsize=(width * len(robots), 4.0), squeeze=False)
     for ax, robot in zip(axes[0], robots):
         mine = [r for r in rows if r["robot"] == robot]
-        for executor in dict.fromkeys(r["executor"] for r in mine):
+        executors = list(dict.fromkeys(r["executor"] for r in mine))
+        for e_index, executor in enumerate(executors):
+            shift = 0.06 * (e_index - (len(executors) - 1) / 2)  # bars side by side
             xs, ys, lo, hi = [], [], [], []
             for i, level in enumerate(levels):
                 group = [r for r in mine if r["executor"] == executor and r["disturbance"] == level]
@@ -272,12 +275,12 @@ def _plot(rows: list[dict], path: Path, levels: Sequence[str]) -> None:
                     continue
                 k, n = sum(bool(r["reached_goal"]) for r in group), len(group)
                 a, b = wilson_interval(k, n)
-                xs.append(i)
+                xs.append(i + shift)
                 ys.append(k / n)
                 lo.append(max(0.0, k / n - a))  # rounding may leave -1e-17
                 hi.append(max(0.0, b - k / n))
             ax.errorbar(xs, ys, yerr=[lo, hi], marker="o", capsize=3, label=executor)
-        ax.set_xticks(range(len(levels)), levels)
+        ax.set_xticks(range(len(levels)), levels, rotation=20, ha="right")
         ax.set_ylim(-0.05, 1.05)
         ax.set_xlabel("disturbance")
         ax.set_ylabel("share of draws reaching the goal")
