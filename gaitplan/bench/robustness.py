@@ -216,11 +216,11 @@ def _rate(group: list[dict]) -> str:
 
 def markdown_table(rows: list[dict]) -> str:
     """Success per robot × executor × disturbance (with its Wilson interval), collisions, mean
-    time to goal of the runs that reached it, and the worst run's decision latency p95 as a
-    share of a primitive; then success per scenario."""
+    time to goal of the runs that reached it, and the runs' decision latency p95 as a share of
+    a primitive (the median run's and the worst run's); then success per scenario."""
     lines = [
         "| robot | executor | disturbance | reached | collided | mean time to goal (s) "
-        "| latency p95 / primitive |",
+        "| decision p95 / primitive (median run / worst run) |",
         "|---|---|---|---|---|---|---|",
     ]
     for (robot, executor, dist), group in _groups(
@@ -234,7 +234,9 @@ def markdown_table(rows: list[dict]) -> str:
         ]
         collided = sum(bool(r["collided"]) for r in group)
         mean_time = f"{np.mean(times):.2f}" if times else "–"
-        latency = f"{100 * max(shares):.1f} %" if shares else "–"
+        latency = (
+            f"{100 * float(np.median(shares)):.0f} % / {100 * max(shares):.0f} %" if shares else "–"
+        )
         lines.append(
             f"| {robot} | {executor} | {dist} | {_rate(group)} | {collided} | {mean_time} "
             f"| {latency} |"

@@ -6,8 +6,12 @@ set -euo pipefail
 D=tools/experiments/robustness
 # snake7: the 8 ring goals and the 6 hard scenes, planned 0.1 m clear of the cylinders
 gaitplan robustness scenarios/goal?.yaml scenarios/hard/*.yaml \
-  --executors open-loop,replan,policy --disturb none,moderate --draws 20 --clearance 0.1 \
+  --executors open-loop,replan --disturb none,moderate --draws 20 --clearance 0.1 \
   --workers 1 --out $D/snake7
+# ... and the lattice policy on the ring goals only (its value iteration is slow to run here)
+gaitplan robustness scenarios/goal?.yaml \
+  --executors policy --disturb none,moderate --draws 20 --clearance 0.1 \
+  --workers 1 --out $D/snake7_policy
 # the Ant: its legs reach 0.8 m from the torso, planned 0.3 m clear
 gaitplan robustness scenarios/ant/goal.yaml \
   --executors open-loop,replan,policy --disturb none,moderate --draws 20 --clearance 0.3 \
