@@ -27,6 +27,7 @@ if TYPE_CHECKING:
     from gaitplan.learn.loop import BuildReport
     from gaitplan.library.format import GaitLibrary
     from gaitplan.library.lattice import LatticeFile
+    from gaitplan.library.mprim import MprimFile
     from gaitplan.plan.scenario import Scenario
     from gaitplan.plan.solve import Solution
     from gaitplan.robots.spec import RobotSpec
@@ -39,6 +40,9 @@ __all__ = [
     "compare_methods",
     "evaluate_gait",
     "evaluate_gaits",
+    "export_mprim",
+    "library_text",
+    "list_robots",
     "export_lattice",
     "library_frame",
     "load_robot",
@@ -47,6 +51,7 @@ __all__ = [
     "sample",
     "score_library",
     "solve",
+    "view",
     "write_recording",
 ]
 
@@ -325,6 +330,48 @@ def export_lattice(
     if isinstance(library, str | Path):
         library = load_library(library, spec)
     return write_lattice(library, resolution_m, n_angles, out)
+
+
+def export_mprim(
+    library: str | Path, out: str | Path, *, resolution_m: float, n_angles: int
+) -> MprimFile:
+    """The library file `library` as an SBPL lattice motion-primitive file at `out` (never the
+    library; every argument checked before anything is written): every gait from each of
+    `n_angles` headings on a `resolution_m` grid (`gaitplan.library.mprim`)."""
+    from gaitplan.library.mprim import export_mprim as export
+
+    arguments.check_export_mprim(library, out)
+    return export(library, resolution_m, n_angles, out)
+
+
+def library_text(library: str | Path, *, robot: str | RobotSpec | None = None) -> str:
+    """A library file as text: a header (robot, method, budget, world, schema) and a table of
+    its gaits, one row per bin (`gaitplan show`); `robot` pins a file robot's."""
+    from gaitplan.library import load_library
+    from gaitplan.library.table import library_header, library_table
+
+    arguments.check_library_text(library, robot)
+    lib = load_library(library, spec=None if robot is None else load_robot(robot))
+    return f"{library_header(lib, library)}\n{library_table(lib)}"
+
+
+def list_robots(files: Sequence[str | Path] = ()) -> list[RobotSpec]:
+    """The robots of `files` (robot files, read and checked), or with none every robot gaitplan
+    knows: built-in, plugins and the shipped robot files (`gaitplan robots`)."""
+    from gaitplan.robots import all_robots
+
+    arguments.check_list_robots(files)
+    if files:
+        return [load_robot(str(f)) for f in files]
+    return list(all_robots().values())
+
+
+def view(path: str | Path) -> None:
+    """Open a saved recording in the Rerun viewer shipped with rerun-sdk (localhost only)."""
+    from gaitplan.viz import view as open_viewer
+
+    arguments.check_view(path)
+    open_viewer(path)
 
 
 def library_frame(library: GaitLibrary | str | Path) -> pandas.DataFrame:

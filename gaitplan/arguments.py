@@ -279,6 +279,29 @@ def check_library_frame(library_) -> None:
     library(library_)
 
 
+def check_export_mprim(library_, out) -> None:
+    path(library_, "library")
+    path(out, "out")
+
+
+def check_library_text(library_, robot_) -> None:
+    path(library_, "library")
+    robot(robot_, optional=True)
+
+
+def check_list_robots(files) -> None:
+    if isinstance(files, str | bytes) or not isinstance(files, list | tuple):
+        raise InputError(
+            f"files must be a list or tuple of robot files, got {short(files)}", "files"
+        )
+    for file in files:
+        path(file, "files")
+
+
+def check_view(path_) -> None:
+    path(path_, "path")
+
+
 def check_make_scenario(name, robot_, start, goal, bounds, obstacles, library_, seed) -> None:
     text(name, "name")
     text(robot_, "robot")

@@ -50,11 +50,9 @@ def main() -> None:
 def robots(files: tuple[str, ...], robot_files: tuple[str, ...], as_json: bool) -> None:
     """List every robot (built-in, plugin, files read) with its source, parameters, bins,
     thresholds; with robot FILEs (or --robot FILE), read and list those."""
-    from gaitplan.robots import all_robots
     from gaitplan.robots.listing import describe
 
-    files = files + robot_files
-    specs = [api.load_robot(f) for f in files] if files else all_robots().values()
+    specs = api.list_robots(files + robot_files)
     if as_json:
         click.echo(json.dumps([spec.to_dict() for spec in specs], indent=2))
         return
@@ -203,9 +201,7 @@ def view(rrd_path) -> None:
     """Open a saved recording in the Rerun viewer shipped with rerun-sdk (localhost only).
 
     The viewer keeps anonymous usage analytics; `python -m rerun analytics disable` stops them."""
-    from gaitplan.viz import view as open_viewer
-
-    open_viewer(rrd_path)
+    api.view(rrd_path)
 
 
 @main.command()
@@ -328,9 +324,7 @@ def build_library(robot_name, quiet, **options) -> None:
 @click.option("--out", "out_path", required=True, help="The .mprim file to write.")
 def export_mprim(library_path: str, resolution_m: float, n_angles: int, out_path: str) -> None:
     """Write the library's expected motions as an SBPL lattice motion-primitive file."""
-    from gaitplan.library.mprim import export_mprim as export
-
-    mprim = export(library_path, resolution_m, n_angles, out_path)
+    mprim = api.export_mprim(library_path, out_path, resolution_m=resolution_m, n_angles=n_angles)
     click.echo(
         f"{out_path}: {len(mprim.primitives)} primitives ({n_angles} angles, {resolution_m:g} m)"
     )
@@ -362,14 +356,7 @@ def export_lattice(
 @robot_option(default=None)
 def show(library_path: str, robot_name: str | None) -> None:
     """Print a gait library as a table, one row per bin (--robot FILE for a file robot's)."""
-    from gaitplan.library import load_library
-    from gaitplan.library.table import library_header, library_table
-
-    lib = load_library(
-        library_path, spec=None if robot_name is None else api.load_robot(robot_name)
-    )
-    click.echo(library_header(lib, library_path))
-    click.echo(library_table(lib))
+    click.echo(api.library_text(library_path, robot=robot_name))
 
 
 @main.command()
