@@ -1,6 +1,11 @@
 """Median and 90th-percentile expectation errors from results.csv, as markdown tables.
 
 python tools/experiments/switch_expectations/summarise.py [results.csv] > summary.md
+python tools/experiments/switch_expectations/summarise.py --effort [runs.txt]
+
+`--effort` reads run.py's printout instead: per suite and search, the searches solved and the
+sums of expansions, physics propagations and gaits in the plans, the median planning wall
+time, and the scenarios where the pairwise search propagates fewer / more than the steady one.
 """
 
 from __future__ import annotations
@@ -39,7 +44,55 @@ def table(rows: list[dict], title: str) -> list[str]:
     return lines + [""]
 
 
+def effort(path: Path) -> list[str]:
+    """The search-effort table and the per-scenario propagation comparison of runs.txt."""
+    runs = {}  # (scenario, search) -> (status, expansions, propagations, wall s, gaits)
+    for line in path.read_text().splitlines():
+        if line.startswith("#") or not line.strip():
+            continue
+        scenario, search, status, expansions, propagations, wall, gaits = line.split()
+        runs[scenario, search] = (
+            status,
+            int(expansions),
+            int(propagations),
+            float(wall),
+            int(gaits),
+        )
+    suites = {
+        "16 shipped goals": [s for s, _ in runs if "/hard/" not in s],
+        f"hard suite ({sum('/hard/' in s for s, q in runs if q == 'steady')})": [
+            s for s, _ in runs if "/hard/" in s
+        ],
+    }
+    lines = [
+        "| suite | search | solved | expansions | propagations | gaits in the plans | median wall s |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    for suite, scenarios in suites.items():
+        for search in ("pairwise", "steady"):
+            rs = [runs[s, q] for s, q in runs if q == search and s in scenarios]
+            lines.append(
+                f"| {suite} | {search} | {sum(r[0] == 'solved' for r in rs)}/{len(rs)} "
+                f"| {sum(r[1] for r in rs)} | {sum(r[2] for r in rs)} | {sum(r[4] for r in rs)} "
+                f"| {np.median([r[3] for r in rs]):g} |"
+            )
+    lines.append("")
+    for suite, scenarios in suites.items():
+        names = sorted({s for s in scenarios})
+        fewer = [s for s in names if runs[s, "pairwise"][2] < runs[s, "steady"][2]]
+        more = [s for s in names if runs[s, "pairwise"][2] > runs[s, "steady"][2]]
+        lines.append(f"{suite}: pairwise propagates fewer on {len(fewer)} of {len(names)}, "
+                     f"more on {len(more)}:")  # fmt: skip
+        for s in more:
+            lines.append(f"  {s}: {runs[s, 'pairwise'][2]} vs {runs[s, 'steady'][2]}")
+    return lines
+
+
 def main() -> None:
+    if len(sys.argv) > 1 and sys.argv[1] == "--effort":
+        path = Path(sys.argv[2]) if len(sys.argv) > 2 else HERE / "runs.txt"
+        print("\n".join(effort(path)))
+        return
     path = Path(sys.argv[1]) if len(sys.argv) > 1 else HERE / "results.csv"
     with open(path, newline="") as f:
         rows = list(csv.DictReader(f))
