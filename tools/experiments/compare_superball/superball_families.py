@@ -10,7 +10,8 @@ at which evaluation each of those runs found its first fast in-bin gait (a run t
 the slow family and found the fast one later shows a late index there).
 Reads the run stores (`runs/METHOD-tK/run.sqlite`, not committed). `--libraries` reads the
 runs' final libraries instead (committed packed for compare_superball, see pack_libraries.py)
-and prints, per family, how many library gaits it holds, their velocity range and parameters.
+and prints, per family, how many library gaits it holds, their velocity range and parameters;
+with `--per-run`, each run's bins filled, QD score (m/s) and fast-family gaits.
 """
 
 from __future__ import annotations
@@ -68,12 +69,29 @@ def library_families(experiments: list[Path]) -> None:
     )
 
 
+def library_runs(experiments: list[Path]) -> None:
+    """Print each run's final library: bins filled, QD score (sum of velocities, m/s) and how
+    many of its gaits are in the fast family."""
+    print("| run | bins filled | QD score m/s | fast-family gaits |")
+    print("|---|---|---|---|")
+    for experiment in experiments:
+        for name, library in sorted(read_libraries(experiment).items()):
+            gaits = library["gaits"]
+            qd = sum(g["forward_velocity_m_s"] for g in gaits)
+            fast = sum(is_fast_family(g["params"]) for g in gaits)
+            print(f"| {name} | {len(gaits)} | {qd:.2f} | {fast} |")
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("experiments", type=Path, nargs="+")
     parser.add_argument("--budget", type=int, default=10**9, help="default: every evaluation")
     parser.add_argument("--libraries", action="store_true", help="read the final libraries")
+    parser.add_argument("--per-run", action="store_true", help="with --libraries: one row per run")
     args = parser.parse_args()
+    if args.libraries and args.per_run:
+        library_runs(args.experiments)
+        return
     if args.libraries:
         library_families(args.experiments)
         return
