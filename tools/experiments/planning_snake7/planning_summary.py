@@ -1,14 +1,17 @@
 """Tables of a `gaitplan benchmark` results.csv: per control set × planner × setting, and per goal.
 
     python -m tools.experiments.planning_snake7.planning_summary \
-        tools/experiments/planning_snake7/results.csv [--table OUT/table.md] [--obstacle-nodes]
+        tools/experiments/planning_snake7/results.csv [MORE.csv ...] [--table OUT/table.md] [--obstacle-nodes]
 
 Prints the summary (runs, executed success, mean nodes expanded, physics propagations, wall
 time per control set × planner × obstacles/free). `--table` also writes the per-goal table
 (cell: executed success rate · mean nodes expanded · mean wall time) laid out as the benchmark's
 own table.md, from the CSV alone: results.csv is the study's raw data (one row per run).
+Several CSVs are read in order, a later run (same scenario, control set, planner and run)
+replacing an earlier one: a re-run of some rows is its own CSV, the first one stays as made.
 `--obstacle-nodes` prints, per library and informed A*, the mean nodes expanded over the
-obstacle goals and the goals where each library expands fewer.
+obstacle goals and the goals where each library expands fewer, and per planner the range and
+median of the nodes expanded by the libraries' runs.
 """
 
 from __future__ import annotations
@@ -25,6 +28,15 @@ from gaitplan.bench.report import goal_table as goal_table_of
 def read_results(path: Path) -> list[dict]:
     with Path(path).open(newline="") as f:
         return list(csv.DictReader(f))
+
+
+def merged_results(paths: list[Path]) -> list[dict]:
+    """The rows of every CSV in order; a later row replaces an earlier one with the same key."""
+    rows: dict[tuple, dict] = {}
+    for path in paths:
+        for r in read_results(path):
+            rows[(r["scenario"], r["control_set"], r["planner"], r["run"])] = r
+    return list(rows.values())
 
 
 def summary(rows: list[dict]) -> str:
@@ -84,19 +96,38 @@ def obstacle_nodes(rows: list[dict], planner: str = "astar") -> str:
     return "\n".join(lines)
 
 
+def library_nodes(rows: list[dict]) -> str:
+    """Range and median of the nodes expanded by the libraries' runs (not the random sets),
+    per planner and over all planners."""
+    by_planner = collections.defaultdict(list)
+    for r in rows:
+        if r["control_set"].startswith("random") or not r["nodes_expanded"]:
+            continue
+        by_planner[r["planner"]].append(int(r["nodes_expanded"]))
+    by_planner["all"] = [n for nodes in list(by_planner.values()) for n in nodes]
+    return "\n".join(
+        f"libraries, {planner}: nodes expanded {min(n)}-{max(n)}, median {statistics.median(n):g}"
+        f" over {len(n)} runs"
+        for planner, n in sorted(by_planner.items())
+    )
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("results", type=Path, help="a `gaitplan benchmark` results.csv")
+    parser.add_argument(
+        "results", type=Path, nargs="+", help="`gaitplan benchmark` results.csv files, in order"
+    )
     parser.add_argument("--table", type=Path, help="write the per-goal table here")
     parser.add_argument("--obstacle-nodes", action="store_true")
     args = parser.parse_args()
-    rows = read_results(args.results)
+    rows = merged_results(args.results)
     print(summary(rows))
     if args.table:
         args.table.write_text(goal_table(rows))
         print(f"wrote {args.table}")
     if args.obstacle_nodes:
         print(obstacle_nodes(rows))
+        print(library_nodes(rows))
 
 
 if __name__ == "__main__":
