@@ -11,7 +11,8 @@ Several CSVs are read in order, a later run (same scenario, control set, planner
 replacing an earlier one: a re-run of some rows is its own CSV, the first one stays as made.
 `--obstacle-nodes` prints, per library and informed A*, the mean nodes expanded over the
 obstacle goals and the goals where each library expands fewer, and per planner the range and
-median of the nodes expanded by the libraries' runs.
+median of the nodes expanded by the libraries' runs. `--per-run` prints every run's row
+(scenario, control set, planner, status, reached, nodes expanded, physics propagations).
 """
 
 from __future__ import annotations
@@ -112,6 +113,18 @@ def library_nodes(rows: list[dict]) -> str:
     )
 
 
+def per_run(rows: list[dict]) -> str:
+    """One line per run, sorted by control set, planner and scenario."""
+    lines = ["| scenario | control set | planner | status | reached | nodes | propagations |"]
+    lines.append("|---|---|---|---|---|---|---|")
+    for r in sorted(rows, key=lambda r: (r["control_set"], r["planner"], r["scenario"], r["run"])):
+        lines.append(
+            f"| {r['scenario']} | {r['control_set']} | {r['planner']} | {r['status']} "
+            f"| {r['reached_goal']} | {r['nodes_expanded']} | {r['physics_propagations']} |"
+        )
+    return "\n".join(lines)
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument(
@@ -119,6 +132,7 @@ def main() -> None:
     )
     parser.add_argument("--table", type=Path, help="write the per-goal table here")
     parser.add_argument("--obstacle-nodes", action="store_true")
+    parser.add_argument("--per-run", action="store_true", help="print every run's row")
     args = parser.parse_args()
     rows = merged_results(args.results)
     print(summary(rows))
@@ -128,6 +142,8 @@ def main() -> None:
     if args.obstacle_nodes:
         print(obstacle_nodes(rows))
         print(library_nodes(rows))
+    if args.per_run:
+        print(per_run(rows))
 
 
 if __name__ == "__main__":
