@@ -48,11 +48,15 @@ def main() -> None:
 @click.option("--robot", "robot_files", multiple=True, hidden=True)  # as the other commands say
 @click.option("--json", "as_json", is_flag=True, help="Print the specs as JSON.")
 def robots(files: tuple[str, ...], robot_files: tuple[str, ...], as_json: bool) -> None:
-    """List every robot (built-in, plugin, files read) with its source, parameters, bins,
-    thresholds; with robot FILEs (or --robot FILE), read and list those."""
+    """List every robot (built-in, plugin, shipped file, files read) with its source, parameters,
+    bins, thresholds; with robot FILEs (or --robot FILE), read and list those."""
+    from gaitplan.robots import load_shipped
     from gaitplan.robots.listing import describe
 
-    specs = api.list_robots(files + robot_files)
+    files = files + robot_files
+    for name, error in () if files else load_shipped().items():  # the Ant without Gymnasium
+        click.echo(f"note: shipped robot {name!r} not listed: {error}", err=True)
+    specs = api.list_robots(files)
     if as_json:
         click.echo(json.dumps([spec.to_dict() for spec in specs], indent=2))
         return

@@ -23,7 +23,8 @@ from pydantic import Field, StringConstraints, model_validator
 from gaitplan.errors import GaitplanError, InputError, LibraryFormatError
 from gaitplan.evaluate.outcome import Transition
 from gaitplan.files import load_json, short, write_json_atomic
-from gaitplan.robots import get_robot
+from gaitplan.robots import get_robot, robot_names
+from gaitplan.robots.shipped import shipped_path
 from gaitplan.robots.spec import RobotSpec
 from gaitplan.validation import FileModel, validate
 from gaitplan.worlds import EARTH, World, world_from_record
@@ -274,6 +275,17 @@ def _fail(source: str, key: str, expected: str, got: object) -> LibraryFormatErr
     return LibraryFormatError(f"{source}: {key} must be {expected}, got {short(got)}")
 
 
+def _unknown_robot(source: str, robot: str, exc: GaitplanError) -> str:
+    """Why a library's robot does not resolve, and how to name its file."""
+    if shipped_path(robot) is not None:  # shipped, but its file does not load
+        return f"{source}: robot {robot!r}: {exc}"
+    return (
+        f"{source}: robot {robot!r} is not a registered robot (known: "
+        f"{', '.join(robot_names())}); a library built from a robot file needs that file: "
+        f"gaitplan show LIBRARY --robot FILE"
+    )
+
+
 def library_from_dict(d, source: str = "library", spec: RobotSpec | None = None) -> GaitLibrary:
     """Validate a parsed library against its schema and its robot; LibraryFormatError naming
     the first bad field (the checks are listed in `libraries/README.md`)."""
@@ -292,12 +304,8 @@ def library_from_dict(d, source: str = "library", spec: RobotSpec | None = None)
     if spec is None:
         try:
             spec = get_robot(f.robot)
-        except GaitplanError:
-            raise LibraryFormatError(
-                f"{source}: robot {f.robot!r} is not a registered robot (gaitplan robots lists "
-                f"them); a library built from a robot file needs that file: "
-                f"gaitplan show LIBRARY --robot FILE"
-            ) from None
+        except GaitplanError as exc:
+            raise LibraryFormatError(_unknown_robot(source, f.robot, exc)) from None
     elif f.robot != spec.name:
         raise LibraryFormatError(
             f"{source}: library is for robot {f.robot!r}, expected {spec.name!r}"

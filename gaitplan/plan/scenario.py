@@ -15,7 +15,7 @@ from pydantic import Field, StringConstraints, field_validator, model_validator
 from gaitplan.errors import InputError, ScenarioError
 from gaitplan.files import load_yaml, short
 from gaitplan.geometry import SE2
-from gaitplan.robots import ROBOTS, all_robots, get_robot, is_robot_path
+from gaitplan.robots import ROBOTS, get_robot, is_robot_path, robot_names
 from gaitplan.validation import FileModel, validate
 from gaitplan.worlds import EARTH, World, load_world, world_from_dict
 
@@ -168,10 +168,11 @@ def load_scenario(path: str | Path) -> Scenario:
 def scenario_from_dict(raw, source: str = "<scenario>", base_dir: Path | None = None) -> Scenario:
     """Validate a parsed scenario (see the README's Scenarios section for the keys)."""
     f = validate(_ScenarioFile, raw, source, ScenarioError)
-    if not is_robot_path(f.robot) and f.robot not in all_robots():
+    if not is_robot_path(f.robot) and f.robot not in robot_names():
         raise ScenarioError(
-            f"{source}: robot {f.robot!r} is not a registered robot; "
-            f"expected one of {sorted(ROBOTS)} or a robot file's path"
+            f"{source}: robot {f.robot!r} is not a registered robot; expected one of "
+            f"{', '.join(robot_names())} or a robot file's path (robot: path/to/robot.yaml, "
+            f"relative to the scenario)"
         )
     try:  # a registered name, or a robot file's path relative to the scenario
         robot = get_robot(f.robot, base_dir=base_dir).name

@@ -3,7 +3,8 @@
 Three sources, in the order `get_robot` looks: the built-in files shipped in this package
 (snake7, superball), robots registered by installed packages in the entry-point group
 ``gaitplan.robots`` (the entry point's object is a `RobotSpec`, a robot file's path, or a callable
-returning either), and any robot file named by its path (``--robot scenarios/ant/robot.yaml``).
+returning either), any robot file named by its path (``--robot scenarios/ant/robot.yaml``), and the robot files
+shipped in the checkout (``scenarios/*/robot.yaml``, `shipped.py`) by their name (``--robot ant``).
 A file robot is registered under its name once read, so a library that names it resolves.
 """
 
@@ -16,6 +17,7 @@ from pathlib import Path
 
 from gaitplan.errors import InputError
 from gaitplan.robots.file import load_robot_file
+from gaitplan.robots.shipped import POINT_AT_FILE, shipped_path, shipped_robot_files
 from gaitplan.robots.spec import ParamSpec, RobotSpec, StabilitySpec
 
 ROBOT_ENTRY_POINT_GROUP = "gaitplan.robots"
@@ -66,9 +68,29 @@ def load_plugins() -> tuple[str, ...]:
 
 
 def all_robots() -> dict[str, RobotSpec]:
-    """Every registered robot (built-in, plugin, files read so far) by name."""
+    """Every registered robot (built-in, plugin, shipped files that load, files read so far)."""
     load_plugins()
+    load_shipped()
     return dict(ROBOTS)
+
+
+def load_shipped() -> dict[str, str]:
+    """Register every shipped robot file that loads; name -> the error of each that does not
+    (e.g. the Ant without Gymnasium installed)."""
+    errors = {}
+    for name, path in shipped_robot_files().items():
+        if name not in ROBOTS:
+            try:
+                get_robot(str(path))
+            except InputError as exc:
+                errors[name] = str(exc)
+    return errors
+
+
+def robot_names() -> list[str]:
+    """Every name `get_robot` resolves without a path: registered, plugin and shipped robots."""
+    load_plugins()
+    return sorted(set(ROBOTS) | set(shipped_robot_files()))
 
 
 def get_robot(ref: str, base_dir: str | Path | None = None) -> RobotSpec:
@@ -86,13 +108,14 @@ def get_robot(ref: str, base_dir: str | Path | None = None) -> RobotSpec:
                 return spec
         return _register(load_robot_file(path), ref)
     load_plugins()
-    try:
+    if ref in ROBOTS:
         return ROBOTS[ref]
-    except KeyError:
-        raise InputError(
-            f"unknown robot {ref!r}; expected one of {', '.join(sorted(ROBOTS))} "
-            f"or a robot file's path"
-        ) from None
+    shipped = shipped_path(ref)
+    if shipped is not None:
+        return get_robot(str(shipped))
+    raise InputError(
+        f"unknown robot {ref!r}; expected one of {', '.join(robot_names())} {POINT_AT_FILE}"
+    )
 
 
 __all__ = [
@@ -105,4 +128,6 @@ __all__ = [
     "get_robot",
     "is_robot_path",
     "load_plugins",
+    "load_shipped",
+    "robot_names",
 ]
