@@ -16,6 +16,7 @@ from importlib.metadata import entry_points
 from pathlib import Path
 
 from gaitplan.errors import InputError
+from gaitplan.mujoco_version import check_mujoco_version
 from gaitplan.robots.file import load_robot_file
 from gaitplan.robots.shipped import POINT_AT_FILE, shipped_path, shipped_robot_files
 from gaitplan.robots.spec import ParamSpec, RobotSpec, StabilitySpec
@@ -96,6 +97,7 @@ def robot_names() -> list[str]:
 def get_robot(ref: str, base_dir: str | Path | None = None) -> RobotSpec:
     """The robot `ref` names: a registered name, or a robot file's path (relative to `base_dir`,
     default the working directory); InputError naming the choices otherwise."""
+    check_mujoco_version()  # once per process: a MuJoCo the shipped numbers were not made with
     if ref in ROBOTS:
         return ROBOTS[ref]
     if is_robot_path(ref):
