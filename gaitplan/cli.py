@@ -157,6 +157,7 @@ def solve(scenario_path, library_path, rrd_path, out_path, spawn, **options) -> 
     from gaitplan.files import write_json_atomic
     from gaitplan.plan import get_planner, load_scenario
     from gaitplan.plan.problem import DEFAULT_PLANNER
+    from gaitplan.plan.summary import default_recording_path, ending_text, recording_text
 
     scenario = load_scenario(scenario_path)
     planner = options.pop("planner")
@@ -165,7 +166,8 @@ def solve(scenario_path, library_path, rrd_path, out_path, spawn, **options) -> 
     inputs += input_files(scenario, library_path)  # the robot's files too (issue 35)
     if out_path is not None:
         check_output_path(out_path, inputs=inputs, flag="--out")
-    rrd = Path(rrd_path or Path("runs") / scenario.name / f"{planner}.rrd")
+    rrd = Path(rrd_path or default_recording_path(scenario.name, planner, library_path))
+    rrd_existed = rrd.exists()
     check_output_path(rrd, inputs=inputs + ([out_path] if out_path else []), flag="--rrd")
     with Console(stderr=True).status("planning") as status:
 
@@ -182,20 +184,22 @@ def solve(scenario_path, library_path, rrd_path, out_path, spawn, **options) -> 
         write_json_atomic(out_path, result.to_dict())
     click.echo(
         f"{scenario.name}: {planner} {result.status} | {result.nodes_expanded} nodes expanded, "
-        f"{result.physics_propagations} physics propagations, {result.wall_time_s:.1f} s wall"
+        f"{result.physics_propagations} physics propagations, {result.wall_time_s:.1f} s planning"
     )
     if (ex := result.executed) is not None:
         click.echo(
             f"  plan: {len(result.plan)} gaits, {sum(d for _, d in result.plan):.1f} s | executed "
-            f"({result.executor}): reached_goal={ex.reached_goal} collided={ex.collided} "
-            f"final distance {ex.final_distance_m:.2f} m"
+            f"({result.executor}): reached_goal={ex.reached_goal} collided={ex.collided}, "
+            f"{ending_text(ex, scenario.goal)}"
         )
     if len(result.executions) > 1 or result.disturbance is not None:
         click.echo(
             f"  {result.draws_reached} of {len(result.executions)} draws of "
             f"{result.disturbance or 'none'} reached the goal ({result.executor})"
         )
-    click.echo(f"  recording: {rrd}" + (f" | result: {out_path}" if out_path else ""))
+    click.echo(
+        f"  {recording_text(rrd, rrd_existed)}" + (f" | result: {out_path}" if out_path else "")
+    )
     sys.exit(0 if result.reached_goal else 2)
 
 

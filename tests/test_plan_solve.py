@@ -71,6 +71,14 @@ def test_cli_solve_reaches_goal_without_collision(solved_goal):
     assert len(data["waypoints"]) == len(data["plan"]) + 1
     end = data["executed"]["trajectory"][-1]
     assert np.hypot(end[0] - 0.0, end[1] + 3.0) < 0.6  # near goal7 (0, -3)
+    centre_m = np.hypot(end[0] - 0.0, end[1] + 3.0)
+    if data["executed"]["final_distance_m"] == 0.0:  # the summary says where it ended
+        assert f"ended inside the goal disc, {centre_m:.2f} m from its centre" in result.output
+    else:
+        assert (
+            f"{data['executed']['final_distance_m']:.2f} m outside the goal disc" in result.output
+        )
+    assert " s planning" in result.output.splitlines()[0]
 
 
 def test_recording_holds_every_entity_and_one_node_per_expansion(solved_goal):
