@@ -53,3 +53,14 @@ def test_sample_run_resumes_and_reports(superball, tmp_path):
     assert in_bins + summary["stable_outside_bins_count"] == stable
     assert (out / "scatter.png").stat().st_size > 10_000
     assert "unstable" in (out / "summary.md").read_text()
+
+
+def test_scatter_carries_the_robots_own_bins_heading_and_panels(snake7, tmp_path):
+    from gaitplan.evaluate.sampling import scatter_figure, summarise
+
+    rows = read_samples(run_sampling(snake7, 3, 0, tmp_path / "study", workers=1))
+    fig = scatter_figure(snake7, rows, summarise(snake7, rows))
+    assert snake7.n_starts == 1 and len(fig.axes) == 1  # one start: one panel, not two alike
+    assert f"the {snake7.n_bins} yaw-rate bins" in fig.texts[0].get_text() and snake7.n_bins == 15
+    assert snake7.heading in fig.axes[0].get_xlabel()
+    assert snake7.reference_point in fig.axes[0].get_ylabel()

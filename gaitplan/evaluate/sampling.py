@@ -331,8 +331,10 @@ def _panel(ax, spec: RobotSpec, c: dict[str, np.ndarray], table: dict, title: st
     ax.axhline(spec.stability.min_forward_velocity_m_s, color="k", lw=0.7, ls="--")
     ax.set_xlim(lo, hi)
     ax.set_ylim(min(float(velocity.min()), 0.0) - 0.02, top)
-    ax.set_xlabel("yaw rate of the direction of travel (deg/s)")
-    ax.set_ylabel("forward velocity of the CoM (m/s)")
+    ax.set_xlabel(f"yaw rate (deg/s) of the heading:\n{spec.heading}", fontsize=9)
+    ax.set_ylabel(
+        f"forward velocity (m/s) of the reference point:\n{spec.reference_point}", fontsize=9
+    )
     n_off = int((~stable & ~shown).sum())
     ax.set_title(
         f"{title}\nred = unstable: {100 * table['unstable_fraction']:.1f} % "
@@ -343,36 +345,51 @@ def _panel(ax, spec: RobotSpec, c: dict[str, np.ndarray], table: dict, title: st
 
 def plot_scatter(spec: RobotSpec, rows: list[dict], summary: dict, path: Path) -> None:
     """Fig. 4.1 (right), robust and single-start: velocity against yaw rate, bins shaded."""
+    import matplotlib.pyplot as plt
+
+    fig = scatter_figure(spec, rows, summary)
+    write_via(path, lambda tmp: fig.savefig(tmp, dpi=120))
+    plt.close(fig)
+
+
+def scatter_figure(spec: RobotSpec, rows: list[dict], summary: dict):
+    """The scatter's matplotlib figure: one panel per score (one when the robot has one start),
+    the robot's own bins, heading and reference point."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     k = summary["n_starts_per_sample"]
-    fig, axes = plt.subplots(1, 2, figsize=(15, 6), sharey=True)
-    _panel(
-        axes[0],
-        spec,
-        _columns(rows, spec, False),
-        summary,
-        f"robust score: median of {k} starts, stable only if every start is",
-    )
-    _panel(
-        axes[1],
-        spec,
-        _columns(rows, spec, True),
-        summary["single_start"],
-        "single start (start 0 alone, as in the thesis)",
-    )
+    if k == 1:  # the robust score is the single start's: one panel
+        fig, ax = plt.subplots(figsize=(8.5, 6))
+        _panel(ax, spec, _columns(rows, spec, False), summary, "one start per sample")
+    else:
+        fig, axes = plt.subplots(1, 2, figsize=(15, 6), sharey=True)
+        _panel(
+            axes[0],
+            spec,
+            _columns(rows, spec, False),
+            summary,
+            f"robust score: median of {k} starts, stable only if every start is",
+        )
+        _panel(
+            axes[1],
+            spec,
+            _columns(rows, spec, True),
+            summary["single_start"],
+            "single start (start 0 alone, as in the thesis)",
+        )
     fig.suptitle(
         f"{spec.name}: {summary['n_samples']} uniform random CPG parameter vectors. Shaded "
-        "columns = the 9 yaw-rate bins (index, count, % of samples); coloured = stable, by bin; "
-        "x = stable outside the bins; dashed = speed threshold",
+        f"columns = the {spec.n_bins} yaw-rate bins (index, count, % of samples); coloured = "
+        f"stable, by bin; x = stable outside the bins; dashed = speed threshold "
+        f"{spec.stability.min_forward_velocity_m_s:g} m/s",
         fontsize=9,
+        wrap=True,
     )
     fig.tight_layout()
-    write_via(path, lambda tmp: fig.savefig(tmp, dpi=120))
-    plt.close(fig)
+    return fig
 
 
 def write_report(spec: RobotSpec, out: Path) -> dict:
