@@ -116,3 +116,17 @@ def test_experiment_extends_to_a_larger_budget_and_keeps_its_method_options(tmp_
         run_experiment("snake7", ["boknn"], 1, 25, out, 2, 0, None, options)
     with pytest.raises(InputError, match="other method options"):
         run_experiment("snake7", ["boknn"], 1, 50, out, 2, 0, None, MethodOptions())
+
+
+def test_plot_bands_are_the_trials_range_below_three_and_never_below_zero():
+    from gaitplan.compare.report import plot_band
+
+    two = np.array([[0.0, 0.5, 0.9], [1.0, 0.6, 0.9]])  # a t-interval here would reach -2.7
+    mean, lo, hi, name = plot_band(two)
+    assert np.array_equal(lo, two.min(axis=0)) and np.array_equal(hi, two.max(axis=0))
+    assert name == "range of the 2 trials" and np.allclose(mean, [0.5, 0.55, 0.9])
+    four = np.array([[0.0, 0.5], [0.0, 0.6], [0.0, 0.7], [1.2, 0.8]])
+    mean, lo, hi, name = plot_band(four)
+    t_mean, t_lo, t_hi = mean_ci(four)
+    assert t_lo[0] < 0 and lo[0] == 0.0 and lo[1] == t_lo[1] and np.array_equal(hi, t_hi)
+    assert name.startswith("90 % t-interval")

@@ -1,7 +1,8 @@
 """Comparison outputs: tidy CSV, a Fig. 5.1-style PNG, and a markdown summary with QD metrics.
 
 Aggregate = QD score = sum over bins of the best velocity found (a bin with nothing stable yet
-counts 0); coverage = fraction of bins filled. Bands are 90 % t-intervals over trials.
+counts 0); coverage = fraction of bins filled. The summary's ± is the 90 % t-interval over
+trials; the plots' bands are that interval (cut at 0) from 3 trials on, the trials' range below.
 """
 
 from __future__ import annotations
@@ -73,6 +74,21 @@ def mean_ci(samples: np.ndarray, level: float = 0.90) -> tuple[np.ndarray, np.nd
     return mean, mean - half, mean + half
 
 
+T_INTERVAL_MIN_TRIALS = 3  # with 2 trials a 90 % t-interval is ±6.3 standard errors: show the range
+
+
+def plot_band(samples: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, str]:
+    """Mean over trials (axis 0) and the band the plots draw: the 90 % t-interval of the mean,
+    cut at 0 m/s (a best velocity is never negative), from `T_INTERVAL_MIN_TRIALS` trials on;
+    the range of the trials below that. The last item names the band for the caption."""
+    n = samples.shape[0]
+    if n >= T_INTERVAL_MIN_TRIALS:
+        mean, lo, hi = mean_ci(samples)
+        return mean, np.maximum(lo, 0.0), hi, "90 % t-interval of the mean (cut at 0)"
+    mean = samples.mean(axis=0)
+    return mean, samples.min(axis=0), samples.max(axis=0), f"range of the {n} trials"
+
+
 def plot(rows: list[dict], n_bins: int, bin_edges, path: Path, title: str) -> int:
     """Fig. 5.1 layout: aggregate top-left, then one panel per bin. Returns the panel count."""
     data = curves(rows, n_bins)
@@ -81,6 +97,7 @@ def plot(rows: list[dict], n_bins: int, bin_edges, path: Path, title: str) -> in
     rows_n = math.ceil(n_panels / cols)
     fig, axes = plt.subplots(rows_n, cols, figsize=(4 * cols, 2.8 * rows_n), squeeze=False)
     colors = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    bands: dict[str, str] = {}
     for idx in range(rows_n * cols):
         ax = axes[idx // cols][idx % cols]
         if idx >= n_panels:
@@ -88,7 +105,8 @@ def plot(rows: list[dict], n_bins: int, bin_edges, path: Path, title: str) -> in
             continue
         for c, (method, (evals, v)) in enumerate(data.items()):
             series = v.sum(axis=2) if idx == 0 else v[:, :, idx - 1]
-            mean, lo, hi = mean_ci(series)
+            mean, lo, hi, band = plot_band(series)
+            bands[method] = f"{method}: {v.shape[0]} trials, band = {band}"
             ax.plot(evals, mean, color=colors[c % len(colors)], label=method, lw=1.5)
             ax.fill_between(evals, lo, hi, color=colors[c % len(colors)], alpha=0.2)
         if idx == 0:
@@ -98,10 +116,13 @@ def plot(rows: list[dict], n_bins: int, bin_edges, path: Path, title: str) -> in
             k = idx - 1
             ax.set_title(f"bin {k}: [{bin_edges[k]:g}, {bin_edges[k + 1]:g}) deg/s", fontsize=9)
         ax.set_xlabel("evaluations", fontsize=8)
+        ax.set_ylabel("QD score (m/s)" if idx == 0 else "best velocity (m/s)", fontsize=8)
         ax.tick_params(labelsize=7)
         ax.grid(alpha=0.3)
     fig.suptitle(title)
-    fig.tight_layout()
+    caption = "line = mean over trials; " + "; ".join(bands.values())
+    fig.text(0.5, 0.005, caption, ha="center", va="bottom", fontsize=8, wrap=True)
+    fig.tight_layout(rect=(0, 0.03, 1, 1))
     write_via(path, lambda tmp: fig.savefig(tmp, dpi=90))
     plt.close(fig)
     return n_panels
