@@ -40,6 +40,10 @@ def test_small_benchmark_writes_table_csv_and_ompl_database(tmp_path):
     table = (out / "table.md").read_text()
     assert "| control set | planner | free-goal1 | free-goal3 |" in table
     assert "| snake7_boknn | astar-plain | 100%" in table
+    r = by[("free-goal1", "snake7_boknn")]  # the cell shows the physics a run paid for
+    cell = f"100% · {r['nodes_expanded']} · {r['physics_propagations']} · "
+    assert int(r["physics_propagations"]) > int(r["nodes_expanded"]) and cell in table
+    assert "mean physics propagations" in table
     db = sqlite3.connect(out / "benchmark.db")
     assert db.execute("select count(*) from runs").fetchone()[0] == 4
     assert db.execute("select count(*) from experiments").fetchone()[0] == 2

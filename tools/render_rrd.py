@@ -25,8 +25,22 @@ def strips(entity, key="LineStrips3D:strips"):
             yield np.array(strip)
 
 
+class _Labels:
+    """A legend label for the first artist of each kind, none for the rest."""
+
+    def __init__(self) -> None:
+        self.seen: set[str] = set()
+
+    def __call__(self, text: str) -> str | None:
+        if text in self.seen:
+            return None
+        self.seen.add(text)
+        return text
+
+
 def render(rrd: str, png: str, frame: int = -1) -> None:
     data = read_recording(rrd)
+    label = _Labels()
     rods, cables = data.get("/world/robot/rods"), data.get("/world/robot/cables")
     structure = rods is not None and cables is not None
     fig = plt.figure(figsize=(15, 8) if structure else (8, 8))
@@ -36,27 +50,41 @@ def render(rrd: str, png: str, frame: int = -1) -> None:
         for c, r in zip(
             e.components["Cylinders3D:centers"][0], e.components["Cylinders3D:radii"][0]
         ):
-            ax.add_patch(plt.Circle(c[:2], r, color="tab:blue", alpha=0.6))
+            ax.add_patch(plt.Circle(c[:2], r, color="tab:blue", alpha=0.6, label=label("obstacle")))
     for s in strips(data["/world/goal"]):
-        ax.plot(s[:, 0], s[:, 1], "g-", lw=2)
+        ax.plot(s[:, 0], s[:, 1], "g-", lw=2, label=label("goal disc"))
     for s in strips(data.get("/world/bounds")):
-        ax.plot(s[:, 0], s[:, 1], "-", color="0.6")
+        ax.plot(s[:, 0], s[:, 1], "-", color="0.6", label=label("bounds"))
     if "/world/tree/expected" in data:
         for s in strips(data["/world/tree/expected"]):
-            ax.plot(s[:, 0], s[:, 1], "-", color="#9696d2", lw=0.4)
+            ax.plot(
+                s[:, 0], s[:, 1], "-", color="#9696d2", lw=0.4,
+                label=label("edge as the library expects it"),
+            )  # fmt: skip
     if "/world/tree/edges" in data:
         for s in strips(data["/world/tree/edges"]):
-            ax.plot(s[:, 0], s[:, 1], "-", color="tab:orange", lw=0.7)
+            ax.plot(
+                s[:, 0], s[:, 1], "-", color="tab:orange", lw=0.7,
+                label=label("tree edge (simulated)"),
+            )  # fmt: skip
     nodes = data.get("/world/tree/nodes")
     if nodes:
         pts = np.array([row[0] for row in nodes.components["Points3D:positions"]])
-        ax.scatter(pts[:, 0], pts[:, 1], c=np.arange(len(pts)), cmap="viridis", s=10, zorder=3)
+        dots = ax.scatter(
+            pts[:, 0], pts[:, 1], c=np.arange(len(pts)), cmap="viridis", s=10, zorder=3,
+            label=label("expanded node"),
+        )  # fmt: skip
+        bar = fig.colorbar(dots, ax=ax, shrink=0.6, pad=0.02)
+        bar.set_label("expansion order (node index)", fontsize=8)
     if "/world/path" in data:
         for s in strips(data["/world/path"]):
-            ax.plot(s[:, 0], s[:, 1], "r-", lw=2.5, zorder=4)
+            ax.plot(s[:, 0], s[:, 1], "r-", lw=2.5, zorder=4, label=label("plan (expected)"))
     if "/world/executed" in data:
         for s in strips(data["/world/executed"]):
-            ax.plot(s[:, 0], s[:, 1], "k--", lw=1, zorder=5)
+            ax.plot(
+                s[:, 0], s[:, 1], "k--", lw=1, zorder=5,
+                label=label("executed in MuJoCo (reference point)"),
+            )  # fmt: skip
     for name, e in data.items():
         if (
             name.startswith("/world/robot/")
@@ -64,9 +92,14 @@ def render(rrd: str, png: str, frame: int = -1) -> None:
             and "Transform3D:translation" in e.components
         ):
             t = np.array(e.components["Transform3D:translation"], dtype=float).reshape(-1, 3)
-            ax.plot(t[-1, 0], t[-1, 1], "s", color="tab:red", ms=4, zorder=6)
+            ax.plot(
+                t[-1, 0], t[-1, 1], "s", color="tab:red", ms=4, zorder=6,
+                label=label("robot bodies at the end"),
+            )  # fmt: skip
     n = nodes.rows if nodes else 0
     ax.set_title(f"{rrd}: {n} expanded nodes (colour = expansion order)", fontsize=9)
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
     ax.set_aspect("equal")
     low, high = _extent(data)
     ax.set_xlim(low, high)
@@ -76,9 +109,13 @@ def render(rrd: str, png: str, frame: int = -1) -> None:
         rod_strips = [np.array(s) for s in rods.components["LineStrips3D:strips"][frame]]
         cable_strips = [np.array(s) for s in cables.components["LineStrips3D:strips"][frame]]
         for s in cable_strips:
-            ax.plot(s[:, 0], s[:, 1], "-", color="tab:orange", lw=0.6, zorder=6)
+            ax.plot(
+                s[:, 0], s[:, 1], "-", color="tab:orange", lw=0.6, zorder=6, label=label("cable")
+            )
         for s in rod_strips:
-            ax.plot(s[:, 0], s[:, 1], "-", color="saddlebrown", lw=2.5, zorder=7)
+            ax.plot(
+                s[:, 0], s[:, 1], "-", color="saddlebrown", lw=2.5, zorder=7, label=label("rod")
+            )
         ax3 = fig.add_subplot(1, 2, 2, projection="3d")
         for s in cable_strips:
             ax3.plot(s[:, 0], s[:, 1], s[:, 2], "-", color="tab:orange", lw=1)
@@ -98,6 +135,7 @@ def render(rrd: str, png: str, frame: int = -1) -> None:
         ax3.set_xlabel("x (m)")
         ax3.set_ylabel("y (m)")
         ax3.set_zlabel("z (m)")
+    ax.legend(fontsize=7, loc="upper left", framealpha=0.85)
     fig.savefig(png, dpi=100, bbox_inches="tight")
 
 

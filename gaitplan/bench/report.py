@@ -81,7 +81,8 @@ def write_csv(records: list[RunRecord], path: Path) -> None:
 
 
 def markdown_table(records: list[RunRecord]) -> str:
-    """Rows control set × planner, columns scenarios; cell = success %, mean nodes, mean wall s."""
+    """Rows control set × planner, columns scenarios; cell = success %, mean nodes, mean
+    physics propagations, mean wall s."""
     return goal_table(
         (
             r.job.control_name,
@@ -89,6 +90,7 @@ def markdown_table(records: list[RunRecord]) -> str:
             r.job.scenario_name,
             r.reached_goal,
             r.result.nodes_expanded if r.result else None,
+            r.result.physics_propagations if r.result else None,
             r.result.wall_time_s if r.result else r.wall_time_s,
         )
         for r in records
@@ -96,13 +98,14 @@ def markdown_table(records: list[RunRecord]) -> str:
 
 
 # one run in the per-goal table: control set, planner, scenario, reached_goal, nodes expanded
-# (None: no result), wall time s
-TableRun = tuple[str, str, str, bool, "int | None", float]
+# and physics propagations (None: no result), wall time s
+TableRun = tuple[str, str, str, bool, "int | None", "int | None", float]
 
 
 def goal_table(runs: Iterable[TableRun]) -> str:
     """The benchmark's table from ``(control set, planner, scenario, reached_goal, nodes expanded
-    or None, wall s)`` per run: rows control set × planner, columns scenarios (free ones last)."""
+    or None, physics propagations or None, wall s)`` per run: rows control set × planner,
+    columns scenarios (free ones last)."""
     groups: dict[tuple[str, str], dict[str, list[tuple]]] = defaultdict(lambda: defaultdict(list))
     for control, planner, scenario, *outcome in runs:
         groups[(control, planner)][scenario].append(outcome)
@@ -118,15 +121,22 @@ def goal_table(runs: Iterable[TableRun]) -> str:
             if not outcomes:
                 cells.append("–")
                 continue
-            success = 100.0 * sum(reached for reached, _, _ in outcomes) / len(outcomes)
-            nodes = [n for _, n, _ in outcomes if n is not None]
-            mean_wall = sum(w for _, _, w in outcomes) / len(outcomes)
-            mean_nodes = f"{sum(nodes) / len(nodes):.0f}" if nodes else "–"
-            cells.append(f"{success:.0f}% · {mean_nodes} · {mean_wall:.0f}s")
+            success = 100.0 * sum(reached for reached, *_ in outcomes) / len(outcomes)
+            mean_nodes = _mean_text([n for _, n, _, _ in outcomes if n is not None])
+            mean_props = _mean_text([p for _, _, p, _ in outcomes if p is not None])
+            mean_wall = sum(w for *_, w in outcomes) / len(outcomes)
+            cells.append(f"{success:.0f}% · {mean_nodes} · {mean_props} · {mean_wall:.0f}s")
         lines.append(f"| {control} | {planner} | " + " | ".join(cells) + " |")
     lines.append("")
-    lines.append("Cell: executed success rate · mean nodes expanded · mean wall time per run.")
+    lines.append(
+        "Cell: executed success rate · mean nodes expanded · mean physics propagations (edges "
+        "simulated in MuJoCo: what a run costs) · mean wall time per run."
+    )
     return "\n".join(lines)
+
+
+def _mean_text(values: list[int]) -> str:
+    return f"{sum(values) / len(values):.0f}" if values else "–"
 
 
 def _scenario_order(name: str) -> tuple[int, str]:

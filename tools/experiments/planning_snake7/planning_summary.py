@@ -56,6 +56,7 @@ def goal_table(rows: list[dict]) -> str:
             r["scenario"],
             r["reached_goal"] == "True",
             int(r["nodes_expanded"]) if r["nodes_expanded"] != "" else None,
+            int(r["physics_propagations"]) if r["physics_propagations"] != "" else None,
             float(r["wall_time_s"]),
         )
         for r in rows
