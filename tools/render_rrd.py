@@ -9,6 +9,7 @@ sample K of the executed run (default: the last) drawn in the top-down view and 
 from __future__ import annotations
 
 import argparse
+from pathlib import Path
 
 import matplotlib
 
@@ -78,7 +79,14 @@ def render(rrd: str, png: str, frame: int = -1) -> None:
         bar.set_label("expansion order (node index)", fontsize=8)
     if "/world/path" in data:
         for s in strips(data["/world/path"]):
-            ax.plot(s[:, 0], s[:, 1], "r-", lw=2.5, zorder=4, label=label("plan (expected)"))
+            ax.plot(
+                s[:, 0],
+                s[:, 1],
+                "r-",
+                lw=2.5,
+                zorder=4,
+                label=label("plan, as simulated while planning"),
+            )
     if "/world/executed" in data:
         for s in strips(data["/world/executed"]):
             ax.plot(
@@ -97,7 +105,7 @@ def render(rrd: str, png: str, frame: int = -1) -> None:
                 label=label("robot bodies at the end"),
             )  # fmt: skip
     n = nodes.rows if nodes else 0
-    ax.set_title(f"{rrd}: {n} expanded nodes (colour = expansion order)", fontsize=9)
+    ax.set_title(f"{Path(rrd).name}: {n} expanded nodes (colour = expansion order)", fontsize=9)
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")
     ax.set_aspect("equal")
