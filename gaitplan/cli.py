@@ -74,11 +74,11 @@ def robots(files: tuple[str, ...], robot_files: tuple[str, ...], as_json: bool) 
 @world_option()
 def evaluate(robot_name: str, params: dict | None, seed: int, as_json: bool, world) -> None:
     """Simulate one gait and print its steady-state motion."""
-    from gaitplan.evaluate.report import outcome_text
+    from gaitplan.evaluate.report import outcome_json, outcome_text
 
     outcome = api.evaluate_gait(robot_name, params or {}, seed=seed, world=world)
     spec = api.load_robot(robot_name)
-    click.echo(json.dumps(outcome.to_dict()) if as_json else outcome_text(spec, outcome))
+    click.echo(json.dumps(outcome_json(spec, outcome)) if as_json else outcome_text(spec, outcome))
 
 
 # ---------------------------------------------------------------- planning

@@ -8,6 +8,12 @@ from click.testing import CliRunner
 from gaitplan.cli import main
 
 
+def snake7_spec():
+    from gaitplan.robots import get_robot
+
+    return get_robot("snake7")
+
+
 def run(*args):
     return CliRunner().invoke(main, list(args))
 
@@ -42,6 +48,8 @@ def test_evaluate_json_keys_and_determinism():
     ):
         assert key in d
     assert set(d["transition"]) >= {"dx_m", "dy_m", "dtheta_rad", "duration_s", "cov"}
+    assert d["robot"] == "snake7" and d["seed"] == 5  # what was evaluated: every parameter
+    assert list(d["params"]) == [p.name for p in snake7_spec().params] and d["params"]["A_L"] == 0.3
     assert len(d["transition"]["cov"]) == 3
 
 

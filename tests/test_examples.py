@@ -29,3 +29,4 @@ def test_example_runs(script, tmp_path):
     )
     assert proc.returncode == 0, proc.stderr[-2000:]
     assert EXPECTED[script.name] in proc.stdout
+    assert "Warning:" not in proc.stderr, proc.stderr[-2000:]  # e.g. a pandas deprecation

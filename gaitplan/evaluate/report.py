@@ -6,6 +6,17 @@ from gaitplan.evaluate.outcome import GaitOutcome
 from gaitplan.robots.spec import RobotSpec
 
 
+def outcome_json(spec: RobotSpec, outcome: GaitOutcome) -> dict:
+    """`gaitplan evaluate --json`: the robot, the parameters evaluated (every one, by name, in
+    the robot's units) and the seed, then the outcome."""
+    return {
+        "robot": spec.name,
+        "params": dict(zip(spec.param_names, outcome.params)),
+        "seed": outcome.seed,
+        **outcome.to_dict(),
+    }
+
+
 def outcome_text(spec: RobotSpec, outcome: GaitOutcome) -> str:
     """The gait, its velocity and yaw rate, stability and expected motion per primitive."""
     named = ", ".join(f"{n}={v:.4g}" for n, v in zip(spec.param_names, outcome.params))

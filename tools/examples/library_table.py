@@ -20,9 +20,13 @@ def main():
         )
         for method in ("boknn", "mc")
     }
-    speeds = frames["boknn"][["forward_velocity_m_s"]].join(
-        frames["mc"][["forward_velocity_m_s"]], lsuffix="_boknn", rsuffix="_mc"
-    )
+    speeds = frames["boknn"][["forward_velocity_m_s"]].merge(
+        frames["mc"][["forward_velocity_m_s"]],
+        left_index=True,
+        right_index=True,
+        how="left",
+        suffixes=("_boknn", "_mc"),
+    )  # merge, not join: pandas 3 deprecates join's lsuffix/rsuffix
     print(speeds.round(3).to_string())
     print(f"BOkNN faster in {(speeds.iloc[:, 0] > speeds.iloc[:, 1]).sum()} of {len(speeds)} bins")
     return speeds
