@@ -31,6 +31,7 @@ from gaitplan.cli_options import (
     robot_option,
     seed_option,
     switch_bar,
+    switch_time_text,
     workers_option,
     world_option,
 )
@@ -314,14 +315,17 @@ def build_library(robot_name, quiet, **options) -> None:
     from gaitplan.learn.progress import RichProgress
     from gaitplan.library.table import library_table
 
+    switches = switch_bar()
     if quiet:
-        report = api.build_library(robot_name, **options)
+        report = api.build_library(robot_name, switch_progress=switches.note, **options)
     else:
-        with RichProgress() as bar, switch_bar() as switches:
+        with RichProgress(description="evaluations") as bar, switches:
             report = api.build_library(
                 robot_name, progress=bar.update, switch_progress=switches.count, **options
             )
     click.echo(report.summary())
+    if (line := switch_time_text(report.library, switches.elapsed_s())) is not None:
+        click.echo(line)
     click.echo(library_table(report.library))
 
 

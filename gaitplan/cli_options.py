@@ -12,6 +12,7 @@ from __future__ import annotations
 import math
 import re
 import sys
+import time
 import warnings
 
 import click
@@ -161,15 +162,28 @@ class LazyProgress:
         if self._started:  # a bar never shown prints nothing (not even a line end)
             self._progress.stop()
 
+    started_at: float | None = None  # time.monotonic() of the first update
+
     def update(self, **fields) -> None:
+        if self.started_at is None:
+            self.started_at = time.monotonic()
         if not self._started:
             self._progress.start()
             self._started = True
         self._progress.update(self._task, **fields)
 
+    def elapsed_s(self) -> float | None:
+        """Seconds since the first update (None: it never had one)."""
+        return None if self.started_at is None else time.monotonic() - self.started_at
+
     def count(self, done: int, total: int) -> None:
         """``progress(done, total)`` callbacks: the bar at `done` of `total`."""
         self.update(completed=done, total=total)
+
+    def note(self, done: int, total: int) -> None:
+        """A ``progress(done, total)`` callback that only times (--quiet: no bar)."""
+        if self.started_at is None:
+            self.started_at = time.monotonic()
 
 
 def switch_bar() -> LazyProgress:
@@ -177,7 +191,22 @@ def switch_bar() -> LazyProgress:
     from rich.progress import BarColumn, MofNCompleteColumn, TextColumn, TimeElapsedColumn
 
     return LazyProgress(
-        TextColumn("switch table (gaits)"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn()
+        TextColumn("switch table"),
+        BarColumn(),
+        MofNCompleteColumn(),
+        TextColumn("gaits"),
+        TimeElapsedColumn(),
+        TextColumn("(--no-switches skips)"),
+    )
+
+
+def switch_time_text(library, elapsed_s: float | None) -> str | None:
+    """The line after a build: what the switch table cost and how to skip it."""
+    if library.switch is None or elapsed_s is None:
+        return None
+    return (
+        f"switch table took {elapsed_s:.1f} s (--no-switches skips it; `gaitplan library "
+        f"add-switches` adds it later)"
     )
 
 

@@ -62,6 +62,8 @@ def test_cli_builds_a_valid_library(tmp_path, snake7, method):
     assert library.provenance.source_hash == source_hash()  # the code that built it
     assert len(library.gaits) >= 3
     assert (library.switch is not None) == (method == "boknn")  # schema 2 unless --no-switches
+    said = "switch table took " in result.output and "--no-switches skips it" in result.output
+    assert said == (library.switch is not None)  # a build says what its switch table cost
     for g in library.gaits:  # each bin's gait is the fastest stable evaluation that landed there
         assert snake7.bin_of(g.yaw_rate_deg_s) == g.bin
         assert g.forward_velocity_m_s >= snake7.stability.min_forward_velocity_m_s

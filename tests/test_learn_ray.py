@@ -14,6 +14,9 @@ from gaitplan.library import load_library
 ray = pytest.importorskip(
     "ray", reason="the Ray executor needs gaitplan[ray] (.ci/run installs it)"
 )
+# pytest-xdist (--dist loadgroup): every Ray test on one worker, so two private Ray instances
+# never start at once on a small machine
+pytestmark = pytest.mark.xdist_group("ray")
 
 
 @pytest.mark.slow

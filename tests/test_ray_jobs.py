@@ -19,6 +19,9 @@ from gaitplan import api
 ray = pytest.importorskip(
     "ray", reason="the Ray executor needs gaitplan[ray] (.ci/run installs it)"
 )
+# pytest-xdist (--dist loadgroup): every Ray test on one worker, so two private Ray instances
+# never start at once on a small machine
+pytestmark = pytest.mark.xdist_group("ray")
 psutil = pytest.importorskip("psutil")
 
 ROOT = Path(__file__).resolve().parents[1]
