@@ -365,6 +365,9 @@ class RayPool(WorkerPool):
 
 
 def _import_ray():
+    # gaitplan starts or joins Ray explicitly; a Ray call after shutdown (a compare thread after
+    # Ctrl-C) must fail, not start a fresh local Ray (read by Ray when it is first imported)
+    os.environ.setdefault("RAY_ENABLE_AUTO_CONNECT", "0")
     try:
         import ray
     except ImportError:

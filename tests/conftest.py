@@ -5,6 +5,17 @@ import os
 import pytest
 
 os.environ.setdefault("MUJOCO_GL", "egl")
+# Ray reads this when first imported (the Ray tests import it before gaitplan does): after a
+# test's Ray is shut down (Ctrl-C), a thread still calling Ray fails instead of starting another
+os.environ.setdefault("RAY_ENABLE_AUTO_CONNECT", "0")
+
+
+def pytest_keyboard_interrupt(excinfo):
+    """Ctrl-C: library threads and atexit handlers that log after pytest closed its capture
+    streams stay silent instead of printing "--- Logging error ---" tracebacks."""
+    import logging
+
+    logging.raiseExceptions = False
 
 
 @pytest.fixture(scope="session")
