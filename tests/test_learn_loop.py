@@ -118,8 +118,10 @@ def build_cmd(*args: str) -> list[str]:
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("method", ["boknn", "cma-mae", "bop-elites", "gp-elites"])
+@pytest.mark.parametrize("method", ["boknn"])
 def test_kill_9_then_resume_loses_and_repeats_nothing(tmp_path, snake7, method):
+    """The driver process killed by SIGKILL; `--resume` in a new process (the QD methods'
+    resume is `test_an_interrupted_qd_run_resumes_into_the_same_run`, in-process)."""
     budget = 30
     env = dict(os.environ, PYTHONPATH=str(REPO))
     run_dir = tmp_path / "killed"
@@ -170,6 +172,52 @@ def test_kill_9_then_resume_loses_and_repeats_nothing(tmp_path, snake7, method):
     assert killed.provenance.evaluations_used == budget
 
 
+@pytest.fixture(scope="module")
+def one_snake7_worker():
+    """One local worker process shared by the sessions of a module (start-up costs seconds)."""
+    pool = LocalExecutor(EvaluatorFactory("snake7"), workers=1)
+    yield pool
+    pool.close()
+
+
+class _Interrupted(Exception):
+    pass
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("method", ["cma-mae", "bop-elites", "gp-elites"])
+def test_an_interrupted_qd_run_resumes_into_the_same_run(tmp_path, one_snake7_worker, method):
+    """A session that dies after 10 of 30 evaluations (an exception out of its progress
+    callback), resumed: every evaluation once, and the library of the uninterrupted run."""
+    from gaitplan.learn import BuildSession
+
+    budget, pool = 30, one_snake7_worker
+
+    def interrupt(done, rate, best):
+        if done >= 10:
+            raise _Interrupted
+
+    run_dir = tmp_path / "interrupted"
+    with BuildSession.start("snake7", method, budget, seed=5, run_dir=run_dir, executor=pool) as s:
+        with pytest.raises(_Interrupted):
+            s.run(interrupt)
+    while pool.n_pending:  # the job in flight dies with the session, as under kill -9
+        pool.wait_any()
+    n_before = len(rows(run_dir))
+    assert 10 <= n_before < budget and not (run_dir / "library.json").exists()
+    with BuildSession.resume(run_dir, executor=pool) as session:
+        resumed = session.run()
+    assert resumed.n_replayed == n_before and resumed.n_evaluated == budget - n_before
+    assert sorted(r[0] for r in rows(run_dir)) == list(range(budget))
+    straight_dir = tmp_path / "straight"
+    with BuildSession.start(
+        "snake7", method, budget, seed=5, run_dir=straight_dir, executor=pool
+    ) as session:
+        straight = session.run()
+    assert resumed.library.gaits == straight.library.gaits  # one worker: the same asks
+    assert resumed.library.provenance.evaluations_used == budget
+
+
 @pytest.mark.slow
 def test_resume_refuses_mismatched_settings_and_finished_store_is_a_noop(tmp_path, snake7):
     run_dir = tmp_path / "run"
@@ -203,7 +251,7 @@ def test_resume_refuses_mismatched_settings_and_finished_store_is_a_noop(tmp_pat
 @pytest.mark.slow
 def test_a_store_records_when_other_code_continues_it(tmp_path, snake7):
     run_dir = tmp_path / "run"
-    build = ["build-library", "--method", "mc", "--workers", "1", "--quiet"]
+    build = ["build-library", "--method", "mc", "--workers", "1", "--quiet", "--no-switches"]
     first = CliRunner().invoke(main, build + ["--budget", "4", "--run-dir", str(run_dir)])
     assert first.exit_code == 0, first.output
     assert "warning" not in first.output
@@ -217,7 +265,7 @@ def test_a_store_records_when_other_code_continues_it(tmp_path, snake7):
     assert meta("code_hash") == source_hash() and meta("code_changes") == []
     with sqlite3.connect(run_dir / "run.sqlite") as db:  # as if an older gaitplan made them
         db.execute("UPDATE meta SET value = ? WHERE key = 'code_hash'", ('"0123456789abcdef"',))
-    resume = ["build-library", "--resume", str(run_dir), "--quiet", "--budget"]
+    resume = ["build-library", "--resume", str(run_dir), "--quiet", "--no-switches", "--budget"]
     extended = CliRunner().invoke(main, resume + ["6"])
     assert extended.exit_code == 0, extended.output
     assert (
@@ -254,17 +302,12 @@ def test_library_errors_name_the_flag_of_their_parameter(tmp_path, monkeypatch, 
 
 
 @pytest.fixture(scope="module")
-def built_library_text(tmp_path_factory):
-    tmp = tmp_path_factory.mktemp("built")
-    out = tmp / "lib.json"
-    built = CliRunner().invoke(
-        main,
-        ["build-library", "--method", "mc", "--budget", "16", "--workers", "2"]
-        + ["--run-dir", str(tmp / "run"), "--out", str(out), "--quiet"],
-    )
-    assert built.exit_code == 0, built.output
-    assert load_library(out).gaits
-    return out.read_text()
+def built_library_text():
+    """A library a build wrote (the shipped MC one: `show` of a fresh build is checked in
+    `test_cli_builds_a_valid_library`)."""
+    path = REPO / "libraries" / "snake7_mc.json"
+    assert load_library(path).gaits
+    return path.read_text()
 
 
 @pytest.mark.parametrize(

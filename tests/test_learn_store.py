@@ -24,7 +24,7 @@ def finished_run(tmp_path_factory):
     run_dir = tmp_path_factory.mktemp("store") / "run"
     result = CliRunner().invoke(
         main,
-        ["build-library", "--method", "mc", "--budget", "3", "--workers", "1", "--run-dir", str(run_dir), "--quiet"],
+        ["build-library", "--method", "mc", "--budget", "3", "--workers", "1", "--run-dir", str(run_dir), "--quiet", "--no-switches"],
     )  # fmt: skip
     assert result.exit_code == 0, result.output
     return run_dir
@@ -32,7 +32,7 @@ def finished_run(tmp_path_factory):
 
 def _resume(run_dir, budget="3"):
     result = CliRunner().invoke(
-        main, ["build-library", "--resume", str(run_dir), "--budget", budget]
+        main, ["build-library", "--resume", str(run_dir), "--budget", budget, "--no-switches"]
     )
     lines = result.stderr.strip().splitlines()
     return result.exit_code, lines

@@ -26,6 +26,7 @@ psutil = pytest.importorskip("psutil")
 
 ROOT = Path(__file__).resolve().parents[1]
 METHODS = ["mc", "knn"]
+BUDGET = 15  # per pair: enough for a worker to die mid-run (the killer waits for 3 stored)
 
 
 @pytest.fixture(scope="module")
@@ -87,12 +88,14 @@ def _kill_one_worker_mid_run(out: Path, stop: threading.Event, killed: list) -> 
 @pytest.mark.slow
 def test_compare_on_ray_matches_local_and_survives_a_killed_worker(tmp_path, local_ray):
     local, on_ray = tmp_path / "local", tmp_path / "ray"
-    api.compare_methods("snake7", METHODS, 1, 25, local, workers=2, seed=3)
+    api.compare_methods("snake7", METHODS, 1, BUDGET, local, workers=2, seed=3)
     stop, killed = threading.Event(), []
     killer = threading.Thread(target=_kill_one_worker_mid_run, args=(on_ray, stop, killed))
     killer.start()
     try:
-        api.compare_methods("snake7", METHODS, 1, 25, on_ray, workers=2, seed=3, executor="ray")
+        api.compare_methods(
+            "snake7", METHODS, 1, BUDGET, on_ray, workers=2, seed=3, executor="ray"
+        )
     finally:
         stop.set()
         killer.join()
@@ -100,7 +103,7 @@ def test_compare_on_ray_matches_local_and_survives_a_killed_worker(tmp_path, loc
     retries = 0
     for pair in ("mc-t0", "knn-t0"):
         rows = _evaluations(on_ray / "runs" / pair)
-        assert [r[0] for r in rows] == list(range(25))  # every evaluation exactly once
+        assert [r[0] for r in rows] == list(range(BUDGET))  # every evaluation exactly once
         assert rows == _evaluations(local / "runs" / pair)  # one worker per pair: deterministic
         with sqlite3.connect(on_ray / "runs" / pair / "run.sqlite") as db:
             (value,) = db.execute("SELECT value FROM meta WHERE key='worker_retries'").fetchone()
