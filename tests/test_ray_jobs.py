@@ -93,9 +93,7 @@ def test_compare_on_ray_matches_local_and_survives_a_killed_worker(tmp_path, loc
     killer = threading.Thread(target=_kill_one_worker_mid_run, args=(on_ray, stop, killed))
     killer.start()
     try:
-        api.compare_methods(
-            "snake7", METHODS, 1, BUDGET, on_ray, workers=2, seed=3, executor="ray"
-        )
+        api.compare_methods("snake7", METHODS, 1, BUDGET, on_ray, workers=2, seed=3, executor="ray")
     finally:
         stop.set()
         killer.join()
