@@ -26,7 +26,7 @@ psutil = pytest.importorskip("psutil")
 
 ROOT = Path(__file__).resolve().parents[1]
 METHODS = ["mc", "knn"]
-BUDGET = 15  # per pair: enough for a worker to die mid-run (the killer waits for 3 stored)
+BUDGET = 25  # per pair: the smallest compare budget
 
 
 @pytest.fixture(scope="module")
