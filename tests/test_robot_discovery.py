@@ -48,8 +48,10 @@ def test_robots_lists_the_shipped_ant_and_show_reads_its_library():
 
 
 def test_unknown_robot_says_how_to_point_at_a_file():
-    with pytest.raises(InputError, match="expected one of ant, snake7, superball") as err:
+    with pytest.raises(InputError, match="unknown robot 'snake9'; expected one of ") as err:
         get_robot("snake9")
+    names = sorted({"snake7", "superball", *shipped_robot_files()})
+    assert f"expected one of {', '.join(names)} or" in str(err.value) and "ant" in names
     assert POINTER in str(err.value)
     result = CliRunner().invoke(main, ["evaluate", "--robot", "snake9"])
     assert result.exit_code == 1
