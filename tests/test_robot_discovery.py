@@ -13,7 +13,7 @@ from gaitplan.cli import main
 from gaitplan.errors import InputError, LibraryFormatError, ScenarioError
 from gaitplan.library.format import load_library
 from gaitplan.plan.scenario import scenario_from_dict
-from gaitplan.robots import get_robot
+from gaitplan.robots import get_robot, robot_names
 from gaitplan.robots.shipped import CHECKOUT, shipped_robot_files
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -50,8 +50,9 @@ def test_robots_lists_the_shipped_ant_and_show_reads_its_library():
 def test_unknown_robot_says_how_to_point_at_a_file():
     with pytest.raises(InputError, match="unknown robot 'snake9'; expected one of ") as err:
         get_robot("snake9")
-    names = sorted({"snake7", "superball", *shipped_robot_files()})
-    assert f"expected one of {', '.join(names)} or" in str(err.value) and "ant" in names
+    names = robot_names()  # built-in, plugin, shipped, and files other tests have read
+    assert {"snake7", "superball", *shipped_robot_files()} <= set(names) and "ant" in names
+    assert f"expected one of {', '.join(names)} or" in str(err.value)
     assert POINTER in str(err.value)
     result = CliRunner().invoke(main, ["evaluate", "--robot", "snake9"])
     assert result.exit_code == 1
