@@ -31,6 +31,7 @@ from gaitplan.cli_options import (
     robot_option,
     seed_option,
     switch_bar,
+    switch_time_text,
     workers_option,
     world_option,
 )
@@ -48,11 +49,15 @@ def main() -> None:
 @click.option("--robot", "robot_files", multiple=True, hidden=True)  # as the other commands say
 @click.option("--json", "as_json", is_flag=True, help="Print the specs as JSON.")
 def robots(files: tuple[str, ...], robot_files: tuple[str, ...], as_json: bool) -> None:
-    """List every robot (built-in, plugin, files read) with its source, parameters, bins,
-    thresholds; with robot FILEs (or --robot FILE), read and list those."""
+    """List every robot (built-in, plugin, shipped file, files read) with its source, parameters,
+    bins, thresholds; with robot FILEs (or --robot FILE), read and list those."""
+    from gaitplan.robots import load_shipped
     from gaitplan.robots.listing import describe
 
-    specs = api.list_robots(files + robot_files)
+    files = files + robot_files
+    for name, error in () if files else load_shipped().items():  # the Ant without Gymnasium
+        click.echo(f"note: shipped robot {name!r} not listed: {error}", err=True)
+    specs = api.list_robots(files)
     if as_json:
         click.echo(json.dumps([spec.to_dict() for spec in specs], indent=2))
         return
@@ -70,11 +75,11 @@ def robots(files: tuple[str, ...], robot_files: tuple[str, ...], as_json: bool) 
 @world_option()
 def evaluate(robot_name: str, params: dict | None, seed: int, as_json: bool, world) -> None:
     """Simulate one gait and print its steady-state motion."""
-    from gaitplan.evaluate.report import outcome_text
+    from gaitplan.evaluate.report import outcome_json, outcome_text
 
     outcome = api.evaluate_gait(robot_name, params or {}, seed=seed, world=world)
     spec = api.load_robot(robot_name)
-    click.echo(json.dumps(outcome.to_dict()) if as_json else outcome_text(spec, outcome))
+    click.echo(json.dumps(outcome_json(spec, outcome)) if as_json else outcome_text(spec, outcome))
 
 
 # ---------------------------------------------------------------- planning
@@ -153,6 +158,7 @@ def solve(scenario_path, library_path, rrd_path, out_path, spawn, **options) -> 
     from gaitplan.files import write_json_atomic
     from gaitplan.plan import get_planner, load_scenario
     from gaitplan.plan.problem import DEFAULT_PLANNER
+    from gaitplan.plan.summary import default_recording_path, ending_text, recording_text
 
     scenario = load_scenario(scenario_path)
     planner = options.pop("planner")
@@ -161,7 +167,8 @@ def solve(scenario_path, library_path, rrd_path, out_path, spawn, **options) -> 
     inputs += input_files(scenario, library_path)  # the robot's files too (issue 35)
     if out_path is not None:
         check_output_path(out_path, inputs=inputs, flag="--out")
-    rrd = Path(rrd_path or Path("runs") / scenario.name / f"{planner}.rrd")
+    rrd = Path(rrd_path or default_recording_path(scenario.name, planner, library_path))
+    rrd_existed = rrd.exists()
     check_output_path(rrd, inputs=inputs + ([out_path] if out_path else []), flag="--rrd")
     with Console(stderr=True).status("planning") as status:
 
@@ -178,20 +185,22 @@ def solve(scenario_path, library_path, rrd_path, out_path, spawn, **options) -> 
         write_json_atomic(out_path, result.to_dict())
     click.echo(
         f"{scenario.name}: {planner} {result.status} | {result.nodes_expanded} nodes expanded, "
-        f"{result.physics_propagations} physics propagations, {result.wall_time_s:.1f} s wall"
+        f"{result.physics_propagations} physics propagations, {result.wall_time_s:.1f} s planning"
     )
     if (ex := result.executed) is not None:
         click.echo(
             f"  plan: {len(result.plan)} gaits, {sum(d for _, d in result.plan):.1f} s | executed "
-            f"({result.executor}): reached_goal={ex.reached_goal} collided={ex.collided} "
-            f"final distance {ex.final_distance_m:.2f} m"
+            f"({result.executor}): reached_goal={ex.reached_goal} collided={ex.collided}, "
+            f"{ending_text(ex, scenario.goal)}"
         )
     if len(result.executions) > 1 or result.disturbance is not None:
         click.echo(
             f"  {result.draws_reached} of {len(result.executions)} draws of "
             f"{result.disturbance or 'none'} reached the goal ({result.executor})"
         )
-    click.echo(f"  recording: {rrd}" + (f" | result: {out_path}" if out_path else ""))
+    click.echo(
+        f"  {recording_text(rrd, rrd_existed)}" + (f" | result: {out_path}" if out_path else "")
+    )
     sys.exit(0 if result.reached_goal else 2)
 
 
@@ -306,14 +315,17 @@ def build_library(robot_name, quiet, **options) -> None:
     from gaitplan.learn.progress import RichProgress
     from gaitplan.library.table import library_table
 
+    switches = switch_bar()
     if quiet:
-        report = api.build_library(robot_name, **options)
+        report = api.build_library(robot_name, switch_progress=switches.note, **options)
     else:
-        with RichProgress() as bar, switch_bar() as switches:
+        with RichProgress(description="evaluations") as bar, switches:
             report = api.build_library(
                 robot_name, progress=bar.update, switch_progress=switches.count, **options
             )
     click.echo(report.summary())
+    if (line := switch_time_text(report.library, switches.elapsed_s())) is not None:
+        click.echo(line)
     click.echo(library_table(report.library))
 
 
