@@ -148,7 +148,7 @@ def _cases():
         # usage errors are input errors: exit 1, one line
         ("unknown-command", ["fly"], "no such command"),
         ("unknown-option", ["robots", "--colour"], "no such option"),
-        ("extra-argument", ["robots", "extra"], "unexpected extra argument"),
+        ("extra-argument", ["evaluate", "--robot", "snake7", "extra"], "unexpected extra argument"),
         ("missing-argument", ["solve"], "missing argument"),
         # evaluate
         ("eval-robot", ["evaluate", "--robot", "snake9"], "snake9"),
@@ -591,7 +591,7 @@ def _cases():
                 ("nan", "constant must be a finite float"),
                 ("power", "not a finite number"),
                 ("digits", "constant must be a finite float"),
-                ("torque", "does not compile"),
+                ("torque", "is a position servo, not a torque motor"),
                 ("big-int", "4300 digits"),
             )
         ),
