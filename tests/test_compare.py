@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import csv
+import sqlite3
 
 import numpy as np
 import pytest
@@ -44,7 +45,9 @@ def test_compare_two_methods_two_trials(tmp_path):
 
 @pytest.mark.slow
 def test_compare_runs_the_quality_diversity_methods_and_resumes_them(tmp_path):
-    """cma-mae, bop-elites and gp-elites as compare pairs; the same command again resumes."""
+    """cma-mae, bop-elites and gp-elites as compare pairs; the same command again with the same
+    budget resumes from the stores and simulates nothing (extending a budget is
+    `test_experiment_extends_to_a_larger_budget_and_keeps_its_method_options`'s)."""
     out = tmp_path / "qd"
     methods = "cma-mae,bop-elites,gp-elites"
     args = ["compare", "--robot", "superball", "--methods", methods, "--trials", "1",
@@ -53,10 +56,21 @@ def test_compare_runs_the_quality_diversity_methods_and_resumes_them(tmp_path):
     assert result.exit_code == 0, result.output
     summary = (out / "summary.md").read_text()
     assert all(f"| {m} | 1 |" in summary for m in methods.split(","))
-    again = CliRunner().invoke(main, [*args, "50"])
+    stores = sorted(out.rglob("run.sqlite"))
+
+    def evaluations() -> list[int]:
+        counts = []
+        for store in stores:
+            with sqlite3.connect(store) as db:
+                counts.append(db.execute("SELECT COUNT(*) FROM evaluations").fetchone()[0])
+        return counts
+
+    assert len(stores) == 3 and evaluations() == [25, 25, 25]
+    again = CliRunner().invoke(main, [*args, "25"])
     assert again.exit_code == 0, again.output
+    assert evaluations() == [25, 25, 25]  # resumed, and nothing was left to do
     rows = list(csv.DictReader((out / "best_per_bin.csv").open()))
-    assert {r["evaluations"] for r in rows} == {"25", "50"}  # extended from the stores
+    assert {r["evaluations"] for r in rows} == {"25"}
 
 
 def test_later_trials_alone_are_the_pairs_of_the_whole_experiment():
