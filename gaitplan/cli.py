@@ -158,7 +158,7 @@ def solve(scenario_path, library_path, rrd_path, out_path, spawn, **options) -> 
     from gaitplan.files import write_json_atomic
     from gaitplan.plan import get_planner, load_scenario
     from gaitplan.plan.problem import DEFAULT_PLANNER
-    from gaitplan.plan.summary import default_recording_path, ending_text, recording_text
+    from gaitplan.plan.summary import default_recording_path, recording_text, solve_text
 
     scenario = load_scenario(scenario_path)
     planner = options.pop("planner")
@@ -183,21 +183,7 @@ def solve(scenario_path, library_path, rrd_path, out_path, spawn, **options) -> 
     api.write_recording(solution, rrd, spawn=spawn)
     if out_path:
         write_json_atomic(out_path, result.to_dict())
-    click.echo(
-        f"{scenario.name}: {planner} {result.status} | {result.nodes_expanded} nodes expanded, "
-        f"{result.physics_propagations} physics propagations, {result.wall_time_s:.1f} s planning"
-    )
-    if (ex := result.executed) is not None:
-        click.echo(
-            f"  plan: {len(result.plan)} gaits, {sum(d for _, d in result.plan):.1f} s | executed "
-            f"({result.executor}): reached_goal={ex.reached_goal} collided={ex.collided}, "
-            f"{ending_text(ex, scenario.goal)}"
-        )
-    if len(result.executions) > 1 or result.disturbance is not None:
-        click.echo(
-            f"  {result.draws_reached} of {len(result.executions)} draws of "
-            f"{result.disturbance or 'none'} reached the goal ({result.executor})"
-        )
+    click.echo(solve_text(result, scenario.goal))
     click.echo(
         f"  {recording_text(rrd, rrd_existed)}" + (f" | result: {out_path}" if out_path else "")
     )

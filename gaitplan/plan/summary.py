@@ -7,6 +7,7 @@ import math
 from pathlib import Path
 
 from gaitplan.plan.execute import Execution
+from gaitplan.plan.result import PlanResult
 from gaitplan.plan.scenario import Goal
 
 
@@ -33,3 +34,25 @@ def default_recording_path(scenario_name: str, planner: str, library: str | None
 def recording_text(path: Path, existed: bool) -> str:
     """The summary's recording line: the path, and whether an earlier recording was replaced."""
     return f"recording: {path}" + (" (replaced the earlier recording there)" if existed else "")
+
+
+def solve_text(result: PlanResult, goal: Goal) -> str:
+    """`gaitplan solve`'s summary of a result: the search, the plan and its first execution,
+    and how many disturbance draws reached the goal."""
+    lines = [
+        f"{result.scenario}: {result.planner} {result.status} | {result.nodes_expanded} nodes "
+        f"expanded, {result.physics_propagations} physics propagations, "
+        f"{result.wall_time_s:.1f} s planning"
+    ]
+    if (ex := result.executed) is not None:
+        lines.append(
+            f"  plan: {len(result.plan)} gaits, {sum(d for _, d in result.plan):.1f} s | executed "
+            f"({result.executor}): reached_goal={ex.reached_goal} collided={ex.collided}, "
+            f"{ending_text(ex, goal)}"
+        )
+    if len(result.executions) > 1 or result.disturbance is not None:
+        lines.append(
+            f"  {result.draws_reached} of {len(result.executions)} draws of "
+            f"{result.disturbance or 'none'} reached the goal ({result.executor})"
+        )
+    return "\n".join(lines)
