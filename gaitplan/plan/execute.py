@@ -12,8 +12,9 @@ at every primitive boundary. Carried over instead, it is a numerical perturbatio
 contact-rich ground, moved the snake up to 2 m off a physics-checked plan
 (tools/experiments/world_transfer/warmstart.py).
 
-The run ends at the end of the primitive in which the reference point entered the goal disc
-(reached: with no obstacle touched before), or touched an obstacle, or tipped over.
+The run ends at the end of the primitive in which the reference point entered the goal disc, or
+touched an obstacle, or tipped over; it reached the goal if it entered the disc and touched no
+obstacle in the whole run (as open-loop execution always counted it).
 """
 
 from __future__ import annotations
@@ -285,7 +286,8 @@ class RobotRun:
         goal = self.scenario.goal
         distances = np.array([goal.distance_m(x, y) for x, y, _ in trajectory])
         return Execution(
-            reached_goal=self.time_to_goal_s is not None,
+            # as before closed loop: a run that touched an obstacle never counts as arriving
+            reached_goal=self.time_to_goal_s is not None and not self.collided,
             collided=self.collided,
             tipped=self.tipped,
             final_distance_m=float(distances[-1]),
