@@ -14,6 +14,7 @@ import gaitplan
 from gaitplan.bench.robustness import wilson_interval
 from gaitplan.geometry import SE2
 from gaitplan.plan import PlanningWorld, load_problem
+from gaitplan.plan.adapt import Predictor
 from gaitplan.plan.disturbance import (
     DISTURBANCE_PRESETS,
     Disturbance,
@@ -22,7 +23,12 @@ from gaitplan.plan.disturbance import (
     load_disturbance,
 )
 from gaitplan.plan.execute import RobotRun
+from gaitplan.plan.executors import PlannedRun
 from gaitplan.plan.policy import LatticePolicy
+from gaitplan.plan.propagation import PhysicsPropagator
+from gaitplan.plan.sweep import body_sweeps
+from gaitplan.plan.tracking import PathTracker
+from gaitplan.plan.world import SimState
 
 ROOT = Path(__file__).resolve().parents[1]
 GOAL1 = ROOT / "scenarios" / "goal1.yaml"
@@ -211,6 +217,56 @@ def test_the_policy_values_the_goal_at_zero_and_picks_a_free_gait():
     # inside an obstacle nothing is free
     c = problem.scenario.obstacles[0]
     assert policy.decide(SE2(c.x, c.y, 0.0), None) == (None, math.inf)
+
+
+def test_children_in_one_batch_are_the_edges_simulated_one_at_a_time():
+    world = PlanningWorld(load_problem(GOAL1))
+    physics = PhysicsPropagator(world)
+    controls = world.problem.controls.controls
+    picked = [0, len(controls) // 2, len(controls) - 1]
+    batch = physics.children(world.start_state, picked)
+    for k, edge in zip(picked, batch):
+        alone = physics.propagate(world.start_pose, world.start_state, controls[k])
+        assert edge.end_pose == alone.end_pose and edge.valid == alone.valid
+        np.testing.assert_array_equal(edge.end_state.physics, alone.end_state.physics)
+    assert physics.n_propagations == 2 * len(picked)
+
+
+def test_replan_checks_its_choices_among_the_obstacles_grown_by_the_clearance_half_and_none():
+    problem = load_problem(GOAL1)
+    planned = PlannedRun(
+        PlanningWorld(problem.with_clearance(0.1)), [], executed=problem.scenario, clearance_m=0.1
+    )
+    real = problem.scenario.obstacles[0].radius_m
+    radii = [w.scenario.obstacles[0].radius_m for w in planned.margin_worlds()]
+    assert radii == pytest.approx([real + 0.1, real + 0.05, real])
+    assert len(PlannedRun(PlanningWorld(problem), []).margin_worlds()) == 1
+
+
+def test_the_tracker_steers_clear_when_the_gait_toward_the_waypoint_collides():
+    """snake7 0.7 m in front of a cylinder, the next waypoint straight through it: every gait
+    that goes there collides in physics, and the one chosen does not."""
+    problem = load_problem(GOAL1)
+    world = PlanningWorld(problem)
+    c = problem.scenario.obstacles[0]
+    pose = SE2(c.x - c.radius_m - 0.7, c.y, 0.0)
+    start = world.starting_at(
+        SimState(world.simulator.placed_at(world.start_state.physics, pose), world.start_state.cpg)
+    )
+    physics = PhysicsPropagator(world)
+    sweeps = body_sweeps(world)
+    waypoints = np.array([pose.as_array(), [c.x, c.y, 0.0], [c.x + 1.0, c.y, 0.0]])
+    tracker = PathTracker(world, sweeps, waypoints)
+    predictor = Predictor(problem.controls, [s.from_rest for s in sweeps])
+    every = list(range(len(sweeps)))
+    edges = physics.children(start.start_state, every)
+    assert not all(e.valid for e in edges)  # some gaits hit the cylinder
+
+    def simulate(controls, level=0):
+        return physics.children(start.start_state, controls)
+
+    chosen = tracker.choose(pose, None, predictor, simulate)
+    assert edges[chosen].valid
 
 
 @pytest.mark.slow

@@ -19,6 +19,7 @@ computed once, then every draw reuses it) and makes a fresh controller per run.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import time
 from collections.abc import Callable
@@ -32,6 +33,7 @@ from gaitplan.geometry import SE2, wrap_angle
 from gaitplan.plan.adapt import Predictor, make_correction
 from gaitplan.plan.disturbance import DisturbanceDraw
 from gaitplan.plan.execute import Decision, Execution, RobotRun
+from gaitplan.plan.propagation import Edge, PhysicsPropagator
 from gaitplan.plan.scenario import Scenario
 from gaitplan.plan.tracking import PathTracker
 from gaitplan.plan.tree import Node
@@ -61,6 +63,19 @@ class PlannedRun:
     chain: list[Node]
     replan: Callable[[PlanningWorld, float], list[Node] | None] | None = None
     adapt: str = "none"  # the adaptation model (`gaitplan.plan.adapt`)
+    # the obstacles as they are (the world's are grown by `clearance_m`; None: the world's)
+    executed: Scenario | None = None
+    clearance_m: float = 0.0
+
+    def margin_worlds(self) -> list[PlanningWorld]:
+        """The nominal world with the obstacles grown by the clearance, by half of it and as
+        they are (the planner's world first; one world without a clearance)."""
+        if self.clearance_m == 0 or self.executed is None:
+            return [self.world]
+        problem = dataclasses.replace(self.world.problem, scenario=self.executed)
+        return [self.world] + [
+            PlanningWorld(problem.with_clearance(m)) for m in (self.clearance_m / 2, 0.0)
+        ]
 
     @property
     def duration_s(self) -> float:
@@ -211,6 +226,10 @@ class _Replan:
     step: int = 0  # edges of `chain` run so far
     previous: int | None = None
     tracker: PathTracker | None = None
+    physics: list[PhysicsPropagator] = field(default_factory=list)  # by margin, widest first
+    # the nominal model's state at the end of the primitive now running, as simulated when it
+    # was chosen: where the next decision's simulations start, moved onto the observed pose
+    predicted: SimState | None = None
 
     def __post_init__(self) -> None:
         self._follow(self.planned.chain)
@@ -228,18 +247,34 @@ class _Replan:
         off_rad = abs(wrap_angle(observed.theta - expected.theta))
         on_track = off_m <= REPLAN_TOLERANCE_M and off_rad <= REPLAN_TOLERANCE_RAD
         replanned, waypoints = False, ()
-        if on_track and self.step < len(self.chain) - 1:
+        start = self._start(observed)
+        simulated: dict[int, Edge] = {}
+
+        def simulate(controls: list[int], level: int = 0) -> list[Edge]:
+            edges = self.physics[level].children(start.start_state, controls)
+            simulated.update(zip(controls, edges))
+            return edges
+
+        planned = self.chain[self.step + 1].control if self.step < len(self.chain) - 1 else None
+        if on_track and planned is not None and simulate([planned])[0].valid:
             self.step += 1
-            control = self.chain[self.step].control
+            control = planned
         else:  # the gait that steers back onto the path, unless a re-plan fits the budget
-            control = self.tracker.choose(observed, self.previous, self.experience.predictor)
+            control = self.tracker.choose(
+                observed, self.previous, self.experience.predictor, simulate, len(self.physics)
+            )
             self.step = min(self.tracker.index + 1, len(self.chain) - 1)
-            chain = self._replan(observed, cpg_state, self.budget_s - (time.perf_counter() - t0))
+            chain = self._replan(start, self.budget_s - (time.perf_counter() - t0))
             if chain is not None and len(chain) > 1:
                 self._follow(chain)
                 self.step = 1
                 control = chain[1].control
                 replanned, waypoints = True, tuple(_observed(n.pose) for n in chain)
+        if replanned:
+            self.predicted = self.chain[1].state
+        else:
+            edge = simulated.get(control) or simulate([control])[0]
+            self.predicted = edge.end_state
         ends = self.experience.expected_ends(observed, self.previous)
         self.experience.ran(observed, control, self.previous)
         self.previous = control
@@ -248,14 +283,19 @@ class _Replan:
             time_s, _observed(observed), control, latency, replanned, waypoints, error_m, ends
         )
 
-    def _replan(self, observed: SE2, cpg_state: np.ndarray, budget_s: float) -> list[Node] | None:
+    def _start(self, observed: SE2) -> PlanningWorld:
+        """The nominal world started from the observed pose: the state the controller predicted
+        for this moment (the start state at first) moved rigidly onto it. Its CPG state is the
+        controller's own: the oscillators run open-loop on the gaits chosen, so the simulation
+        that predicted the state ran them exactly as the robot does."""
         world = self.planned.world
-        t0 = time.perf_counter()
-        state = self.chain[self.step].state or world.start_state
-        physics = world.simulator.placed_at(state.physics, observed)
-        start = world.starting_at(SimState(physics, cpg_state))
-        left_s = budget_s - (time.perf_counter() - t0)
-        return self.planned.replan(start, left_s) if left_s > 0 else None
+        state = self.predicted or world.start_state
+        return world.starting_at(
+            SimState(world.simulator.placed_at(state.physics, observed), state.cpg)
+        )
+
+    def _replan(self, start: PlanningWorld, budget_s: float) -> list[Node] | None:
+        return self.planned.replan(start, budget_s) if budget_s > 0 else None
 
 
 def _prepare_replan(planned: PlannedRun):
@@ -270,7 +310,8 @@ def _prepare_replan(planned: PlannedRun):
     allowance = TIME_ALLOWANCE * planned.duration_s + EXTRA_PRIMITIVES * _dt(planned)
     sweeps = body_sweeps(planned.world)
     experience = _predictor(planned, sweeps)
-    return (lambda: _Replan(planned, budget, sweeps, experience())), allowance
+    physics = [PhysicsPropagator(w) for w in planned.margin_worlds()]
+    return (lambda: _Replan(planned, budget, sweeps, experience(), physics=physics)), allowance
 
 
 # ---------------------------------------------------------------- policy

@@ -92,37 +92,61 @@ class PhysicsPropagator:
         values, cpg_ends = actuator_values(drive, sim, parent.cpg, params, sim.steps(duration_s))
         return self._simulate_values(parent, values, cpg_ends[0])
 
+    def children(self, parent: SimState, indices: list[int]) -> list[Edge]:
+        """The controls `indices` of the set, each applied for one primitive from `parent`,
+        simulated in one batched rollout (what a closed-loop executor checks at a decision)."""
+        world = self.world
+        controls = world.problem.controls
+        params = np.array([controls.controls[i].params for i in indices])
+        n_steps = world.simulator.steps(controls.duration_s)
+        values, cpg_ends = actuator_values(
+            controls.drive, world.simulator, parent.cpg, params, n_steps
+        )
+        return self._simulate_batch(parent, values, cpg_ends)
+
     def _simulate_values(self, parent: SimState, values: np.ndarray, cpg_end: np.ndarray) -> Edge:
         """Roll the actuator values ``(1, n_steps, n_act)`` out from `parent`'s physics."""
+        return self._simulate_batch(parent, values, cpg_end[None, :])[0]
+
+    def _simulate_batch(
+        self, parent: SimState, values: np.ndarray, cpg_ends: np.ndarray
+    ) -> list[Edge]:
+        """Roll the actuator values ``(B, n_steps, n_act)`` out from `parent`'s physics; one
+        edge per row (`cpg_ends` ``(B, n_cpg)``)."""
         world = self.world
         sim, problem = world.simulator, world.problem
-        n_steps = values.shape[1]
+        batch, n_steps = values.shape[:2]
         trace, physics = sim.rollout_actuators(parent.physics, values)
-        self.n_propagations += 1
-        self.sim_time_s += n_steps * sim.dt_s
-        xy = trace.reference_xy_m[0]
-        reason = None
-        if trace.diverged[0]:
-            reason = "diverged"
-        elif trace.touched is not None and trace.touched[0]:
-            reason = "collision"
-        elif (trace.up_z[0] < problem.robot.stability.min_up_z).any():
-            reason = "tipped"
-        elif not all(problem.validity.inside_bounds(x, y) for x, y in xy):
-            reason = "out_of_bounds"
+        self.n_propagations += batch
+        self.sim_time_s += batch * n_steps * sim.dt_s
         goal = problem.scenario.goal
-        reached = reason is None and bool(
-            (np.hypot(xy[:, 0] - goal.x, xy[:, 1] - goal.y) <= goal.radius_m).any()
-        )
-        return Edge(
-            valid=reason is None,
-            reason=reason,
-            end_pose=SE2(xy[-1, 0], xy[-1, 1], trace.heading_rad[0, -1]),
-            end_state=SimState(physics[0], cpg_end),
-            path_xy_m=xy,
-            reached_goal=reached,
-            duration_s=n_steps * sim.dt_s,
-        )
+        edges = []
+        for b in range(batch):
+            xy = trace.reference_xy_m[b]
+            reason = None
+            if trace.diverged[b]:
+                reason = "diverged"
+            elif trace.touched is not None and trace.touched[b]:
+                reason = "collision"
+            elif (trace.up_z[b] < problem.robot.stability.min_up_z).any():
+                reason = "tipped"
+            elif not all(problem.validity.inside_bounds(x, y) for x, y in xy):
+                reason = "out_of_bounds"
+            reached = reason is None and bool(
+                (np.hypot(xy[:, 0] - goal.x, xy[:, 1] - goal.y) <= goal.radius_m).any()
+            )
+            edges.append(
+                Edge(
+                    valid=reason is None,
+                    reason=reason,
+                    end_pose=SE2(xy[-1, 0], xy[-1, 1], trace.heading_rad[b, -1]),
+                    end_state=SimState(physics[b], cpg_ends[b]),
+                    path_xy_m=xy,
+                    reached_goal=reached,
+                    duration_s=n_steps * sim.dt_s,
+                )
+            )
+        return edges
 
 
 class ExpectedPropagator:

@@ -152,7 +152,9 @@ def _execute(
         )
         return None if again.goal_node is None else again.tree.lineage(again.goal_node)
 
-    make_controller, allowance_s = kind.prepare(PlannedRun(world, chain, replan, request.adapt))
+    make_controller, allowance_s = kind.prepare(
+        PlannedRun(world, chain, replan, request.adapt, scenario, request.clearance_m)
+    )
     return [
         run_executor(request.executor, make_controller, allowance_s, world, draw, scenario)
         for draw in _draws(world, request)

@@ -1,30 +1,38 @@
 """Tracking a planned path with gait primitives: the gait that brings the robot back onto it.
 
-`PathTracker.choose` picks, from the observed pose, the gait whose two-primitive expected motion
-(pair expectations, as the informed A* uses them; every body sweep checked against the obstacles
-with a margin) ends closest to the plan's next two waypoints — position error in metres plus
-`HEADING_WEIGHT_M` per radian of heading error; the second primitive is tried after the
-`SECOND_LEVEL` best first ones only — where "next" is counted from the waypoint
-nearest the robot, so a robot that runs slow (more friction) or fast is not asked to catch up
-with a clock. An arc that enters the goal disc ends the lookahead at no further cost.
+`PathTracker.choose` picks, from the observed pose, the gait whose two-primitive motion ends
+closest to the plan's next two waypoints — position error in metres plus `HEADING_WEIGHT_M` per
+radian of heading error, and for the plan's last waypoint the distance to the goal disc — where
+"next" is counted from the waypoint nearest the robot, so a robot that runs slow (more
+friction) or fast is not asked to catch up with a clock. A path into the goal disc ends the
+lookahead at its depth (deeper is better). Both primitives' motions are the library's pair
+expectations with every body sweep checked against the obstacles; given a simulator, the
+first primitive of the best candidates is simulated in the nominal model from the observed
+pose instead, so the body's actual shape and transient are what is checked.
 """
 
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
 
 from gaitplan.geometry import SE2, arc_points, wrap_angle
-from gaitplan.plan.adapt import Predictor
+from gaitplan.plan.adapt import Predictor, corrected
+from gaitplan.plan.propagation import Edge
 from gaitplan.plan.sweep import Sweep
 from gaitplan.plan.world import PlanningWorld
 
 HEADING_WEIGHT_M = 0.3  # metres of position error one radian of heading error counts as
-SECOND_LEVEL = 5  # the first moves closest to the next waypoint that get a second primitive
+SIMULATED_FIRST = 6  # gaits simulated first (the best by the expected lookahead)
 MARGIN_M = 0.0  # beyond the clearance the planner already grew the obstacles by
 ARC_POINTS = 16
+
+
+SOFT_CLEARANCE_M = 0.0
+CLEARANCE_WEIGHT = 2.0
 
 
 def clearance_m(world: PlanningWorld, x: np.ndarray, y: np.ndarray) -> np.ndarray:
@@ -62,6 +70,17 @@ def free_controls(
     return np.logical_and.reduceat(ok, starts)
 
 
+@dataclass(frozen=True)
+class Move:
+    """One primitive from a pose: the control, its end pose, and how deep its path goes into
+    the goal disc (closest approach to the centre minus the radius, m: ≤ 0; None: misses it)."""
+
+    control: int
+    end: SE2
+    goal_depth_m: float | None
+    start: SE2 | None = None
+
+
 @dataclass
 class PathTracker:
     """The plan's waypoints ``(k, 3)`` (x m, y m, θ rad; the start first) in `world`, and the
@@ -72,56 +91,119 @@ class PathTracker:
     waypoints: np.ndarray
     index: int = 0
 
-    def choose(self, pose: SE2, previous: int | None, predictor: Predictor) -> int:
+    def choose(
+        self,
+        pose: SE2,
+        previous: int | None,
+        predictor: Predictor,
+        simulate: Callable[[list[int], int], list[Edge]] | None = None,
+        margins: int = 1,
+    ) -> int:
         """The gait to run next from `pose` after control `previous` (None at the start); when
-        every gait's sweep touches an obstacle, the one whose sweep stays clearest."""
+        every gait's sweep touches an obstacle, the one whose sweep stays clearest.
+
+        With `simulate` (the edges of the given controls from `pose`, simulated in the nominal
+        model among the obstacles grown by margin level 0, 1, … `margins` − 1, from the widest
+        down), the first primitive is checked in physics: at the widest margin the
+        `SIMULATED_FIRST` best gaits by the expected lookahead, then the others if none of
+        those is free, then the best ones at each narrower margin; a gait whose edge collides,
+        tips or leaves the bounds is no candidate, and the others are ranked with the
+        simulated end pose (plus the adaptation model's correction)."""
         ahead = self.waypoints[self.index :, :2]
         self.index += int(np.argmin(np.hypot(ahead[:, 0] - pose.x, ahead[:, 1] - pose.y)))
+        # simulated, the first primitive's sweep is checked in physics: rank every gait
+        costs = {
+            m.control: self._lookahead_cost(m, previous, predictor)
+            for m in self._expected_moves(pose, previous, predictor, simulate is None)
+        }
+        if simulate is None:
+            if costs:
+                return min(costs, key=costs.get)
+            return self._clearest(pose)
+        ranked = sorted(range(len(self.sweeps)), key=lambda k: costs.get(k, math.inf))
+        best = ranked[:SIMULATED_FIRST]
+        tries = [(best, 0), (ranked[SIMULATED_FIRST:], 0)]
+        tries += [(best, level) for level in range(1, margins)]
+        for chunk, level in tries:
+            if not chunk:
+                continue
+            moves = [
+                self._simulated_move(pose, k, edge, predictor)
+                for k, edge in zip(chunk, simulate(chunk, level))
+                if edge.valid
+            ]
+            if moves:
+                return min(
+                    moves, key=lambda m: self._lookahead_cost(m, previous, predictor)
+                ).control
+        return self._clearest(pose)
+
+    def _targets(self) -> list[int]:
         last = len(self.waypoints) - 1
-        targets = [self.waypoints[min(self.index + k, last)] for k in (1, 2)]
-        firsts = [
-            (0.0 if reached else self._error(end, targets[0]), first, end, reached)
-            for first, end, reached in self._successors(pose, previous, predictor)
-        ]
-        firsts.sort(key=lambda f: f[0])
-        best, best_cost = (firsts[0][1], math.inf) if firsts else (None, math.inf)
-        for cost, first, end, reached in firsts[:SECOND_LEVEL]:
-            if not reached:
-                cost += min(
-                    (
-                        0.0 if reached2 else self._error(end2, targets[1])
-                        for _, end2, reached2 in self._successors(end, first, predictor)
-                    ),
-                    default=math.inf,
-                )
-            if cost < best_cost:
-                best, best_cost = first, cost
-        if best is None:  # every sweep touches something: the gait that stays clearest
-            best = max(range(len(self.sweeps)), key=lambda k: self._worst_clearance(pose, k))
-        return best
+        return [min(self.index + k, last) for k in (1, 2)]
+
+    def _lookahead_cost(self, first: Move, previous: int | None, predictor: Predictor) -> float:
+        """`first`'s error to the next waypoint plus the best expected second primitive's error
+        to the one after (a move into the goal disc: its depth, ≤ 0, and nothing more)."""
+        if first.goal_depth_m is not None:
+            return first.goal_depth_m
+        crowding = (
+            CLEARANCE_WEIGHT
+            * max(0.0, SOFT_CLEARANCE_M - self._worst_clearance(first.start, first.control))
+            if first.start is not None
+            else 0.0
+        )
+        target1, target2 = self._targets()
+        seconds = self._expected_moves(first.end, first.control, predictor)
+        second = min(
+            (
+                m.goal_depth_m if m.goal_depth_m is not None else self._error(m.end, target2)
+                for m in seconds
+            ),
+            default=math.inf,
+        )
+        return self._error(first.end, target1) + second + crowding
+
+    def _error(self, pose: SE2, target: int) -> float:
+        """Position error (m) to waypoint `target` plus `HEADING_WEIGHT_M` per radian of
+        heading error; to the last one, the distance to the goal disc (the plan's end pose is
+        only where the plan happened to enter it)."""
+        if target == len(self.waypoints) - 1:
+            return self.world.scenario.goal.distance_m(pose.x, pose.y)
+        x, y, theta = self.waypoints[target]
+        position = math.hypot(pose.x - x, pose.y - y)
+        return position + HEADING_WEIGHT_M * abs(wrap_angle(pose.theta - theta))
+
+    def _clearest(self, pose: SE2) -> int:
+        return max(range(len(self.sweeps)), key=lambda k: self._worst_clearance(pose, k))
 
     def _worst_clearance(self, pose: SE2, k: int) -> float:
         sweep = self.sweeps[k]
         xy = transform(pose, sweep.centres_m)
         return float((clearance_m(self.world, xy[:, 0], xy[:, 1]) - sweep.radii_m).min())
 
-    @staticmethod
-    def _error(pose: SE2, target: np.ndarray) -> float:
-        position = math.hypot(pose.x - target[0], pose.y - target[1])
-        return position + HEADING_WEIGHT_M * abs(wrap_angle(pose.theta - target[2]))
-
-    def _successors(self, pose: SE2, previous: int | None, predictor: Predictor):
-        """(control, expected end pose, whether its arc enters the goal disc) for every control
-        whose sweep from `pose` is free."""
-        controls = self.world.problem.controls
+    def _goal_depth_m(self, xy: np.ndarray) -> float | None:
         goal = self.world.scenario.goal
-        free = free_controls(self.world, pose, self.sweeps, MARGIN_M)
-        for control, is_free in zip(controls.controls, free):
-            if not is_free:
+        depth = float(np.hypot(xy[:, 0] - goal.x, xy[:, 1] - goal.y).min()) - goal.radius_m
+        return depth if depth <= 0 else None
+
+    def _simulated_move(self, pose: SE2, control: int, edge: Edge, predictor: Predictor) -> Move:
+        delta = corrected(pose.relative(edge.end_pose), predictor.model.correction(control))
+        return Move(control, pose.compose(delta), self._goal_depth_m(edge.path_xy_m), pose)
+
+    def _expected_moves(
+        self, pose: SE2, previous: int | None, predictor: Predictor, check_sweeps: bool = True
+    ):
+        """The expected `Move` of every control whose sweep from `pose` is free (of every
+        control, without `check_sweeps`)."""
+        free = (
+            free_controls(self.world, pose, self.sweeps, MARGIN_M)
+            if check_sweeps
+            else np.ones(len(self.sweeps), dtype=bool)
+        )
+        for control in self.world.problem.controls.controls:
+            if not free[control.index]:
                 continue
             delta = predictor.motion(control.index, previous)
             arc = arc_points(pose, delta, ARC_POINTS)
-            reached = bool(
-                (np.hypot(arc[:, 0] - goal.x, arc[:, 1] - goal.y) <= goal.radius_m).any()
-            )
-            yield control.index, pose.compose(delta), reached
+            yield Move(control.index, pose.compose(delta), self._goal_depth_m(arc), pose)
