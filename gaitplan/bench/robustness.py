@@ -28,8 +28,8 @@ from gaitplan.workers import WorkerLost, make_pool
 
 WILSON_Z = 1.6448536269514722  # two-sided 90 %
 COLUMNS = (
-    "scenario", "robot", "executor", "disturbance", "clearance_m", "draw", "reached_goal", "collided",
-    "tipped", "time_to_goal_s", "min_distance_m", "replans", "decisions", "latency_p95_s",
+    "scenario", "robot", "executor", "disturbance", "clearance_m", "planned_clearance_m", "draw",
+    "reached_goal", "collided", "tipped", "time_to_goal_s", "min_distance_m", "replans", "decisions", "latency_p95_s",
     "latency_max_s", "primitive_s", "plan_status", "plan_duration_s", "first_error_m",
     "halving_primitives",
 )  # fmt: skip
@@ -100,6 +100,7 @@ def run_cell(_state, cell: Cell) -> list[dict]:
                 else f"{cell.executor}+{cell.adapt}",
                 "disturbance": Path(cell.disturbance).stem,
                 "clearance_m": cell.clearance_m,
+                "planned_clearance_m": result.clearance_m,
                 "draw": k,
                 "reached_goal": bool(ex is not None and ex.reached_goal),
                 "collided": bool(ex is not None and ex.collided),

@@ -244,12 +244,16 @@ class RobotSimulator:
             trace.reference_xy_m[0, 0, 0], trace.reference_xy_m[0, 0, 1], trace.heading_rad[0, 0]
         )
 
-    def placed_at(self, physics_state: np.ndarray, target: SE2) -> np.ndarray:
+    def placed_at(
+        self, physics_state: np.ndarray, target: SE2, current: SE2 | None = None
+    ) -> np.ndarray:
         """`physics_state` with every root (free joints, planar roots: `gaitplan.robots.roots`)
         moved/rotated rigidly about z so that the robot's pose becomes `target`; velocities
-        rotate with it."""
+        rotate with it. `current` is the state's pose when it is known from its path: one
+        state has no direction of travel, so a travel-direction robot's `pose_of` reads
+        heading 0 whatever way it rolls."""
         model = self.model
-        current = self.pose_of(physics_state)
+        current = self.pose_of(physics_state) if current is None else current
         data = mujoco.MjData(model)
         mujoco.mj_setState(model, data, physics_state, STATE_SPEC)
         move_roots(

@@ -44,7 +44,7 @@ TIME_ALLOWANCE = 2.0
 EXTRA_PRIMITIVES = 10
 REPLAN_TOLERANCE_M = 0.1
 REPLAN_TOLERANCE_RAD = 0.15
-DECISION_BUDGET = 0.2  # of a primitive: a decision's time, tracker and re-plan together
+DECISION_BUDGET = 0.15  # of a primitive: a decision's time, physics checks and re-plan together
 
 
 class Controller(Protocol):
@@ -230,6 +230,7 @@ class _Replan:
     # the nominal model's state at the end of the primitive now running, as simulated when it
     # was chosen: where the next decision's simulations start, moved onto the observed pose
     predicted: SimState | None = None
+    predicted_pose: SE2 | None = None  # its pose, as the simulation's path read it
 
     def __post_init__(self) -> None:
         self._follow(self.planned.chain)
@@ -265,16 +266,14 @@ class _Replan:
             )
             self.step = min(self.tracker.index + 1, len(self.chain) - 1)
             chain = self._replan(start, self.budget_s - (time.perf_counter() - t0))
-            if chain is not None and len(chain) > 1:
+            first = chain[1].control if chain is not None and len(chain) > 1 else None
+            if first is not None and (simulated.get(first) or simulate([first])[0]).valid:
                 self._follow(chain)
                 self.step = 1
-                control = chain[1].control
+                control = first
                 replanned, waypoints = True, tuple(_observed(n.pose) for n in chain)
-        if replanned:
-            self.predicted = self.chain[1].state
-        else:
-            edge = simulated.get(control) or simulate([control])[0]
-            self.predicted = edge.end_state
+        edge = simulated.get(control) or simulate([control])[0]
+        self.predicted, self.predicted_pose = edge.end_state, edge.end_pose
         ends = self.experience.expected_ends(observed, self.previous)
         self.experience.ran(observed, control, self.previous)
         self.previous = control
@@ -289,10 +288,12 @@ class _Replan:
         controller's own: the oscillators run open-loop on the gaits chosen, so the simulation
         that predicted the state ran them exactly as the robot does."""
         world = self.planned.world
-        state = self.predicted or world.start_state
-        return world.starting_at(
-            SimState(world.simulator.placed_at(state.physics, observed), state.cpg)
-        )
+        if self.predicted is None:
+            state, pose = world.start_state, world.start_pose
+        else:
+            state, pose = self.predicted, self.predicted_pose
+        physics = world.simulator.placed_at(state.physics, observed, current=pose)
+        return world.starting_at(SimState(physics, state.cpg), observed)
 
     def _replan(self, start: PlanningWorld, budget_s: float) -> list[Node] | None:
         return self.planned.replan(start, budget_s) if budget_s > 0 else None

@@ -152,7 +152,10 @@ class PhysicsPropagator:
 class ExpectedPropagator:
     """Edges composed from the controls' expected transitions; valid if the arc stays free."""
 
-    def __init__(self, problem: PlanningProblem) -> None:
+    def __init__(self, problem: PlanningProblem, world: PlanningWorld | None = None) -> None:
+        """`world`: a search over expectations from that world's start (what a closed-loop
+        re-plan runs in a fraction of a primitive)."""
+        self.world = world
         if not problem.controls.has_expectations:
             raise PlannerError(
                 f"expected propagation needs expected transitions; control set "

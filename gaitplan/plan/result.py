@@ -32,6 +32,10 @@ class PlanResult:
     disturbance: str | None = None  # the disturbance's name; None: the nominal model
     # what was changed so that the obstacles collide with every robot geom (PlanningWorld's)
     obstacle_contacts: str | None = None
+    # how far (m) the plan keeps from the obstacles: the requested clearance, or less when no
+    # plan kept it (`gaitplan.plan.solve.CLEARANCE_FALLBACKS`)
+    clearance_m: float = 0.0
+    requested_clearance_m: float = 0.0
 
     @property
     def reached_goal(self) -> bool:
@@ -71,6 +75,14 @@ class PlanResult:
                 {}
                 if self.obstacle_contacts is None
                 else {"obstacle_contacts": self.obstacle_contacts}
+            ),
+            **(
+                {}
+                if self.requested_clearance_m == 0
+                else {
+                    "clearance_m": self.clearance_m,
+                    "requested_clearance_m": self.requested_clearance_m,
+                }
             ),
             **self._draws_dict(),
         }

@@ -24,11 +24,14 @@ from gaitplan.plan.planners import (
     get_planner,
 )
 from gaitplan.plan.problem import PlanningProblem
-from gaitplan.plan.propagation import PhysicsPropagator
+from gaitplan.plan.propagation import ExpectedPropagator, PhysicsPropagator
 from gaitplan.plan.result import PlanResult
 from gaitplan.plan.search import Progress
 from gaitplan.plan.tree import Node, SearchTree
 from gaitplan.plan.world import PlanningWorld
+
+# fractions of the requested clearance tried in turn until the planner finds a plan
+CLEARANCE_FALLBACKS = (1.0, 0.5, 0.0)
 
 
 @dataclass(frozen=True)
@@ -42,7 +45,9 @@ class SolveRequest:
     executor: str = "open-loop"
     disturbance: Disturbance | None = None
     draws: int = 1
-    clearance_m: float = 0.0  # the planner keeps this far from the obstacles (grown by it)
+    # the planner keeps this far from the obstacles (grown by it); when no plan does, half of
+    # it, then none (`CLEARANCE_FALLBACKS`; the result says which it kept)
+    clearance_m: float = 0.0
     adapt: str = "none"  # the executor's online correction of the expectations
 
     @classmethod
@@ -106,24 +111,33 @@ def solve(
     executor's policy) in MuJoCo once per draw: the ground truth."""
     chosen = get_planner(request.planner)
     options = dataclasses.replace(request.options, progress=progress)
-    world = PlanningWorld(problem.with_clearance(request.clearance_m), seed=options.seed)
-    physics = PhysicsPropagator(world, drive_every_control=chosen.simulates_siblings)
-    t0 = time.perf_counter()
-    outcome = chosen.plan(physics, options)
-    wall = time.perf_counter() - t0
+    wall = 0.0
+    propagations = 0
+    sim_time_s = 0.0
+    for fraction in CLEARANCE_FALLBACKS:
+        clearance_m = request.clearance_m * fraction
+        world = PlanningWorld(problem.with_clearance(clearance_m), seed=options.seed)
+        physics = PhysicsPropagator(world, drive_every_control=chosen.simulates_siblings)
+        t0 = time.perf_counter()
+        outcome = chosen.plan(physics, options)
+        wall += time.perf_counter() - t0
+        propagations += physics.n_propagations
+        sim_time_s += physics.sim_time_s
+        if outcome.goal_node is not None or clearance_m == 0:
+            break
     controls = problem.controls
     chain = [] if outcome.goal_node is None else outcome.tree.lineage(outcome.goal_node)
     plan = tuple((n.control, controls.duration_s) for n in chain[1:])
     waypoints = tuple(tuple(float(v) for v in n.pose.as_array()) for n in chain)
-    executions = _execute(world, chain, request, chosen, problem.scenario)
+    executions = _execute(world, chain, request, chosen, problem.scenario, clearance_m)
     result = PlanResult(
         scenario=problem.scenario.name,
         status=outcome.status,
         planner=request.planner,
         control_set=controls.name,
         nodes_expanded=outcome.nodes_expanded,
-        physics_propagations=physics.n_propagations,
-        sim_time_s=physics.sim_time_s,
+        physics_propagations=propagations,
+        sim_time_s=sim_time_s,
         wall_time_s=wall,
         plan=plan,
         waypoints=waypoints,
@@ -133,12 +147,19 @@ def solve(
         executor=request.executor,
         disturbance=None if request.disturbance is None else request.disturbance.name,
         obstacle_contacts=world.obstacle_contacts,
+        clearance_m=clearance_m,
+        requested_clearance_m=request.clearance_m,
     )
     return Solution(result, outcome.tree, world, controls, outcome.goal_node)
 
 
 def _execute(
-    world: PlanningWorld, chain: list[Node], request: SolveRequest, planner, scenario
+    world: PlanningWorld,
+    chain: list[Node],
+    request: SolveRequest,
+    planner,
+    scenario,
+    clearance_m: float,
 ) -> list[Execution]:
     kind = get_executor(request.executor)
     if kind.needs_plan and not chain:
@@ -146,14 +167,20 @@ def _execute(
     options = request.options
 
     def replan(start: PlanningWorld, budget_s: float) -> list[Node] | None:
+        """A plan from `start` within `budget_s`: over the library's expectations where it has
+        them (the executor checks each gait in physics before it runs it), else simulated."""
+        search = (
+            ExpectedPropagator(start.problem, start)
+            if start.problem.controls.has_expectations
+            else PhysicsPropagator(start, drive_every_control=planner.simulates_siblings)
+        )
         again = planner.plan(
-            PhysicsPropagator(start, drive_every_control=planner.simulates_siblings),
-            dataclasses.replace(options, time_limit_s=budget_s, progress=None),
+            search, dataclasses.replace(options, time_limit_s=budget_s, progress=None)
         )
         return None if again.goal_node is None else again.tree.lineage(again.goal_node)
 
     make_controller, allowance_s = kind.prepare(
-        PlannedRun(world, chain, replan, request.adapt, scenario, request.clearance_m)
+        PlannedRun(world, chain, replan, request.adapt, scenario, clearance_m)
     )
     return [
         run_executor(request.executor, make_controller, allowance_s, world, draw, scenario)

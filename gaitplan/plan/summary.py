@@ -44,6 +44,11 @@ def solve_text(result: PlanResult, goal: Goal) -> str:
         f"expanded, {result.physics_propagations} physics propagations, "
         f"{result.wall_time_s:.1f} s planning"
     ]
+    if result.clearance_m < result.requested_clearance_m and result.plan:
+        lines.append(
+            f"  planned {result.clearance_m:g} m clear of the obstacles: no plan kept "
+            f"{result.requested_clearance_m:g} m"
+        )
     if (ex := result.executed) is not None:
         lines.append(
             f"  plan: {len(result.plan)} gaits, {sum(d for _, d in result.plan):.1f} s | executed "

@@ -16,6 +16,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from gaitplan.evaluate.simulator import TOUCH_SENSOR, RobotSimulator, robot_geoms
+from gaitplan.geometry import SE2
 from gaitplan.plan.contacts import ALL_BITS, make_obstacles_collide
 from gaitplan.plan.drive import prepare_model
 from gaitplan.plan.problem import PlanningProblem
@@ -82,11 +83,12 @@ class PlanningWorld:
             True  # the start is the settled rest state (a plan's first edge is from rest)
         )
 
-    def starting_at(self, state: SimState) -> PlanningWorld:
-        """This world (same model, simulator, problem) with the robot starting from `state`:
-        what a re-plan from the middle of a run searches from."""
+    def starting_at(self, state: SimState, pose: SE2 | None = None) -> PlanningWorld:
+        """This world (same model, simulator, problem) with the robot starting from `state`
+        (at `pose`, when known from its path: a travel-direction robot's heading is not in one
+        state): what a re-plan from the middle of a run searches from."""
         out = copy.copy(self)
         out.start_state = state
-        out.start_pose = self.simulator.pose_of(state.physics)
+        out.start_pose = self.simulator.pose_of(state.physics) if pose is None else pose
         out.at_rest = False
         return out
