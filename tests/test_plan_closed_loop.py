@@ -26,6 +26,7 @@ from gaitplan.plan.execute import RobotRun
 from gaitplan.plan.executors import PlannedRun
 from gaitplan.plan.policy import LatticePolicy
 from gaitplan.plan.propagation import PhysicsPropagator
+from gaitplan.plan.summary import solve_text
 from gaitplan.plan.sweep import body_sweeps
 from gaitplan.plan.tracking import PathTracker
 from gaitplan.plan.world import SimState
@@ -319,3 +320,15 @@ def test_robustness_writes_one_row_per_draw_and_resumes_without_rerunning(tmp_pa
     stamps = [p.stat().st_mtime_ns for p in cells]
     again = gaitplan.robustness([GOAL8], "open-loop,policy", "none,mild", out, draws=2, workers=1)
     assert again == rows and [p.stat().st_mtime_ns for p in cells] == stamps
+
+
+@pytest.mark.slow
+def test_when_no_plan_keeps_the_clearance_the_planner_keeps_half_and_says_so():
+    trap = ROOT / "scenarios" / "hard" / "trap.yaml"  # no plan 0.1 m clear of its cylinders
+    result = gaitplan.solve(trap, clearance_m=0.1).result
+    assert result.plan and result.status == "solved"
+    assert (result.clearance_m, result.requested_clearance_m) == (0.05, 0.1)
+    out = result.to_dict()
+    assert (out["clearance_m"], out["requested_clearance_m"]) == (0.05, 0.1)
+    text = solve_text(result, load_problem(trap).scenario.goal)
+    assert "planned 0.05 m clear of the obstacles: no plan kept 0.1 m" in text

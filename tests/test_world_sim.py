@@ -107,3 +107,29 @@ def test_earth_world_simulates_exactly_like_no_world():
     plain = Evaluator(spec).evaluate(spec.default_params, seed=3)
     earth = Evaluator(spec, world=load_world("earth")).evaluate(spec.default_params, seed=3)
     assert plain == earth
+
+
+def test_placing_a_rolling_robot_rotates_it_by_the_heading_it_was_known_to_have():
+    """A travel-direction robot's heading is not in one state (`pose_of` reads 0): given the
+    pose its path gave, `placed_at` turns it by the difference, about its reference point."""
+    sim = RobotSimulator(get_robot("superball"))
+    rest = sim.rest_state
+    here = sim.pose_of(rest)
+    assert here.theta == 0.0
+
+    def rod_offsets(state):
+        model = sim.model
+        data = mujoco.MjData(model)
+        mujoco.mj_setState(model, data, state, STATE_SPEC)
+        mujoco.mj_kinematics(model, data)
+        pose = sim.pose_of(state)
+        rods = [model.body(b).id for b in sim.spec.reference_bodies]
+        return data.xpos[rods, :2] - [pose.x, pose.y], pose
+
+    before, _ = rod_offsets(rest)
+    target = SE2(1.0, 2.0, 0.5)
+    known = SE2(here.x, here.y, 0.2)  # as if its path said it rolls 0.2 rad left of x
+    after, pose = rod_offsets(sim.placed_at(rest, target, current=known))
+    assert (pose.x, pose.y) == pytest.approx((1.0, 2.0), abs=1e-9)
+    c, s = np.cos(0.3), np.sin(0.3)
+    np.testing.assert_allclose(after, before @ np.array([[c, s], [-s, c]]), atol=1e-9)
