@@ -446,10 +446,6 @@ def solve(
     planner: str | None = None,
     time_limit_s: float | None = None,
     seed: int | None = None,
-    heuristic_weight: float | None = None,
-    heuristic: str | None = None,
-    propagation: str | None = None,
-    max_propagations: int | None = None,
     control_set: str | None = None,
     control_count: int = 15,
     control_seed: int = 0,
@@ -461,6 +457,7 @@ def solve(
     draws: int = 1,
     clearance_m: float = 0.0,
     adapt: str = "none",
+    **planner_options: object,
 ) -> Solution:
     """Plan a gait sequence to the scenario's goal in the nominal model, then execute it in
     MuJoCo: with `execute` ``open-loop`` (the plan's gaits in order), ``replan`` or ``policy``
@@ -481,8 +478,13 @@ def solve(
     (``result.world_mismatch``). The informed A*'s `heuristic` is ``grid`` (default: the
     obstacle-aware cost-to-go, weight 2.0) or ``euclidean`` (straight line, weight 1.5). It uses
     a version-2 library's gait-switch table for children whose gait differs from their parent's;
-    `require_switches` refuses (InputError) a control set without one. An option the planner
-    does not read (`heuristic` for ``rrt``) is refused (PlannerError).
+    `require_switches` refuses (InputError) a control set without one.
+
+    `planner_options` are the knobs the planners declare, by keyword (`Planner.options`;
+    ``gaitplan solve --help`` lists them): A*'s `heuristic`, `heuristic_weight`,
+    `max_expansions`, the OMPL planners' `propagation`, `max_propagations`, … Each is checked
+    against its declaration (InputError out of range); one the planner does not read
+    (`heuristic` for ``rrt``) is refused (PlannerError).
     """
     from gaitplan.plan import load_problem
     from gaitplan.plan import solve as plan_and_execute
@@ -491,8 +493,7 @@ def solve(
     from gaitplan.plan.controls import require_switches as check_switches
     from gaitplan.plan.disturbance import MAX_DRAWS, load_disturbance
     from gaitplan.plan.executors import EXECUTORS
-    from gaitplan.plan.heuristic import HEURISTICS
-    from gaitplan.plan.propagation import PROPAGATIONS
+    from gaitplan.plan.planners import check_knobs
     from gaitplan.plan.solve import SolveRequest
 
     arguments.check_solve(scenario, library, progress)
@@ -502,14 +503,6 @@ def solve(
         )
     if seed is not None:
         checks.seed(seed)
-    if heuristic_weight is not None:
-        checks.finite(heuristic_weight, "heuristic_weight", low=1.0, high=100.0)
-    if heuristic is not None:
-        checks.one_of(heuristic, "heuristic", HEURISTICS)
-    if propagation is not None:
-        checks.one_of(propagation, "propagation", PROPAGATIONS)
-    if max_propagations is not None:
-        checks.count(max_propagations, "max_propagations", high=checks.MAX_BUDGET)
     if control_set is not None:
         checks.one_of(control_set, "control_set", RANDOM_CONTROL_SETS)
         checks.count(control_count, "control_count", high=10_000)
@@ -518,6 +511,7 @@ def solve(
     checks.count(draws, "draws", high=MAX_DRAWS)
     checks.finite(clearance_m, "clearance_m", low=0.0, high=10.0)
     checks.one_of(adapt, "adapt", ADAPTATIONS)
+    check_knobs(planner_options)  # before any file is read; the planner's own are checked below
     if adapt != "none" and execute == "open-loop":
         raise InputError("adapt: open-loop decides nothing; adapt with replan or policy", "adapt")
     disturbance = None if disturb is None else load_disturbance(disturb)
@@ -536,10 +530,7 @@ def solve(
         draws=draws,
         clearance_m=clearance_m,
         adapt=adapt,
-        heuristic_weight=heuristic_weight,
-        heuristic=heuristic,
-        propagation=propagation,
-        max_propagations=max_propagations,
+        **planner_options,
     )
     return plan_and_execute(problem, request, progress)
 

@@ -20,6 +20,7 @@ from gaitplan.cli_options import (
     GaitplanGroup,
     LazyProgress,
     ParamOverrides,
+    PlannerCommand,
     RegistryHelp,
     default_time_limit_s,
     executor_choices,
@@ -85,13 +86,9 @@ def evaluate(robot_name: str, params: dict | None, seed: int, as_json: bool, wor
 # ---------------------------------------------------------------- planning
 
 
-@main.command()
+@main.command(cls=PlannerCommand)
 @click.argument("scenario_path", metavar="SCENARIO")
 @click.option("--planner", default=None, cls=RegistryHelp, help_of=planner_choices)
-@click.option("--propagation", default=None, help="OMPL planners: physics (default) or expected.")
-@click.option(
-    "--max-propagations", type=int, default=None, help="OMPL planners: stop after N propagations."
-)
 @click.option(
     "--library", "library_path", default=None, help="Gait library (overrides the scenario's)."
 )
@@ -112,13 +109,6 @@ def evaluate(robot_name: str, params: dict | None, seed: int, as_json: bool, wor
 )
 @click.option(
     "--control-seed", type=int, default=0, show_default=True, help="Seed of a random set."
-)
-@click.option("--heuristic", default=None, help="Informed A*: grid (default) or euclidean.")
-@click.option(
-    "--heuristic-weight",
-    type=float,
-    default=None,
-    help="A* f = g + w·h [default: grid 2.0, euclidean 1.5].",
 )
 @click.option(
     "--allow-world-mismatch",

@@ -28,6 +28,7 @@ __all__ = [
     "planner_choices",
     "GaitplanGroup",
     "LazyProgress",
+    "PlannerCommand",
     "ParamOverrides",
     "executor_options",
     "out_dir_option",
@@ -125,6 +126,26 @@ class GaitplanCommand(click.Command):
             except OSError as exc:  # a path the checks at the door could not foresee
                 where = f"{exc.filename}: " if exc.filename else ""
                 _fail(f"{where}{exc.strerror or exc}")
+
+
+class PlannerCommand(GaitplanCommand):
+    """A command that also takes every planner's knobs as ``--flags``, generated from the
+    planner registry's declarations (`gaitplan.plan.planners.OPTIONS`) the first time the
+    command parses or shows help, so the registry is imported only then; each flag's value
+    (None when not given) goes to the command by the knob's name."""
+
+    _knobs_added = False
+
+    def get_params(self, ctx: click.Context) -> list[click.Parameter]:
+        if not self._knobs_added:
+            from gaitplan.plan.planners import OPTIONS, option_help
+
+            self.params += [
+                click.Option([o.flag, o.name], type=o.kind, default=None, help=option_help(o))
+                for o in OPTIONS.values()
+            ]
+            self._knobs_added = True
+        return super().get_params(ctx)
 
 
 class GaitplanGroup(click.Group):

@@ -131,7 +131,7 @@ def test_sst_path_no_longer_than_rrt_at_equal_budget():
 @pytest.mark.slow
 def test_sst_same_seed_and_budget_same_plan(free_goal, snake7):
     scenario, controls = free_goal
-    options = PlannerOptions(propagation="expected", max_propagations=800, seed=4)
+    options = PlannerOptions(seed=4, propagation="expected", max_propagations=800)
     plans = []
     for _ in range(2):
         world = PlanningWorld(PlanningProblem(scenario, snake7, controls), seed=4)

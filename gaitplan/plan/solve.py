@@ -8,21 +8,14 @@ plans in the nominal model (among obstacles grown by the request's clearance), t
 
 from __future__ import annotations
 
-import dataclasses
 import time
 from dataclasses import dataclass
 
-from gaitplan.errors import PlannerError
 from gaitplan.plan.controls import ControlSet
 from gaitplan.plan.disturbance import Disturbance, DisturbanceDraw, draw_disturbance
 from gaitplan.plan.execute import Execution
 from gaitplan.plan.executors import PlannedRun, get_executor, run_executor
-from gaitplan.plan.planners import (
-    DEFAULT_TIME_LIMIT_S,
-    OPTIONAL_OPTIONS,
-    PlannerOptions,
-    get_planner,
-)
+from gaitplan.plan.planners import DEFAULT_TIME_LIMIT_S, PlannerOptions, get_planner, planner_knobs
 from gaitplan.plan.problem import PlanningProblem
 from gaitplan.plan.propagation import PhysicsPropagator
 from gaitplan.plan.result import PlanResult
@@ -61,27 +54,16 @@ class SolveRequest:
         **planner_options,
     ) -> SolveRequest:
         """The request for `problem`: unset planner, time limit and seed from the scenario
-        (else informed A*, `DEFAULT_TIME_LIMIT_S`, 0); `planner_options` are the optional
-        knobs of `PlannerOptions` (None: unset), refused when the planner does not read them."""
+        (else informed A*, `DEFAULT_TIME_LIMIT_S`, 0); `planner_options` are knobs the planners
+        declare (`Planner.options`; None: unset), checked by `planner_knobs`: refused out of
+        range or when the planner does not read them."""
         scenario = problem.scenario
         name = problem.default_planner if planner is None else planner
-        chosen = get_planner(name)
         get_executor(executor)
-        given = {k: v for k, v in planner_options.items() if v is not None}
-        unknown = set(given) - set(OPTIONAL_OPTIONS)
-        if unknown:
-            raise PlannerError(f"unknown planner options {sorted(unknown)}")
-        for key in given:
-            if key not in chosen.reads and not (key == "propagation" and given[key] == "physics"):
-                raise PlannerError(
-                    f"{key}: planner {name} does not read it (it reads "
-                    f"{', '.join(sorted(chosen.reads)) or 'no optional options'})",
-                    parameter=key,
-                )
         options = PlannerOptions(
             time_limit_s=time_limit_s or scenario.time_limit_s or DEFAULT_TIME_LIMIT_S,
             seed=scenario.seed if seed is None else seed,
-            **given,
+            **planner_knobs(name, planner_options),
         )
         if disturbance is not None and disturbance.is_nominal:
             disturbance = None
@@ -105,7 +87,7 @@ def solve(
     """Plan `problem` as `request` says in the nominal model, then execute the plan (or the
     executor's policy) in MuJoCo once per draw: the ground truth."""
     chosen = get_planner(request.planner)
-    options = dataclasses.replace(request.options, progress=progress)
+    options = request.options.replace(progress=progress)
     world = PlanningWorld(problem.with_clearance(request.clearance_m), seed=options.seed)
     physics = PhysicsPropagator(world, drive_every_control=chosen.simulates_siblings)
     t0 = time.perf_counter()
@@ -148,7 +130,7 @@ def _execute(
     def replan(start: PlanningWorld, budget_s: float) -> list[Node] | None:
         again = planner.plan(
             PhysicsPropagator(start, drive_every_control=planner.simulates_siblings),
-            dataclasses.replace(options, time_limit_s=budget_s, progress=None),
+            options.replace(time_limit_s=budget_s, progress=None),
         )
         return None if again.goal_node is None else again.tree.lineage(again.goal_node)
 
