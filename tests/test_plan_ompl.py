@@ -179,3 +179,36 @@ def test_cli_same_seed_and_budget_same_plan_and_a_quiet_terminal(tmp_path):
     for err in (err_a, err_b):
         assert "leaked" not in err and "nanobind" not in err
         assert "Info:" not in err and "Warning:" not in err and "Error:" not in err
+
+
+def test_goal_bias_is_declared_by_rrt_and_sst_alone_and_pulls_their_trees_to_the_goal(free_goal):
+    """`goal_bias` lives only in the RRT/SST declarations (`gaitplan.plan.planners`); from
+    there the CLI lists it, `api.solve` takes it, checks its range and refuses it for A*. With
+    every sample in the goal disc (1.0) the tree's nodes end nearer the goal on average than
+    with none (0.0), over the same four seeds and budget (expected propagation; measured:
+    about 1.5 m against 3.3 m)."""
+    from click.testing import CliRunner
+
+    from gaitplan import api
+    from gaitplan.cli import main
+    from gaitplan.errors import InputError, PlannerError
+
+    help_text = " ".join(CliRunner().invoke(main, ["solve", "--help"]).output.split())
+    assert "--goal-bias FLOAT RRT, SST: share of the samples drawn in the goal disc" in help_text
+    with pytest.raises(InputError, match=r"goal_bias must be a finite number in \[0, 1\], got 2"):
+        api.solve("scenarios/free/goal1.yaml", planner="rrt", goal_bias=2.0)
+    with pytest.raises(PlannerError, match="goal_bias: planner astar does not read it"):
+        api.solve("scenarios/free/goal1.yaml", planner="astar", goal_bias=0.5)
+    scenario, controls = free_goal
+    goal = scenario.goal
+    for planner in ("rrt", "sst"):
+        mean_m = {0.0: [], 1.0: []}
+        for seed in range(4):
+            for bias in mean_m:
+                tree = _solve(
+                    scenario, controls, planner, seed=seed, propagation="expected",
+                    max_propagations=300, goal_bias=bias,
+                ).tree  # fmt: skip
+                distances_m = [goal.distance_m(n.pose.x, n.pose.y) for n in tree.nodes]
+                mean_m[bias].append(np.mean(distances_m))
+        assert np.mean(mean_m[1.0]) < np.mean(mean_m[0.0]), (planner, mean_m)

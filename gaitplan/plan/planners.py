@@ -214,6 +214,10 @@ MAX_PROPAGATIONS = PlannerOption(
     low=1, high=checks.MAX_BUDGET,
 )  # fmt: skip
 OMPL_OPTIONS = (PROPAGATION, MAX_PROPAGATIONS)
+GOAL_BIAS = PlannerOption(
+    "goal_bias", float, "RRT, SST: share of the samples drawn in the goal disc [default: 0.05, "
+    "OMPL's].", low=0.0, high=1.0,
+)  # fmt: skip
 
 
 def _astar(informed: bool, heuristic: str = DEFAULT_HEURISTIC, pairwise: bool = True) -> PlanFn:
@@ -254,7 +258,10 @@ def _ompl(make_planner: Callable) -> PlanFn:
 def _rrt(si, log, rng, options):
     from ompl import control as oc
 
-    return oc.RRT(si)
+    planner = oc.RRT(si)
+    if options.get("goal_bias") is not None:
+        planner.setGoalBias(options.get("goal_bias"))
+    return planner
 
 
 def _kpiece(si, log, rng, options):
@@ -272,7 +279,7 @@ def _est(si, log, rng, options):
 def _sst(si, log, rng, options):
     from gaitplan.plan.ompl.sst import SST
 
-    return SST(si, log, rng)
+    return SST(si, log, rng, goal_bias=options.get("goal_bias"))
 
 
 def _register_astar(name: str, plan: PlanFn, needs_expectations: bool, summary: str) -> None:
@@ -302,10 +309,10 @@ _register_astar(
     "informed A*, straight line, no switch table",
 )
 _register_astar("astar-plain", _astar(False), False, "A* simulating every child")
-for _name, _make, _summary in (
-    ("rrt", _rrt, "OMPL's RRT"),
-    ("kpiece", _kpiece, "OMPL's KPIECE1"),
-    ("est", _est, "OMPL's EST"),
-    ("sst", _sst, "Stable Sparse RRT"),
+for _name, _make, _summary, _options in (
+    ("rrt", _rrt, "OMPL's RRT", (*OMPL_OPTIONS, GOAL_BIAS)),
+    ("kpiece", _kpiece, "OMPL's KPIECE1", OMPL_OPTIONS),
+    ("est", _est, "OMPL's EST", OMPL_OPTIONS),
+    ("sst", _sst, "Stable Sparse RRT", (*OMPL_OPTIONS, GOAL_BIAS)),
 ):
-    register_planner(Planner(_name, _ompl(_make), False, "propagations", _summary, OMPL_OPTIONS))
+    register_planner(Planner(_name, _ompl(_make), False, "propagations", _summary, _options))

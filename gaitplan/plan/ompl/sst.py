@@ -6,8 +6,8 @@ every propagation goes through the same `oc.SpaceInformation.propagateWhileValid
 same propagator, validity checker and goal region as RRT. Overriding `getPlannerData` makes
 the wheel abort ("Critical nanobind error"), so the tree is read with `tree_keys()` instead.
 
-Per iteration: sample a pose (5 % inside the goal disc); *best-near* selection = among active
-nodes within `selection_radius` of it, the cheapest, else the nearest; *Monte-Carlo
+Per iteration: sample a pose (a share `goal_bias`, default 5 %, inside the goal disc);
+*best-near* selection = among active nodes within `selection_radius` of it, the cheapest, else the nearest; *Monte-Carlo
 propagation* of a random gait for one primitive; the new node survives only if it is the
 cheapest so far in the witness disc (`pruning_radius`) it falls in, and then the witness's
 previous representative turns inactive and inactive leaves are removed up the tree. Costs are
@@ -93,10 +93,12 @@ class SST(ob.Planner):
         rng: np.random.Generator,
         selection_radius: float | None = None,
         pruning_radius: float | None = None,
+        goal_bias: float | None = None,
     ) -> None:
         super().__init__(si, "SST")
         self._log = log
         self._rng = rng
+        self.goal_bias = GOAL_BIAS if goal_bias is None else goal_bias
         default_selection, default_pruning = default_radii(log.problem.controls)
         self.selection_radius = selection_radius or default_selection
         self.pruning_radius = pruning_radius or default_pruning
@@ -126,7 +128,7 @@ class SST(ob.Planner):
         control = si.allocControl()
 
         while not ptc():
-            if rng.random() < GOAL_BIAS:
+            if rng.random() < self.goal_bias:
                 r, a = disc.radius_m * math.sqrt(rng.random()), rng.uniform(-math.pi, math.pi)
                 target = np.array([disc.x + r * math.cos(a), disc.y + r * math.sin(a), 0.0])
                 target[2] = rng.uniform(-math.pi, math.pi)
