@@ -9,7 +9,7 @@ output replaces a file the call reads. Imports of the heavy stages happen inside
 from __future__ import annotations
 
 import dataclasses
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING
 
@@ -55,6 +55,7 @@ __all__ = [
     "write_recording",
 ]
 
+DEFAULT_ROBOT = "snake7"  # what a new build learns when no robot is given
 BuildProgress = Callable[[int, int, float, list], None]
 SwitchProgress = Callable[[int, int], None]
 
@@ -170,7 +171,7 @@ def sample(
 
 
 def build_library(
-    robot: str | RobotSpec = "snake7",
+    robot: str | RobotSpec | None = None,
     method: str | None = None,
     budget: int | None = None,
     *,
@@ -185,16 +186,21 @@ def build_library(
     world: str | Path | World | None = None,
     switch_progress: SwitchProgress | None = None,
     switches: bool = True,
+    method_options: Mapping[str, float] | None = None,
 ) -> BuildReport:
     """Build (or, with `resume`, continue) a gait library: one fastest stable gait per bin.
 
     A new build needs `method` (one of `gaitplan.learn.METHODS`) and `budget`
-    (evaluations). Every evaluation is stored in ``RUN_DIR/run.sqlite``, so a killed build
-    resumes; a larger `budget` extends a finished one. A dead worker is replaced and its call
+    (evaluations); its `robot` defaults to snake7 (a resumed run keeps its own). Every
+    evaluation is stored in ``RUN_DIR/run.sqlite``, so a killed build resumes; a larger
+    `budget` extends a finished one. A dead worker is replaced and its call
     replaced: `progress(done, budget, evals_per_s, best_m_s_per_bin)` is called as evaluations
     finish. Returns the report (library, paths, wall time, workers). `world` (a preset, a
     world file or a `World`; default Earth) is where the gaits are learned; the library records
-    it, and a resumed run must be given its own world or none. After the evaluations the
+    it, and a resumed run must be given its own world or none. `method_options` sets the
+    method's own knobs by name (``{"kappa": 0.3}``; each method declares its own, listed by
+    ``gaitplan build-library --help``); they are stored with the run, and a resumed run must be
+    given its own or none. After the evaluations the
     library's gait-switch table is simulated (`add_switches`: primitives outside the budget,
     counted in ``library.switch.n_simulated``; `switch_progress(rows_done, rows)`) and the
     library is written as schema version 3 (pairs and the from-rest row); with `switches` False it stays schema version 1
@@ -203,48 +209,34 @@ def build_library(
     from gaitplan.worlds import resolve_world
 
     arguments.check_build_library(
-        robot, method, run_dir, out, resume, progress, switch_progress, world, switches
-    )
+        robot, method, run_dir, out, resume, progress, switch_progress, world, switches,
+        method_options,
+    )  # fmt: skip
     learned_in = None if world is None else resolve_world(world)  # fails fast, before imports
     from gaitplan.learn import BuildSession
+    from gaitplan.workers import check_executor
 
-    if budget is not None:
-        checks.count(budget, "budget", high=checks.MAX_BUDGET)
-    if seed is not None:
-        checks.seed(seed)
     if workers is not None:
         checks.count(workers, "workers", high=checks.MAX_WORKERS)
-    checks.one_of(executor, "executor", ("local", "ray"))
-    pool = dict(workers=workers, executor=executor, address=address)
+    check_executor(executor, address)
+    spec = None if robot is None else load_robot(robot)
     if resume is not None:
         if run_dir is not None or out is not None:
             raise InputError("resume continues a run in place; drop run_dir/out", "resume")
-        resume_dir = Path(resume)
-        if not (resume_dir / "run.sqlite").is_file():
-            raise InputError(f"resume {resume}: no run store (run.sqlite) there", "resume")
-        name = None if robot == "snake7" else load_robot(robot).name
-        session = BuildSession.resume(
-            resume_dir,
-            budget=budget,
-            robot=name,
-            method=method,
-            seed=seed,
-            world=learned_in,
-            **pool,
-        )
     else:
         if method is None or budget is None:
             raise InputError("method and budget are required (or resume RUN_DIR)", "method")
         if run_dir is not None and Path(run_dir).exists() and not Path(run_dir).is_dir():
             raise InputError(f"run_dir {run_dir}: exists and is not a directory", "run_dir")
-        spec = load_robot(robot)
+        spec = spec or load_robot(DEFAULT_ROBOT)
         arguments.robot_in_world(spec, learned_in)
         if out is not None:
             check_output_path(out, inputs=arguments.build_inputs(spec, world, run_dir), flag="out")
-        session = BuildSession.start(
-            spec, method, budget, seed=seed or 0, run_dir=run_dir, out=out,
-            world=learned_in or resolve_world(None), **pool,
-        )  # fmt: skip
+    session = BuildSession.open(
+        run_dir if resume is None else resume, spec, method, budget, resume=resume is not None,
+        seed=seed, out=out, options=method_options or None, workers=workers, executor=executor,
+        address=address, world=learned_in,
+    )  # fmt: skip
     with session:
         if progress is None:
             report = session.run()

@@ -256,9 +256,10 @@ def check_sample(robot_, out_dir, progress, world_) -> None:
 
 
 def check_build_library(
-    robot_, method, run_dir, out, resume, progress, switch_progress, world_, switches
-) -> None:
-    robot(robot_)
+    robot_, method, run_dir, out, resume, progress, switch_progress, world_, switches,
+    method_options=None,
+) -> None:  # fmt: skip
+    robot(robot_, optional=True)
     text(method, "method", optional=True)
     for value, name in ((run_dir, "run_dir"), (out, "out"), (resume, "resume")):
         path(value, name, optional=True)
@@ -266,6 +267,10 @@ def check_build_library(
     callback(switch_progress, "switch_progress")
     world(world_)
     flag(switches, "switches")
+    if method_options is not None:
+        params(method_options, "method_options")
+        if not isinstance(method_options, Mapping):
+            raise _fail("method_options", "a mapping of option names to numbers", method_options)
 
 
 def check_add_switches(library_, out, robot_, progress) -> None:

@@ -26,6 +26,7 @@ from gaitplan.cli_options import (
     executor_choices,
     executor_options,
     method_choices,
+    method_options_help,
     out_dir_option,
     planner_choices,
     require_switches_option,
@@ -268,8 +269,12 @@ def robustness(scenarios, executors, disturbances, out_dir, **options) -> None:
 
 
 @main.command("build-library")
-@robot_option()
+@robot_option(default=None, help=" [default: snake7; a resumed run: its own]")
 @click.option("--method", default=None, cls=RegistryHelp, help_of=method_choices)
+@click.option(
+    "--method-options", type=ParamOverrides(), default=None, cls=RegistryHelp,
+    help_of=method_options_help,
+)  # fmt: skip
 @click.option(
     "--budget", type=int, default=None, help="Evaluations in total [required unless --resume]."
 )

@@ -25,6 +25,7 @@ __all__ = [
     "default_time_limit_s",
     "executor_choices",
     "method_choices",
+    "method_options_help",
     "planner_choices",
     "GaitplanGroup",
     "LazyProgress",
@@ -73,9 +74,15 @@ def executor_choices() -> str:
 
 
 def method_choices() -> str:
-    from gaitplan.learn.methods import METHODS
+    from gaitplan.learn.registry import method_help
 
-    return f"Method, one of: {', '.join(METHODS)}."
+    return f"Method, one of: {method_help()}."
+
+
+def method_options_help() -> str:
+    from gaitplan.learn.registry import method_options_help as knobs
+
+    return f"The method's own knobs, NAME=VALUE,... (stored with the run); defaults: {knobs()}."
 
 
 def _flag_of(ctx: click.Context, parameter: str) -> str:
@@ -274,10 +281,10 @@ class ParamOverrides(click.ParamType):
         return values
 
 
-def robot_option(default: str | None = "snake7", required: bool = False):
+def robot_option(default: str | None = "snake7", required: bool = False, help: str = ""):
     return click.option(
         "--robot", "robot_name", default=default, required=required, show_default=default is not None,
-        help="A robot's name (gaitplan robots) or a robot file's path.",
+        help="A robot's name (gaitplan robots) or a robot file's path." + help,
     )  # fmt: skip
 
 

@@ -20,6 +20,11 @@ SCENARIO = ROOT / "scenarios" / "goal8.yaml"
 LIBRARY = ROOT / "libraries" / "snake7_boknn.json"
 GOOD = dict(name="x", robot="snake7", start=(0, 0, 0), goal=(1, 1, 0.3), bounds=(-2, 2, -2, 2))
 
+
+def build_with(method_options):
+    return api.build_library(method="bo", budget=5, method_options=method_options)
+
+
 CASES = [  # (id, call, the argument the message names)
     ("solve-int", lambda: api.solve(123), "scenario"),
     ("solve-none", lambda: api.solve(None), "scenario"),
@@ -43,7 +48,11 @@ CASES = [  # (id, call, the argument the message names)
     ("library-frame-int", lambda: api.library_frame(123), "library"),
     ("add-switches-int", lambda: api.add_switches(123), "library"),
     ("add-switches-out", lambda: api.add_switches(LIBRARY, out=5), "out"),
-    ("build-robot-none", lambda: api.build_library(robot=None, method="mc", budget=5), "robot"),
+    ("build-robot-int", lambda: api.build_library(robot=7, method="mc", budget=5), "robot"),
+    ("build-options-list", lambda: build_with([1]), "method_options"),
+    ("build-options-text", lambda: build_with({"kappa": "x"}), "method_options"),
+    ("build-options-unknown", lambda: build_with({"k": 1}), "method_options"),
+    ("build-options-range", lambda: build_with({"hyperopt_growth": 1}), "method_options"),
     ("build-run-dir-int", lambda: api.build_library(method="mc", budget=5, run_dir=123), "run_dir"),
     ("build-progress", lambda: api.build_library(method="mc", budget=5, progress=5), "progress"),
     ("build-switches", lambda: api.build_library(method="mc", budget=5, switches="no"), "switches"),

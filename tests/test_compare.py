@@ -112,11 +112,10 @@ def test_summary_says_which_methods_still_rise_in_the_last_quarter():
 def test_experiment_extends_to_a_larger_budget_and_keeps_its_method_options(tmp_path):
     from gaitplan.compare import run_experiment
     from gaitplan.errors import InputError
-    from gaitplan.learn import RunStore, resume_settings
-    from gaitplan.learn.methods import MethodOptions
+    from gaitplan.learn import BOkNNOptions, RunStore, resume_settings
 
     out = tmp_path / "cmp"
-    options = MethodOptions(gp_transfer_bins=1)
+    options = BOkNNOptions(gp_transfer_bins=1)
     pairs = run_experiment("snake7", ["boknn"], 1, 25, out, 2, 0, None, options)
     first = read_series(out, pairs)
     store = RunStore.open(out / "runs" / "boknn-t0")
@@ -129,7 +128,7 @@ def test_experiment_extends_to_a_larger_budget_and_keeps_its_method_options(tmp_
     with pytest.raises(InputError, match="budget 25 is below the 50 of the run in"):
         run_experiment("snake7", ["boknn"], 1, 25, out, 2, 0, None, options)
     with pytest.raises(InputError, match="other method options"):
-        run_experiment("snake7", ["boknn"], 1, 50, out, 2, 0, None, MethodOptions())
+        run_experiment("snake7", ["boknn"], 1, 50, out, 2, 0, None, BOkNNOptions())
 
 
 def test_plot_bands_are_the_trials_range_below_three_and_never_below_zero():

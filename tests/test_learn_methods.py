@@ -8,10 +8,12 @@ import pytest
 from gaitplan.evaluate import GaitOutcome, Transition
 from gaitplan.learn import (
     BayesOpt,
+    BOkNNOptions,
     BONode,
+    BOOptions,
     Channels,
     KNNBiased,
-    MethodOptions,
+    KNNOptions,
     make_method,
     uniform_candidates,
 )
@@ -130,7 +132,7 @@ def test_channels_subscribe_several_in_publication_order(snake7):
 
 
 def test_gp_transfer_trains_node_on_neighbouring_bins(snake7):
-    optimizer = make_method("boknn", snake7, MethodOptions(gp_transfer_bins=1))
+    optimizer = make_method("boknn", snake7, BOkNNOptions(gp_transfer_bins=1))
     tell_uniform(optimizer, snake7, 300)
     k = 5
     X_near, _ = optimizer.channels.subscribe((4, 5, 6))
@@ -147,13 +149,13 @@ def test_gp_transfer_trains_node_on_neighbouring_bins(snake7):
 
 def test_anchor_transfer_proposes_near_neighbouring_bins_before_the_bin_is_reached(snake7):
     """With no sample in bin k yet, transfer steps from bin k±1's samples instead of uniform."""
-    options = MethodOptions(anchor_transfer_bins=1, uniform_share=0.0, local_scale=0.01)
+    options = KNNOptions(anchor_transfer_bins=1, uniform_share=0.0, local_scale=0.01)
     optimizer = KNNBiased(snake7, options)
     anchor = np.full(snake7.n_params, 0.3)
     optimizer.tell(optimizer.box.from_unit(anchor), synthetic_outcome(anchor, 0.5, 8))
     candidates = optimizer.biased_candidates(7, np.random.default_rng(0), 8)
     assert np.abs(candidates - anchor).max() < 0.1
-    thesis = KNNBiased(snake7, MethodOptions(uniform_share=0.0, local_scale=0.01))
+    thesis = KNNBiased(snake7, KNNOptions(uniform_share=0.0, local_scale=0.01))
     thesis.tell(thesis.box.from_unit(anchor), synthetic_outcome(anchor, 0.5, 8))
     assert np.abs(thesis.biased_candidates(7, np.random.default_rng(0), 8) - anchor).max() > 0.3
 
@@ -180,7 +182,7 @@ def test_gp_ucb_node_beats_random_search_at_equal_budget():
     for seed in range(n_seeds):
         rng = np.random.default_rng(seed)
         channels = Channels(1, dim)
-        node = BONode(0, channels, MethodOptions())
+        node = BONode(0, channels, BOOptions())
         for _ in range(budget):
             candidates = uniform_candidates(rng, 1000, dim)
             x = node.best_candidate(candidates)
@@ -229,7 +231,7 @@ def test_boknn_transfer_gps_see_every_stable_sample(snake7):
     every_bin = tuple(range(snake7.n_bins))  # not the negative channel
     assert all(node.subscribed == every_bin for node in optimizer.nodes)
     assert make_method("boknn", snake7).nodes[5].subscribed == (5,)
-    assert make_method("boknn-transfer", snake7, MethodOptions(gp_transfer_bins=1)).nodes[
+    assert make_method("boknn-transfer", snake7, BOkNNOptions(gp_transfer_bins=1)).nodes[
         5
     ].subscribed == (4, 5, 6)
     # ... through one shared node, which proposes what one node per bin would

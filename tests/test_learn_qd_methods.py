@@ -155,13 +155,11 @@ def test_cma_mae_restarts_at_x0_while_no_gait_is_an_elite(superball):
 
 
 def test_gp_elites_models_its_asks_after_its_initial_design(snake7):
-    """Uniform asks for the first `gp_elites_n_initial` tells, model-based after, stable or not."""
-    from gaitplan.learn.methods import MethodOptions
+    """Uniform asks for the first `n_initial` tells, model-based after, stable or not."""
+    from gaitplan.learn.gp_elites import GPElitesOptions
 
     for n_initial in (4, 8):
-        optimizer = make_method(
-            "gp-elites", snake7, MethodOptions(gp_elites_n_initial=n_initial), 0
-        )
+        optimizer = make_method("gp-elites", snake7, GPElitesOptions(n_initial=n_initial), 0)
         rng = np.random.default_rng(0)
         for _ in range(4):
             x = rng.uniform(size=optimizer.box.dim)

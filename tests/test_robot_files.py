@@ -219,3 +219,32 @@ def test_the_ant_solves_its_goal_scenario_in_mujoco(tmp_path):
     assert result.exit_code == 0, result.output
     executed = json.loads(out.read_text())["executed"]
     assert executed["reached_goal"] and not executed["collided"]
+
+
+def test_importing_the_robots_reads_no_robot_until_one_is_asked_for(tmp_path):
+    """`import gaitplan.robots` reads no robot file (nor compiles its MJCF); the first
+    `get_robot` of a built-in reads that one alone, and a robot file may not take the name of
+    a built-in that has not been read yet."""
+    import shutil
+    import subprocess
+    import sys
+
+    import gaitplan.robots
+
+    here = Path(gaitplan.robots.__file__).parent
+    for name in ("snake7.yaml", "snake7.xml"):
+        shutil.copy(here / name, tmp_path / name)
+    code = (
+        "import gaitplan.robots as r\n"
+        "from gaitplan.errors import InputError\n"
+        "assert r.ROBOTS == {}, r.ROBOTS\n"
+        "assert r.get_robot('superball') is r.get_robot('superball')\n"
+        "assert set(r.ROBOTS) == {'superball'} and 'snake7' in r.robot_names()\n"
+        "try:\n"
+        f"    r.get_robot({str(tmp_path / 'snake7.yaml')!r})\n"
+        "except InputError as exc:\n"
+        "    print(exc)\n"
+    )
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 0, proc.stderr
+    assert "robot name 'snake7' is taken by the built-in robot" in proc.stdout

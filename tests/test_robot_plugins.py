@@ -11,8 +11,9 @@ import pytest
 import yaml
 from click.testing import CliRunner
 
-from gaitplan import cpg, robots
+from gaitplan import robots
 from gaitplan.cli import main
+from gaitplan.robots import cpg_kinds
 
 SNAKE_FILE = Path(robots.__file__).parent / "snake7.yaml"
 
@@ -47,12 +48,12 @@ def plugin_package(tmp_path, monkeypatch):
     )
     monkeypatch.syspath_prepend(str(tmp_path))
     robots.load_plugins.cache_clear()
-    cpg._plugin_kinds.cache_clear()
+    cpg_kinds._kinds.cache_clear()
     assert any(ep.name == "plugin-snake" for ep in metadata.entry_points(group="gaitplan.robots"))
     yield
     robots.ROBOTS.pop("plugin-snake", None)
     robots.load_plugins.cache_clear()
-    cpg._plugin_kinds.cache_clear()
+    cpg_kinds._kinds.cache_clear()
     sys.modules.pop("plugin_robots", None)
 
 

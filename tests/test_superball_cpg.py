@@ -10,9 +10,23 @@ from gaitplan.robots import get_robot
 DT = 0.01
 
 
+def superball_cpg() -> SuperballCPG:
+    return make_cpg(get_robot("superball"))
+
+
+def test_the_rest_length_is_the_model_s_the_design_number_made_the_mjcf_with():
+    """ℓ0 comes from the MJCF (the top of the cables' ctrlrange), which superball_mjcf.py
+    writes from the design number: one home, read twice."""
+    from gaitplan.robots.superball import CABLE_REST_LENGTH_M
+
+    cpg = superball_cpg()
+    assert isinstance(cpg, SuperballCPG) and cpg.rest_length_m == CABLE_REST_LENGTH_M
+    assert np.array_equal(cpg.rest_setpoints(), np.full(12, CABLE_REST_LENGTH_M))
+
+
 def test_limit_cycle_is_the_documented_rest_length_law():
     """ℓ_ring,k = ℓ0 − A_C (1 + cos(2πνt + kΔφ + φ0)); ℓ_left/right at 3ν, in anti-phase."""
-    cpg = SuperballCPG()
+    cpg = superball_cpg()
     nu, dphi, a_l, a_c, a_r = 0.4, 0.9, 0.12, 0.2, 0.07
     p = np.array([nu, dphi, a_l, a_c, a_r])
     lengths, _ = cpg.run(cpg.initial_state(np.random.default_rng(1)), p, 1600, DT)
@@ -62,13 +76,13 @@ def test_rest_lengths_stay_in_the_actuated_range():
 
 
 def test_zero_amplitudes_hold_the_rest_shape():
-    cpg = SuperballCPG()
+    cpg = superball_cpg()
     lengths, _ = cpg.run(cpg.initial_state(), np.array([0.5, 1.0, 0.0, 0.0, 0.0]), 500, DT)
     assert np.array_equal(lengths[0], np.broadcast_to(cpg.rest_setpoints(), (500, 12)))
 
 
 def test_a_row_does_not_depend_on_its_batch():
-    cpg = SuperballCPG()
+    cpg = superball_cpg()
     rng = np.random.default_rng(3)
     p = np.array([[0.5, 1.0, 0.1, 0.2, 0.0], [0.9, -2.0, 0.0, 0.05, 0.2]])
     state = np.stack([cpg.initial_state(rng) for _ in range(2)])

@@ -18,7 +18,7 @@ import mujoco.rollout
 import numpy as np
 
 from gaitplan.evaluate import Evaluator, RobotSimulator
-from gaitplan.robots import ROBOTS, get_robot
+from gaitplan.robots import BUILT_IN, get_robot
 
 
 def best_time(fn, repeats: int) -> float:
@@ -73,11 +73,11 @@ def bench(robot: str, batch: int, repeats: int) -> float:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--robot", action="append", choices=sorted(ROBOTS))
+    parser.add_argument("--robot", action="append", choices=sorted(BUILT_IN))
     parser.add_argument("--batch", type=int, default=32)
     parser.add_argument("--repeats", type=int, default=3)
     args = parser.parse_args()
-    robots = args.robot or sorted(ROBOTS)
+    robots = args.robot or sorted(BUILT_IN)
     ratios = {r: bench(r, args.batch, args.repeats) for r in robots}
     for robot, ratio in ratios.items():
         print(f"{robot} eval/limit ratio: {ratio:.2f}")

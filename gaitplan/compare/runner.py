@@ -29,7 +29,8 @@ from gaitplan.errors import InputError
 from gaitplan.files import read_text, write_atomic
 from gaitplan.learn import BuildSession, EvaluatorFactory, make_executor
 from gaitplan.learn.loop import SERIES_FILE
-from gaitplan.learn.methods import METHODS, MethodOptions
+from gaitplan.learn.optimizer import MethodOptions
+from gaitplan.learn.registry import METHODS
 from gaitplan.learn.store import DB_NAME, RunStore
 from gaitplan.library import load_library
 from gaitplan.robots import get_robot
@@ -93,7 +94,8 @@ def run_experiment(
 
     `bar(done, pair, rate)` shows progress: evaluations done over all pairs, the pair that last
     reported (``name done/budget``) and the evaluations per second of all running pairs.
-    `options` overrides the methods' defaults (for ablations, e.g. tools/experiments/compare_snake7_variants/boknn_variants.py).
+    `options` overrides the methods' defaults (for ablations, e.g. tools/experiments/compare_snake7_variants/boknn_variants.py):
+    the `Options` of every method given (each method declares its own).
     Every pair is learned in `world`.
     """
     check_methods(methods)

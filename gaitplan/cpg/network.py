@@ -42,6 +42,11 @@ class NetworkCPG(OscillatorCPG):
             amplitude_rate_per_s=network.amplitude_rate_per_s,
         )
 
+    @classmethod
+    def for_robot(cls, spec) -> NetworkCPG:
+        """The CPG of kind ``phase-oscillator-network``: the robot file's network."""
+        return cls(spec.cpg_network, spec.param_names, spec.default_params)
+
     def _values(self, params: np.ndarray) -> dict[str, np.ndarray]:
         return {name: params[:, i] for i, name in enumerate(self.param_names)}
 

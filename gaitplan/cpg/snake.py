@@ -46,6 +46,11 @@ class SnakeCPG(OscillatorCPG):
     def __init__(self) -> None:
         self.network = OscillatorNetwork(_coupling_matrix())
 
+    @classmethod
+    def for_robot(cls, spec) -> SnakeCPG:
+        """The CPG of kind ``snake-double-chain`` (it needs nothing of the robot's spec)."""
+        return cls()
+
     def rest_setpoints(self) -> np.ndarray:
         """Setpoints ``(6,)`` rad that hold the snake straight."""
         return np.zeros(N_JOINTS)

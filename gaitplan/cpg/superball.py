@@ -27,7 +27,7 @@ from gaitplan.cpg.oscillators import (
     OscillatorNetwork,
     oscillator_output,
 )
-from gaitplan.robots.superball import CABLE_REST_LENGTH_M
+from gaitplan.errors import InputError
 
 N_RING = 6
 N_SIDE = 2
@@ -54,9 +54,23 @@ class SuperballCPG(OscillatorCPG):
     n_outputs = N_RING + 2 * CABLES_PER_TRIANGLE
     param_names = PARAM_NAMES
 
-    def __init__(self, rest_length_m: float = CABLE_REST_LENGTH_M) -> None:
+    def __init__(self, rest_length_m: float) -> None:
+        """`rest_length_m`: every actuated cable's rest length ℓ0 (m), the setpoint at rest."""
         self.rest_length_m = rest_length_m
         self.network = OscillatorNetwork(_coupling_matrix())
+
+    @classmethod
+    def for_robot(cls, spec) -> SuperballCPG:
+        """The CPG of kind ``superball-ring-and-sides`` for `spec`, ℓ0 read from its model: the
+        top of the actuated cables' control range (a cable only ever contracts from rest)."""
+        model = spec.load_model()
+        tops = {float(model.actuator(name).ctrlrange[1]) for name in spec.actuators}
+        if len(tops) != 1:
+            raise InputError(
+                f"{spec.definition_file or spec.name}: cpg.kind superball-ring-and-sides needs "
+                f"one rest length, the top of every actuator's ctrlrange; got {sorted(tops)}"
+            )
+        return cls(tops.pop())
 
     def rest_setpoints(self) -> np.ndarray:
         """Setpoints ``(12,)`` m that hold the robot in its rest shape (every cable at ℓ0)."""

@@ -1,4 +1,5 @@
-"""Library building (thesis ch. 4): the methods of `METHODS` as ask/tell optimisers, an asynchronous loop
+"""Library building (thesis ch. 4): the methods of `METHODS` (each in its module with its own
+options, collected by `gaitplan.learn.registry`) as ask/tell optimisers, an asynchronous loop
 over W workers, N + 1 publish channels, an SQLite run store that survives kill -9, and the
 `BuildSession` that starts, resumes and extends a run."""
 
@@ -27,16 +28,23 @@ from gaitplan.learn.loop import (
     start_run,
 )
 from gaitplan.learn.methods import (
-    METHODS,
     BayesOpt,
     BOkNN,
+    BOkNNOptions,
     BONode,
+    BOOptions,
     KNNBiased,
-    MethodOptions,
+    KNNOptions,
     MonteCarlo,
-    Optimizer,
+)
+from gaitplan.learn.optimizer import MethodOptions, Optimizer
+from gaitplan.learn.registry import (
+    METHODS,
     check_method,
+    get_method,
     make_method,
+    method_options,
+    register_method,
 )
 from gaitplan.learn.session import BuildSession
 from gaitplan.learn.space import UnitBox
@@ -46,7 +54,9 @@ from gaitplan.learn.surrogates import BinClassifier, GPSurrogate, rbf_kernel
 __all__ = [
     "METHODS",
     "BONode",
+    "BOOptions",
     "BOkNN",
+    "BOkNNOptions",
     "BayesOpt",
     "BestPerBin",
     "BinClassifier",
@@ -61,6 +71,7 @@ __all__ = [
     "GPSurrogate",
     "Job",
     "KNNBiased",
+    "KNNOptions",
     "LocalExecutor",
     "MethodOptions",
     "MonteCarlo",
@@ -71,10 +82,13 @@ __all__ = [
     "ask_rng",
     "check_method",
     "evaluation_seed",
+    "get_method",
     "make_executor",
     "make_method",
+    "method_options",
     "mixture_proposal",
     "rbf_kernel",
+    "register_method",
     "rejection_sample",
     "resume_settings",
     "run_build",

@@ -4,7 +4,7 @@ pyribs' `BayesianOptimizationEmitter`: one multi-output GP (Matérn kernel, hype
 refitted on every tell) of the objective and the measure over all samples, and the Expected
 Joint Improvement of Elites (EJIE) acquisition — the expected gain of the archive's summed
 objective — maximised by pattern search (pymoo) from the best of 10,000 Sobol points.
-Archive: a `GridArchive` with one cell per yaw-rate bin (`gaitplan.learn.qd.bin_measure`),
+Archive: a `GridArchive` with one cell per yaw-rate bin (`gaitplan.learn.archive.bin_measure`),
 objective = forward velocity (m/s) of stable in-bin gaits, `min_obj` = 0 m/s; unstable and
 out-of-bin gaits are told to the emitter (its GP) with objective 0 and their yaw rate's bin
 position, which teaches the GP where nothing is gained, and are never added to the archive.
@@ -33,9 +33,9 @@ import numpy as np
 
 from gaitplan.errors import InputError
 from gaitplan.evaluate.outcome import GaitOutcome
+from gaitplan.learn.archive import bin_measure, grid_archive, run_seed
 from gaitplan.learn.candidates import uniform_candidates
 from gaitplan.learn.optimizer import MethodOptions, Optimizer
-from gaitplan.learn.qd import bin_measure, grid_archive, run_seed
 from gaitplan.robots.spec import RobotSpec
 
 INITIAL_PER_DIM = 10  # initial Sobol design: 10·d points
@@ -45,6 +45,7 @@ MATCH_TOL = 1e-9
 
 class BOPElites(Optimizer):
     name = "bop-elites"
+    summary = "pyribs' BOP-Elites: one GP, EJIE acquisition (gaitplan[qd])"
 
     def __init__(self, spec: RobotSpec, options: MethodOptions | None = None, seed: int = 0):
         super().__init__(spec, options, seed)
@@ -101,3 +102,6 @@ class BOPElites(Optimizer):
             add_info = {"status": np.zeros(1, dtype=np.int32), "value": np.zeros(1)}
         self.emitter.tell(x[None, :], objective, measures, add_info)
         return channel
+
+
+DECLARED_METHODS = (BOPElites,)

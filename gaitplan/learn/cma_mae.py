@@ -2,7 +2,7 @@
 
 pyribs' `EvolutionStrategyEmitter`s (CMA-ES, improvement ranking, "mu" selection, basic
 restarts) on a `GridArchive` with an archive learning rate, one cell per yaw-rate bin (the
-measure of `gaitplan.learn.qd.bin_measure`), objective = forward velocity (m/s) of a stable
+measure of `gaitplan.learn.archive.bin_measure`), objective = forward velocity (m/s) of a stable
 in-bin gait. Settings, for our 5–9-D unit box and about 1,000 evaluations:
 
 - `N_EMITTERS` = 3 emitters of the CMA-ES default population λ = 4 + ⌊3 ln n⌋ (8 for
@@ -41,9 +41,9 @@ import math
 import numpy as np
 
 from gaitplan.evaluate.outcome import GaitOutcome
+from gaitplan.learn.archive import MUTATION_SIGMA, bin_measure, grid_archive, run_seed
 from gaitplan.learn.candidates import uniform_candidates
 from gaitplan.learn.optimizer import MethodOptions, Optimizer
-from gaitplan.learn.qd import MUTATION_SIGMA, bin_measure, grid_archive, run_seed
 from gaitplan.robots.spec import RobotSpec
 
 N_EMITTERS = 3
@@ -88,6 +88,7 @@ class _Generation:
 
 class CMAMAE(Optimizer):
     name = "cma-mae"
+    summary = "pyribs' CMA-MAE: CMA-ES emitters on an annealed archive (gaitplan[qd])"
 
     def __init__(self, spec: RobotSpec, options: MethodOptions | None = None, seed: int = 0):
         super().__init__(spec, options, seed)
@@ -168,3 +169,6 @@ class CMAMAE(Optimizer):
             emitter._ranker.reset(emitter, self.archive)
             emitter._restarts += 1
         self.generations[e] = _Generation(emitter.ask())
+
+
+DECLARED_METHODS = (CMAMAE,)

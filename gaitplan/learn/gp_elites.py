@@ -31,7 +31,7 @@ its first in-bin gait. So:
    milliseconds. Because the velocity model has seen unstable gaits too, a region of fast but
    unstable gaits (superball's fast family) keeps a large expected gain wherever its
    P(stable) is not negligible.
-4. **Family search, every `MethodOptions.gp_elites_explore_every`-th ask** (3; 0 = never):
+4. **Family search, every `GPElitesOptions.explore_every`-th ask** (3; 0 = never):
    the greedy gain above does not value what a first gait of a faster family opens (every
    bin's elite can then move to it), and on superball it keeps ~95 % of its asks inside the
    first family found. So one ask in three scores P(stable) · P(in a bin) · EI(velocity over
@@ -39,7 +39,7 @@ its first in-bin gait. So:
    steady gaits told, stable or not (a faster family shows first as fast unstable gaits) — a
    portfolio of the two goals.
 
-The first `MethodOptions.gp_elites_n_initial` asks are uniform (the GP's initial design).
+The first `GPElitesOptions.n_initial` asks are uniform (the GP's initial design).
 Asynchronous: candidates within `PENDING_RADIUS` of a point asked and not yet told are
 penalised (so two workers do not evaluate the same optimum). The models are functions of the
 tells, so with one worker a resumed run asks what the uninterrupted run asked.
@@ -48,6 +48,7 @@ tells, so with one worker a resumed run asks what the uninterrupted run asked.
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 import numpy as np
 from scipy.special import ndtr
@@ -74,6 +75,13 @@ PENDING_RADIUS = 0.05
 SQRT_2PI = np.sqrt(2 * np.pi)  # the normal pdf's constant, as scipy.stats.norm has it
 
 
+@dataclass(frozen=True)
+class GPElitesOptions(MethodOptions):
+    n_initial: int = 10  # uniform asks before its model (initial design; at least 2)
+    explore_every: int = 3  # every k-th ask seeks a faster family (0: never)
+    stored_as = {"gp_elites_n_initial": "n_initial", "gp_elites_explore_every": "explore_every"}
+
+
 def expected_improvement(mean: np.ndarray, std: np.ndarray, best: np.ndarray) -> np.ndarray:
     """E[max(V - best, 0)] for V ~ N(mean, std²): ``(n,)`` means/stds, ``(k,)`` bests -> ``(n, k)``."""
     std = np.maximum(std, 1e-9)[:, None]
@@ -89,6 +97,8 @@ def bin_probabilities(mean: np.ndarray, std: np.ndarray, edges: np.ndarray) -> n
 
 class GPElites(Optimizer):
     name = "gp-elites"
+    summary = "ours: one GP of every measure, expected QD gain around the elites"
+    Options = GPElitesOptions
 
     def __init__(self, spec: RobotSpec, options: MethodOptions | None = None, seed: int = 0):
         super().__init__(spec, options, seed)
@@ -102,8 +112,8 @@ class GPElites(Optimizer):
         self._bin = np.empty(0, dtype=int)  # -1 outside the bins or unstable
         self.best = np.zeros(spec.n_bins)  # m/s; 0 = empty bin (QD score counts it as 0)
         self.elites = np.full((spec.n_bins, self.box.dim), np.nan)
-        self.n_initial = max(2, self.options.gp_elites_n_initial)
-        self.explore_every = max(0, self.options.gp_elites_explore_every)
+        self.n_initial = max(2, self.options.n_initial)
+        self.explore_every = max(0, self.options.explore_every)
         self.model: SharedKernelGP | None = None
         self._kernel = None  # the GP's hyperparameters, fitted at `_kernel_at` tells
         self._kernel_at = 0
@@ -278,3 +288,6 @@ class GPElites(Optimizer):
         rest = np.setdiff1d(np.arange(n), keep)
         keep.extend(rest[-(MAX_GP_POINTS - len(keep)) :])
         return np.sort(np.asarray(keep, dtype=int))
+
+
+DECLARED_METHODS = (GPElites,)

@@ -22,11 +22,13 @@ import sklearn
 from threadpoolctl import threadpool_limits
 
 import gaitplan
+from gaitplan import checks
 from gaitplan.errors import GaitplanWarning, InputError
 from gaitplan.files import write_atomic
 from gaitplan.learn.best import BestPerBin
 from gaitplan.learn.executors import Finished, Job
-from gaitplan.learn.methods import MethodOptions, check_method, make_method
+from gaitplan.learn.optimizer import MethodOptions
+from gaitplan.learn.registry import get_method, make_method
 from gaitplan.learn.store import EvaluationRecord, RunStore
 from gaitplan.library.format import GaitLibrary, Provenance
 from gaitplan.robots import get_robot
@@ -39,23 +41,31 @@ SERIES_FILE = "best_per_bin.csv"
 
 @dataclass(frozen=True)
 class BuildSettings:
-    """What defines a run (stored in its database; a resumed run reuses them)."""
+    """What defines a run (stored in its database; a resumed run reuses them), checked here
+    once: a known robot and method, a budget in [1, `checks.MAX_BUDGET`], a seed, and the
+    method's own options (None: its defaults)."""
 
     robot: str
     method: str
     budget: int
     seed: int
     out: str
-    options: MethodOptions = MethodOptions()  # the method's knobs (ablations change them)
+    options: MethodOptions | None = None  # the method's knobs (ablations change them)
     world: World = EARTH  # where the gaits are simulated (stored as its record)
 
     def __post_init__(self) -> None:
         get_robot(self.robot)
-        check_method(self.method)
-        if self.budget < 1:
-            raise InputError(f"budget must be >= 1, got {self.budget}", parameter="budget")
-        if self.seed < 0:
-            raise InputError(f"seed must be >= 0, got {self.seed}", parameter="seed")
+        kind = get_method(self.method).Options
+        checks.count(self.budget, "budget", high=checks.MAX_BUDGET)
+        checks.seed(self.seed)
+        if self.options is None:
+            object.__setattr__(self, "options", kind())
+        elif type(self.options) is not kind:
+            raise InputError(
+                f"method_options of method {self.method} must be {kind.__name__}, got "
+                f"{type(self.options).__name__}",
+                parameter="method_options",
+            )
 
 
 @dataclass
@@ -116,6 +126,7 @@ def start_run(settings: BuildSettings, run_dir: str | Path) -> RunStore:
     """A new run directory holding an empty store with `settings`."""
     meta = asdict(settings)
     meta.update(
+        options=settings.options.as_record(),
         world=settings.world.record(),
         model_hash=get_robot(settings.robot).model_hash(),
         gaitplan_version=gaitplan.__version__,
@@ -136,7 +147,8 @@ def resume_settings(store: RunStore) -> BuildSettings:
         meta["budget"],
         meta["seed"],
         meta["out"],
-        MethodOptions(**meta.get("options", {})),  # stores from before options were stored
+        # stores from before options were stored have none: the defaults
+        get_method(meta["method"]).Options.from_record(meta.get("options", {})),
         world_from_record(meta["world"], f"{store.run_dir}: world") if "world" in meta else EARTH,
     )
     spec = get_robot(settings.robot)

@@ -1,4 +1,4 @@
-"""The library-building methods as optimisers on one ask/tell interface (thesis ch. 4–5).
+"""The thesis' library-building methods as optimisers on one ask/tell interface (ch. 4–5).
 
 An optimiser has `n_nodes` nodes (one per yaw-rate bin: node k works on objective k);
 `ask(node, rng)` returns the parameters node k wants evaluated next, given whatever has been
@@ -11,30 +11,74 @@ samples told so far and the `rng` it is handed, so replaying the same tells repr
 - `bo`: node k maximises GP-UCB (GP on channel k only) over uniform random candidates.
 - `boknn`: node k maximises GP-UCB over candidates classifier k predicts in bin k.
 - `boknn-transfer`: boknn whose GPs train on every bin's stable samples (ours, not the thesis').
-- `map-elites`: MAP-Elites on a pyribs archive (`gaitplan.learn.qd`, needs gaitplan[qd]).
-- `cma-mae`: pyribs' CMA-MAE, CMA-ES emitters on an annealed archive (`gaitplan.learn.cma_mae`).
-- `bop-elites`: pyribs' BOP-Elites, one GP for velocity and yaw rate, EJIE acquisition
-  (`gaitplan.learn.bop_elites`, needs pymoo too).
-- `gp-elites`: ours: one GP of velocity, yaw rate and spread over every gait (the stability
-  test as GP constraints), expected QD gain over candidates around the elites, a family
-  search every third ask (`gaitplan.learn.gp_elites`).
+
+Each declares the knobs it reads (`KNNOptions`, `BOOptions`, `BOkNNOptions`; mc has none). The
+other methods live in their own modules (`gaitplan.learn.registry` lists them all).
 """
 
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
-from dataclasses import replace
+from dataclasses import dataclass, replace
 
 import numpy as np
 
-from gaitplan.errors import InputError
 from gaitplan.learn.acquisition import upper_confidence_bound
 from gaitplan.learn.candidates import mixture_proposal, rejection_sample, uniform_candidates
 from gaitplan.learn.channels import Channels
 from gaitplan.learn.optimizer import MethodOptions, Optimizer
 from gaitplan.learn.surrogates import BinClassifier, GPSurrogate
-from gaitplan.robots.spec import RobotSpec
+
+
+@dataclass(frozen=True)
+class KNNOptions(MethodOptions):
+    """kNN-biased sampling: the classifiers and the rejection sampler's proposal."""
+
+    n_neighbors: int = 5  # kNN classifiers
+    rejection_batch: int = 256
+    rejection_max_draws: int = 1024
+    local_scale: float = 0.08  # σ of the proposal's steps around a bin's samples (unit cube)
+    uniform_share: float = 0.25  # of the proposal; the rest steps from the bin's samples
+    # Cross-bin transfer (not in the thesis; 0 = the thesis' design, node k sees channel k only):
+    anchor_transfer_bins: int = 0  # proposal steps also start from bins k-r..k+r
+
+    def __post_init__(self) -> None:
+        for name in ("n_neighbors", "rejection_batch", "rejection_max_draws"):
+            self.require(name, getattr(self, name) >= 1, ">= 1")
+        self.require("local_scale", self.local_scale > 0, "> 0")
+        self.require("uniform_share", 0 <= self.uniform_share <= 1, "in [0, 1]")
+
+
+@dataclass(frozen=True)
+class GPOptions(MethodOptions):
+    """A BO node's GP and its acquisition (`BONode`)."""
+
+    kappa: float = 1.0  # UCB exploration weight (thesis: mean + σ)
+    min_gp_points: int = 4  # below this a node explores (uniform / kNN-biased)
+    max_gp_points: int = 150  # cap on a node's GP training set: best half + most recent half
+    max_hyperopt_points: int = 40  # hyperparameters are fitted on the best of these
+    hyperopt_growth: float = 3.0  # re-optimise GP hyperparameters when a channel grows this much
+    gp_transfer_bins: int = 0  # not in the thesis: node k's GP also trains on bins k-r..k+r
+
+    def __post_init__(self) -> None:
+        self.require("min_gp_points", self.min_gp_points >= 1, ">= 1")
+        for name in ("max_gp_points", "max_hyperopt_points"):
+            self.require(name, getattr(self, name) >= 2, ">= 2")
+        self.require("hyperopt_growth", self.hyperopt_growth > 1, "> 1")
+
+
+@dataclass(frozen=True)
+class BOOptions(GPOptions):
+    n_candidates: int = 1000  # uniform candidates scored per ask
+
+
+@dataclass(frozen=True)
+class BOkNNOptions(KNNOptions, GPOptions):
+    n_biased_candidates: int = 16  # in-bin candidates scored per ask
+
+    def __post_init__(self) -> None:
+        KNNOptions.__post_init__(self)
+        GPOptions.__post_init__(self)
 
 
 class ClassifierBank:
@@ -62,7 +106,7 @@ class BONode:
     points it expects in bin k (boknn's classifier does that filtering).
     """
 
-    def __init__(self, subscribed: tuple[int, ...], channels: Channels, options: MethodOptions):
+    def __init__(self, subscribed: tuple[int, ...], channels: Channels, options: GPOptions):
         self.subscribed = subscribed
         self.channels = channels
         self.options = options
@@ -121,7 +165,7 @@ class BONode:
         return candidates[int(np.argmax(scores))]
 
 
-def bo_nodes(channels: Channels, options: MethodOptions) -> list[BONode]:
+def bo_nodes(channels: Channels, options: GPOptions) -> list[BONode]:
     """One BO node per bin; bins whose GPs subscribe to the same channels share one node.
 
     A node's model is a function of its subscribed samples alone, so sharing changes no
@@ -141,6 +185,7 @@ class MonteCarlo(Optimizer):
     """Uniform random parameters; the node index only labels the evaluation."""
 
     name = "mc"
+    summary = "uniform random gaits"
 
     def _ask_unit(self, node, rng):
         return uniform_candidates(rng, 1, self.box.dim)[0]
@@ -150,6 +195,8 @@ class KNNBiased(Optimizer):
     """Node k samples where kNN classifier k predicts bin k (rejection sampling, §4.4)."""
 
     name = "knn"
+    summary = "rejection sampling where kNN classifier k predicts bin k"
+    Options = KNNOptions
 
     def __init__(self, spec, options=None, seed=0):
         super().__init__(spec, options, seed)
@@ -175,6 +222,8 @@ class BayesOpt(Optimizer):
     """N GP-UCB nodes over uniform random candidates; node k trains on channel k only."""
 
     name = "bo"
+    summary = "GP-UCB per bin over uniform candidates"
+    Options = BOOptions
 
     def __init__(self, spec, options=None, seed=0):
         super().__init__(spec, options, seed)
@@ -192,6 +241,8 @@ class BOkNN(BayesOpt, KNNBiased):
     """The thesis method: BO node k maximises GP-UCB over candidates classifier k puts in bin k."""
 
     name = "boknn"
+    summary = "the thesis': GP-UCB per bin over kNN-biased candidates"
+    Options = BOkNNOptions
 
     def candidates(self, node, rng):
         return self.biased_candidates(node, rng, self.options.n_biased_candidates)
@@ -209,60 +260,14 @@ class BOkNNTransfer(BOkNN):
     """
 
     name = "boknn-transfer"
+    summary = "boknn whose GPs train on every bin's stable gaits"
 
     def __init__(self, spec, options=None, seed=0):
-        options = options or MethodOptions()
+        options = options or self.Options()
         if options.gp_transfer_bins == 0:
             options = replace(options, gp_transfer_bins=spec.n_bins)
         super().__init__(spec, options, seed)
 
 
-def _map_elites(spec: RobotSpec, options: MethodOptions | None = None, seed: int = 0) -> Optimizer:
-    from gaitplan.learn.qd import MapElites  # pyribs is optional: import it only when asked
-
-    return MapElites(spec, options, seed)
-
-
-def _cma_mae(spec: RobotSpec, options: MethodOptions | None = None, seed: int = 0) -> Optimizer:
-    from gaitplan.learn.cma_mae import CMAMAE
-
-    return CMAMAE(spec, options, seed)
-
-
-def _bop_elites(spec: RobotSpec, options: MethodOptions | None = None, seed: int = 0) -> Optimizer:
-    from gaitplan.learn.bop_elites import BOPElites
-
-    return BOPElites(spec, options, seed)
-
-
-def _gp_elites(spec: RobotSpec, options: MethodOptions | None = None, seed: int = 0) -> Optimizer:
-    from gaitplan.learn.gp_elites import GPElites
-
-    return GPElites(spec, options, seed)
-
-
-METHODS: dict[str, Callable[[RobotSpec, MethodOptions | None, int], Optimizer]] = {
-    **{cls.name: cls for cls in (MonteCarlo, KNNBiased, BayesOpt, BOkNN, BOkNNTransfer)},
-    "map-elites": _map_elites,
-    "cma-mae": _cma_mae,
-    "bop-elites": _bop_elites,
-    "gp-elites": _gp_elites,
-}
-"""Every method by name: a constructor ``(spec, options, seed) -> Optimizer``."""
-
-
-def check_method(name: str) -> None:
-    """InputError (parameter `method`) unless `name` is one of `METHODS`."""
-    if name not in METHODS:
-        raise InputError(
-            f"method {name!r} is unknown; expected one of {', '.join(METHODS)}",
-            parameter="method",
-        )
-
-
-def make_method(
-    name: str, spec: RobotSpec, options: MethodOptions | None = None, seed: int = 0
-) -> Optimizer:
-    """A fresh optimiser for method `name` (one of `METHODS`) of a run with `seed`."""
-    check_method(name)
-    return METHODS[name](spec, options, seed)
+DECLARED_METHODS = (MonteCarlo, KNNBiased, BayesOpt, BOkNN, BOkNNTransfer)
+"""The methods of this module, in the order the CLI lists them (`gaitplan.learn.registry`)."""

@@ -1,40 +1,104 @@
-"""The ask/tell interface every library-search method implements, and the knobs they share."""
+"""The ask/tell interface every library-search method implements, and the base of its knobs.
+
+A method is an `Optimizer` subclass with a `name`, a one-line `summary` and its own `Options`
+(a `MethodOptions` dataclass declared in its module, holding only the knobs it reads);
+`gaitplan.learn.registry` collects the methods of the modules it lists, and the CLI's choices,
+help and ``--method-options`` come from there.
+"""
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from collections.abc import Mapping
+from dataclasses import dataclass, fields
+from typing import ClassVar, Self
 
 import numpy as np
 
+from gaitplan import checks
+from gaitplan.errors import InputError
 from gaitplan.evaluate.outcome import GaitOutcome
+from gaitplan.files import short
 from gaitplan.learn.channels import Channels
 from gaitplan.learn.space import UnitBox
 from gaitplan.robots.spec import RobotSpec
 
 __all__ = ["MethodOptions", "Optimizer"]
 
+MAX_OPTION = 1e9  # a knob's largest value: counts of candidates or points held in memory
+
 
 @dataclass(frozen=True)
 class MethodOptions:
-    """Knobs shared by the methods (defaults are what the shipped libraries used)."""
+    """The knobs of one method, declared in its module as a frozen dataclass of this base
+    (defaults: what the shipped libraries used; a method without knobs uses the base). The
+    options are part of a run's identity: stored with it (`as_record`), read back on resume
+    (`from_record`), and given by name from the CLI and the API (`parse`)."""
 
-    n_neighbors: int = 5  # kNN classifiers
-    n_candidates: int = 1000  # bo: uniform candidates scored per ask
-    n_biased_candidates: int = 16  # boknn: in-bin candidates scored per ask
-    rejection_batch: int = 256
-    rejection_max_draws: int = 1024
-    local_scale: float = 0.08  # σ of the proposal's steps around a bin's samples (unit cube)
-    uniform_share: float = 0.25  # of the proposal; the rest steps from the bin's samples
-    kappa: float = 1.0  # UCB exploration weight (thesis: mean + σ)
-    min_gp_points: int = 4  # below this a node explores (uniform / kNN-biased)
-    max_gp_points: int = 150  # cap on a node's GP training set: best half + most recent half
-    max_hyperopt_points: int = 40  # hyperparameters are fitted on the best of these
-    hyperopt_growth: float = 3.0  # re-optimise GP hyperparameters when a channel grows this much
-    # Cross-bin transfer (not in the thesis; 0 = the thesis' design, node k sees channel k only):
-    gp_transfer_bins: int = 0  # bo/boknn: node k's GP also trains on bins k-r..k+r
-    anchor_transfer_bins: int = 0  # knn/boknn: proposal steps also start from bins k-r..k+r
-    gp_elites_n_initial: int = 10  # gp-elites: uniform asks before its model (initial design)
-    gp_elites_explore_every: int = 3  # gp-elites: every k-th ask seeks a faster family (0: never)
+    # knobs stored under another name by earlier versions (one flat bag of every method's)
+    stored_as: ClassVar[Mapping[str, str]] = {}
+
+    @classmethod
+    def names(cls) -> tuple[str, ...]:
+        return tuple(f.name for f in fields(cls))
+
+    def as_record(self) -> dict[str, object]:
+        return {name: getattr(self, name) for name in self.names()}
+
+    @classmethod
+    def from_record(cls, record: Mapping[str, object]) -> Self:
+        """The options stored with a run. Stores made before each method had its own options
+        hold every method's knobs in one bag: this method's are taken (by their old name,
+        `stored_as`, where it changed), the others never reached it."""
+        old = {new: old for old, new in cls.stored_as.items()}
+        return cls(
+            **{
+                name: record[key]
+                for name in cls.names()
+                for key in (name, old.get(name))
+                if key in record
+            }
+        )
+
+    @classmethod
+    def parse(cls, values: Mapping[str, object], method: str) -> Self:
+        """Options of method `method` from ``{name: number}`` (the CLI's NAME=VALUE list;
+        unset knobs keep their defaults): InputError (parameter ``method_options``) for a
+        name the method does not declare or a value that is not a finite number >= 0 (an
+        integer for an integer knob)."""
+        defaults = cls()
+        chosen = {}
+        for name, value in values.items():
+            if name not in cls.names():
+                raise InputError(
+                    f"method_options: {name!r} is not an option of method {method}; "
+                    f"it has {cls.describe() or 'none'}",
+                    parameter="method_options",
+                )
+            default = getattr(defaults, name)
+            try:
+                number = checks.finite(value, name, low=0.0, high=MAX_OPTION)
+            except InputError as exc:
+                raise InputError(f"method_options: {exc}", parameter="method_options") from None
+            if isinstance(default, int) and number != int(number):
+                raise InputError(
+                    f"method_options: {name} must be an integer, got {short(value)}",
+                    parameter="method_options",
+                )
+            chosen[name] = int(number) if isinstance(default, int) else number
+        return cls(**chosen)
+
+    def require(self, name: str, holds: bool, expected: str) -> None:
+        """For a subclass's ``__post_init__``: InputError unless knob `name` `holds`."""
+        if not holds:
+            raise InputError(
+                f"method_options: {name} must be {expected}, got {getattr(self, name)!r}",
+                parameter="method_options",
+            )
+
+    @classmethod
+    def describe(cls) -> str:
+        """The knobs with their defaults: ``n_neighbors=5, kappa=1, ...`` (empty: none)."""
+        return ", ".join(f"{k}={v:g}" for k, v in cls().as_record().items())
 
 
 class Optimizer:
@@ -42,12 +106,20 @@ class Optimizer:
     publishes to."""
 
     name = ""
+    summary = ""  # one line for the CLI's help
+    Options: ClassVar[type[MethodOptions]] = MethodOptions  # the knobs it reads
 
     def __init__(self, spec: RobotSpec, options: MethodOptions | None = None, seed: int = 0):
-        """`seed` is the run's seed: methods with internal random state (pyribs' emitters)
-        seed it from this, so their state is a function of (seed, the tells)."""
+        """`options` are the method's own (`Options`; None: the defaults). `seed` is the
+        run's seed: methods with internal random state (pyribs' emitters) seed it from
+        this, so their state is a function of (seed, the tells)."""
+        if options is not None and type(options) is not self.Options:
+            raise InputError(
+                f"options of method {self.name} must be {self.Options.__name__}, "
+                f"got {type(options).__name__}"
+            )
         self.spec = spec
-        self.options = options or MethodOptions()
+        self.options = self.Options() if options is None else options
         self.seed = seed
         self.box = UnitBox.for_robot(spec)
         self.channels = Channels(spec.n_bins, self.box.dim)

@@ -1,9 +1,9 @@
 """MAP-Elites (Mouret & Clune 2015) as a library-building method, backed by pyribs.
 
 A modern quality-diversity peer for the thesis' methods, on the same ask/tell interface, budget
-and executors: a pyribs `GridArchive` with one cell per yaw-rate bin (measure = the yaw rate's
-position among the bin edges, so uneven bins work) holds the fastest stable gait per bin, and a
-pyribs `GaussianEmitter` proposes mutations of its elites, clipped to the box. While the archive
+and executors: the pyribs `GridArchive` of `gaitplan.learn.archive`, one cell per yaw-rate
+bin, holds the fastest stable gait per bin, and a pyribs `GaussianEmitter` proposes mutations
+of its elites, clipped to the box. While the archive
 is empty it samples uniformly, like the other methods and Mouret & Clune's random initial
 solutions. (An earlier version used the emitter's N(centre, 0.5) there, clipped: a third of
 each coordinate's draws sat on a bound, and on superball that is where the fast gaits are;
@@ -19,50 +19,16 @@ from __future__ import annotations
 
 import numpy as np
 
-from gaitplan.errors import InputError
 from gaitplan.evaluate.outcome import GaitOutcome
+from gaitplan.learn.archive import MUTATION_SIGMA, bin_measure, grid_archive
 from gaitplan.learn.candidates import uniform_candidates
 from gaitplan.learn.optimizer import MethodOptions, Optimizer
 from gaitplan.robots.spec import RobotSpec
 
-MUTATION_SIGMA = 0.1  # of the unit cube
-
-
-def grid_archive(spec: RobotSpec, method: str, seed: int | None = None, **kwargs):
-    """A pyribs `GridArchive` with one cell per yaw-rate bin over the unit box (`kwargs` go to
-    it: learning_rate, threshold_min); InputError naming `method` when pyribs is missing."""
-    try:
-        from ribs.archives import GridArchive
-    except ImportError:
-        raise InputError(
-            f"method {method} needs pyribs: pip install 'gaitplan[qd]' (package `ribs`)"
-        ) from None
-    return GridArchive(
-        solution_dim=spec.n_params,
-        dims=[spec.n_bins],
-        ranges=[(0.0, float(spec.n_bins))],
-        seed=seed,
-        **kwargs,
-    )
-
-
-def bin_measure(spec: RobotSpec, yaw_rate_deg_s: float) -> float:
-    """Position of a yaw rate on the bin axis: bin k spans [k, k + 1); rates outside the bins
-    (or not finite) are clipped to the axis."""
-    edges = np.asarray(spec.yaw_rate_bin_edges_deg_s)
-    if not np.isfinite(yaw_rate_deg_s):
-        return spec.n_bins / 2
-    position = float(np.interp(yaw_rate_deg_s, edges, np.arange(len(edges))))
-    return min(position, spec.n_bins - 1e-6)
-
-
-def run_seed(seed: int, *stream: int) -> int:
-    """A 32-bit seed for one of a run's internal generators (`stream` names it)."""
-    return int(np.random.SeedSequence([seed, *stream]).generate_state(1)[0])
-
 
 class MapElites(Optimizer):
     name = "map-elites"
+    summary = "MAP-Elites on a pyribs archive (gaitplan[qd])"
 
     def __init__(self, spec: RobotSpec, options: MethodOptions | None = None, seed: int = 0):
         super().__init__(spec, options, seed)
@@ -96,3 +62,6 @@ class MapElites(Optimizer):
                 np.array([[self.measure(outcome.yaw_rate_deg_s)]]),
             )
         return channel
+
+
+DECLARED_METHODS = (MapElites,)

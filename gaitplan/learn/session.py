@@ -2,7 +2,7 @@
 
 `BuildSession.start` names the run directory and creates its store, `BuildSession.resume`
 reopens one and checks the given settings against the stored ones, and `BuildSession.open`
-does whichever the directory calls for. Either way the executor is made before a new store (a
+does whichever the caller asks for or, when it does not say, the directory calls for. Either way the executor is made before a new store (a
 run directory exists only once its workers do), a resumed run keeps its stored worker count
 unless told otherwise, and the session owns the store — and the executor, unless it was handed
 one to share — as a context manager. `gaitplan build-library` and `gaitplan compare` both run
@@ -17,8 +17,10 @@ the library again; a larger one extends the run.
 from __future__ import annotations
 
 import time
+from collections.abc import Mapping
 from pathlib import Path
 
+from gaitplan import checks
 from gaitplan.errors import InputError
 from gaitplan.learn.executors import EvaluatorFactory, Executor, make_executor
 from gaitplan.learn.loop import (
@@ -29,7 +31,8 @@ from gaitplan.learn.loop import (
     run_build,
     start_run,
 )
-from gaitplan.learn.methods import MethodOptions
+from gaitplan.learn.optimizer import MethodOptions
+from gaitplan.learn.registry import get_method
 from gaitplan.learn.store import DB_NAME, RunStore
 from gaitplan.robots import get_robot
 from gaitplan.robots.spec import RobotSpec
@@ -56,14 +59,15 @@ class BuildSession:
         seed: int = 0,
         run_dir: str | Path | None = None,
         out: str | Path | None = None,
-        options: MethodOptions | None = None,
+        options: MethodOptions | Mapping[str, float] | None = None,
         workers: int | None = None,
         executor: str | Executor = "local",
         address: str | None = None,
         world: World = EARTH,
     ) -> BuildSession:
         """A new run of `method` on a registered `robot` with `budget` evaluations, learned in
-        `world` (a shared `executor` must simulate in the same world).
+        `world` (a shared `executor` must simulate in the same world), with the method's
+        `options` (its `Options`, or ``{name: number}`` of them; None: its defaults).
 
         `run_dir` defaults to ``runs/ROBOT_METHOD_sSEED_TIME``, `out` (the library JSON) to
         ``RUN_DIR/library.json``; `workers` (default: cores) and `address` configure the
@@ -71,12 +75,12 @@ class BuildSession:
         """
         spec = robot if isinstance(robot, RobotSpec) else get_robot(robot)
         robot = spec.reference  # a name, or a file robot's path: what a worker resolves
+        if isinstance(options, Mapping):
+            options = get_method(method).Options.parse(options, method)
         stamp = time.strftime("%Y%m%d-%H%M%S")
         run_dir = Path(run_dir or f"runs/{spec.name}_{method}_s{seed}_{stamp}")
         out = out or run_dir / "library.json"
-        settings = BuildSettings(
-            robot, method, budget, seed, str(out), options or MethodOptions(), world
-        )
+        settings = BuildSettings(robot, method, budget, seed, str(out), options, world)
         pool, owned = _executor(executor, robot, workers, address, world)
         try:
             store = start_run(settings, run_dir)
@@ -95,7 +99,7 @@ class BuildSession:
         robot: str | RobotSpec | None = None,
         method: str | None = None,
         seed: int | None = None,
-        options: MethodOptions | None = None,
+        options: MethodOptions | Mapping[str, float] | None = None,
         workers: int | None = None,
         executor: str | Executor = "local",
         address: str | None = None,
@@ -107,6 +111,10 @@ class BuildSession:
         `robot`, `method`, `seed`, `options` and `world`, when given, must equal the stored ones;
         `workers` defaults to the run's own worker count; `parameter` names `run_dir` in errors.
         """
+        if budget is not None:
+            checks.count(budget, "budget", high=checks.MAX_BUDGET)
+        if seed is not None:
+            checks.seed(seed)
         store = RunStore.open(run_dir, parameter)
         try:
             stored = resume_settings(store)
@@ -122,6 +130,8 @@ class BuildSession:
                         f"{parameter} {given} differs from the resumed run's {kept}",
                         parameter=parameter,
                     )
+            if isinstance(options, Mapping):
+                options = type(stored.options).parse(options, stored.method)
             if options is not None and options != stored.options:
                 raise InputError(
                     f"{store.run_dir}: the run was made with other method options "
@@ -152,24 +162,41 @@ class BuildSession:
     @classmethod
     def open(
         cls,
-        run_dir: str | Path,
-        robot: str | RobotSpec,
-        method: str,
-        budget: int,
+        run_dir: str | Path | None,
+        robot: str | RobotSpec | None,
+        method: str | None,
+        budget: int | None,
         *,
-        seed: int = 0,
-        options: MethodOptions | None = None,
+        resume: bool | None = None,
+        seed: int | None = None,
+        out: str | Path | None = None,
+        options: MethodOptions | Mapping[str, float] | None = None,
+        workers: int | None = None,
         executor: str | Executor = "local",
-        world: World = EARTH,
+        address: str | None = None,
+        world: World | None = None,
     ) -> BuildSession:
-        """Resume the run in `run_dir` if it holds one (its settings must match), else start it
-        (library at ``RUN_DIR/library.json``)."""
-        given = dict(seed=seed, options=options or MethodOptions(), executor=executor, world=world)
-        if (Path(run_dir) / DB_NAME).exists():
+        """Resume the run in `run_dir` or start it: as `resume` says (True: resume, the
+        settings given must match; False: start, `run_dir` may be None for a new name), or
+        with `resume` None whichever `run_dir` calls for (a run store there: resume; options
+        not given are then the method's defaults, which a resumed run must have). A new run
+        needs `robot`, `method` and `budget`; its seed defaults to 0, its world to Earth, its
+        library to ``RUN_DIR/library.json``."""
+        named_by = "resume" if resume else "run_dir"  # in errors
+        if resume is None:
+            resume = run_dir is not None and (Path(run_dir) / DB_NAME).exists()
+            if options is None and method is not None:
+                options = get_method(method).Options()
+        pool = dict(workers=workers, executor=executor, address=address)
+        if resume:
             return cls.resume(
-                run_dir, budget=budget, robot=robot, method=method, parameter="run_dir", **given
-            )
-        return cls.start(robot, method, budget, run_dir=run_dir, **given)
+                run_dir, budget=budget, robot=robot, method=method, seed=seed,
+                options=options, world=world, parameter=named_by, **pool,
+            )  # fmt: skip
+        return cls.start(
+            robot, method, budget, seed=seed or 0, run_dir=run_dir, out=out, options=options,
+            world=world or EARTH, **pool,
+        )  # fmt: skip
 
     @property
     def budget(self) -> int:

@@ -15,7 +15,7 @@ from pydantic import Field, StringConstraints, field_validator, model_validator
 from gaitplan.errors import InputError, ScenarioError
 from gaitplan.files import load_yaml, short
 from gaitplan.geometry import SE2
-from gaitplan.robots import ROBOTS, get_robot, is_robot_path, robot_names
+from gaitplan.robots import get_robot, is_robot_path, robot_names
 from gaitplan.validation import FileModel, validate
 from gaitplan.worlds import EARTH, World, load_world, world_from_dict
 
@@ -219,7 +219,7 @@ def _scenario_world(value: str | dict | None, source: str, base_dir: Path | None
 
 
 def _check_geometry(sc: Scenario) -> None:
-    footprint = ROBOTS[sc.robot].footprint_radius_m
+    footprint = get_robot(sc.robot).footprint_radius_m
     if not sc.bounds.contains(sc.start.x, sc.start.y):
         raise _geometry_error(
             sc, "start", f"({sc.start.x:g}, {sc.start.y:g}) lies outside the bounds"

@@ -1,7 +1,7 @@
 """Robots: every robot is a robot definition file (`file.py`) read into a `RobotSpec`.
 
 Three sources, in the order `get_robot` looks: the built-in files shipped in this package
-(snake7, superball), robots registered by installed packages in the entry-point group
+(snake7, superball; each read, its MJCF compiled, when first asked for), robots registered by installed packages in the entry-point group
 ``gaitplan.robots`` (the entry point's object is a `RobotSpec`, a robot file's path, or a callable
 returning either), any robot file named by its path (``--robot scenarios/ant/robot.yaml``), and the robot files
 shipped in the checkout (``scenarios/*/robot.yaml``, `shipped.py`) by their name (``--robot ant``).
@@ -25,10 +25,22 @@ ROBOT_ENTRY_POINT_GROUP = "gaitplan.robots"
 BUILT_IN_FILES = ("snake7.yaml", "superball.yaml")
 _HERE = Path(__file__).parent
 
-ROBOTS: dict[str, RobotSpec] = {}
-for _file in BUILT_IN_FILES:
-    _spec = load_robot_file(_HERE / _file, source="built-in")
-    ROBOTS[_spec.name] = _spec
+BUILT_IN = {Path(f).stem: _HERE / f for f in BUILT_IN_FILES}  # a built-in's name: its file's
+
+ROBOTS: dict[str, RobotSpec] = {}  # every robot read so far, by name (a built-in when first asked)
+
+
+def _built_in(name: str) -> RobotSpec | None:
+    """The built-in robot `name`, read (and its MJCF compiled) the first time it is asked for;
+    None if no built-in robot has that name."""
+    if name not in BUILT_IN:
+        return None
+    if name not in ROBOTS:
+        spec = load_robot_file(BUILT_IN[name], source="built-in")
+        if spec.name != name:
+            raise InputError(f"{BUILT_IN[name]}: name must be {name!r}, its file's stem")
+        ROBOTS[name] = spec
+    return ROBOTS[name]
 
 
 def is_robot_path(ref: str) -> bool:
@@ -37,7 +49,7 @@ def is_robot_path(ref: str) -> bool:
 
 
 def _register(spec: RobotSpec, where: str) -> RobotSpec:
-    known = ROBOTS.get(spec.name)
+    known = ROBOTS.get(spec.name) or _built_in(spec.name)
     if known is not None and known.definition_file != spec.definition_file:
         raise InputError(
             f"{where}: robot name {spec.name!r} is taken by the {known.source} robot "
@@ -70,6 +82,8 @@ def load_plugins() -> tuple[str, ...]:
 
 def all_robots() -> dict[str, RobotSpec]:
     """Every registered robot (built-in, plugin, shipped files that load, files read so far)."""
+    for name in BUILT_IN:
+        _built_in(name)
     load_plugins()
     load_shipped()
     return dict(ROBOTS)
@@ -91,7 +105,7 @@ def load_shipped() -> dict[str, str]:
 def robot_names() -> list[str]:
     """Every name `get_robot` resolves without a path: registered, plugin and shipped robots."""
     load_plugins()
-    return sorted(set(ROBOTS) | set(shipped_robot_files()))
+    return sorted(set(ROBOTS) | set(BUILT_IN) | set(shipped_robot_files()))
 
 
 def get_robot(ref: str, base_dir: str | Path | None = None) -> RobotSpec:
@@ -100,6 +114,8 @@ def get_robot(ref: str, base_dir: str | Path | None = None) -> RobotSpec:
     check_mujoco_version()  # once per process: a MuJoCo the shipped numbers were not made with
     if ref in ROBOTS:
         return ROBOTS[ref]
+    if ref in BUILT_IN:
+        return _built_in(ref)
     if is_robot_path(ref):
         path = Path(ref)
         if base_dir is not None and not path.is_absolute():
@@ -121,6 +137,7 @@ def get_robot(ref: str, base_dir: str | Path | None = None) -> RobotSpec:
 
 
 __all__ = [
+    "BUILT_IN",
     "ROBOTS",
     "ROBOT_ENTRY_POINT_GROUP",
     "ParamSpec",

@@ -11,7 +11,6 @@ from __future__ import annotations
 import dataclasses
 import math
 import os
-from importlib.metadata import entry_points
 from pathlib import Path
 from typing import Annotated, Literal
 
@@ -21,6 +20,7 @@ from pydantic import Field, StringConstraints, field_validator, model_validator
 
 from gaitplan.errors import InputError
 from gaitplan.files import load_yaml
+from gaitplan.robots.cpg_kinds import NETWORK_KIND, check_cpg_kind
 from gaitplan.robots.edits import (
     INTEGRATORS,
     actuator_kind,
@@ -49,13 +49,8 @@ from gaitplan.robots.spec import (
 )
 from gaitplan.validation import FileModel, validate
 
-__all__ = ["BUILT_IN_CPG_KINDS", "CPG_ENTRY_POINT_GROUP", "NETWORK_KIND", "load_robot_file"]
+__all__ = ["load_robot_file"]
 
-NETWORK_KIND = "phase-oscillator-network"
-# the kinds gaitplan.cpg implements (it checks it implements exactly these), and the group
-# through which installed packages add more
-BUILT_IN_CPG_KINDS = ("snake-double-chain", "superball-ring-and-sides", NETWORK_KIND)
-CPG_ENTRY_POINT_GROUP = "gaitplan.cpgs"
 # bounds on the work one evaluation may ask for (the shipped robots use a small part of each)
 MAX_STEPS_PER_EVALUATION = 100_000  # physics steps over all starts (memory: a state per step)
 MAX_OSCILLATORS = 256
@@ -354,19 +349,8 @@ def _model_edits(f: _RobotFile) -> ModelEdits | None:
     return None if edits == ModelEdits() else edits
 
 
-def cpg_kind_names() -> tuple[str, ...]:
-    """The built-in CPG kinds and those installed packages register (names only)."""
-    plugins = tuple(ep.name for ep in entry_points(group=CPG_ENTRY_POINT_GROUP))
-    return BUILT_IN_CPG_KINDS + plugins
-
-
 def _network(f: _RobotFile, names: list[str], where: str) -> NetworkSpec | None:
-    kinds = cpg_kind_names()
-    if f.cpg.kind not in kinds:
-        raise InputError(
-            f"{where}: cpg.kind {f.cpg.kind!r} is not a known CPG kind; "
-            f"expected one of {', '.join(sorted(kinds))}"
-        )
+    check_cpg_kind(f.cpg.kind, where)
     n = f.cpg.network
     if f.cpg.kind != NETWORK_KIND:
         if n is not None:

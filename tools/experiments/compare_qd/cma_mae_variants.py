@@ -16,7 +16,7 @@ meets a generation with nothing to rank.
 
 Variant `elite-start`: uniform asks while the archive is empty (what MAP-Elites does), then the
 three emitters start at the first elite (a feasible x0) with σ0 = 0.1 (MAP-Elites' mutation
-scale, `gaitplan.learn.qd.MUTATION_SIGMA`); everything else as `cma-mae` (λ, α = 0.1,
+scale, `gaitplan.learn.archive.MUTATION_SIGMA`); everything else as `cma-mae` (λ, α = 0.1,
 threshold_min 0, "imp" ranking, "mu" selection, "basic" restarts, which now go to random elites).
 
 Each trial k runs with the run seed of the comparison's `cma-mae-t<k>` on SUPERball (0 + 2·k,
@@ -33,18 +33,20 @@ from pathlib import Path
 
 import numpy as np
 
-from gaitplan.learn import BuildSession, EvaluatorFactory, make_executor
+from gaitplan.learn import BuildSession, EvaluatorFactory, make_executor, register_method
+from gaitplan.learn.archive import MUTATION_SIGMA, run_seed
 from gaitplan.learn.candidates import uniform_candidates
 from gaitplan.learn.cma_mae import CMAMAE
 from gaitplan.learn.loop import SERIES_FILE
-from gaitplan.learn.methods import METHODS
-from gaitplan.learn.qd import MUTATION_SIGMA, run_seed
 
 ROBOT = "superball"
 
 
 class EliteStartCMAMAE(CMAMAE):
     """`cma-mae` whose emitters wait for the first elite, then start there with σ0 = 0.1."""
+
+    name = "cma-mae-elite-start"
+    summary = "cma-mae started at the first elite"
 
     def __init__(self, spec, options=None, seed=0):
         super().__init__(spec, options, seed)
@@ -115,7 +117,7 @@ def main() -> None:
     args = parser.parse_args()
     trials = [int(t) for t in args.trials.split(",")]
     name = f"cma-mae-{args.variant}"
-    METHODS[name] = VARIANTS[args.variant]  # this process only: the store records the name
+    register_method(VARIANTS[args.variant])  # this process only: the store records the name
     out = Path(args.out) / args.variant / "runs"
     baseline = Path("tools/experiments/compare_qd") / ROBOT / "runs"
     if not args.report:

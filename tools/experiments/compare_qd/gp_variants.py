@@ -3,7 +3,7 @@
     python -m tools.experiments.compare_qd.gp_variants --robot superball --variant no-family-search \
         --trials 0,1,2,3 --budget 1000 --out tools/experiments/compare_qd/superball_variants
 
-Each trial k runs gp-elites with the variant's `MethodOptions` and the run seed of pair
+Each trial k runs gp-elites with the variant's `GPElitesOptions` and the run seed of pair
 `gp-elites-t<k>` of the comparison's `compare --methods gp-elites --seed 0` (k), one worker,
 into OUT/<variant>/runs/gp-elites-t<k> (resumable, like a compare pair). A variant and the default then share every ask up to the first one where the
 variant's rule differs, so a small number of trials compares them. Prints, per trial, the
@@ -19,13 +19,13 @@ import sqlite3
 from pathlib import Path
 
 from gaitplan.learn import BuildSession, EvaluatorFactory, make_executor
+from gaitplan.learn.gp_elites import GPElitesOptions
 from gaitplan.learn.loop import SERIES_FILE
-from gaitplan.learn.methods import MethodOptions
 from gaitplan.learn.store import DB_NAME
 
 VARIANTS = {
-    "default": MethodOptions(),
-    "no-family-search": MethodOptions(gp_elites_explore_every=0),
+    "default": GPElitesOptions(),
+    "no-family-search": GPElitesOptions(explore_every=0),
 }
 
 

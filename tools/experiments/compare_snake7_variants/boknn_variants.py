@@ -4,7 +4,7 @@
     python -m tools.experiments.compare_snake7_variants.boknn_variants --robot superball --budget 500 \
         --only default,anchor-transfer-all,transfer-all --out tools/experiments/compare_superball_variants
 
-Runs boknn with changed `MethodOptions` (5 trials x 250 evaluations each by default, seeds
+Runs boknn with changed `BOkNNOptions` (5 trials x 250 evaluations each by default, seeds
 from 100) and prints each variant's final QD score next to the default boknn of the robot's
 main comparison (tools/experiments/compare_ROBOT, cut at this budget). `--report` skips the
 runs and prints the scores of the committed series.
@@ -17,26 +17,26 @@ from pathlib import Path
 
 from gaitplan.compare import mean_ci, run_experiment
 from gaitplan.compare.report import curves
-from gaitplan.learn.methods import MethodOptions
+from gaitplan.learn import BOkNNOptions
 from gaitplan.robots import get_robot
 from tools.experiments.comparison import read_runs
 
 
-def variants(n_bins: int) -> dict[str, MethodOptions]:
+def variants(n_bins: int) -> dict[str, BOkNNOptions]:
     """The ablation's variants; "all" is a radius covering every bin of an `n_bins` robot."""
     every = n_bins - 1
     return {
-        "default": MethodOptions(),  # the same seeds as the variants: what they differ from
-        "kappa-0.3": MethodOptions(kappa=0.3),
-        "candidates-64": MethodOptions(n_biased_candidates=64),
+        "default": BOkNNOptions(),  # the same seeds as the variants: what they differ from
+        "kappa-0.3": BOkNNOptions(kappa=0.3),
+        "candidates-64": BOkNNOptions(n_biased_candidates=64),
         # cross-bin transfer: node k also learns from bins k-1..k+1 or from every bin
         # (GP training data, proposal anchors, or both)
-        "gp-transfer-1": MethodOptions(gp_transfer_bins=1),
-        "anchor-transfer-1": MethodOptions(anchor_transfer_bins=1),
-        "transfer-1": MethodOptions(gp_transfer_bins=1, anchor_transfer_bins=1),
-        "gp-transfer-all": MethodOptions(gp_transfer_bins=every),  # one GP on every stable gait
-        "anchor-transfer-all": MethodOptions(anchor_transfer_bins=every),  # steps from any bin's
-        "transfer-all": MethodOptions(gp_transfer_bins=every, anchor_transfer_bins=every),
+        "gp-transfer-1": BOkNNOptions(gp_transfer_bins=1),
+        "anchor-transfer-1": BOkNNOptions(anchor_transfer_bins=1),
+        "transfer-1": BOkNNOptions(gp_transfer_bins=1, anchor_transfer_bins=1),
+        "gp-transfer-all": BOkNNOptions(gp_transfer_bins=every),  # one GP on every stable gait
+        "anchor-transfer-all": BOkNNOptions(anchor_transfer_bins=every),  # steps from any bin's
+        "transfer-all": BOkNNOptions(gp_transfer_bins=every, anchor_transfer_bins=every),
     }
 
 
