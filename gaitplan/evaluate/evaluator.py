@@ -30,7 +30,7 @@ from gaitplan.evaluate.measure import (
 from gaitplan.evaluate.outcome import GaitOutcome, Transition
 from gaitplan.evaluate.simulator import RobotSimulator, Trace
 from gaitplan.robots.spec import RobotSpec
-from gaitplan.worlds import World
+from gaitplan.worlds import EARTH, World
 
 N_STABILITY_WINDOWS = 3
 
@@ -184,3 +184,17 @@ def combine_starts(
             np.concatenate([s.windows for s in starts]), spec.primitive_duration_s
         ),
     )
+
+
+@dataclass(frozen=True)
+class EvaluatorFactory:
+    """Picklable recipe for a worker's evaluator (a pool's setup): a robot by name (or a file
+    robot's path, `RobotSpec.reference`) in a world, one thread."""
+
+    robot: str
+    world: World = EARTH
+
+    def __call__(self) -> Evaluator:
+        from gaitplan.robots import get_robot
+
+        return Evaluator(get_robot(self.robot), n_threads=1, world=self.world)

@@ -12,15 +12,14 @@ import csv
 import io
 import json
 from collections.abc import Callable
-from functools import partial
 from pathlib import Path
 
 import numpy as np
 
 from gaitplan.errors import InputError
-from gaitplan.evaluate.evaluator import Evaluator, combine_starts, start_is_stable
+from gaitplan.evaluate.evaluator import Evaluator, EvaluatorFactory, combine_starts, start_is_stable
 from gaitplan.files import load_json, open_append, read_text, write_atomic, write_via
-from gaitplan.robots import RobotSpec, get_robot
+from gaitplan.robots import RobotSpec
 from gaitplan.workers import make_pool
 from gaitplan.worlds import EARTH, World
 
@@ -54,11 +53,6 @@ def sample_plan(spec: RobotSpec, n: int, seed: int) -> tuple[np.ndarray, np.ndar
     rng = np.random.default_rng(seed)
     params = rng.uniform(spec.lower_bounds, spec.upper_bounds, (n, spec.n_params))
     return params, rng.integers(0, 2**31 - 1, n)
-
-
-def _robot_evaluator(robot: str, world: World = EARTH) -> Evaluator:
-    """A worker's evaluator (the pool's setup)."""
-    return Evaluator(get_robot(robot), world=world)
 
 
 def _evaluate_chunk(
@@ -155,7 +149,7 @@ def run_sampling(
     sample's evaluation seed is fixed by the study's seed, so every executor writes the same rows.
     """
     params, seeds = sample_plan(spec, n, seed)
-    setup = partial(_robot_evaluator, spec.reference, world)
+    setup = EvaluatorFactory(spec.reference, world)
     with make_pool(executor, workers, setup, address) as pool:  # before any write
         csv_path = _open_study(spec, n, seed, out, world)
         done = _indices(read_samples(csv_path), csv_path)

@@ -14,7 +14,6 @@ import numpy as np
 
 from gaitplan.evaluate.outcome import GaitOutcome
 from gaitplan.workers import LocalPool, RayPool, WorkerPool, make_pool, worker_name
-from gaitplan.worlds import EARTH, World
 
 
 @dataclass(frozen=True)
@@ -37,20 +36,6 @@ class Finished:
     worker: str
     started_at: float
     finished_at: float
-
-
-@dataclass(frozen=True)
-class EvaluatorFactory:
-    """Picklable recipe for a worker's evaluator: a registered robot in a world, one thread."""
-
-    robot: str
-    world: World = EARTH
-
-    def __call__(self):
-        from gaitplan.evaluate import Evaluator
-        from gaitplan.robots import get_robot
-
-        return Evaluator(get_robot(self.robot), n_threads=1, world=self.world)
 
 
 def run_job(evaluator, job: Job) -> Finished:

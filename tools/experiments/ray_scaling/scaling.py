@@ -23,10 +23,10 @@ import math
 import os
 import subprocess
 import time
-from functools import partial
 from pathlib import Path
 
-from gaitplan.evaluate.sampling import _robot_evaluator, sample_plan
+from gaitplan.evaluate import EvaluatorFactory
+from gaitplan.evaluate.sampling import sample_plan
 from gaitplan.robots import get_robot
 from gaitplan.workers import RayPool
 
@@ -43,7 +43,7 @@ def _throughput(robot: str, workers: int, tasks: int, address: str) -> float:
     """Evaluations per second on `workers` Ray workers (after a warm-up call each)."""
     spec = get_robot(robot)
     params, seeds = sample_plan(spec, tasks, seed=0)
-    with RayPool(workers, partial(_robot_evaluator, robot), address) as pool:
+    with RayPool(workers, EvaluatorFactory(robot), address) as pool:
         for _ in range(workers):
             pool.submit(_noop)
         while pool.n_pending:
