@@ -5,12 +5,12 @@ over W workers, N + 1 publish channels, an SQLite run store that survives kill -
 
 from __future__ import annotations
 
+from gaitplan.evaluate.evaluator import EvaluatorFactory  # the pool setup of a build
 from gaitplan.learn.acquisition import upper_confidence_bound
 from gaitplan.learn.best import BestPerBin
 from gaitplan.learn.candidates import mixture_proposal, rejection_sample, uniform_candidates
 from gaitplan.learn.channels import Channels
 from gaitplan.learn.executors import (
-    EvaluatorFactory,
     Executor,
     Finished,
     Job,

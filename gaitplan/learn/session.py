@@ -22,7 +22,8 @@ from pathlib import Path
 
 from gaitplan import checks
 from gaitplan.errors import InputError
-from gaitplan.learn.executors import EvaluatorFactory, Executor, make_executor
+from gaitplan.evaluate.evaluator import EvaluatorFactory
+from gaitplan.learn.executors import Executor, make_executor
 from gaitplan.learn.loop import (
     BuildReport,
     BuildSettings,
