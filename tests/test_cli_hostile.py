@@ -105,7 +105,7 @@ def _robot_files(d: Path) -> None:
         return {**network, "network": {**network["network"], "oscillators": [oscillator]}}
 
     robots = {
-        "r-timestep": {"timestep_s": 1e-12},
+        "r-timestep": {"model_edits": {"timestep_s": 1e-12}},
         "r-rest-settle": {"rest_settle_s": 3600.0},
         "r-starts": {"n_starts": 100, "settle_duration_s": 3600.0},
         "r-samples": {"settle_duration_s": 2.01},
@@ -580,7 +580,7 @@ def _cases():
             (f"robot-{name}", ["evaluate", "--robot", f"{{d}}/r-{name}.yaml"], fragment)
             for name, fragment in (
                 ("timestep", "over the limit of 100,000"),
-                ("rest-settle", "rest_settle_s / timestep_s"),
+                ("rest-settle", "rest_settle_s / the model's timestep"),
                 ("starts", "over the limit of 100,000"),
                 ("samples", "whole number of samples"),
                 ("measure", "at least primitive_duration_s"),

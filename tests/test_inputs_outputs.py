@@ -235,9 +235,9 @@ def test_an_mjcf_s_includes_and_meshes_resolve_relative_to_it_from_any_folder(
 @pytest.mark.parametrize(
     "changes, fragment",
     [
-        ({"timestep_s": 1e-6}, "over the limit of 100,000"),
+        ({"model_edits": {"timestep_s": 1e-6}}, "over the limit of 100,000"),
         ({"n_starts": 100, "settle_duration_s": 3600.0}, "over the limit of 100,000"),
-        ({"rest_settle_s": 3600.0, "timestep_s": 0.005}, "rest_settle_s / timestep_s"),
+        ({"rest_settle_s": 3600.0}, "rest_settle_s / the model's timestep"),
         ({"settle_duration_s": 2.01}, "whole number of samples"),
         ({"measure_duration_s": 0.04}, "at least primitive_duration_s + 0.5 s"),
         ({"yaw_rate_bin_edges_deg_s": list(range(1001))}, "must have at most 1000 items"),

@@ -69,7 +69,7 @@ BAD = [
         _set("mjcf", {"package": "no_such_package_xyz", "resource": "a.xml"}),
         "mjcf.package 'no_such_package_xyz' is not importable",
     ),
-    (_set("timestep_s", 0.01), "timestep_s: the model steps 0.005 s, the file says 0.01 s"),
+    (_set("timestep_s", 0.005), "timestep_s is not a robot file key: the step is the MJCF's"),
     (_set("integrator", "RK4"), "integrator: the model runs implicitfast, the file says RK4"),
     (_set("yaw_rate_bin_edges_deg_s", [0.0, -1.0]), "yaw_rate_bin_edges_deg_s must be strictly"),
     (_set("params", 0, "name", "dphi"), "params names must be unique"),

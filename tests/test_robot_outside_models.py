@@ -102,7 +102,6 @@ def test_pd_servos_on_a_tendon_motor_servo_the_tendon_length(tmp_path):
         name="tendon-arm",
         mjcf="arm.xml",
         integrator="Euler",
-        timestep_s=0.002,
         actuators=["m"],
         drive={"kind": "pd-on-torque-motors", "kp_N_m_rad": 100.0, "kd_N_m_s_rad": 1.0},
         model_edits={"add_reference_sensors": True},

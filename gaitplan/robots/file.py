@@ -9,7 +9,6 @@ documented in the README's "Robots" section; `scenarios/ant/robot.yaml` is a wor
 from __future__ import annotations
 
 import dataclasses
-import math
 import os
 from pathlib import Path
 from typing import Annotated, Literal
@@ -187,7 +186,18 @@ class _RobotFile(FileModel):
     n_starts: Annotated[int, Field(ge=1, le=100)] = 1
     footprint_radius_m: Annotated[float, Field(gt=0, le=1000)]
     integrator: Literal[tuple(INTEGRATORS)]  # type: ignore[valid-type]
-    timestep_s: Annotated[float, Field(gt=0, le=0.1)]
+    # The physics step has one home, the MJCF's <option timestep> (or model_edits.timestep_s,
+    # which changes it); this key, once a checked copy of it, is refused with that reason.
+    timestep_s: float | None = None
+
+    @field_validator("timestep_s")
+    @classmethod
+    def _no_copy(cls, value: float | None) -> None:
+        if value is not None:
+            raise ValueError(
+                "is not a robot file key: the step is the MJCF's <option timestep> "
+                "(model_edits.timestep_s changes it); drop the key"
+            )
 
     @field_validator("yaw_rate_bin_edges_deg_s")
     @classmethod
@@ -207,36 +217,38 @@ class _RobotFile(FileModel):
                 raise ValueError(f"{key} names must be unique, {sorted(dup)[0]!r} repeats")
         if self.heading_kind == "travel-direction" and self.heading_window_s is None:
             raise ValueError("heading_kind travel-direction needs heading_window_s")
-        _check_timing(self)
+        if self.measure_duration_s < self.primitive_duration_s + MIN_MEASURE_MARGIN_S:
+            raise ValueError(
+                f"measure_duration_s {self.measure_duration_s:g} must be at least "
+                f"primitive_duration_s + {MIN_MEASURE_MARGIN_S:g} s (two primitive windows to "
+                "estimate a transition)"
+            )
         return self
 
 
-def _check_timing(f: _RobotFile) -> None:
-    """Durations the evaluator can measure, and at most `MAX_STEPS_PER_EVALUATION` steps."""
-    sample_s = SAMPLE_STRIDE_STEPS * f.timestep_s
+def _check_timing(f: _RobotFile, timestep_s: float, where: str) -> None:
+    """Durations the evaluator can measure at the model's step `timestep_s`, and at most
+    `MAX_STEPS_PER_EVALUATION` steps (checked before any simulation)."""
+    sample_s = SAMPLE_STRIDE_STEPS * timestep_s
     for key in ("settle_duration_s", "measure_duration_s", "primitive_duration_s"):
         samples = getattr(f, key) / sample_s
         if abs(samples - round(samples)) > 1e-6 * max(1.0, samples):
-            raise ValueError(
-                f"{key} {getattr(f, key):g} must be a whole number of samples "
-                f"({SAMPLE_STRIDE_STEPS} steps of timestep_s {f.timestep_s:g} = {sample_s:g} s)"
+            raise InputError(
+                f"{where}: {key} {getattr(f, key):g} must be a whole number of samples "
+                f"({SAMPLE_STRIDE_STEPS} steps of the model's timestep {timestep_s:g} s = "
+                f"{sample_s:g} s)"
             )
-    if f.measure_duration_s < f.primitive_duration_s + MIN_MEASURE_MARGIN_S:
-        raise ValueError(
-            f"measure_duration_s {f.measure_duration_s:g} must be at least primitive_duration_s "
-            f"+ {MIN_MEASURE_MARGIN_S:g} s (two primitive windows to estimate a transition)"
-        )
-    steps = f.n_starts * (f.settle_duration_s + f.measure_duration_s) / f.timestep_s
+    steps = f.n_starts * (f.settle_duration_s + f.measure_duration_s) / timestep_s
     if steps > MAX_STEPS_PER_EVALUATION:
-        raise ValueError(
-            f"an evaluation would take n_starts x (settle_duration_s + measure_duration_s) / "
-            f"timestep_s = {steps:.3g} physics steps, over the limit of "
-            f"{MAX_STEPS_PER_EVALUATION:,} (snake7: 3,200; superball: 4,800)"
+        raise InputError(
+            f"{where}: an evaluation would take n_starts x (settle_duration_s + "
+            f"measure_duration_s) / the model's timestep = {steps:.3g} physics steps, over the "
+            f"limit of {MAX_STEPS_PER_EVALUATION:,} (snake7: 3,200; superball: 4,800)"
         )
-    if f.rest_settle_s / f.timestep_s > MAX_STEPS_PER_EVALUATION:
-        raise ValueError(
-            f"rest_settle_s / timestep_s = {f.rest_settle_s / f.timestep_s:.3g} steps, over the "
-            f"limit of {MAX_STEPS_PER_EVALUATION:,}"
+    if f.rest_settle_s / timestep_s > MAX_STEPS_PER_EVALUATION:
+        raise InputError(
+            f"{where}: rest_settle_s / the model's timestep = {f.rest_settle_s / timestep_s:.3g} "
+            f"steps, over the limit of {MAX_STEPS_PER_EVALUATION:,}"
         )
 
 
@@ -284,6 +296,7 @@ def load_robot_file(path: str | Path, source: str = "file") -> RobotSpec:
         definition_file=str(absolute),
     )
     model = _compile(spec, where)
+    _check_timing(f, float(model.opt.timestep), where)
     _check_names(spec, model, f, where)
     find_roots(model, where)
     return spec
@@ -485,9 +498,4 @@ def _check_names(spec: RobotSpec, model: mujoco.MjModel, f: _RobotFile, where: s
         raise InputError(
             f"{where}: integrator: the model runs {runs}, "
             f"the file says {f.integrator} (model_edits.integrator changes the model's)"
-        )
-    if not math.isclose(model.opt.timestep, f.timestep_s, rel_tol=1e-9):
-        raise InputError(
-            f"{where}: timestep_s: the model steps {model.opt.timestep:g} s, the file says "
-            f"{f.timestep_s:g} s (model_edits.timestep_s changes the model's)"
         )

@@ -5,7 +5,6 @@ name: snake7
 description: "7 identical 0.15 m links on passive wheels, 6 PD-driven yaw joints, free base"
 mjcf: snake7.xml  # relative to this file
 integrator: implicitfast  # checked against the MJCF's <option>
-timestep_s: 0.005
 actuators: [j1, j2, j3, j4, j5, j6]
 drive:
   kind: position-servos  # the MJCF's own <position> servos, unedited

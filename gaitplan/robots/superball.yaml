@@ -7,7 +7,6 @@ name: superball
 description: "6-bar tensegrity: 1.6 m 3.5 kg rods, 24 tension-only cables (k = 2000 N/m), 12 actuated: a ring of 6 and two triangles. Chiral on the floor (the robot, not a bug): no face it can rest on has a vertical mirror symmetry, so left and right turns are not mirror images and from its rest face most gaits turn left; its mirror image turns exactly the other way (tools/experiments/superball_mirror)"
 mjcf: superball.xml  # relative to this file
 integrator: RK4  # checked against the MJCF's <option>
-timestep_s: 0.01
 actuators: [ring0, ring1, ring2, ring3, ring4, ring5, left0, left1, left2, right0, right1, right2]
 drive:
   kind: position-servos  # the MJCF's own <position> servos, unedited

@@ -14,7 +14,6 @@ mjcf:
   package: gymnasium
   resource: envs/mujoco/assets/ant.xml
 integrator: RK4  # the MJCF's own (ant.xml: RK4, 10 ms)
-timestep_s: 0.01
 actuators: [hip_1, ankle_1, hip_2, ankle_2, hip_3, ankle_3, hip_4, ankle_4]
 # Ant's actuators are torque motors (gear 150, ctrl in [-1, 1]: up to 150 N·m). The CPG gives
 # joint angles, so each motor becomes a PD servo: τ = kp (q* − q) − kd q̇, clipped to the motor's

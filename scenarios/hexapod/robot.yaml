@@ -10,7 +10,6 @@ name: hexapod
 description: "Hexapod of the IT&E papers: 0.24 m body, 6 legs x (hip, knee, ankle) = 18 position servos, tripod CPG"
 mjcf: hexapod.xml  # relative to this file
 integrator: implicitfast  # hexapod.xml's own
-timestep_s: 0.005
 actuators: [lf_hip, lf_knee, lf_ankle, lm_hip, lm_knee, lm_ankle, lb_hip, lb_knee, lb_ankle, rf_hip, rf_knee, rf_ankle, rm_hip, rm_knee, rm_ankle, rb_hip, rb_knee, rb_ankle]
 drive:
   kind: position-servos  # hexapod.xml's <position> servos (kp 8 N·m/rad, ±2.5 N·m), unedited

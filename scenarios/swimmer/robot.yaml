@@ -14,7 +14,6 @@ mjcf:
   package: gymnasium
   resource: envs/mujoco/assets/swimmer.xml
 integrator: RK4  # swimmer.xml's own (RK4, 10 ms)
-timestep_s: 0.01
 actuators: [motor1_rot, motor2_rot]
 # The CPG gives joint angles, so each motor becomes a PD servo τ = kp (q* − q) − kd q̇, clipped
 # to the motor's own ±150 N·m; the setpoint is limited to the joint's ±100°.
