@@ -33,6 +33,9 @@ MIN_REST_LENGTH_M = 0.4
 # at 5 / 2.5 / 1.25 / 0.625 ms with implicitfast and 45.4 / 41.0 / 37.1 / 35.2 deg/s with
 # Euler, both creeping towards ~34. RK4 gives 34.9 / 33.6 / 33.9 / 34.1 deg/s at 10 / 5 / 2.5 /
 # 1.25 ms, and RK4 at 10 ms costs what implicitfast did at 5 ms (0.17 s per 3-start gait).
+# superball_mjcf.py writes these (and the cable numbers) into superball.xml, which a test keeps
+# equal to its output: the compiled model's step is the one that runs, read from there by the
+# robot file's checks and the CPG; nothing else holds a copy.
 INTEGRATOR = "RK4"
 TIMESTEP_S = 0.01
 
