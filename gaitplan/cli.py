@@ -148,12 +148,11 @@ def solve(scenario_path, library_path, rrd_path, out_path, spawn, **options) -> 
 
     from gaitplan.files import write_json_atomic
     from gaitplan.plan import get_planner, load_scenario
-    from gaitplan.plan.problem import DEFAULT_PLANNER
+    from gaitplan.plan.problem import planner_for
     from gaitplan.plan.summary import default_recording_path, recording_text, solve_text
 
     scenario = load_scenario(scenario_path)
-    planner = options.pop("planner")
-    planner = (scenario.planner_name or DEFAULT_PLANNER) if planner is None else planner
+    planner = planner_for(scenario, options.pop("planner"))
     inputs = [scenario_path, *[p for p in (library_path or scenario.library_path,) if p]]
     inputs += input_files(scenario, library_path)  # the robot's files too (issue 35)
     if out_path is not None:

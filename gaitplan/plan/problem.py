@@ -58,8 +58,14 @@ class PlanningProblem:
 
     @property
     def default_planner(self) -> str:
-        """The scenario's planner, else informed A*."""
-        return self.scenario.planner_name or DEFAULT_PLANNER
+        """The scenario's planner, else informed A* (`planner_for`)."""
+        return planner_for(self.scenario)
+
+
+def planner_for(scenario: Scenario, planner: str | None = None) -> str:
+    """The planner a solve of `scenario` uses: `planner` when given, else the scenario's, else
+    informed A* (`DEFAULT_PLANNER`)."""
+    return planner if planner is not None else scenario.planner_name or DEFAULT_PLANNER
 
 
 def library_controls(
