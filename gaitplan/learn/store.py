@@ -123,7 +123,9 @@ class RunStore:
         """The store in `run_dir`, locked (`parameter`: what named it, for the lock's message)."""
         run_dir = Path(run_dir)
         if not (run_dir / DB_NAME).is_file():
-            raise InputError(f"{run_dir}: no run to resume (no {DB_NAME} in it)")
+            raise InputError(
+                f"{parameter} {run_dir}: no run to resume (no {DB_NAME} in it)", parameter
+            )
         lock_fd = _lock(run_dir, parameter)
         note_input(run_dir / DB_NAME)  # an input of the command too: no output replaces it
         try:
