@@ -9,7 +9,7 @@ output replaces a file the call reads. Imports of the heavy stages happen inside
 from __future__ import annotations
 
 import dataclasses
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING
 
@@ -55,6 +55,7 @@ __all__ = [
     "write_recording",
 ]
 
+DEFAULT_ROBOT = "snake7"  # what a new build learns when no robot is given
 BuildProgress = Callable[[int, int, float, list], None]
 SwitchProgress = Callable[[int, int], None]
 
@@ -170,7 +171,7 @@ def sample(
 
 
 def build_library(
-    robot: str | RobotSpec = "snake7",
+    robot: str | RobotSpec | None = None,
     method: str | None = None,
     budget: int | None = None,
     *,
@@ -185,16 +186,21 @@ def build_library(
     world: str | Path | World | None = None,
     switch_progress: SwitchProgress | None = None,
     switches: bool = True,
+    method_options: Mapping[str, float] | None = None,
 ) -> BuildReport:
     """Build (or, with `resume`, continue) a gait library: one fastest stable gait per bin.
 
     A new build needs `method` (one of `gaitplan.learn.METHODS`) and `budget`
-    (evaluations). Every evaluation is stored in ``RUN_DIR/run.sqlite``, so a killed build
-    resumes; a larger `budget` extends a finished one. A dead worker is replaced and its call
+    (evaluations); its `robot` defaults to snake7 (a resumed run keeps its own). Every
+    evaluation is stored in ``RUN_DIR/run.sqlite``, so a killed build resumes; a larger
+    `budget` extends a finished one. A dead worker is replaced and its call
     replaced: `progress(done, budget, evals_per_s, best_m_s_per_bin)` is called as evaluations
     finish. Returns the report (library, paths, wall time, workers). `world` (a preset, a
     world file or a `World`; default Earth) is where the gaits are learned; the library records
-    it, and a resumed run must be given its own world or none. After the evaluations the
+    it, and a resumed run must be given its own world or none. `method_options` sets the
+    method's own knobs by name (``{"kappa": 0.3}``; each method declares its own, listed by
+    ``gaitplan build-library --help``); they are stored with the run, and a resumed run must be
+    given its own or none. After the evaluations the
     library's gait-switch table is simulated (`add_switches`: primitives outside the budget,
     counted in ``library.switch.n_simulated``; `switch_progress(rows_done, rows)`) and the
     library is written as schema version 3 (pairs and the from-rest row); with `switches` False it stays schema version 1
@@ -203,48 +209,34 @@ def build_library(
     from gaitplan.worlds import resolve_world
 
     arguments.check_build_library(
-        robot, method, run_dir, out, resume, progress, switch_progress, world, switches
-    )
+        robot, method, run_dir, out, resume, progress, switch_progress, world, switches,
+        method_options,
+    )  # fmt: skip
     learned_in = None if world is None else resolve_world(world)  # fails fast, before imports
     from gaitplan.learn import BuildSession
+    from gaitplan.workers import check_executor
 
-    if budget is not None:
-        checks.count(budget, "budget", high=checks.MAX_BUDGET)
-    if seed is not None:
-        checks.seed(seed)
     if workers is not None:
         checks.count(workers, "workers", high=checks.MAX_WORKERS)
-    checks.one_of(executor, "executor", ("local", "ray"))
-    pool = dict(workers=workers, executor=executor, address=address)
+    check_executor(executor, address)
+    spec = None if robot is None else load_robot(robot)
     if resume is not None:
         if run_dir is not None or out is not None:
             raise InputError("resume continues a run in place; drop run_dir/out", "resume")
-        resume_dir = Path(resume)
-        if not (resume_dir / "run.sqlite").is_file():
-            raise InputError(f"resume {resume}: no run store (run.sqlite) there", "resume")
-        name = None if robot == "snake7" else load_robot(robot).name
-        session = BuildSession.resume(
-            resume_dir,
-            budget=budget,
-            robot=name,
-            method=method,
-            seed=seed,
-            world=learned_in,
-            **pool,
-        )
     else:
         if method is None or budget is None:
             raise InputError("method and budget are required (or resume RUN_DIR)", "method")
         if run_dir is not None and Path(run_dir).exists() and not Path(run_dir).is_dir():
             raise InputError(f"run_dir {run_dir}: exists and is not a directory", "run_dir")
-        spec = load_robot(robot)
+        spec = spec or load_robot(DEFAULT_ROBOT)
         arguments.robot_in_world(spec, learned_in)
         if out is not None:
             check_output_path(out, inputs=arguments.build_inputs(spec, world, run_dir), flag="out")
-        session = BuildSession.start(
-            spec, method, budget, seed=seed or 0, run_dir=run_dir, out=out,
-            world=learned_in or resolve_world(None), **pool,
-        )  # fmt: skip
+    session = BuildSession.open(
+        run_dir if resume is None else resume, spec, method, budget, resume=resume is not None,
+        seed=seed, out=out, options=method_options or None, workers=workers, executor=executor,
+        address=address, world=learned_in,
+    )  # fmt: skip
     with session:
         if progress is None:
             report = session.run()
@@ -446,10 +438,6 @@ def solve(
     planner: str | None = None,
     time_limit_s: float | None = None,
     seed: int | None = None,
-    heuristic_weight: float | None = None,
-    heuristic: str | None = None,
-    propagation: str | None = None,
-    max_propagations: int | None = None,
     control_set: str | None = None,
     control_count: int = 15,
     control_seed: int = 0,
@@ -461,6 +449,7 @@ def solve(
     draws: int = 1,
     clearance_m: float = 0.0,
     adapt: str = "none",
+    **planner_options: object,
 ) -> Solution:
     """Plan a gait sequence to the scenario's goal in the nominal model, then execute it in
     MuJoCo: with `execute` ``open-loop`` (the plan's gaits in order), ``replan`` or ``policy``
@@ -481,8 +470,13 @@ def solve(
     (``result.world_mismatch``). The informed A*'s `heuristic` is ``grid`` (default: the
     obstacle-aware cost-to-go, weight 2.0) or ``euclidean`` (straight line, weight 1.5). It uses
     a version-2 library's gait-switch table for children whose gait differs from their parent's;
-    `require_switches` refuses (InputError) a control set without one. An option the planner
-    does not read (`heuristic` for ``rrt``) is refused (PlannerError).
+    `require_switches` refuses (InputError) a control set without one.
+
+    `planner_options` are the knobs the planners declare, by keyword (`Planner.options`;
+    ``gaitplan solve --help`` lists them): A*'s `heuristic`, `heuristic_weight`,
+    `max_expansions`, the OMPL planners' `propagation`, `max_propagations`, … Each is checked
+    against its declaration (InputError out of range); one the planner does not read
+    (`heuristic` for ``rrt``) is refused (PlannerError).
     """
     from gaitplan.plan import load_problem
     from gaitplan.plan import solve as plan_and_execute
@@ -491,8 +485,7 @@ def solve(
     from gaitplan.plan.controls import require_switches as check_switches
     from gaitplan.plan.disturbance import MAX_DRAWS, load_disturbance
     from gaitplan.plan.executors import EXECUTORS
-    from gaitplan.plan.heuristic import HEURISTICS
-    from gaitplan.plan.propagation import PROPAGATIONS
+    from gaitplan.plan.planners import check_knobs
     from gaitplan.plan.solve import SolveRequest
 
     arguments.check_solve(scenario, library, progress)
@@ -502,14 +495,6 @@ def solve(
         )
     if seed is not None:
         checks.seed(seed)
-    if heuristic_weight is not None:
-        checks.finite(heuristic_weight, "heuristic_weight", low=1.0, high=100.0)
-    if heuristic is not None:
-        checks.one_of(heuristic, "heuristic", HEURISTICS)
-    if propagation is not None:
-        checks.one_of(propagation, "propagation", PROPAGATIONS)
-    if max_propagations is not None:
-        checks.count(max_propagations, "max_propagations", high=checks.MAX_BUDGET)
     if control_set is not None:
         checks.one_of(control_set, "control_set", RANDOM_CONTROL_SETS)
         checks.count(control_count, "control_count", high=10_000)
@@ -518,6 +503,7 @@ def solve(
     checks.count(draws, "draws", high=MAX_DRAWS)
     checks.finite(clearance_m, "clearance_m", low=0.0, high=10.0)
     checks.one_of(adapt, "adapt", ADAPTATIONS)
+    check_knobs(planner_options)  # before any file is read; the planner's own are checked below
     if adapt != "none" and execute == "open-loop":
         raise InputError("adapt: open-loop decides nothing; adapt with replan or policy", "adapt")
     disturbance = None if disturb is None else load_disturbance(disturb)
@@ -536,10 +522,7 @@ def solve(
         draws=draws,
         clearance_m=clearance_m,
         adapt=adapt,
-        heuristic_weight=heuristic_weight,
-        heuristic=heuristic,
-        propagation=propagation,
-        max_propagations=max_propagations,
+        **planner_options,
     )
     return plan_and_execute(problem, request, progress)
 

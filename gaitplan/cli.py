@@ -20,11 +20,13 @@ from gaitplan.cli_options import (
     GaitplanGroup,
     LazyProgress,
     ParamOverrides,
+    PlannerCommand,
     RegistryHelp,
     default_time_limit_s,
     executor_choices,
     executor_options,
     method_choices,
+    method_options_help,
     out_dir_option,
     planner_choices,
     require_switches_option,
@@ -85,13 +87,9 @@ def evaluate(robot_name: str, params: dict | None, seed: int, as_json: bool, wor
 # ---------------------------------------------------------------- planning
 
 
-@main.command()
+@main.command(cls=PlannerCommand)
 @click.argument("scenario_path", metavar="SCENARIO")
 @click.option("--planner", default=None, cls=RegistryHelp, help_of=planner_choices)
-@click.option("--propagation", default=None, help="OMPL planners: physics (default) or expected.")
-@click.option(
-    "--max-propagations", type=int, default=None, help="OMPL planners: stop after N propagations."
-)
 @click.option(
     "--library", "library_path", default=None, help="Gait library (overrides the scenario's)."
 )
@@ -112,13 +110,6 @@ def evaluate(robot_name: str, params: dict | None, seed: int, as_json: bool, wor
 )
 @click.option(
     "--control-seed", type=int, default=0, show_default=True, help="Seed of a random set."
-)
-@click.option("--heuristic", default=None, help="Informed A*: grid (default) or euclidean.")
-@click.option(
-    "--heuristic-weight",
-    type=float,
-    default=None,
-    help="A* f = g + w·h [default: grid 2.0, euclidean 1.5].",
 )
 @click.option(
     "--allow-world-mismatch",
@@ -157,12 +148,11 @@ def solve(scenario_path, library_path, rrd_path, out_path, spawn, **options) -> 
 
     from gaitplan.files import write_json_atomic
     from gaitplan.plan import get_planner, load_scenario
-    from gaitplan.plan.problem import DEFAULT_PLANNER
+    from gaitplan.plan.problem import planner_for
     from gaitplan.plan.summary import default_recording_path, recording_text, solve_text
 
     scenario = load_scenario(scenario_path)
-    planner = options.pop("planner")
-    planner = (scenario.planner_name or DEFAULT_PLANNER) if planner is None else planner
+    planner = planner_for(scenario, options.pop("planner"))
     inputs = [scenario_path, *[p for p in (library_path or scenario.library_path,) if p]]
     inputs += input_files(scenario, library_path)  # the robot's files too (issue 35)
     if out_path is not None:
@@ -278,8 +268,12 @@ def robustness(scenarios, executors, disturbances, out_dir, **options) -> None:
 
 
 @main.command("build-library")
-@robot_option()
+@robot_option(default=None, help=" [default: snake7; a resumed run: its own]")
 @click.option("--method", default=None, cls=RegistryHelp, help_of=method_choices)
+@click.option(
+    "--method-options", type=ParamOverrides(), default=None, cls=RegistryHelp,
+    help_of=method_options_help,
+)  # fmt: skip
 @click.option(
     "--budget", type=int, default=None, help="Evaluations in total [required unless --resume]."
 )

@@ -25,9 +25,11 @@ __all__ = [
     "default_time_limit_s",
     "executor_choices",
     "method_choices",
+    "method_options_help",
     "planner_choices",
     "GaitplanGroup",
     "LazyProgress",
+    "PlannerCommand",
     "ParamOverrides",
     "executor_options",
     "out_dir_option",
@@ -72,9 +74,15 @@ def executor_choices() -> str:
 
 
 def method_choices() -> str:
-    from gaitplan.learn.methods import METHODS
+    from gaitplan.learn.registry import method_help
 
-    return f"Method, one of: {', '.join(METHODS)}."
+    return f"Method, one of: {method_help()}."
+
+
+def method_options_help() -> str:
+    from gaitplan.learn.registry import method_options_help as knobs
+
+    return f"The method's own knobs, NAME=VALUE,... (stored with the run); defaults: {knobs()}."
 
 
 def _flag_of(ctx: click.Context, parameter: str) -> str:
@@ -125,6 +133,26 @@ class GaitplanCommand(click.Command):
             except OSError as exc:  # a path the checks at the door could not foresee
                 where = f"{exc.filename}: " if exc.filename else ""
                 _fail(f"{where}{exc.strerror or exc}")
+
+
+class PlannerCommand(GaitplanCommand):
+    """A command that also takes every planner's knobs as ``--flags``, generated from the
+    planner registry's declarations (`gaitplan.plan.planners.OPTIONS`) the first time the
+    command parses or shows help, so the registry is imported only then; each flag's value
+    (None when not given) goes to the command by the knob's name."""
+
+    _knobs_added = False
+
+    def get_params(self, ctx: click.Context) -> list[click.Parameter]:
+        if not self._knobs_added:
+            from gaitplan.plan.planners import OPTIONS, option_help
+
+            self.params += [
+                click.Option([o.flag, o.name], type=o.kind, default=None, help=option_help(o))
+                for o in OPTIONS.values()
+            ]
+            self._knobs_added = True
+        return super().get_params(ctx)
 
 
 class GaitplanGroup(click.Group):
@@ -253,10 +281,10 @@ class ParamOverrides(click.ParamType):
         return values
 
 
-def robot_option(default: str | None = "snake7", required: bool = False):
+def robot_option(default: str | None = "snake7", required: bool = False, help: str = ""):
     return click.option(
         "--robot", "robot_name", default=default, required=required, show_default=default is not None,
-        help="A robot's name (gaitplan robots) or a robot file's path.",
+        help="A robot's name (gaitplan robots) or a robot file's path." + help,
     )  # fmt: skip
 
 

@@ -69,7 +69,7 @@ BAD = [
         _set("mjcf", {"package": "no_such_package_xyz", "resource": "a.xml"}),
         "mjcf.package 'no_such_package_xyz' is not importable",
     ),
-    (_set("timestep_s", 0.01), "timestep_s: the model steps 0.005 s, the file says 0.01 s"),
+    (_set("timestep_s", 0.005), "timestep_s is not a robot file key: the step is the MJCF's"),
     (_set("integrator", "RK4"), "integrator: the model runs implicitfast, the file says RK4"),
     (_set("yaw_rate_bin_edges_deg_s", [0.0, -1.0]), "yaw_rate_bin_edges_deg_s must be strictly"),
     (_set("params", 0, "name", "dphi"), "params names must be unique"),
@@ -219,3 +219,32 @@ def test_the_ant_solves_its_goal_scenario_in_mujoco(tmp_path):
     assert result.exit_code == 0, result.output
     executed = json.loads(out.read_text())["executed"]
     assert executed["reached_goal"] and not executed["collided"]
+
+
+def test_importing_the_robots_reads_no_robot_until_one_is_asked_for(tmp_path):
+    """`import gaitplan.robots` reads no robot file (nor compiles its MJCF); the first
+    `get_robot` of a built-in reads that one alone, and a robot file may not take the name of
+    a built-in that has not been read yet."""
+    import shutil
+    import subprocess
+    import sys
+
+    import gaitplan.robots
+
+    here = Path(gaitplan.robots.__file__).parent
+    for name in ("snake7.yaml", "snake7.xml"):
+        shutil.copy(here / name, tmp_path / name)
+    code = (
+        "import gaitplan.robots as r\n"
+        "from gaitplan.errors import InputError\n"
+        "assert r.ROBOTS == {}, r.ROBOTS\n"
+        "assert r.get_robot('superball') is r.get_robot('superball')\n"
+        "assert set(r.ROBOTS) == {'superball'} and 'snake7' in r.robot_names()\n"
+        "try:\n"
+        f"    r.get_robot({str(tmp_path / 'snake7.yaml')!r})\n"
+        "except InputError as exc:\n"
+        "    print(exc)\n"
+    )
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 0, proc.stderr
+    assert "robot name 'snake7' is taken by the built-in robot" in proc.stdout
