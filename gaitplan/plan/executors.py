@@ -44,6 +44,8 @@ TIME_ALLOWANCE = 2.0
 EXTRA_PRIMITIVES = 10
 REPLAN_TOLERANCE_M = 0.1
 REPLAN_TOLERANCE_RAD = 0.15
+# off the path by more than this (or with no free gait), the tracker alone is not trusted: re-plan
+REPLAN_OFF_PATH_M = 0.3
 DECISION_BUDGET = 0.15  # of a primitive: a decision's time, physics checks and re-plan together
 
 
@@ -265,7 +267,12 @@ class _Replan:
                 observed, self.previous, self.experience.predictor, simulate, len(self.physics)
             )
             self.step = min(self.tracker.index + 1, len(self.chain) - 1)
-            chain = self._replan(start, self.budget_s - (time.perf_counter() - t0))
+            nearest = self.chain[self.tracker.index].pose
+            lost = self.tracker.stuck or (
+                math.hypot(observed.x - nearest.x, observed.y - nearest.y) > REPLAN_OFF_PATH_M
+            )
+            budget_s = self.budget_s - (time.perf_counter() - t0)
+            chain = self._replan(start, budget_s) if lost else None
             first = chain[1].control if chain is not None and len(chain) > 1 else None
             if first is not None and (simulated.get(first) or simulate([first])[0]).valid:
                 self._follow(chain)

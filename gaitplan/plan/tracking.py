@@ -90,6 +90,7 @@ class PathTracker:
     sweeps: list[Sweep]
     waypoints: np.ndarray
     index: int = 0
+    stuck: bool = False  # the last choice found no free gait (the clearest one was taken)
 
     def choose(
         self,
@@ -109,6 +110,7 @@ class PathTracker:
         those is free, then the best ones at each narrower margin; a gait whose edge collides,
         tips or leaves the bounds is no candidate, and the others are ranked with the
         simulated end pose (plus the adaptation model's correction)."""
+        self.stuck = False
         ahead = self.waypoints[self.index :, :2]
         self.index += int(np.argmin(np.hypot(ahead[:, 0] - pose.x, ahead[:, 1] - pose.y)))
         # simulated, the first primitive's sweep is checked in physics: rank every gait
@@ -175,6 +177,7 @@ class PathTracker:
         return position + HEADING_WEIGHT_M * abs(wrap_angle(pose.theta - theta))
 
     def _clearest(self, pose: SE2) -> int:
+        self.stuck = True
         return max(range(len(self.sweeps)), key=lambda k: self._worst_clearance(pose, k))
 
     def _worst_clearance(self, pose: SE2, k: int) -> float:
