@@ -9,6 +9,7 @@ output replaces a file the call reads. Imports of the heavy stages happen inside
 from __future__ import annotations
 
 import dataclasses
+import json
 from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING
@@ -88,6 +89,25 @@ def evaluate_gait(
     arguments.check_evaluate_gait(robot, params, seed, world)
     spec = load_robot(robot)
     return evaluate_gaits(spec, np.atleast_2d(_params(spec, params)), [seed], world=world)[0]
+
+
+def evaluate_text(
+    robot: str | RobotSpec,
+    params: Sequence[float] | dict[str, float] | None = None,
+    *,
+    seed: int = 0,
+    world: str | Path | World | None = None,
+    as_json: bool = False,
+) -> str:
+    """`evaluate_gait`'s outcome as `gaitplan evaluate` prints it: the gait by parameter name,
+    its velocity, yaw rate, stability and expected motion per primitive (or one JSON object
+    with every parameter evaluated and the seed)."""
+    from gaitplan.evaluate.report import outcome_json, outcome_text
+
+    arguments.check_evaluate_text(robot, params, seed, world, as_json)
+    outcome = evaluate_gait(robot, params, seed=seed, world=world)
+    spec = load_robot(robot)
+    return json.dumps(outcome_json(spec, outcome)) if as_json else outcome_text(spec, outcome)
 
 
 def evaluate_gaits(
@@ -347,14 +367,22 @@ def library_text(library: str | Path, *, robot: str | RobotSpec | None = None) -
     return f"{library_header(lib, library)}\n{library_table(lib)}"
 
 
-def list_robots(files: Sequence[str | Path] = ()) -> list[RobotSpec]:
+def list_robots(
+    files: Sequence[str | Path] = (),
+    on_skipped: Callable[[str, str], None] | None = None,
+) -> list[RobotSpec]:
     """The robots of `files` (robot files, read and checked), or with none every robot gaitplan
-    knows: built-in, plugins and the shipped robot files (`gaitplan robots`)."""
-    from gaitplan.robots import all_robots
+    knows: built-in, plugins and the shipped robot files (`gaitplan robots`); a shipped file
+    that does not load (the Ant without Gymnasium) is left out and `on_skipped(name, error)`
+    told why."""
+    from gaitplan.robots import all_robots, load_shipped
 
-    arguments.check_list_robots(files)
+    arguments.check_list_robots(files, on_skipped)
     if files:
         return [load_robot(str(f)) for f in files]
+    for name, error in load_shipped().items():
+        if on_skipped is not None:
+            on_skipped(name, error)
     return list(all_robots().values())
 
 

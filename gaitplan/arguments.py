@@ -294,13 +294,19 @@ def check_library_text(library_, robot_) -> None:
     robot(robot_, optional=True)
 
 
-def check_list_robots(files) -> None:
+def check_list_robots(files, on_skipped=None) -> None:
     if isinstance(files, str | bytes) or not isinstance(files, list | tuple):
         raise InputError(
             f"files must be a list or tuple of robot files, got {short(files)}", "files"
         )
     for file in files:
         path(file, "files")
+    callback(on_skipped, "on_skipped")
+
+
+def check_evaluate_text(robot_, params_, seed, world_, as_json) -> None:
+    check_evaluate_gait(robot_, params_, seed, world_)
+    flag(as_json, "as_json")
 
 
 def check_view(path_) -> None:

@@ -53,13 +53,12 @@ def main() -> None:
 def robots(files: tuple[str, ...], robot_files: tuple[str, ...], as_json: bool) -> None:
     """List every robot (built-in, plugin, shipped file, files read) with its source, parameters,
     bins, thresholds; with robot FILEs (or --robot FILE), read and list those."""
-    from gaitplan.robots import load_shipped
     from gaitplan.robots.listing import describe
 
-    files = files + robot_files
-    for name, error in () if files else load_shipped().items():  # the Ant without Gymnasium
+    def skipped(name: str, error: str) -> None:  # e.g. the Ant without Gymnasium
         click.echo(f"note: shipped robot {name!r} not listed: {error}", err=True)
-    specs = api.list_robots(files)
+
+    specs = api.list_robots(files + robot_files, on_skipped=skipped)
     if as_json:
         click.echo(json.dumps([spec.to_dict() for spec in specs], indent=2))
         return
@@ -77,11 +76,7 @@ def robots(files: tuple[str, ...], robot_files: tuple[str, ...], as_json: bool) 
 @world_option()
 def evaluate(robot_name: str, params: dict | None, seed: int, as_json: bool, world) -> None:
     """Simulate one gait and print its steady-state motion."""
-    from gaitplan.evaluate.report import outcome_json, outcome_text
-
-    outcome = api.evaluate_gait(robot_name, params or {}, seed=seed, world=world)
-    spec = api.load_robot(robot_name)
-    click.echo(json.dumps(outcome_json(spec, outcome)) if as_json else outcome_text(spec, outcome))
+    click.echo(api.evaluate_text(robot_name, params or {}, seed=seed, world=world, as_json=as_json))
 
 
 # ---------------------------------------------------------------- planning
