@@ -6,13 +6,16 @@ records. `register_executor` adds one; each entry prepares once per scenario (a 
 computed once, then every draw reuses it) and makes a fresh controller per run.
 
 - ``open-loop``: the plan's gaits in order, whatever happens (the thesis' execution).
-- ``replan``: follows the plan while the observed pose stays within a tolerance of the planned
-  one; otherwise (or when the plan runs out) it re-plans with the planner from the observed
-  pose, in the nominal model, the planned state at this point moved rigidly onto the observed
-  pose and the controller's own CPG state, with the search's grid cost-to-go reused (warm start)
-  within what is left of `DECISION_BUDGET` (a fifth of a primitive) after it has chosen the gait
-  that steers back onto the current plan (`gaitplan.plan.tracking`), which it runs when the
-  re-plan finds nothing in time.
+- ``replan``: a model-predictive tracker of the plan. Each decision moves the state it predicted
+  for this moment (the nominal model's end state of the gait it chose, with its pose; the start
+  state at first) rigidly onto the observed pose and simulates gaits from there for one
+  primitive in the nominal model (`PhysicsPropagator.children`). It runs the plan's next gait
+  while on track (within `REPLAN_TOLERANCE_M` / `_RAD` of the planned pose) and that gait
+  simulates free; else `PathTracker.choose` picks one among the cylinders grown by the plan's
+  clearance, then half of it, then as they are (`PlannedRun.margin_worlds`). Lost (more than
+  `REPLAN_OFF_PATH_M` from the path, or no free gait), it re-plans from the observed pose over
+  the library's expectations within what is left of `DECISION_BUDGET` and runs the new plan if
+  its first gait simulates free.
 - ``policy``: the lattice policy of `gaitplan.plan.policy` (value iteration once per scenario,
   one lookup per decision, body sweeps checked against the obstacles).
 """
