@@ -25,7 +25,7 @@ from gaitplan.plan.disturbance import (
 from gaitplan.plan.execute import RobotRun
 from gaitplan.plan.executors import PlannedRun
 from gaitplan.plan.policy import LatticePolicy
-from gaitplan.plan.propagation import PhysicsPropagator
+from gaitplan.plan.propagation import ExpectedPropagator, PhysicsPropagator
 from gaitplan.plan.summary import solve_text
 from gaitplan.plan.sweep import body_sweeps
 from gaitplan.plan.tracking import PathTracker
@@ -332,3 +332,16 @@ def test_when_no_plan_keeps_the_clearance_the_planner_keeps_half_and_says_so():
     assert (out["clearance_m"], out["requested_clearance_m"]) == (0.05, 0.1)
     text = solve_text(result, load_problem(trap).scenario.goal)
     assert "planned 0.05 m clear of the obstacles: no plan kept 0.1 m" in text
+
+
+def test_an_adapting_replan_searches_over_the_corrected_motions():
+    problem = load_problem(GOAL1)
+    world = PlanningWorld(problem)
+    control = problem.controls.controls[0]
+    nominal = ExpectedPropagator(problem, world).propagate(world.start_pose, None, control)
+    slower = SE2(0.5 * control.expected_delta.x, 0.0, 0.0)
+    corrected = ExpectedPropagator(problem, world, lambda c: slower).propagate(
+        world.start_pose, None, control
+    )
+    assert nominal.end_pose == world.start_pose.compose(control.expected_delta)
+    assert corrected.end_pose == world.start_pose.compose(slower)

@@ -66,7 +66,8 @@ class PlannedRun:
 
     world: PlanningWorld
     chain: list[Node]
-    replan: Callable[[PlanningWorld, float], list[Node] | None] | None = None
+    # a new plan from a world's start within a budget (s), optionally over other motions
+    replan: Callable[..., list[Node] | None] | None = None
     adapt: str = "none"  # the adaptation model (`gaitplan.plan.adapt`)
     # the obstacles as they are (the world's are grown by `clearance_m`; None: the world's)
     executed: Scenario | None = None
@@ -306,7 +307,14 @@ class _Replan:
         return world.starting_at(SimState(physics, state.cpg), observed)
 
     def _replan(self, start: PlanningWorld, budget_s: float) -> list[Node] | None:
-        return self.planned.replan(start, budget_s) if budget_s > 0 else None
+        """A new plan from `start` over the library's expectations, corrected by what the run
+        has learnt when adapting."""
+        if budget_s <= 0:
+            return None
+        if not self.experience.adapting:
+            return self.planned.replan(start, budget_s)
+        predictor = self.experience.predictor
+        return self.planned.replan(start, budget_s, lambda c: predictor.motion(c.index, c.index))
 
 
 def _prepare_replan(planned: PlannedRun):

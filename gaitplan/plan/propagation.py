@@ -9,6 +9,7 @@ against the footprint (no physics, no state). Both answer `propagate(pose, state
 from __future__ import annotations
 
 from collections import OrderedDict
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Protocol
 
@@ -152,10 +153,17 @@ class PhysicsPropagator:
 class ExpectedPropagator:
     """Edges composed from the controls' expected transitions; valid if the arc stays free."""
 
-    def __init__(self, problem: PlanningProblem, world: PlanningWorld | None = None) -> None:
+    def __init__(
+        self,
+        problem: PlanningProblem,
+        world: PlanningWorld | None = None,
+        motion: Callable[[Control], SE2] | None = None,
+    ) -> None:
         """`world`: a search over expectations from that world's start (what a closed-loop
-        re-plan runs in a fraction of a primitive)."""
+        re-plan runs in a fraction of a primitive); `motion`: each control's expected motion
+        instead of the library's (an adapting executor's corrected expectations)."""
         self.world = world
+        self.motion = motion
         if not problem.controls.has_expectations:
             raise PlannerError(
                 f"expected propagation needs expected transitions; control set "
@@ -164,7 +172,7 @@ class ExpectedPropagator:
         self.problem = problem
 
     def propagate(self, pose: SE2, state: SimState | None, control: Control) -> Edge:
-        delta = control.expected_delta
+        delta = control.expected_delta if self.motion is None else self.motion(control)
         arc = arc_points(pose, delta)
         validity, goal = self.problem.validity, self.problem.scenario.goal
         free = all(validity.is_free(x, y) for x, y in arc)

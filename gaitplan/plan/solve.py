@@ -148,11 +148,12 @@ def _execute(
         return []
     options = request.options
 
-    def replan(start: PlanningWorld, budget_s: float) -> list[Node] | None:
-        """A plan from `start` within `budget_s`: over the library's expectations where it has
-        them (the executor checks each gait in physics before it runs it), else simulated."""
+    def replan(start: PlanningWorld, budget_s: float, motion=None) -> list[Node] | None:
+        """A plan from `start` within `budget_s`: over the library's expectations (or the
+        executor's corrected ones, `motion`) where it has them (the executor checks each gait
+        in physics before it runs it), else simulated."""
         search = (
-            ExpectedPropagator(start.problem, start)
+            ExpectedPropagator(start.problem, start, motion)
             if start.problem.controls.has_expectations
             else PhysicsPropagator(start, drive_every_control=planner.simulates_siblings)
         )
