@@ -31,10 +31,6 @@ MARGIN_M = 0.0  # beyond the clearance the planner already grew the obstacles by
 ARC_POINTS = 16
 
 
-SOFT_CLEARANCE_M = 0.0
-CLEARANCE_WEIGHT = 2.0
-
-
 def clearance_m(world: PlanningWorld, x: np.ndarray, y: np.ndarray) -> np.ndarray:
     """Distance (m) from each point to the nearest obstacle surface or bounds edge (< 0 inside
     an obstacle or outside the bounds)."""
@@ -78,7 +74,6 @@ class Move:
     control: int
     end: SE2
     goal_depth_m: float | None
-    start: SE2 | None = None
 
 
 @dataclass
@@ -149,12 +144,6 @@ class PathTracker:
         to the one after (a move into the goal disc: its depth, ≤ 0, and nothing more)."""
         if first.goal_depth_m is not None:
             return first.goal_depth_m
-        crowding = (
-            CLEARANCE_WEIGHT
-            * max(0.0, SOFT_CLEARANCE_M - self._worst_clearance(first.start, first.control))
-            if first.start is not None
-            else 0.0
-        )
         target1, target2 = self._targets()
         seconds = self._expected_moves(first.end, first.control, predictor)
         second = min(
@@ -164,7 +153,7 @@ class PathTracker:
             ),
             default=math.inf,
         )
-        return self._error(first.end, target1) + second + crowding
+        return self._error(first.end, target1) + second
 
     def _error(self, pose: SE2, target: int) -> float:
         """Position error (m) to waypoint `target` plus `HEADING_WEIGHT_M` per radian of
@@ -192,7 +181,7 @@ class PathTracker:
 
     def _simulated_move(self, pose: SE2, control: int, edge: Edge, predictor: Predictor) -> Move:
         delta = corrected(pose.relative(edge.end_pose), predictor.model.correction(control))
-        return Move(control, pose.compose(delta), self._goal_depth_m(edge.path_xy_m), pose)
+        return Move(control, pose.compose(delta), self._goal_depth_m(edge.path_xy_m))
 
     def _expected_moves(
         self, pose: SE2, previous: int | None, predictor: Predictor, check_sweeps: bool = True
@@ -209,4 +198,4 @@ class PathTracker:
                 continue
             delta = predictor.motion(control.index, previous)
             arc = arc_points(pose, delta, ARC_POINTS)
-            yield Move(control.index, pose.compose(delta), self._goal_depth_m(arc), pose)
+            yield Move(control.index, pose.compose(delta), self._goal_depth_m(arc))
