@@ -5,9 +5,14 @@ set -euo pipefail
 D=tools/experiments/adaptation
 gaitplan robustness scenarios/goal1.yaml \
   --executors open-loop,replan --adapt none,per-gait,gp \
-  --disturb $D/damage/snake_j3_dead.yaml,$D/damage/snake_wheels_locked.yaml,$D/damage/friction_half.yaml,$D/damage/mars.yaml \
+  --disturb moderate,$D/damage/snake_j3_dead.yaml,$D/damage/snake_wheels_locked.yaml,$D/damage/friction_half.yaml,$D/damage/mars.yaml \
   --draws 20 --clearance 0.1 --workers 1 --out $D/snake7
 gaitplan robustness scenarios/ant/goal.yaml \
   --executors open-loop,replan --adapt none,per-gait,gp \
   --disturb $D/damage/ant_leg_removed.yaml \
   --draws 20 --clearance 0.3 --workers 1 --out $D/ant
+# the hexapod without its left middle leg (the IT&E damage case), planned 0.1 m clear
+gaitplan robustness scenarios/hexapod/goal.yaml \
+  --executors open-loop,replan --adapt none,per-gait,gp \
+  --disturb $D/damage/hexapod_leg_removed.yaml \
+  --draws 20 --clearance 0.1 --workers 1 --out $D/hexapod
