@@ -47,3 +47,27 @@ def test_siblings_importing_each_other_through_their_package_are_no_cycle(tmp_pa
     (pkg / "b.py").write_text("from pkg.a import x\ny = x\n")
     proc = check(str(pkg))
     assert proc.returncode == 0 and "in 3 modules" in proc.stdout
+
+
+@pytest.mark.slow
+def test_an_evaluation_worker_unpickles_its_jobs_without_the_learning_methods():
+    """What a build's worker receives (its evaluator's recipe, a job, the call) loads the
+    simulator only: no scikit-learn, SciPy or pandas, which took seconds per worker start."""
+    import pickle
+
+    import numpy as np
+
+    from gaitplan.learn import EvaluatorFactory, Job
+    from gaitplan.learn.executors import run_job
+
+    sent = pickle.dumps((EvaluatorFactory("snake7"), Job(0, 3, np.zeros(4), 7, 0.0), run_job))
+    probe = (
+        "import pickle, sys; pickle.loads(sys.stdin.buffer.read()); "
+        "print(sorted(m for m in ('gaitplan.learn', 'sklearn', 'scipy', 'pandas') "
+        "if m in sys.modules))"
+    )
+    proc = subprocess.run(
+        [sys.executable, "-c", probe], input=sent, capture_output=True, timeout=60, cwd=ROOT
+    )
+    assert proc.returncode == 0, proc.stderr.decode()[-2000:]
+    assert proc.stdout.decode().strip() == "[]"

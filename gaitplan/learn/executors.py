@@ -7,57 +7,19 @@ can ask the next node the moment a worker frees.
 
 from __future__ import annotations
 
-import time
-from dataclasses import dataclass
+from gaitplan.evaluate.jobs import EvaluatorFactory, Finished, Job, run_job
+from gaitplan.workers import LocalPool, RayPool, WorkerPool, make_pool
 
-import numpy as np
-
-from gaitplan.evaluate.outcome import GaitOutcome
-from gaitplan.workers import LocalPool, RayPool, WorkerPool, make_pool, worker_name
-from gaitplan.worlds import EARTH, World
-
-
-@dataclass(frozen=True)
-class Job:
-    """One evaluation to run: the `index`-th ask of the run, made by node `node`."""
-
-    index: int
-    node: int
-    params: np.ndarray
-    seed: int
-    submitted_at: float
-
-
-@dataclass(frozen=True)
-class Finished:
-    """A job's outcome, which worker ran it and when (unix time on the worker's clock)."""
-
-    job: Job
-    outcome: GaitOutcome
-    worker: str
-    started_at: float
-    finished_at: float
-
-
-@dataclass(frozen=True)
-class EvaluatorFactory:
-    """Picklable recipe for a worker's evaluator: a registered robot in a world, one thread."""
-
-    robot: str
-    world: World = EARTH
-
-    def __call__(self):
-        from gaitplan.evaluate import Evaluator
-        from gaitplan.robots import get_robot
-
-        return Evaluator(get_robot(self.robot), n_threads=1, world=self.world)
-
-
-def run_job(evaluator, job: Job) -> Finished:
-    """Evaluate `job` with the worker's `evaluator` (the pool's call)."""
-    started = time.time()
-    outcome = evaluator.evaluate(job.params, seed=job.seed)
-    return Finished(job, outcome, worker_name(), started, time.time())
+__all__ = [
+    "EvaluatorFactory",
+    "Executor",
+    "Finished",
+    "Job",
+    "LocalExecutor",
+    "RayExecutor",
+    "make_executor",
+    "run_job",
+]
 
 
 class Executor:
