@@ -121,7 +121,7 @@ def build_cmd(*args: str) -> list[str]:
 @pytest.mark.parametrize("method", ["boknn"])
 def test_kill_9_then_resume_loses_and_repeats_nothing(tmp_path, snake7, method):
     """The driver process killed by SIGKILL; `--resume` in a new process (the QD methods'
-    resume is `test_an_interrupted_qd_run_resumes_into_the_same_run`, in-process)."""
+    resume is `test_an_interrupted_qd_run_resumes_into_the_run_compare_made`, in-process)."""
     budget = 30
     env = dict(os.environ, PYTHONPATH=str(REPO))
     run_dir = tmp_path / "killed"
@@ -170,52 +170,6 @@ def test_kill_9_then_resume_loses_and_repeats_nothing(tmp_path, snake7, method):
     killed, clean = load_library(tmp_path / "killed.json"), load_library(tmp_path / "s.json")
     assert killed.gaits == clean.gaits
     assert killed.provenance.evaluations_used == budget
-
-
-@pytest.fixture(scope="module")
-def one_snake7_worker():
-    """One local worker process shared by the sessions of a module (start-up costs seconds)."""
-    pool = LocalExecutor(EvaluatorFactory("snake7"), workers=1)
-    yield pool
-    pool.close()
-
-
-class _Interrupted(Exception):
-    pass
-
-
-@pytest.mark.slow
-@pytest.mark.parametrize("method", ["cma-mae", "bop-elites", "gp-elites"])
-def test_an_interrupted_qd_run_resumes_into_the_same_run(tmp_path, one_snake7_worker, method):
-    """A session that dies after 10 of 30 evaluations (an exception out of its progress
-    callback), resumed: every evaluation once, and the library of the uninterrupted run."""
-    from gaitplan.learn import BuildSession
-
-    budget, pool = 30, one_snake7_worker
-
-    def interrupt(done, rate, best):
-        if done >= 10:
-            raise _Interrupted
-
-    run_dir = tmp_path / "interrupted"
-    with BuildSession.start("snake7", method, budget, seed=5, run_dir=run_dir, executor=pool) as s:
-        with pytest.raises(_Interrupted):
-            s.run(interrupt)
-    while pool.n_pending:  # the job in flight dies with the session, as under kill -9
-        pool.wait_any()
-    n_before = len(rows(run_dir))
-    assert 10 <= n_before < budget and not (run_dir / "library.json").exists()
-    with BuildSession.resume(run_dir, executor=pool) as session:
-        resumed = session.run()
-    assert resumed.n_replayed == n_before and resumed.n_evaluated == budget - n_before
-    assert sorted(r[0] for r in rows(run_dir)) == list(range(budget))
-    straight_dir = tmp_path / "straight"
-    with BuildSession.start(
-        "snake7", method, budget, seed=5, run_dir=straight_dir, executor=pool
-    ) as session:
-        straight = session.run()
-    assert resumed.library.gaits == straight.library.gaits  # one worker: the same asks
-    assert resumed.library.provenance.evaluations_used == budget
 
 
 @pytest.mark.slow

@@ -1,7 +1,7 @@
 """cma-mae, bop-elites (pyribs) and gp-elites (ours): asks, tells and replay on made-up outcomes.
 
 The build loop on real MuJoCo evaluations (CLI, compare, kill -9 and resume) is covered for
-these methods in tests/test_learn_loop.py and tests/test_compare.py.
+these methods in tests/test_compare.py (a compare, and interrupted runs resumed into its pairs).
 """
 
 from __future__ import annotations
