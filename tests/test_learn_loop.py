@@ -117,16 +117,36 @@ def build_cmd(*args: str) -> list[str]:
     return [sys.executable, "-m", "gaitplan.cli", "build-library", "--quiet", *args]
 
 
+KILL_BUDGET, KILL_SEED = 20, 5  # the killed builds' settings, and the uninterrupted run's
+# the kill tests and the uninterrupted build they compare with: one worker, one straight build
+KILL_GROUP = pytest.mark.xdist_group("boknn-kills")
+
+
+@pytest.fixture(scope="module")
+def straight_boknn(tmp_path_factory):
+    """An uninterrupted BOkNN build on one worker (KILL_BUDGET evaluations, KILL_SEED): the
+    library a killed and resumed build of the same settings must give."""
+    from gaitplan.learn import BuildSession
+
+    run_dir = tmp_path_factory.mktemp("straight") / "run"
+    with BuildSession.start(
+        "snake7", "boknn", KILL_BUDGET, seed=KILL_SEED, run_dir=run_dir, workers=1
+    ) as session:
+        library = session.run().library
+    assert len(library.gaits) >= 2  # a library to tell a wrong resume from
+    return library
+
+
 @pytest.mark.slow
-@pytest.mark.parametrize("method", ["boknn"])
-def test_kill_9_then_resume_loses_and_repeats_nothing(tmp_path, snake7, method):
+@KILL_GROUP
+def test_kill_9_then_resume_loses_and_repeats_nothing(tmp_path, snake7, straight_boknn):
     """The driver process killed by SIGKILL; `--resume` in a new process (the QD methods'
     resume is `test_an_interrupted_qd_run_resumes_into_the_run_compare_made`, in-process)."""
-    budget = 30
+    budget = KILL_BUDGET
     env = dict(os.environ, PYTHONPATH=str(REPO))
     run_dir = tmp_path / "killed"
-    args = ["--method", method, "--budget", str(budget), "--workers", "1", "--seed", "5"]
-    args += ["--no-switches"]  # the gaits are what a resume must reproduce
+    args = ["--method", "boknn", "--budget", str(budget), "--workers", "1"]
+    args += ["--seed", str(KILL_SEED), "--no-switches"]  # the gaits: what a resume reproduces
     proc = subprocess.Popen(
         build_cmd(*args, "--run-dir", str(run_dir), "--out", str(tmp_path / "killed.json")),
         env=env,
@@ -156,19 +176,9 @@ def test_kill_9_then_resume_loses_and_repeats_nothing(tmp_path, snake7, method):
     assert "on 1 workers" in resumed.stdout  # a resumed run keeps its worker count
     indices = [r[0] for r in rows(run_dir)]
     assert len(indices) == budget and sorted(indices) == list(range(budget))
-
     # the same seed and budget without interruption gives the same library
-    straight = subprocess.run(
-        build_cmd(
-            *args, "--run-dir", str(tmp_path / "straight"), "--out", str(tmp_path / "s.json")
-        ),
-        env=env,
-        capture_output=True,
-        text=True,
-    )
-    assert straight.returncode == 0, straight.stderr
-    killed, clean = load_library(tmp_path / "killed.json"), load_library(tmp_path / "s.json")
-    assert killed.gaits == clean.gaits
+    killed = load_library(tmp_path / "killed.json")
+    assert killed.gaits == straight_boknn.gaits
     assert killed.provenance.evaluations_used == budget
 
 
@@ -297,30 +307,28 @@ def _set(text: str, key: str, value) -> str:
 
 
 @pytest.mark.slow
-def test_a_worker_killed_mid_build_is_replaced_and_nothing_is_lost_or_repeated(tmp_path, snake7):
+@KILL_GROUP
+def test_a_worker_killed_mid_build_is_replaced_and_nothing_is_lost_or_repeated(
+    tmp_path, snake7, straight_boknn
+):
     """kill -9 of a worker (not the driver): its job is queued again on a fresh worker."""
     from gaitplan.learn import BuildSession
 
-    def build(name: str, kill_after: int | None):
-        killed = []
-        with BuildSession.start(
-            "snake7", "boknn", 14, seed=2, run_dir=tmp_path / name, workers=1
-        ) as session:
+    killed = []
+    with BuildSession.start(
+        "snake7", "boknn", KILL_BUDGET, seed=KILL_SEED, run_dir=tmp_path / "killed", workers=1
+    ) as session:
 
-            def progress(done, rate, best):
-                if kill_after is not None and done >= kill_after and not killed:
-                    pid = int(session.store.records()[-1].worker.rpartition(":")[2])
-                    os.kill(pid, signal.SIGKILL)  # the worker is busy with the next job now
-                    killed.append(pid)
+        def progress(done, rate, best):
+            if done >= 6 and not killed:
+                pid = int(session.store.records()[-1].worker.rpartition(":")[2])
+                os.kill(pid, signal.SIGKILL)  # the worker is busy with the next job now
+                killed.append(pid)
 
-            report = session.run(progress)
-        return report, killed
-
-    report, killed = build("killed", kill_after=6)
+        report = session.run(progress)
     assert killed
     stored = rows(tmp_path / "killed")
-    assert sorted(r[0] for r in stored) == list(range(14))  # every evaluation exactly once
+    assert sorted(r[0] for r in stored) == list(range(KILL_BUDGET))  # every evaluation once
     workers = [r[2] for r in stored]
     assert len(set(workers)) == 2 and workers.index(workers[-1]) == 6  # a new worker redid job 6
-    straight, _ = build("straight", kill_after=None)
-    assert report.library.gaits == straight.library.gaits  # one worker: the same asks, same gaits
+    assert report.library.gaits == straight_boknn.gaits  # one worker: the same asks, same gaits
