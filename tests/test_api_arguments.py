@@ -75,10 +75,12 @@ def test_wrong_arguments_raise_the_project_s_errors_at_the_door(
 
 
 @pytest.mark.slow
-def test_a_large_batch_is_simulated_in_bounded_chunks_with_the_same_outcomes(snake7):
-    from gaitplan.arguments import MAX_ROWS_PER_CHUNK
+def test_a_large_batch_is_simulated_in_bounded_chunks_with_the_same_outcomes(snake7, monkeypatch):
+    from gaitplan import arguments
 
-    rows = MAX_ROWS_PER_CHUNK + 3  # the last row runs in a second chunk
+    # chunks of 4 rows instead of 64: the same code path, 7 simulations instead of 67
+    monkeypatch.setattr(arguments, "MAX_ROWS_PER_CHUNK", 4)
+    rows = arguments.MAX_ROWS_PER_CHUNK + 3  # the last 3 rows run in a second chunk
     params = np.repeat(snake7.default_params[None, :], rows, axis=0)
     outcomes = api.evaluate_gaits("snake7", params, list(range(rows)))
     assert len(outcomes) == rows
