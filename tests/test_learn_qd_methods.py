@@ -129,8 +129,12 @@ def test_gp_elites_fills_bins_faster_than_map_elites_on_a_smooth_landscape(snake
 
 
 @pytest.mark.slow
-def test_bop_elites_asks_its_sobol_design_then_an_ejie_maximiser(superball):
+def test_bop_elites_asks_its_sobol_design_then_an_ejie_maximiser(superball, monkeypatch):
+    from gaitplan.learn import bop_elites
+
+    monkeypatch.setattr(bop_elites, "SEARCH_RESTARTS", 1)  # one pattern search, not 5
     bop = make_method("bop-elites", superball, None, 0)
+    assert bop.emitter._search_nrestarts == 1
     n_initial = len(bop.initial)
     assert n_initial == 10 * superball.n_params
     told, _ = drive(bop, n_initial)
