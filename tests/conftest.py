@@ -1,6 +1,8 @@
 from __future__ import annotations
 
 import os
+from dataclasses import dataclass
+from pathlib import Path
 
 import pytest
 
@@ -44,3 +46,52 @@ def superball_evaluator(superball):
     from gaitplan.evaluate import Evaluator
 
     return Evaluator(superball, n_threads=2)
+
+
+def stored_evaluations(run_dir) -> list[tuple]:
+    """What a build's run store evaluated, in ask order (not which worker or when)."""
+    import sqlite3
+
+    columns = (
+        "eval_index, node, eval_seed, params, forward_velocity_m_s, yaw_rate_deg_s, stable, bin"
+    )
+    with sqlite3.connect(f"{run_dir}/run.sqlite") as db:
+        return list(db.execute(f"SELECT {columns} FROM evaluations ORDER BY eval_index"))
+
+
+@dataclass(frozen=True)
+class QDCompare:
+    """A `gaitplan compare` run: its output folder, the CLI arguments that made it, its
+    methods and budget (evaluations per pair)."""
+
+    out: Path
+    args: list[str]
+    methods: tuple[str, ...]
+    budget: int
+
+
+@pytest.fixture(scope="session")
+def qd_compare(tmp_path_factory) -> QDCompare:
+    """`gaitplan compare` of cma-mae, bop-elites and gp-elites on snake7, one trial of 25
+    evaluations each (the smallest compare budget) on 2 workers: one per pair at a time, so
+    each pair's evaluations are what any single-worker run of its seed evaluates. Its tests
+    (tests/test_compare.py: the compare itself and interrupted runs resumed into its pairs;
+    tests/test_ray_jobs.py: the same compare on Ray) are in xdist group "ray", so that
+    `--dist loadgroup` runs it once."""
+    from click.testing import CliRunner
+
+    from gaitplan.cli import main
+
+    methods, budget = ("cma-mae", "bop-elites", "gp-elites"), 25
+    out = tmp_path_factory.mktemp("qd") / "qd"
+    args = ["compare", "--robot", "snake7", "--methods", ",".join(methods), "--trials", "1",
+            "--workers", "2", "--out", str(out), "--budget", str(budget)]  # fmt: skip
+    result = CliRunner().invoke(main, args)
+    assert result.exit_code == 0, result.output
+    return QDCompare(out, args, methods, budget)
+
+
+@pytest.fixture(scope="session")
+def evaluations():
+    """`stored_evaluations`: a run store's evaluations in ask order."""
+    return stored_evaluations

@@ -43,31 +43,8 @@ def test_compare_two_methods_two_trials(tmp_path):
     assert again.exit_code == 0 and (out / "summary.md").read_text() == summary
 
 
-QD_METHODS = ["cma-mae", "bop-elites", "gp-elites"]
-QD_BUDGET = 25  # per pair: the smallest compare budget
-# the QD compare and the interrupted runs checked against its pairs: one worker, one compare
-QD_GROUP = pytest.mark.xdist_group("qd-compare")
-
-
-def evaluations_in(run_dir) -> list[tuple]:
-    """What a run evaluated, in ask order (not which worker or when)."""
-    columns = (
-        "eval_index, node, eval_seed, params, forward_velocity_m_s, yaw_rate_deg_s, stable, bin"
-    )
-    with sqlite3.connect(run_dir / "run.sqlite") as db:
-        return list(db.execute(f"SELECT {columns} FROM evaluations ORDER BY eval_index"))
-
-
-@pytest.fixture(scope="module")
-def qd_compare(tmp_path_factory):
-    """`gaitplan compare` of cma-mae, bop-elites and gp-elites on snake7, one trial of 25
-    evaluations each on 2 workers (one per pair at a time): its output folder and arguments."""
-    out = tmp_path_factory.mktemp("qd") / "qd"
-    args = ["compare", "--robot", "snake7", "--methods", ",".join(QD_METHODS), "--trials", "1",
-            "--workers", "2", "--out", str(out), "--budget", str(QD_BUDGET)]  # fmt: skip
-    result = CliRunner().invoke(main, args)
-    assert result.exit_code == 0, result.output
-    return out, args
+# with the Ray compare of the same pairs (tests/test_ray_jobs.py), on one worker: one compare
+QD_GROUP = pytest.mark.xdist_group("ray")
 
 
 @pytest.fixture(scope="module")
@@ -86,9 +63,9 @@ def test_compare_runs_the_quality_diversity_methods_and_resumes_them(qd_compare)
     """cma-mae, bop-elites and gp-elites as compare pairs; the same command again with the same
     budget resumes from the stores and simulates nothing (extending a budget is
     `test_experiment_extends_to_a_larger_budget_and_keeps_its_method_options`'s)."""
-    out, args = qd_compare
+    out, args, budget = qd_compare.out, qd_compare.args, qd_compare.budget
     summary = (out / "summary.md").read_text()
-    assert all(f"| {m} | 1 |" in summary for m in QD_METHODS)
+    assert all(f"| {m} | 1 |" in summary for m in qd_compare.methods)
     stores = sorted(out.rglob("run.sqlite"))
 
     def evaluations() -> list[int]:
@@ -98,12 +75,12 @@ def test_compare_runs_the_quality_diversity_methods_and_resumes_them(qd_compare)
                 counts.append(db.execute("SELECT COUNT(*) FROM evaluations").fetchone()[0])
         return counts
 
-    assert len(stores) == 3 and evaluations() == [QD_BUDGET] * 3
+    assert len(stores) == 3 and evaluations() == [budget] * 3
     again = CliRunner().invoke(main, args)
     assert again.exit_code == 0, again.output
-    assert evaluations() == [QD_BUDGET] * 3  # resumed, and nothing was left to do
+    assert evaluations() == [budget] * 3  # resumed, and nothing was left to do
     rows = list(csv.DictReader((out / "best_per_bin.csv").open()))
-    assert {r["evaluations"] for r in rows} == {str(QD_BUDGET)}
+    assert {r["evaluations"] for r in rows} == {str(budget)}
 
 
 class _Interrupted(Exception):
@@ -112,9 +89,9 @@ class _Interrupted(Exception):
 
 @pytest.mark.slow
 @QD_GROUP
-@pytest.mark.parametrize("method", QD_METHODS)
+@pytest.mark.parametrize("method", ["cma-mae", "bop-elites", "gp-elites"])
 def test_an_interrupted_qd_run_resumes_into_the_run_compare_made(
-    tmp_path, qd_compare, one_snake7_worker, method
+    tmp_path, qd_compare, evaluations, one_snake7_worker, method
 ):
     """A session that dies after 10 of 25 evaluations (an exception out of its progress
     callback), resumed: every evaluation once, and the evaluations and library of the
@@ -122,9 +99,9 @@ def test_an_interrupted_qd_run_resumes_into_the_run_compare_made(
     from gaitplan.learn import BuildSession, RunStore, resume_settings
     from gaitplan.library import load_library
 
-    out, _ = qd_compare
-    (straight,) = [p for p in make_pairs(QD_METHODS, 1, 0) if p.method == method]
-    straight_dir = out / "runs" / straight.name
+    budget = qd_compare.budget
+    (straight,) = [p for p in make_pairs(list(qd_compare.methods), 1, 0) if p.method == method]
+    straight_dir = qd_compare.out / "runs" / straight.name
     store = RunStore.open(straight_dir)
     seed = resume_settings(store).seed
     store.close()
@@ -136,21 +113,21 @@ def test_an_interrupted_qd_run_resumes_into_the_run_compare_made(
 
     run_dir = tmp_path / "interrupted"
     with BuildSession.start(
-        "snake7", method, QD_BUDGET, seed=seed, run_dir=run_dir, executor=pool
+        "snake7", method, budget, seed=seed, run_dir=run_dir, executor=pool
     ) as session:
         with pytest.raises(_Interrupted):
             session.run(interrupt)
     while pool.n_pending:  # the job in flight dies with the session, as under kill -9
         pool.wait_any()
-    n_before = len(evaluations_in(run_dir))
-    assert 10 <= n_before < QD_BUDGET and not (run_dir / "library.json").exists()
+    n_before = len(evaluations(run_dir))
+    assert 10 <= n_before < budget and not (run_dir / "library.json").exists()
     with BuildSession.resume(run_dir, executor=pool) as session:
         resumed = session.run()
-    assert resumed.n_replayed == n_before and resumed.n_evaluated == QD_BUDGET - n_before
-    assert [r[0] for r in evaluations_in(run_dir)] == list(range(QD_BUDGET))
-    assert evaluations_in(run_dir) == evaluations_in(straight_dir)
+    assert resumed.n_replayed == n_before and resumed.n_evaluated == budget - n_before
+    assert [r[0] for r in evaluations(run_dir)] == list(range(budget))
+    assert evaluations(run_dir) == evaluations(straight_dir)
     assert resumed.library.gaits == load_library(straight_dir / "library.json").gaits
-    assert resumed.library.provenance.evaluations_used == QD_BUDGET
+    assert resumed.library.provenance.evaluations_used == budget
 
 
 def test_later_trials_alone_are_the_pairs_of_the_whole_experiment():

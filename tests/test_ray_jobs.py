@@ -20,13 +20,11 @@ ray = pytest.importorskip(
     "ray", reason="the Ray executor needs gaitplan[ray] (.ci/run installs it)"
 )
 # pytest-xdist (--dist loadgroup): every Ray test on one worker, so two private Ray instances
-# never start at once on a small machine
+# never start at once on a small machine (and the QD compare shared with test_compare runs once)
 pytestmark = pytest.mark.xdist_group("ray")
 psutil = pytest.importorskip("psutil")
 
 ROOT = Path(__file__).resolve().parents[1]
-METHODS = ["mc", "knn"]
-BUDGET = 25  # per pair: the smallest compare budget
 
 
 @pytest.fixture(scope="module")
@@ -43,15 +41,6 @@ def local_ray():
     finally:
         ray.shutdown()
         shutil.rmtree(temp_dir, ignore_errors=True)
-
-
-def _evaluations(run_dir: Path) -> list[tuple]:
-    """What a run evaluated, in ask order (not who or when)."""
-    columns = (
-        "eval_index, node, eval_seed, params, forward_velocity_m_s, yaw_rate_deg_s, stable, bin"
-    )
-    with sqlite3.connect(run_dir / "run.sqlite") as db:
-        return list(db.execute(f"SELECT {columns} FROM evaluations ORDER BY eval_index"))
 
 
 def _ray_workers() -> list:
@@ -86,23 +75,26 @@ def _kill_one_worker_mid_run(out: Path, stop: threading.Event, killed: list) -> 
 
 
 @pytest.mark.slow
-def test_compare_on_ray_matches_local_and_survives_a_killed_worker(tmp_path, local_ray):
-    local, on_ray = tmp_path / "local", tmp_path / "ray"
-    api.compare_methods("snake7", METHODS, 1, BUDGET, local, workers=2, seed=3)
+def test_compare_on_ray_matches_local_and_survives_a_killed_worker(
+    tmp_path, local_ray, qd_compare, evaluations
+):
+    """The QD compare (tests/conftest.py's, local) again on Ray, a Ray worker killed mid-run."""
+    local, on_ray = qd_compare.out, tmp_path / "ray"
+    methods, budget = list(qd_compare.methods), qd_compare.budget
     stop, killed = threading.Event(), []
     killer = threading.Thread(target=_kill_one_worker_mid_run, args=(on_ray, stop, killed))
     killer.start()
     try:
-        api.compare_methods("snake7", METHODS, 1, BUDGET, on_ray, workers=2, seed=3, executor="ray")
+        api.compare_methods("snake7", methods, 1, budget, on_ray, workers=2, executor="ray")
     finally:
         stop.set()
         killer.join()
     assert killed, "no Ray worker was killed"
     retries = 0
-    for pair in ("mc-t0", "knn-t0"):
-        rows = _evaluations(on_ray / "runs" / pair)
-        assert [r[0] for r in rows] == list(range(BUDGET))  # every evaluation exactly once
-        assert rows == _evaluations(local / "runs" / pair)  # one worker per pair: deterministic
+    for pair in (f"{m}-t0" for m in methods):
+        rows = evaluations(on_ray / "runs" / pair)
+        assert [r[0] for r in rows] == list(range(budget))  # every evaluation exactly once
+        assert rows == evaluations(local / "runs" / pair)  # one worker per pair: deterministic
         with sqlite3.connect(on_ray / "runs" / pair / "run.sqlite") as db:
             (value,) = db.execute("SELECT value FROM meta WHERE key='worker_retries'").fetchone()
             retries += int(value)
