@@ -188,10 +188,12 @@ def test_resume_refuses_mismatched_settings_and_finished_store_is_a_noop(tmp_pat
     first = CliRunner().invoke(
         main,
         ["build-library", "--method", "mc", "--budget", "4", "--workers", "1"]
-        + ["--run-dir", str(run_dir), "--quiet"],
+        + ["--run-dir", str(run_dir), "--quiet", "--no-switches"],  # about the store alone
     )
     assert first.exit_code == 0, first.output
-    again = CliRunner().invoke(main, ["build-library", "--resume", str(run_dir), "--quiet"])
+    again = CliRunner().invoke(
+        main, ["build-library", "--resume", str(run_dir), "--quiet", "--no-switches"]
+    )
     assert again.exit_code == 0 and "(4 replayed)" in again.output
     assert len(rows(run_dir)) == 4
     clash = CliRunner().invoke(
