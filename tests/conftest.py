@@ -12,6 +12,15 @@ os.environ.setdefault("MUJOCO_GL", "egl")
 os.environ.setdefault("RAY_ENABLE_AUTO_CONNECT", "0")
 
 
+def pytest_collection_modifyitems(config, items):
+    """On a pytest-xdist worker, the slow tests first (otherwise in file order): `--dist
+    loadgroup` hands out the xdist groups, then single tests in this order, so the long ones
+    start early and the run ends on short ones instead of one worker finishing a long test
+    alone. Every worker sorts the same way (xdist requires one collection order)."""
+    if hasattr(config, "workerinput"):
+        items.sort(key=lambda item: item.get_closest_marker("slow") is None)
+
+
 def pytest_keyboard_interrupt(excinfo):
     """Ctrl-C: library threads and atexit handlers that log after pytest closed its capture
     streams stay silent instead of printing "--- Logging error ---" tracebacks."""
