@@ -43,7 +43,7 @@ def test_cli_builds_a_valid_library(tmp_path, snake7, method):
     result = CliRunner().invoke(
         main,
         ["build-library", "--robot", "snake7", "--method", method, "--budget", "30"]
-        + ([] if method == "boknn" else ["--no-switches"])  # the table: once is enough
+        + ["--no-switches"]  # the table: `test_cli_build_simulates_its_switch_table...`
         + [
             "--workers",
             "2",
@@ -61,9 +61,8 @@ def test_cli_builds_a_valid_library(tmp_path, snake7, method):
     assert library.provenance.method == method and library.provenance.evaluations_used == 30
     assert library.provenance.source_hash == source_hash()  # the code that built it
     assert len(library.gaits) >= 3
-    assert (library.switch is not None) == (method == "boknn")  # schema 2 unless --no-switches
-    said = "switch table took " in result.output and "--no-switches skips it" in result.output
-    assert said == (library.switch is not None)  # a build says what its switch table cost
+    assert library.switch is None and library.schema_version == 1  # --no-switches
+    assert "switch table took " not in result.output and "--no-switches skips" not in result.output
     for g in library.gaits:  # each bin's gait is the fastest stable evaluation that landed there
         assert snake7.bin_of(g.yaw_rate_deg_s) == g.bin
         assert g.forward_velocity_m_s >= snake7.stability.min_forward_velocity_m_s
@@ -73,6 +72,26 @@ def test_cli_builds_a_valid_library(tmp_path, snake7, method):
     assert [line.split(",")[0] for line in series[1:]] == ["25"]
     shown = CliRunner().invoke(main, ["show", str(out)])
     assert shown.exit_code == 0 and f"{len(library.gaits)}/15 bins" in shown.output
+
+
+@pytest.mark.slow
+def test_cli_build_simulates_its_switch_table_and_says_what_it_cost(tmp_path, snake7):
+    """A build without --no-switches: the library gains the gait-switch table (schema 3) and
+    the build says what the table took (a small build: the table grows with gaits squared;
+    what the table holds is tests/test_library_switch.py's)."""
+    out = tmp_path / "mc.json"
+    args = ["build-library", "--robot", "snake7", "--method", "mc", "--budget", "8",
+            "--workers", "2", "--seed", "3", "--run-dir", str(tmp_path / "run"),
+            "--out", str(out), "--quiet"]  # fmt: skip
+    result = CliRunner().invoke(main, args)
+    assert result.exit_code == 0, result.output
+    library = load_library(out, snake7)
+    assert len(library.gaits) >= 2 and library.provenance.evaluations_used == 8
+    assert library.switch is not None and library.schema_version == 3
+    assert "switch table took " in result.output and "--no-switches skips it" in result.output
+    shown = CliRunner().invoke(main, ["show", str(out)])
+    assert shown.exit_code == 0
+    assert f"schema 3, switch table from {library.switch.n_simulated} primitives" in shown.output
 
 
 @pytest.mark.slow
