@@ -49,6 +49,34 @@ def test_siblings_importing_each_other_through_their_package_are_no_cycle(tmp_pa
     assert proc.returncode == 0 and "in 3 modules" in proc.stdout
 
 
+def _loaded_after_unpickling(sent: bytes, modules: tuple[str, ...]) -> list[str]:
+    """Which of `modules` a fresh interpreter has imported after unpickling `sent`."""
+    probe = (
+        "import pickle, sys; pickle.loads(sys.stdin.buffer.read()); "
+        f"print(','.join(m for m in {modules!r} if m in sys.modules))"
+    )
+    proc = subprocess.run(
+        [sys.executable, "-c", probe], input=sent, capture_output=True, timeout=60, cwd=ROOT
+    )
+    assert proc.returncode == 0, proc.stderr.decode()[-2000:]
+    return [m for m in proc.stdout.decode().strip().split(",") if m]
+
+
+@pytest.mark.slow
+def test_a_benchmark_pool_worker_unpickles_its_runs_without_planning():
+    """What a benchmark's pool worker receives (the isolated call, a run pickled as bytes)
+    loads none of planning: only the run's own process imports MuJoCo, OMPL and Rerun."""
+    import pickle
+
+    from gaitplan.bench import make_jobs, run_planning_job
+    from gaitplan.isolated import call_payload, run_isolated
+
+    (job,) = make_jobs(["scenarios/free/goal1.yaml"], ["random-cpg"], ["astar-plain"], 1, 1.0)
+    sent = pickle.dumps((run_isolated, (call_payload(run_planning_job, job, ROOT), 10.0)))
+    heavy = ("gaitplan.bench", "gaitplan.plan", "mujoco", "ompl", "rerun", "numpy")
+    assert _loaded_after_unpickling(sent, heavy) == []
+
+
 @pytest.mark.slow
 def test_an_evaluation_worker_unpickles_its_jobs_without_the_learning_methods():
     """What a build's worker receives (its evaluator's recipe, a job, the call) loads the
@@ -61,13 +89,5 @@ def test_an_evaluation_worker_unpickles_its_jobs_without_the_learning_methods():
     from gaitplan.learn.executors import run_job
 
     sent = pickle.dumps((EvaluatorFactory("snake7"), Job(0, 3, np.zeros(4), 7, 0.0), run_job))
-    probe = (
-        "import pickle, sys; pickle.loads(sys.stdin.buffer.read()); "
-        "print(sorted(m for m in ('gaitplan.learn', 'sklearn', 'scipy', 'pandas') "
-        "if m in sys.modules))"
-    )
-    proc = subprocess.run(
-        [sys.executable, "-c", probe], input=sent, capture_output=True, timeout=60, cwd=ROOT
-    )
-    assert proc.returncode == 0, proc.stderr.decode()[-2000:]
-    assert proc.stdout.decode().strip() == "[]"
+    learning = ("gaitplan.learn", "sklearn", "scipy", "pandas")
+    assert _loaded_after_unpickling(sent, learning) == []

@@ -16,13 +16,12 @@ from __future__ import annotations
 
 import json
 import math
-import multiprocessing
-import time
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass, replace
 from pathlib import Path
 
 from gaitplan.errors import GaitplanError, InputError
+from gaitplan.isolated import Isolated, call_payload, outcome, run_isolated
 from gaitplan.library import load_library, write_json_atomic
 from gaitplan.plan import PLANNERS, get_planner, load_problem, load_scenario, solve
 from gaitplan.plan.controls import RANDOM_CONTROL_SETS
@@ -203,45 +202,32 @@ RunJob = Callable[[Job, Path], JobResult]
 def run_in_child(job: Job, out_dir: Path, hard_timeout_s: float, run_job: RunJob) -> RunRecord:
     """`run_job(job, out_dir)` in a fresh process, killed after `hard_timeout_s`; a job whose
     result JSON exists is not run again."""
+    done = _read_back(job, out_dir)
+    if done is not None:
+        return done
+    payload = call_payload(run_job, job, out_dir)
+    return _record(job, run_isolated(None, payload, hard_timeout_s), hard_timeout_s)
+
+
+def _read_back(job: Job, out_dir: Path) -> RunRecord | None:
+    """The record of a run whose result JSON exists (it is not run again), else None."""
     path = result_path(job, out_dir)
-    if path.exists():
+    if not path.exists():
+        return None
+    return RunRecord(job, True, None, JobResult.from_result_dict(json.loads(path.read_text())), 0.0)
+
+
+def _record(job: Job, isolated: Isolated, hard_timeout_s: float) -> RunRecord:
+    """A run's record from how its process ended."""
+    if isolated.timed_out:
         return RunRecord(
-            job, True, None, JobResult.from_result_dict(json.loads(path.read_text())), 0.0
+            job, False, f"killed after {hard_timeout_s:g} s", None, isolated.wall_time_s
         )
-    ctx = multiprocessing.get_context("spawn")
-    receive, send = ctx.Pipe(duplex=False)
-    t0 = time.perf_counter()
-    child = ctx.Process(target=_child_main, args=(run_job, job, out_dir, send))
-    child.start()
-    send.close()  # the child holds the only write end: its death ends `receive`
-    try:
-        if not receive.poll(hard_timeout_s):
-            child.kill()
-            child.join()
-            return RunRecord(
-                job, False, f"killed after {hard_timeout_s:g} s", None, time.perf_counter() - t0
-            )
-        try:
-            ok, value = receive.recv()
-        except EOFError:  # died without a word: a signal or os._exit
-            ok, value = False, None
-    finally:
-        receive.close()
-    child.join()
-    wall = time.perf_counter() - t0
+    ok, value = outcome(isolated)
     if ok:
-        return RunRecord(job, True, None, value, wall)
-    failure = value[:200] if value else f"exit code {child.exitcode}"
-    return RunRecord(job, False, failure, None, wall)
-
-
-def _child_main(run_job: RunJob, job: Job, out_dir: Path, send) -> None:
-    try:
-        message = (True, run_job(job, out_dir))
-    except BaseException as exc:  # reported to the parent, which records the run as failed
-        message = (False, f"{type(exc).__name__}: {exc}")
-    send.send(message)
-    send.close()
+        return RunRecord(job, True, None, value, isolated.wall_time_s)
+    failure = value[:200] if value else f"exit code {isolated.exit_code}"
+    return RunRecord(job, False, failure, None, isolated.wall_time_s)
 
 
 def run_jobs(
@@ -256,32 +242,38 @@ def run_jobs(
 ) -> list[RunRecord]:
     """Run all jobs on `workers` workers of the `executor` (``local`` or ``ray`` at `address`;
     None: every core / CPU), each in its own process killed `grace_s` after its time limit;
-    records come back in job order. `run_job` must be importable by name."""
+    records come back in job order. `run_job` must be importable by name. A pool worker only
+    starts each run's process (`gaitplan.isolated`: the run travels pickled, so the worker
+    imports none of planning); a run whose result JSON exists is read back, not run."""
     out_dir = Path(out_dir).absolute()  # a worker's working directory may be another one
     out_dir.mkdir(parents=True, exist_ok=True)
     jobs_of: dict[int, Job] = {}
+    timeouts: dict[Job, float] = {}
     records: dict[Job, RunRecord] = {}
     with make_pool(executor, workers, None, address) as pool:
         for job in jobs:
+            done = _read_back(job, out_dir)
+            if done is not None:
+                records[job] = done
+                if on_done is not None:
+                    on_done(done)
+                continue
             hard_timeout_s = job.time_limit_s + grace_s
-            task = pool.submit(_run_in_worker, _absolute(job), out_dir, hard_timeout_s, run_job)
-            jobs_of[task] = job
+            payload = call_payload(run_job, _absolute(job), out_dir)
+            jobs_of[pool.submit(run_isolated, payload, hard_timeout_s)] = job
+            timeouts[job] = hard_timeout_s
         while pool.n_pending:
             for result in pool.wait_any():
                 job = jobs_of[result.task_id]
                 if isinstance(result.error, WorkerLost):
                     record = RunRecord(job, False, str(result.error), None, 0.0, result.attempts)
                 else:
-                    record = replace(result.value(), job=job, attempts=result.attempts)
+                    record = _record(job, result.value(), timeouts[job])
+                    record = replace(record, attempts=result.attempts)
                 records[job] = record
                 if on_done is not None:
                     on_done(record)
     return [records[j] for j in jobs]
-
-
-def _run_in_worker(_state, job: Job, out_dir: Path, hard_timeout_s: float, run_job: RunJob):
-    """The pool's call: `run_in_child` on the worker's machine."""
-    return run_in_child(job, out_dir, hard_timeout_s, run_job)
 
 
 def _absolute(job: Job) -> Job:
