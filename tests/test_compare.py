@@ -43,19 +43,29 @@ def test_compare_two_methods_two_trials(tmp_path):
     assert again.exit_code == 0 and (out / "summary.md").read_text() == summary
 
 
+# with the Ray compare of the same pairs (tests/test_ray_jobs.py), on one worker: one compare
+QD_GROUP = pytest.mark.xdist_group("ray")
+
+
+@pytest.fixture(scope="module")
+def one_snake7_worker():
+    """One local worker process shared by the sessions of a module (start-up costs a second)."""
+    from gaitplan.learn import EvaluatorFactory, LocalExecutor
+
+    pool = LocalExecutor(EvaluatorFactory("snake7"), workers=1)
+    yield pool
+    pool.close()
+
+
 @pytest.mark.slow
-def test_compare_runs_the_quality_diversity_methods_and_resumes_them(tmp_path):
+@QD_GROUP
+def test_compare_runs_the_quality_diversity_methods_and_resumes_them(qd_compare):
     """cma-mae, bop-elites and gp-elites as compare pairs; the same command again with the same
     budget resumes from the stores and simulates nothing (extending a budget is
     `test_experiment_extends_to_a_larger_budget_and_keeps_its_method_options`'s)."""
-    out = tmp_path / "qd"
-    methods = "cma-mae,bop-elites,gp-elites"
-    args = ["compare", "--robot", "superball", "--methods", methods, "--trials", "1",
-            "--workers", "2", "--out", str(out), "--budget"]  # fmt: skip
-    result = CliRunner().invoke(main, [*args, "25"])
-    assert result.exit_code == 0, result.output
+    out, args, budget = qd_compare.out, qd_compare.args, qd_compare.budget
     summary = (out / "summary.md").read_text()
-    assert all(f"| {m} | 1 |" in summary for m in methods.split(","))
+    assert all(f"| {m} | 1 |" in summary for m in qd_compare.methods)
     stores = sorted(out.rglob("run.sqlite"))
 
     def evaluations() -> list[int]:
@@ -65,12 +75,59 @@ def test_compare_runs_the_quality_diversity_methods_and_resumes_them(tmp_path):
                 counts.append(db.execute("SELECT COUNT(*) FROM evaluations").fetchone()[0])
         return counts
 
-    assert len(stores) == 3 and evaluations() == [25, 25, 25]
-    again = CliRunner().invoke(main, [*args, "25"])
+    assert len(stores) == 3 and evaluations() == [budget] * 3
+    again = CliRunner().invoke(main, args)
     assert again.exit_code == 0, again.output
-    assert evaluations() == [25, 25, 25]  # resumed, and nothing was left to do
+    assert evaluations() == [budget] * 3  # resumed, and nothing was left to do
     rows = list(csv.DictReader((out / "best_per_bin.csv").open()))
-    assert {r["evaluations"] for r in rows} == {"25"}
+    assert {r["evaluations"] for r in rows} == {str(budget)}
+
+
+class _Interrupted(Exception):
+    pass
+
+
+@pytest.mark.slow
+@QD_GROUP
+@pytest.mark.parametrize("method", ["cma-mae", "bop-elites", "gp-elites"])
+def test_an_interrupted_qd_run_resumes_into_the_run_compare_made(
+    tmp_path, qd_compare, evaluations, one_snake7_worker, method
+):
+    """A session that dies after 10 of 25 evaluations (an exception out of its progress
+    callback), resumed: every evaluation once, and the evaluations and library of the
+    uninterrupted run, the compare's pair with the same seed (one worker: the same asks)."""
+    from gaitplan.learn import BuildSession, RunStore, resume_settings
+    from gaitplan.library import load_library
+
+    budget = qd_compare.budget
+    (straight,) = [p for p in make_pairs(list(qd_compare.methods), 1, 0) if p.method == method]
+    straight_dir = qd_compare.out / "runs" / straight.name
+    store = RunStore.open(straight_dir)
+    seed = resume_settings(store).seed
+    store.close()
+    pool = one_snake7_worker
+
+    def interrupt(done, rate, best):
+        if done >= 10:
+            raise _Interrupted
+
+    run_dir = tmp_path / "interrupted"
+    with BuildSession.start(
+        "snake7", method, budget, seed=seed, run_dir=run_dir, executor=pool
+    ) as session:
+        with pytest.raises(_Interrupted):
+            session.run(interrupt)
+    while pool.n_pending:  # the job in flight dies with the session, as under kill -9
+        pool.wait_any()
+    n_before = len(evaluations(run_dir))
+    assert 10 <= n_before < budget and not (run_dir / "library.json").exists()
+    with BuildSession.resume(run_dir, executor=pool) as session:
+        resumed = session.run()
+    assert resumed.n_replayed == n_before and resumed.n_evaluated == budget - n_before
+    assert [r[0] for r in evaluations(run_dir)] == list(range(budget))
+    assert evaluations(run_dir) == evaluations(straight_dir)
+    assert resumed.library.gaits == load_library(straight_dir / "library.json").gaits
+    assert resumed.library.provenance.evaluations_used == budget
 
 
 def test_later_trials_alone_are_the_pairs_of_the_whole_experiment():

@@ -43,7 +43,7 @@ def test_cli_builds_a_valid_library(tmp_path, snake7, method):
     result = CliRunner().invoke(
         main,
         ["build-library", "--robot", "snake7", "--method", method, "--budget", "30"]
-        + ([] if method == "boknn" else ["--no-switches"])  # the table: once is enough
+        + ["--no-switches"]  # the table: `test_cli_build_simulates_its_switch_table...`
         + [
             "--workers",
             "2",
@@ -61,9 +61,8 @@ def test_cli_builds_a_valid_library(tmp_path, snake7, method):
     assert library.provenance.method == method and library.provenance.evaluations_used == 30
     assert library.provenance.source_hash == source_hash()  # the code that built it
     assert len(library.gaits) >= 3
-    assert (library.switch is not None) == (method == "boknn")  # schema 2 unless --no-switches
-    said = "switch table took " in result.output and "--no-switches skips it" in result.output
-    assert said == (library.switch is not None)  # a build says what its switch table cost
+    assert library.switch is None and library.schema_version == 1  # --no-switches
+    assert "switch table took " not in result.output and "--no-switches skips" not in result.output
     for g in library.gaits:  # each bin's gait is the fastest stable evaluation that landed there
         assert snake7.bin_of(g.yaw_rate_deg_s) == g.bin
         assert g.forward_velocity_m_s >= snake7.stability.min_forward_velocity_m_s
@@ -73,6 +72,26 @@ def test_cli_builds_a_valid_library(tmp_path, snake7, method):
     assert [line.split(",")[0] for line in series[1:]] == ["25"]
     shown = CliRunner().invoke(main, ["show", str(out)])
     assert shown.exit_code == 0 and f"{len(library.gaits)}/15 bins" in shown.output
+
+
+@pytest.mark.slow
+def test_cli_build_simulates_its_switch_table_and_says_what_it_cost(tmp_path, snake7):
+    """A build without --no-switches: the library gains the gait-switch table (schema 3) and
+    the build says what the table took (a small build: the table grows with gaits squared;
+    what the table holds is tests/test_library_switch.py's)."""
+    out = tmp_path / "mc.json"
+    args = ["build-library", "--robot", "snake7", "--method", "mc", "--budget", "8",
+            "--workers", "2", "--seed", "3", "--run-dir", str(tmp_path / "run"),
+            "--out", str(out), "--quiet"]  # fmt: skip
+    result = CliRunner().invoke(main, args)
+    assert result.exit_code == 0, result.output
+    library = load_library(out, snake7)
+    assert len(library.gaits) >= 2 and library.provenance.evaluations_used == 8
+    assert library.switch is not None and library.schema_version == 3
+    assert "switch table took " in result.output and "--no-switches skips it" in result.output
+    shown = CliRunner().invoke(main, ["show", str(out)])
+    assert shown.exit_code == 0
+    assert f"schema 3, switch table from {library.switch.n_simulated} primitives" in shown.output
 
 
 @pytest.mark.slow
@@ -117,16 +136,36 @@ def build_cmd(*args: str) -> list[str]:
     return [sys.executable, "-m", "gaitplan.cli", "build-library", "--quiet", *args]
 
 
+KILL_BUDGET, KILL_SEED = 20, 5  # the killed builds' settings, and the uninterrupted run's
+# the kill tests and the uninterrupted build they compare with: one worker, one straight build
+KILL_GROUP = pytest.mark.xdist_group("boknn-kills")
+
+
+@pytest.fixture(scope="module")
+def straight_boknn(tmp_path_factory):
+    """An uninterrupted BOkNN build on one worker (KILL_BUDGET evaluations, KILL_SEED): the
+    library a killed and resumed build of the same settings must give."""
+    from gaitplan.learn import BuildSession
+
+    run_dir = tmp_path_factory.mktemp("straight") / "run"
+    with BuildSession.start(
+        "snake7", "boknn", KILL_BUDGET, seed=KILL_SEED, run_dir=run_dir, workers=1
+    ) as session:
+        library = session.run().library
+    assert len(library.gaits) >= 2  # a library to tell a wrong resume from
+    return library
+
+
 @pytest.mark.slow
-@pytest.mark.parametrize("method", ["boknn"])
-def test_kill_9_then_resume_loses_and_repeats_nothing(tmp_path, snake7, method):
+@KILL_GROUP
+def test_kill_9_then_resume_loses_and_repeats_nothing(tmp_path, snake7, straight_boknn):
     """The driver process killed by SIGKILL; `--resume` in a new process (the QD methods'
-    resume is `test_an_interrupted_qd_run_resumes_into_the_same_run`, in-process)."""
-    budget = 30
+    resume is `test_an_interrupted_qd_run_resumes_into_the_run_compare_made`, in-process)."""
+    budget = KILL_BUDGET
     env = dict(os.environ, PYTHONPATH=str(REPO))
     run_dir = tmp_path / "killed"
-    args = ["--method", method, "--budget", str(budget), "--workers", "1", "--seed", "5"]
-    args += ["--no-switches"]  # the gaits are what a resume must reproduce
+    args = ["--method", "boknn", "--budget", str(budget), "--workers", "1"]
+    args += ["--seed", str(KILL_SEED), "--no-switches"]  # the gaits: what a resume reproduces
     proc = subprocess.Popen(
         build_cmd(*args, "--run-dir", str(run_dir), "--out", str(tmp_path / "killed.json")),
         env=env,
@@ -156,66 +195,10 @@ def test_kill_9_then_resume_loses_and_repeats_nothing(tmp_path, snake7, method):
     assert "on 1 workers" in resumed.stdout  # a resumed run keeps its worker count
     indices = [r[0] for r in rows(run_dir)]
     assert len(indices) == budget and sorted(indices) == list(range(budget))
-
     # the same seed and budget without interruption gives the same library
-    straight = subprocess.run(
-        build_cmd(
-            *args, "--run-dir", str(tmp_path / "straight"), "--out", str(tmp_path / "s.json")
-        ),
-        env=env,
-        capture_output=True,
-        text=True,
-    )
-    assert straight.returncode == 0, straight.stderr
-    killed, clean = load_library(tmp_path / "killed.json"), load_library(tmp_path / "s.json")
-    assert killed.gaits == clean.gaits
+    killed = load_library(tmp_path / "killed.json")
+    assert killed.gaits == straight_boknn.gaits
     assert killed.provenance.evaluations_used == budget
-
-
-@pytest.fixture(scope="module")
-def one_snake7_worker():
-    """One local worker process shared by the sessions of a module (start-up costs seconds)."""
-    pool = LocalExecutor(EvaluatorFactory("snake7"), workers=1)
-    yield pool
-    pool.close()
-
-
-class _Interrupted(Exception):
-    pass
-
-
-@pytest.mark.slow
-@pytest.mark.parametrize("method", ["cma-mae", "bop-elites", "gp-elites"])
-def test_an_interrupted_qd_run_resumes_into_the_same_run(tmp_path, one_snake7_worker, method):
-    """A session that dies after 10 of 30 evaluations (an exception out of its progress
-    callback), resumed: every evaluation once, and the library of the uninterrupted run."""
-    from gaitplan.learn import BuildSession
-
-    budget, pool = 30, one_snake7_worker
-
-    def interrupt(done, rate, best):
-        if done >= 10:
-            raise _Interrupted
-
-    run_dir = tmp_path / "interrupted"
-    with BuildSession.start("snake7", method, budget, seed=5, run_dir=run_dir, executor=pool) as s:
-        with pytest.raises(_Interrupted):
-            s.run(interrupt)
-    while pool.n_pending:  # the job in flight dies with the session, as under kill -9
-        pool.wait_any()
-    n_before = len(rows(run_dir))
-    assert 10 <= n_before < budget and not (run_dir / "library.json").exists()
-    with BuildSession.resume(run_dir, executor=pool) as session:
-        resumed = session.run()
-    assert resumed.n_replayed == n_before and resumed.n_evaluated == budget - n_before
-    assert sorted(r[0] for r in rows(run_dir)) == list(range(budget))
-    straight_dir = tmp_path / "straight"
-    with BuildSession.start(
-        "snake7", method, budget, seed=5, run_dir=straight_dir, executor=pool
-    ) as session:
-        straight = session.run()
-    assert resumed.library.gaits == straight.library.gaits  # one worker: the same asks
-    assert resumed.library.provenance.evaluations_used == budget
 
 
 @pytest.mark.slow
@@ -224,10 +207,12 @@ def test_resume_refuses_mismatched_settings_and_finished_store_is_a_noop(tmp_pat
     first = CliRunner().invoke(
         main,
         ["build-library", "--method", "mc", "--budget", "4", "--workers", "1"]
-        + ["--run-dir", str(run_dir), "--quiet"],
+        + ["--run-dir", str(run_dir), "--quiet", "--no-switches"],  # about the store alone
     )
     assert first.exit_code == 0, first.output
-    again = CliRunner().invoke(main, ["build-library", "--resume", str(run_dir), "--quiet"])
+    again = CliRunner().invoke(
+        main, ["build-library", "--resume", str(run_dir), "--quiet", "--no-switches"]
+    )
     assert again.exit_code == 0 and "(4 replayed)" in again.output
     assert len(rows(run_dir)) == 4
     clash = CliRunner().invoke(
@@ -343,30 +328,28 @@ def _set(text: str, key: str, value) -> str:
 
 
 @pytest.mark.slow
-def test_a_worker_killed_mid_build_is_replaced_and_nothing_is_lost_or_repeated(tmp_path, snake7):
+@KILL_GROUP
+def test_a_worker_killed_mid_build_is_replaced_and_nothing_is_lost_or_repeated(
+    tmp_path, snake7, straight_boknn
+):
     """kill -9 of a worker (not the driver): its job is queued again on a fresh worker."""
     from gaitplan.learn import BuildSession
 
-    def build(name: str, kill_after: int | None):
-        killed = []
-        with BuildSession.start(
-            "snake7", "boknn", 14, seed=2, run_dir=tmp_path / name, workers=1
-        ) as session:
+    killed = []
+    with BuildSession.start(
+        "snake7", "boknn", KILL_BUDGET, seed=KILL_SEED, run_dir=tmp_path / "killed", workers=1
+    ) as session:
 
-            def progress(done, rate, best):
-                if kill_after is not None and done >= kill_after and not killed:
-                    pid = int(session.store.records()[-1].worker.rpartition(":")[2])
-                    os.kill(pid, signal.SIGKILL)  # the worker is busy with the next job now
-                    killed.append(pid)
+        def progress(done, rate, best):
+            if done >= 6 and not killed:
+                pid = int(session.store.records()[-1].worker.rpartition(":")[2])
+                os.kill(pid, signal.SIGKILL)  # the worker is busy with the next job now
+                killed.append(pid)
 
-            report = session.run(progress)
-        return report, killed
-
-    report, killed = build("killed", kill_after=6)
+        report = session.run(progress)
     assert killed
     stored = rows(tmp_path / "killed")
-    assert sorted(r[0] for r in stored) == list(range(14))  # every evaluation exactly once
+    assert sorted(r[0] for r in stored) == list(range(KILL_BUDGET))  # every evaluation once
     workers = [r[2] for r in stored]
     assert len(set(workers)) == 2 and workers.index(workers[-1]) == 6  # a new worker redid job 6
-    straight, _ = build("straight", kill_after=None)
-    assert report.library.gaits == straight.library.gaits  # one worker: the same asks, same gaits
+    assert report.library.gaits == straight_boknn.gaits  # one worker: the same asks, same gaits

@@ -1,7 +1,7 @@
 """cma-mae, bop-elites (pyribs) and gp-elites (ours): asks, tells and replay on made-up outcomes.
 
 The build loop on real MuJoCo evaluations (CLI, compare, kill -9 and resume) is covered for
-these methods in tests/test_learn_loop.py and tests/test_compare.py.
+these methods in tests/test_compare.py (a compare, and interrupted runs resumed into its pairs).
 """
 
 from __future__ import annotations
@@ -129,8 +129,12 @@ def test_gp_elites_fills_bins_faster_than_map_elites_on_a_smooth_landscape(snake
 
 
 @pytest.mark.slow
-def test_bop_elites_asks_its_sobol_design_then_an_ejie_maximiser(superball):
+def test_bop_elites_asks_its_sobol_design_then_an_ejie_maximiser(superball, monkeypatch):
+    from gaitplan.learn import bop_elites
+
+    monkeypatch.setattr(bop_elites, "SEARCH_RESTARTS", 1)  # one pattern search, not 5
     bop = make_method("bop-elites", superball, None, 0)
+    assert bop.emitter._search_nrestarts == 1
     n_initial = len(bop.initial)
     assert n_initial == 10 * superball.n_params
     told, _ = drive(bop, n_initial)
