@@ -44,6 +44,7 @@ def test_asks_are_mutations_of_elites_and_replayable(snake7):
     assert np.array_equal(np.array(asks), np.array(again))
 
 
+@pytest.mark.slow  # over a second: kept out of the fast loop
 def test_asks_are_uniform_while_the_archive_is_empty(snake7):
     """No elite yet: uniform in the box, like the other methods (never piled on its faces)."""
     me = make_method("map-elites", snake7)

@@ -181,6 +181,7 @@ def test_cli_same_seed_and_budget_same_plan_and_a_quiet_terminal(tmp_path):
         assert "Info:" not in err and "Warning:" not in err and "Error:" not in err
 
 
+@pytest.mark.slow  # over a second: kept out of the fast loop
 def test_goal_bias_is_declared_by_rrt_and_sst_alone_and_pulls_their_trees_to_the_goal(free_goal):
     """`goal_bias` lives only in the RRT/SST declarations (`gaitplan.plan.planners`); from
     there the CLI lists it, `api.solve` takes it, checks its range and refuses it for A*. With

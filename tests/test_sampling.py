@@ -55,6 +55,7 @@ def test_sample_run_resumes_and_reports(superball, tmp_path):
     assert "unstable" in (out / "summary.md").read_text()
 
 
+@pytest.mark.slow  # over a second: kept out of the fast loop
 def test_scatter_carries_the_robots_own_bins_heading_and_panels(snake7, tmp_path):
     from gaitplan.evaluate.sampling import scatter_figure, summarise
 
