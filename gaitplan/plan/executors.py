@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import os
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -49,6 +50,8 @@ REPLAN_TOLERANCE_M = 0.1
 REPLAN_TOLERANCE_RAD = 0.15
 # off the path by more than this (or with no free gait), the tracker alone is not trusted: re-plan
 REPLAN_OFF_PATH_M = 0.3
+# threads of the batched rollouts that check a decision's candidate gaits (the machine's cores)
+CHECK_THREADS = max(1, min(2, os.cpu_count() or 1))
 DECISION_BUDGET = 0.15  # of a primitive: a decision's time, physics checks and re-plan together
 
 
@@ -74,13 +77,15 @@ class PlannedRun:
     clearance_m: float = 0.0
 
     def margin_worlds(self) -> list[PlanningWorld]:
-        """The nominal world with the obstacles grown by the clearance, by half of it and as
-        they are (the planner's world first; one world without a clearance)."""
+        """The nominal world with the obstacles grown by the clearance (the planner's), by half
+        of it and as they are (one world without a clearance), each simulating a decision's
+        candidate gaits on `CHECK_THREADS` threads."""
         if self.clearance_m == 0 or self.executed is None:
-            return [self.world]
+            return [PlanningWorld(self.world.problem, n_threads=CHECK_THREADS)]
         problem = dataclasses.replace(self.world.problem, scenario=self.executed)
-        return [self.world] + [
-            PlanningWorld(problem.with_clearance(m)) for m in (self.clearance_m / 2, 0.0)
+        return [
+            PlanningWorld(problem.with_clearance(f * self.clearance_m), n_threads=CHECK_THREADS)
+            for f in (1.0, 0.5, 0.0)
         ]
 
     @property

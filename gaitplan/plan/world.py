@@ -64,13 +64,18 @@ class PlanningWorld:
     """MuJoCo model of robot + obstacles (actuators set up for the controls' drive) with the
     start state placed at the scenario's start."""
 
-    def __init__(self, problem: PlanningProblem, seed: int | None = None) -> None:
+    def __init__(
+        self, problem: PlanningProblem, seed: int | None = None, n_threads: int = 1
+    ) -> None:
+        """`n_threads`: the simulator's threads for batched rollouts."""
         self.problem = problem
         self.scenario = problem.scenario
         self.spec = problem.robot
         self.model = compile_mjcf(world_mjcf(self.spec, self.scenario), self.scenario.world)
         prepare_model(problem.controls.drive, self.model, self.spec)
-        self.simulator = RobotSimulator(self.spec, model=self.model, world=self.scenario.world)
+        self.simulator = RobotSimulator(
+            self.spec, model=self.model, n_threads=n_threads, world=self.scenario.world
+        )
         # what was changed so that the obstacles collide with every robot geom (None: nothing)
         self.obstacle_contacts = obstacles_collide(self.model, self.simulator, self.scenario)
         rng = np.random.default_rng(self.scenario.seed if seed is None else seed)
