@@ -477,6 +477,8 @@ def solve(
     draws: int = 1,
     clearance_m: float = 0.0,
     adapt: str = "none",
+    record: str | Path | None = None,
+    spawn: bool = False,
     **planner_options: object,
 ) -> Solution:
     """Plan a gait sequence to the scenario's goal in the nominal model, then execute it in
@@ -505,6 +507,10 @@ def solve(
     `max_expansions`, the OMPL planners' `propagation`, `max_propagations`, … Each is checked
     against its declaration (InputError out of range); one the planner does not read
     (`heuristic` for ``rrt``) is refused (PlannerError).
+
+    With `record`, the solve is saved there as a Rerun recording (`write_recording`; `spawn`
+    opens the viewer); the path is checked before anything is planned, and may not replace a
+    file the solve reads.
     """
     from gaitplan.plan import load_problem
     from gaitplan.plan import solve as plan_and_execute
@@ -516,7 +522,7 @@ def solve(
     from gaitplan.plan.planners import check_knobs
     from gaitplan.plan.solve import SolveRequest
 
-    arguments.check_solve(scenario, library, progress)
+    arguments.check_solve(scenario, library, progress, record, spawn)
     if time_limit_s is not None:
         checks.finite(
             time_limit_s, "time_limit_s", low=0, high=checks.MAX_TIME_LIMIT_S, low_open=True
@@ -552,7 +558,13 @@ def solve(
         adapt=adapt,
         **planner_options,
     )
-    return plan_and_execute(problem, request, progress)
+    if record is not None:
+        inputs = arguments.input_files(scenario, library, disturb, problem.scenario)
+        check_output_path(record, inputs=inputs, flag="record")
+    solution = plan_and_execute(problem, request, progress)
+    if record is not None:
+        write_recording(solution, record, spawn=spawn)
+    return solution
 
 
 def score_library(

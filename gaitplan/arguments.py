@@ -334,13 +334,15 @@ def check_make_scenario(name, robot_, start, goal, bounds, obstacles, library_, 
     checks.seed(seed)
 
 
-def check_solve(scenario, library_, progress) -> None:
+def check_solve(scenario, library_, progress, record=None, spawn=False) -> None:
     from gaitplan.plan.scenario import Scenario
 
     if not isinstance(scenario, Scenario):
         path(scenario, "scenario")
     path(library_, "library", optional=True)
     callback(progress, "progress")
+    path(record, "record", optional=True)
+    flag(spawn, "spawn")
 
 
 def check_write_recording(solution, path_) -> None:

@@ -162,10 +162,15 @@ def solve(scenario_path, library_path, rrd_path, out_path, spawn, **options) -> 
             status.update(f"{planner}: {count} {unit}, best distance to goal {best_m:.2f} m")
 
         solution = api.solve(
-            scenario, library=library_path, planner=planner, progress=progress, **options
+            scenario,
+            library=library_path,
+            planner=planner,
+            progress=progress,
+            record=rrd,
+            spawn=spawn,
+            **options,
         )
     result = solution.result
-    api.write_recording(solution, rrd, spawn=spawn)
     if out_path:
         write_json_atomic(out_path, result.to_dict())
     click.echo(solve_text(result, scenario.goal))

@@ -345,3 +345,15 @@ def test_an_adapting_replan_searches_over_the_corrected_motions():
     )
     assert nominal.end_pose == world.start_pose.compose(control.expected_delta)
     assert corrected.end_pose == world.start_pose.compose(slower)
+
+
+def test_solve_records_where_asked_and_never_over_its_own_scenario(tmp_path):
+    rrd = tmp_path / "goal1.rrd"
+    gaitplan.solve(GOAL1, record=rrd)
+    assert rrd.stat().st_size > 0
+    copy = tmp_path / "goal1.yaml"
+    copy.write_text(GOAL1.read_text().replace("../libraries", str(ROOT / "libraries")))
+    before = copy.read_text()
+    with pytest.raises(gaitplan.InputError, match="record"):
+        gaitplan.solve(copy, record=copy)
+    assert copy.read_text() == before
