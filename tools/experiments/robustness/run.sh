@@ -6,7 +6,7 @@ set -euo pipefail
 D=tools/experiments/robustness
 # snake7: the 8 ring goals and the 6 hard scenes, planned 0.1 m clear of the cylinders
 gaitplan robustness scenarios/goal?.yaml scenarios/hard/*.yaml \
-  --executors open-loop,replan --disturb none,moderate --draws 20 --clearance 0.1 \
+  --executors open-loop,replan --disturb none,moderate,mild --draws 20 --clearance 0.1 \
   --workers 1 --out $D/snake7
 # ... and the lattice policy on the ring goals only (its value iteration is slow to run here)
 gaitplan robustness scenarios/goal?.yaml \
@@ -20,3 +20,11 @@ gaitplan robustness scenarios/ant/goal.yaml \
 gaitplan robustness scenarios/superball/goal2.yaml scenarios/superball/goal8.yaml \
   --executors open-loop,replan,policy --disturb none,moderate --draws 20 --clearance 0.1 \
   --workers 1 --out $D/superball
+# the mild preset for open-loop and replan on the Ant and SUPERball (code 325f4be), in
+# folders of their own so that each folder's table holds all of its cells
+gaitplan robustness scenarios/ant/goal.yaml \
+  --executors open-loop,replan --disturb mild --draws 20 --clearance 0.3 \
+  --workers 1 --out $D/ant_mild
+gaitplan robustness scenarios/superball/goal2.yaml scenarios/superball/goal8.yaml \
+  --executors open-loop,replan --disturb mild --draws 20 --clearance 0.1 \
+  --workers 1 --out $D/superball_mild
