@@ -260,10 +260,17 @@ class _Replan:
         on_track = off_m <= REPLAN_TOLERANCE_M and off_rad <= REPLAN_TOLERANCE_RAD
         replanned, waypoints = False, ()
         start = self._start(observed)
-        simulated: dict[int, Edge] = {}
+        done: dict[tuple[int, int], Edge] = {}  # (control, margin level) -> its edge
+        simulated: dict[int, Edge] = {}  # each control's edge at the level last asked for
 
         def simulate(controls: list[int], level: int = 0) -> list[Edge]:
-            edges = self.physics[level].children(start.start_state, controls)
+            """The controls' edges from here at margin `level`, each simulated once per decision
+            (a batch row is what the row alone gives)."""
+            missing = [k for k in controls if (k, level) not in done]
+            if missing:
+                edges = self.physics[level].children(start.start_state, missing)
+                done.update(zip(((k, level) for k in missing), edges))
+            edges = [done[(k, level)] for k in controls]
             simulated.update(zip(controls, edges))
             return edges
 
