@@ -23,12 +23,13 @@ from gaitplan.plan.disturbance import (
     load_disturbance,
 )
 from gaitplan.plan.execute import RobotRun
-from gaitplan.plan.executors import PlannedRun
+from gaitplan.plan.executors import PlannedRun, get_executor
 from gaitplan.plan.policy import LatticePolicy
 from gaitplan.plan.propagation import ExpectedPropagator, PhysicsPropagator
 from gaitplan.plan.summary import solve_text
 from gaitplan.plan.sweep import body_sweeps
 from gaitplan.plan.tracking import PathTracker
+from gaitplan.plan.tree import Node
 from gaitplan.plan.world import SimState
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -268,6 +269,48 @@ def test_the_tracker_steers_clear_when_the_gait_toward_the_waypoint_collides():
 
     chosen = tracker.choose(pose, None, predictor, simulate)
     assert edges[chosen].valid
+
+
+def test_a_check_within_a_primitive_cuts_short_a_gait_whose_rest_would_collide():
+    """snake7 1.2 m before a cylinder: observed where its own simulation said, the running
+    gait carries on for another part of the primitive; observed 0.25 m from the cylinder and
+    facing it, the rest of that gait would hit it, so a new primitive starts there."""
+    problem = load_problem(GOAL1)
+    world = PlanningWorld(problem)
+    c = problem.scenario.obstacles[0]
+    pose = SE2(c.x - c.radius_m - 1.2, c.y, 0.0)
+    physics = world.simulator.placed_at(world.start_state.physics, pose)
+    start = world.starting_at(SimState(physics, world.start_state.cpg), pose)
+    chain = [Node(0, None, None, 0.0, pose), Node(1, 0, 7, 1.0, SE2(pose.x + 0.5, c.y, 0.0))]
+    make_controller, _ = get_executor("replan").prepare(PlannedRun(start, chain, lambda *a: None))
+    controller = make_controller()
+    first = controller.decide(pose, 0.0, start.start_state.cpg)
+    primitive_s = problem.controls.duration_s
+    assert first.control == 7 and not first.continued
+    assert 0 < first.duration_s < primitive_s
+    as_predicted = controller.decide(controller.predicted_pose, first.duration_s, None)
+    assert as_predicted.continued and as_predicted.control == first.control
+    rest = PhysicsPropagator(world).simulate(
+        controller._start(SE2(c.x - c.radius_m - 0.25, c.y, 0.0)).start_state,
+        problem.controls.controls[first.control].params,
+        primitive_s - first.duration_s - as_predicted.duration_s,
+    )
+    assert not rest.valid
+    cut = controller.decide(SE2(c.x - c.radius_m - 0.25, c.y, 0.0), 0.5, None)
+    assert not cut.continued and cut.duration_s < primitive_s
+
+
+@pytest.mark.slow
+def test_undisturbed_replan_runs_its_plan_in_checked_parts_of_each_primitive(goal1):
+    open_loop = goal1.result.executed
+    closed = gaitplan.solve(GOAL1, execute="replan").result.executed
+    assert closed.reached_goal and closed.time_to_goal_s == pytest.approx(
+        open_loop.time_to_goal_s, abs=0.05
+    )
+    primitive_s = goal1.controls.duration_s
+    started = [d.time_s for d in closed.decisions if not d.continued]
+    assert started == pytest.approx([primitive_s * k for k in range(len(started))], abs=1e-6)
+    assert any(d.continued for d in closed.decisions)
 
 
 @pytest.mark.slow

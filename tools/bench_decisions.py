@@ -4,8 +4,10 @@
 
 Executes each scenario (default: snake7's goal8, a hard scene, the Ant's goal and SUPERball's
 goal2, each planned with the robustness study's clearance) with `replan` in `--draws` drawn
-worlds and prints, per scenario, the decisions timed and their p50 / p95 / max as a ratio of
-the primitive's duration; the last line is the worst p95 ratio (the issue's target: ≤ 0.25).
+worlds and prints, per scenario, the decisions that chose a gait for a new primitive and their
+p50 / p95 / max time as a ratio of the primitive's duration, then the same of the checks within
+a primitive that let the running gait carry on; the last line is the worst p95 ratio of the
+decisions (the issue's target: ≤ 0.25).
 Run it on an idle machine: the decision budget is wall-clock time, so load inflates every ratio.
 """
 
@@ -47,18 +49,28 @@ def main() -> None:
             clearance_m=clearance,
         )
         primitive_s = solution.controls.duration_s
-        latencies = np.array([d.latency_s for e in solution.result.executions for d in e.decisions])
+        decisions = [d for e in solution.result.executions for d in e.decisions]
+        latencies = np.array([d.latency_s for d in decisions if not d.continued])
+        checks = np.array([d.latency_s for d in decisions if d.continued])
         if latencies.size == 0:
             print(f"{path}: no decisions (no plan)")
             continue
-        p50, p95 = np.percentile(latencies, [50, 95]) / primitive_s
-        high = latencies.max() / primitive_s
-        worst = max(worst, p95)
+        worst = max(worst, np.percentile(latencies, 95) / primitive_s)
         print(
-            f"{path}: {latencies.size} decisions, primitive {primitive_s:g} s, decision time "
-            f"p50 {p50:.3f}, p95 {p95:.3f}, max {high:.3f} of a primitive"
+            f"{path}: primitive {primitive_s:g} s; {_shares(latencies, primitive_s)} "
+            f"decisions; {_shares(checks, primitive_s)} checks within a primitive"
         )
     print(f"worst p95 decision time: {worst:.3f} of a primitive (target <= 0.25)")
+
+
+def _shares(latencies: np.ndarray, primitive_s: float) -> str:
+    if latencies.size == 0:
+        return "0"
+    p50, p95 = np.percentile(latencies, [50, 95]) / primitive_s
+    return (
+        f"{latencies.size} (p50 {p50:.3f}, p95 {p95:.3f}, max {latencies.max() / primitive_s:.3f}"
+        " of a primitive)"
+    )
 
 
 if __name__ == "__main__":

@@ -31,8 +31,10 @@ COLUMNS = (
     "scenario", "robot", "executor", "disturbance", "clearance_m", "planned_clearance_m", "draw",
     "reached_goal", "collided", "tipped", "time_to_goal_s", "min_distance_m", "replans", "decisions", "latency_p95_s",
     "latency_max_s", "primitive_s", "plan_status", "plan_duration_s", "first_error_m",
-    "halving_primitives",
+    "halving_primitives", "checks", "check_latency_max_s",
 )  # fmt: skip
+# `decisions` and their latency: the decisions that chose a gait for a new primitive;
+# `checks`: the checks within a primitive that let the running gait carry on
 
 
 @dataclass(frozen=True)
@@ -90,7 +92,9 @@ def run_cell(_state, cell: Cell) -> list[dict]:
     rows = []
     executions = result.executions or [None] * cell.draws
     for k, ex in enumerate(executions):
-        latencies = [] if ex is None else [d.latency_s for d in ex.decisions]
+        decisions = [] if ex is None else [d for d in ex.decisions if not d.continued]
+        latencies = [d.latency_s for d in decisions]
+        checks = [] if ex is None else [d.latency_s for d in ex.decisions if d.continued]
         rows.append(
             {
                 "scenario": result.scenario,
@@ -115,6 +119,8 @@ def run_cell(_state, cell: Cell) -> list[dict]:
                 "plan_status": result.status,
                 "plan_duration_s": plan_s,
                 **_halving(ex),
+                "checks": len(checks),
+                "check_latency_max_s": max(checks) if checks else None,
             }
         )
     return rows

@@ -39,9 +39,11 @@ SAMPLE_EVERY_STEPS = 4
 
 @dataclass(frozen=True)
 class Decision:
-    """One executor decision at a primitive boundary: when (s), the pose it observed (x m, y m,
-    θ rad), the gait it chose (None: it stopped), how long deciding took (s, wall clock) and
-    whether it re-planned (with the new plan's waypoints ``(k, 3)``)."""
+    """One executor decision: when (s), the pose it observed (x m, y m, θ rad), the gait it
+    chose (None: it stopped), how long deciding took (s, wall clock) and whether it re-planned
+    (with the new plan's waypoints ``(k, 3)``). The gait runs for `duration_s` (None: one
+    primitive) before the next decision; `continued`: a check within a primitive that let the
+    running gait carry on (no new primitive starts)."""
 
     time_s: float
     observed: tuple[float, float, float]
@@ -53,6 +55,8 @@ class Decision:
     # and every gait's corrected expected end pose from here (x m, y m, θ rad)
     prediction_error_m: float | None = None
     expected_ends: tuple[tuple[float, float, float], ...] = ()
+    duration_s: float | None = None
+    continued: bool = False
 
 
 @dataclass(frozen=True)
@@ -101,6 +105,7 @@ class Execution:
                     "latency_s": d.latency_s,
                     "replanned": d.replanned,
                     "prediction_error_m": d.prediction_error_m,
+                    "continued": d.continued,
                 }
                 for d in self.decisions
             ]
@@ -215,13 +220,15 @@ class RobotRun:
             wrap_angle(pose.theta + rng.normal(0.0, d.pose_sigma_theta_rad)),
         )
 
-    def run(self, params: np.ndarray, duration_s: float) -> None:
-        """Apply one control's parameters for `duration_s` (one primitive)."""
+    def run(self, params: np.ndarray, duration_s: float, continuing: bool = False) -> None:
+        """Apply one control's parameters for `duration_s` (one primitive, or a part of one);
+        `continuing`: the same control carries on within its primitive."""
         model, data, sim = self.model, self.data, self.simulator
         n = sim.steps(duration_s)
         setpoints, cpg_ends = actuator_values(self.drive, sim, self.cpg_state, params, n)
         self.cpg_state = cpg_ends[0]
-        data.qacc_warmstart[:] = 0.0  # the planner's rollout of this edge starts from none
+        if not continuing:  # the planner's rollout of a new edge starts from no solver cache
+            data.qacc_warmstart[:] = 0.0
         noise = self._control_noise(n)
         for k in range(n):
             ctrl = setpoints[0, k] if noise is None else self._noisy(setpoints[0, k], noise[k])

@@ -15,7 +15,10 @@ computed once, then every draw reuses it) and makes a fresh controller per run.
   clearance, then half of it, then as they are (`PlannedRun.margin_worlds`). Lost (more than
   `REPLAN_OFF_PATH_M` from the path, or no free gait), it re-plans from the observed pose over
   the library's expectations within what is left of `DECISION_BUDGET` and runs the new plan if
-  its first gait simulates free.
+  its first gait simulates free. Within a primitive it checks again every
+  `CHECKS_PER_PRIMITIVE`-th of one: the running gait carries on while the rest of its
+  primitive, simulated from the observed pose, stays free among the obstacles grown as when it
+  was chosen; else a new decision starts a new primitive there.
 - ``policy``: the lattice policy of `gaitplan.plan.policy` (value iteration once per scenario,
   one lookup per decision, body sweeps checked against the obstacles).
 """
@@ -36,7 +39,7 @@ from gaitplan.errors import PlannerError
 from gaitplan.geometry import SE2, wrap_angle
 from gaitplan.plan.adapt import Predictor, make_correction
 from gaitplan.plan.disturbance import DisturbanceDraw
-from gaitplan.plan.execute import Decision, Execution, RobotRun
+from gaitplan.plan.execute import SAMPLE_EVERY_STEPS, Decision, Execution, RobotRun
 from gaitplan.plan.propagation import Edge, PhysicsPropagator
 from gaitplan.plan.scenario import Scenario
 from gaitplan.plan.tracking import PathTracker
@@ -53,6 +56,8 @@ REPLAN_OFF_PATH_M = 0.3
 # threads of the batched rollouts that check a decision's candidate gaits (the machine's cores)
 CHECK_THREADS = max(1, min(2, os.cpu_count() or 1))
 DECISION_BUDGET = 0.15  # of a primitive: a decision's time, physics checks and re-plan together
+# within a primitive, `replan` checks this often that the running gait's rest stays free
+CHECKS_PER_PRIMITIVE = 4
 
 
 class Controller(Protocol):
@@ -132,8 +137,8 @@ def run_executor(
     scenario: Scenario | None = None,
 ) -> Execution:
     """Execute one run in `scenario` (default: the planner's): the controller decides at every
-    primitive boundary until the run is finished (goal, collision, tipped), the controller
-    stops, or `allowance_s` has passed."""
+    primitive boundary (and, when it asks, within a primitive) until the run is finished
+    (goal, collision, tipped), the controller stops, or `allowance_s` has passed."""
     run = RobotRun(world, draw, scenario)
     controller = make_controller()
     controls = world.problem.controls
@@ -143,7 +148,8 @@ def run_executor(
         decisions.append(decision)
         if decision.control is None:
             break
-        run.run(controls.controls[decision.control].params, controls.duration_s)
+        duration_s = decision.duration_s or controls.duration_s
+        run.run(controls.controls[decision.control].params, duration_s, decision.continued)
     return run.execution(name, decisions)
 
 
@@ -200,6 +206,10 @@ class _Experience:
     def ran(self, observed: SE2, control: int | None, previous: int | None) -> None:
         self.pose, self.control, self.previous = observed, control, previous
 
+    def interrupted(self) -> None:
+        """The running primitive was cut short: its motion is no primitive's to learn from."""
+        self.control = None
+
     def expected_ends(self, observed: SE2, previous: int | None) -> tuple:
         """Every gait's corrected expected end pose from `observed` (for the recording)."""
         if not self.adapting:
@@ -233,18 +243,26 @@ class _Replan:
     budget_s: float
     sweeps: list
     experience: _Experience
+    segment_s: float  # how long a gait runs between two decisions (a part of a primitive)
     chain: list[Node] = field(default_factory=list)
     step: int = 0  # edges of `chain` run so far
     previous: int | None = None
     tracker: PathTracker | None = None
     physics: list[PhysicsPropagator] = field(default_factory=list)  # by margin, widest first
-    # the nominal model's state at the end of the primitive now running, as simulated when it
+    # the nominal model's state at the end of the segment now running, as simulated when it
     # was chosen: where the next decision's simulations start, moved onto the observed pose
     predicted: SimState | None = None
     predicted_pose: SE2 | None = None  # its pose, as the simulation's path read it
+    running: int | None = None  # the gait of the primitive now running
+    level: int = 0  # the margin level at which it was found free
+    elapsed_s: float = 0.0  # of the running primitive, at the end of the running segment
 
     def __post_init__(self) -> None:
         self._follow(self.planned.chain)
+
+    @property
+    def primitive_s(self) -> float:
+        return self.planned.world.problem.controls.duration_s
 
     def _follow(self, chain: list[Node]) -> None:
         self.chain, self.step = chain, 0
@@ -253,15 +271,20 @@ class _Replan:
 
     def decide(self, observed: SE2, time_s: float, cpg_state: np.ndarray) -> Decision:
         t0 = time.perf_counter()
+        start = self._start(observed)
+        if self.running is not None and self.elapsed_s < self.primitive_s - 1e-9:
+            carry_on = self._carry_on(start, observed, time_s, t0)
+            if carry_on is not None:
+                return carry_on
+            self.experience.interrupted()
         error_m = self.experience.update(observed)
         expected = self.chain[self.step].pose
         off_m = math.hypot(observed.x - expected.x, observed.y - expected.y)
         off_rad = abs(wrap_angle(observed.theta - expected.theta))
         on_track = off_m <= REPLAN_TOLERANCE_M and off_rad <= REPLAN_TOLERANCE_RAD
         replanned, waypoints = False, ()
-        start = self._start(observed)
         done: dict[tuple[int, int], Edge] = {}  # (control, margin level) -> its edge
-        simulated: dict[int, Edge] = {}  # each control's edge at the level last asked for
+        simulated: dict[int, tuple[Edge, int]] = {}  # each control's edge, level last asked for
 
         def simulate(controls: list[int], level: int = 0) -> list[Edge]:
             """The controls' edges from here at margin `level`, each simulated once per decision
@@ -271,11 +294,14 @@ class _Replan:
                 edges = self.physics[level].children(start.start_state, missing)
                 done.update(zip(((k, level) for k in missing), edges))
             edges = [done[(k, level)] for k in controls]
-            simulated.update(zip(controls, edges))
+            simulated.update((k, (e, level)) for k, e in zip(controls, edges))
             return edges
 
+        def check(control: int) -> tuple[Edge, int]:
+            return simulated.get(control) or (simulate([control])[0], 0)
+
         planned = self.chain[self.step + 1].control if self.step < len(self.chain) - 1 else None
-        if on_track and planned is not None and simulate([planned])[0].valid:
+        if on_track and planned is not None and check(planned)[0].valid:
             self.step += 1
             control = planned
         else:  # the gait that steers back onto the path, unless a re-plan fits the budget
@@ -290,19 +316,57 @@ class _Replan:
             budget_s = self.budget_s - (time.perf_counter() - t0)
             chain = self._replan(start, budget_s) if lost else None
             first = chain[1].control if chain is not None and len(chain) > 1 else None
-            if first is not None and (simulated.get(first) or simulate([first])[0]).valid:
+            if first is not None and check(first)[0].valid:
                 self._follow(chain)
                 self.step = 1
                 control = first
                 replanned, waypoints = True, tuple(_observed(n.pose) for n in chain)
-        edge = simulated.get(control) or simulate([control])[0]
-        self.predicted, self.predicted_pose = edge.end_state, edge.end_pose
+        edge, self.level = check(control)
+        self.running, self.elapsed_s = control, 0.0
+        segment_s = self._run_segment(start, edge)
         ends = self.experience.expected_ends(observed, self.previous)
         self.experience.ran(observed, control, self.previous)
         self.previous = control
         latency = time.perf_counter() - t0
         return Decision(
-            time_s, _observed(observed), control, latency, replanned, waypoints, error_m, ends
+            time_s,
+            _observed(observed),
+            control,
+            latency,
+            replanned,
+            waypoints,
+            error_m,
+            ends,
+            segment_s,
+        )
+
+    def _run_segment(self, start: PlanningWorld, rest: Edge) -> float:
+        """The running gait's next segment from `start`, whose rest of the primitive simulates
+        as `rest`: predict the state at its end, and return its duration (s)."""
+        rest_s = self.primitive_s - self.elapsed_s
+        segment_s = min(self.segment_s, rest_s)
+        if segment_s < rest_s - 1e-9:
+            params = self.planned.world.problem.controls.controls[self.running].params
+            rest = self.physics[self.level].simulate(start.start_state, params, segment_s)
+        self.predicted, self.predicted_pose = rest.end_state, rest.end_pose
+        self.elapsed_s += segment_s
+        return segment_s
+
+    def _carry_on(
+        self, start: PlanningWorld, observed: SE2, time_s: float, t0: float
+    ) -> Decision | None:
+        """Within a primitive: the running gait carries on if the rest of its primitive,
+        simulated from `start`, stays free among the obstacles grown as when it was chosen;
+        None: it would not, and a new decision is due now."""
+        params = self.planned.world.problem.controls.controls[self.running].params
+        rest_s = self.primitive_s - self.elapsed_s
+        rest = self.physics[self.level].simulate(start.start_state, params, rest_s)
+        if not rest.valid:
+            return None
+        segment_s = self._run_segment(start, rest)
+        latency = time.perf_counter() - t0
+        return Decision(
+            time_s, _observed(observed), self.running, latency, duration_s=segment_s, continued=True
         )
 
     def _start(self, observed: SE2) -> PlanningWorld:
@@ -342,7 +406,20 @@ def _prepare_replan(planned: PlannedRun):
     sweeps = body_sweeps(planned.world)
     experience = _predictor(planned, sweeps)
     physics = [PhysicsPropagator(w) for w in planned.margin_worlds()]
-    return (lambda: _Replan(planned, budget, sweeps, experience(), physics=physics)), allowance
+    segment_s = _segment_s(planned.world)
+
+    def controller() -> _Replan:
+        return _Replan(planned, budget, sweeps, experience(), segment_s, physics=physics)
+
+    return controller, allowance
+
+
+def _segment_s(world: PlanningWorld) -> float:
+    """A primitive's `CHECKS_PER_PRIMITIVE`-th part (s), in whole samples of the rollouts'
+    trace (`SAMPLE_EVERY_STEPS` physics steps)."""
+    sim = world.simulator
+    samples = sim.steps(world.problem.controls.duration_s) // SAMPLE_EVERY_STEPS
+    return max(1, round(samples / CHECKS_PER_PRIMITIVE)) * SAMPLE_EVERY_STEPS * sim.dt_s
 
 
 # ---------------------------------------------------------------- policy

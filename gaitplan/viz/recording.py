@@ -7,7 +7,7 @@ the children generated at that expansion and never simulated), `tree/rejected` (
 that collided, tipped or left the bounds, at their parent's expansion), `path` (the plan's simulated path), `executed` (the
 ground-truth run; the first disturbance draw's) and `robot/<body>` (each link's pose on the
 `sim_time` timeline); a closed-loop run adds `decisions/observed` and `decisions/true` (the
-observed and the true pose at each primitive boundary), `decisions/replan` (each re-plan's
+observed and the true pose at each decision: primitive boundaries and checks within one), `decisions/replan` (each re-plan's
 waypoints from the time it was made) and, when adapting, `decisions/expected` (every gait's
 corrected expected motion from the observed pose, as it changes). A tensegrity
 (SUPERball) also gets `robot/rods` (one capsule-like 2-point strip per rod, its axis' end points)
@@ -238,7 +238,8 @@ def _log_execution(rec: rr.RecordingStream, sol: Solution, ex: Execution) -> Non
 
 def _log_decisions(rec: rr.RecordingStream, ex: Execution) -> None:
     """A closed-loop run's decisions on the `sim_time` timeline: the observed pose against the
-    true one at each primitive boundary, and each re-plan's waypoints at the time it was made."""
+    true one at each decision (and check within a primitive), and each re-plan's waypoints at
+    the time it was made."""
     for d in ex.decisions:
         rec.set_time("sim_time", duration=d.time_s)
         k = int(np.searchsorted(ex.time_s, d.time_s - 1e-9))
