@@ -243,7 +243,8 @@ class _Replan:
     budget_s: float
     sweeps: list
     experience: _Experience
-    segment_s: float  # how long a gait runs between two decisions (a part of a primitive)
+    # the times (s) within a primitive at which a running gait is checked again, then its end
+    check_times_s: tuple[float, ...]
     chain: list[Node] = field(default_factory=list)
     step: int = 0  # edges of `chain` run so far
     previous: int | None = None
@@ -344,7 +345,9 @@ class _Replan:
         """The running gait's next segment from `start`, whose rest of the primitive simulates
         as `rest`: predict the state at its end, and return its duration (s)."""
         rest_s = self.primitive_s - self.elapsed_s
-        segment_s = min(self.segment_s, rest_s)
+        segment_s = (
+            next(t for t in self.check_times_s if t > self.elapsed_s + 1e-9) - self.elapsed_s
+        )
         if segment_s < rest_s - 1e-9:
             params = self.planned.world.problem.controls.controls[self.running].params
             rest = self.physics[self.level].simulate(start.start_state, params, segment_s)
@@ -406,20 +409,23 @@ def _prepare_replan(planned: PlannedRun):
     sweeps = body_sweeps(planned.world)
     experience = _predictor(planned, sweeps)
     physics = [PhysicsPropagator(w) for w in planned.margin_worlds()]
-    segment_s = _segment_s(planned.world)
+    check_times_s = _check_times_s(planned.world)
 
     def controller() -> _Replan:
-        return _Replan(planned, budget, sweeps, experience(), segment_s, physics=physics)
+        return _Replan(planned, budget, sweeps, experience(), check_times_s, physics=physics)
 
     return controller, allowance
 
 
-def _segment_s(world: PlanningWorld) -> float:
-    """A primitive's `CHECKS_PER_PRIMITIVE`-th part (s), in whole samples of the rollouts'
-    trace (`SAMPLE_EVERY_STEPS` physics steps)."""
+def _check_times_s(world: PlanningWorld) -> tuple[float, ...]:
+    """The primitive cut into `CHECKS_PER_PRIMITIVE` parts of whole samples of the rollouts'
+    trace (`SAMPLE_EVERY_STEPS` physics steps): the times (s) at which each part ends."""
     sim = world.simulator
     samples = sim.steps(world.problem.controls.duration_s) // SAMPLE_EVERY_STEPS
-    return max(1, round(samples / CHECKS_PER_PRIMITIVE)) * SAMPLE_EVERY_STEPS * sim.dt_s
+    ends = sorted(
+        {round(k * samples / CHECKS_PER_PRIMITIVE) for k in range(1, CHECKS_PER_PRIMITIVE + 1)}
+    )
+    return tuple(e * SAMPLE_EVERY_STEPS * sim.dt_s for e in ends if e > 0)
 
 
 # ---------------------------------------------------------------- policy
