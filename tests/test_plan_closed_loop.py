@@ -377,6 +377,25 @@ def test_when_no_plan_keeps_the_clearance_the_planner_keeps_half_and_says_so():
     assert "planned 0.05 m clear of the obstacles: no plan kept 0.1 m" in text
 
 
+def test_a_primitive_simulated_before_it_ran_corrects_against_its_simulation():
+    """`replan` simulates every gait it runs: the residual it learns is the observed motion
+    against that simulation, not against the library's steady-state expectation."""
+    from gaitplan.plan.adapt import NOISE_SIGMA, PRIOR_SIGMA, PerGaitCorrection
+
+    controls = load_problem(GOAL1).controls
+    n = len(controls.controls)
+    library = Predictor(controls, [SE2(0.0, 0.0, 0.0)] * n, PerGaitCorrection(n))
+    simulated = Predictor(controls, [SE2(0.0, 0.0, 0.0)] * n, PerGaitCorrection(n))
+    observed = SE2(0.1, 0.0, 0.0)
+    library.learn(3, 3, observed)
+    error_m = simulated.learn(3, 3, observed, simulated=SE2(0.3, 0.0, 0.0))
+    shrink = 1 + (NOISE_SIGMA[0] / PRIOR_SIGMA[0]) ** 2
+    expected_x = controls.expected_delta(controls.controls[3], 3).x
+    assert library.model.correction(3)[0] == pytest.approx((0.1 - expected_x) / shrink)
+    assert simulated.model.correction(3)[0] == pytest.approx(-0.2 / shrink)
+    assert error_m == pytest.approx(0.2)
+
+
 def test_an_adapting_replan_searches_over_the_corrected_motions():
     problem = load_problem(GOAL1)
     world = PlanningWorld(problem)

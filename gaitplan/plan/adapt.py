@@ -1,10 +1,13 @@
 """Online correction of a library's expectations from what the robot did (damage, wear, ground).
 
 After every executed primitive the closed-loop executor knows the SE(2) motion it observed
-(from the observed pose before to the one after, in the frame of the first) and the motion the
-library expected (the pair expectation, or the first primitive from rest). The residual
-(dx m, dy m, dθ rad) updates a model of what each gait really does, whose prior mean is the
-library's expectation (residual 0); decisions use the corrected expectations at once.
+(from the observed pose before to the one after, in the frame of the first) and the motion it
+expected: the nominal model's simulation of that primitive from where it started (`replan`,
+which simulates every gait it runs), or the library's (the pair expectation, or the first
+primitive from rest: the policy). The residual (dx m, dy m, dθ rad) updates a model of how each
+gait really moves against that expectation, whose prior mean is no difference (residual 0);
+decisions use the corrected expectations (simulated or the library's, plus the correction) at
+once.
 
 - ``per-gait``: an independent conjugate Gaussian per gait and component (prior σ
   `PRIOR_SIGMA`, observation σ `NOISE_SIGMA`): a gait learns only from its own primitives.
@@ -154,9 +157,14 @@ class Predictor:
     def motion(self, control: int, previous: int | None) -> SE2:
         return corrected(self.base(control, previous), self.model.correction(control))
 
-    def learn(self, control: int, previous: int | None, observed: SE2) -> float:
+    def learn(
+        self, control: int, previous: int | None, observed: SE2, simulated: SE2 | None = None
+    ) -> float:
         """Update the model with one executed primitive's observed motion; returns the error
-        (m) of the corrected prediction made before this update."""
-        error = prediction_error_m(self.motion(control, previous), observed)
-        self.model.observe(control, residual(self.base(control, previous), observed))
+        (m) of the corrected prediction made before this update. `simulated`: the motion the
+        executor simulated for this primitive in the nominal model from where it started
+        (then the residual is the model's error there, not the library's steady-state one)."""
+        base = self.base(control, previous) if simulated is None else simulated
+        error = prediction_error_m(corrected(base, self.model.correction(control)), observed)
+        self.model.observe(control, residual(base, observed))
         return error

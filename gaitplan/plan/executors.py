@@ -196,15 +196,21 @@ class _Experience:
     pose: SE2 | None = None
     control: int | None = None
     previous: int | None = None
+    simulated: SE2 | None = None  # the running primitive's simulated motion (None: the library's)
 
     def update(self, observed: SE2) -> float | None:
         """Learn from the primitive that just ended; the error (m) of its corrected prediction."""
         if self.control is None:
             return None
-        return self.predictor.learn(self.control, self.previous, self.pose.relative(observed))
+        motion = self.pose.relative(observed)
+        return self.predictor.learn(self.control, self.previous, motion, self.simulated)
 
-    def ran(self, observed: SE2, control: int | None, previous: int | None) -> None:
+    def ran(
+        self, observed: SE2, control: int | None, previous: int | None, simulated: SE2 | None = None
+    ) -> None:
+        """A primitive of `control` starts at `observed` (its simulated motion, if known)."""
         self.pose, self.control, self.previous = observed, control, previous
+        self.simulated = simulated
 
     def interrupted(self) -> None:
         """The running primitive was cut short: its motion is no primitive's to learn from."""
@@ -326,7 +332,7 @@ class _Replan:
         self.running, self.elapsed_s = control, 0.0
         segment_s = self._run_segment(start, edge)
         ends = self.experience.expected_ends(observed, self.previous)
-        self.experience.ran(observed, control, self.previous)
+        self.experience.ran(observed, control, self.previous, observed.relative(edge.end_pose))
         self.previous = control
         latency = time.perf_counter() - t0
         return Decision(
