@@ -300,6 +300,15 @@ def test_a_check_within_a_primitive_cuts_short_a_gait_whose_rest_would_collide()
     assert not cut.continued and cut.duration_s < primitive_s
 
 
+def test_replan_checks_four_times_a_primitive_but_a_rolling_robot_once():
+    from gaitplan.plan.executors import _check_times_s
+
+    snake = _check_times_s(PlanningWorld(load_problem(GOAL1)))
+    ball = _check_times_s(PlanningWorld(load_problem(ROOT / "scenarios/superball/goal2.yaml")))
+    assert len(snake) == 4 and snake[-1] == pytest.approx(1.0) and snake == tuple(sorted(snake))
+    assert ball == pytest.approx((2.0,))
+
+
 @pytest.mark.slow
 def test_undisturbed_replan_runs_its_plan_in_checked_parts_of_each_primitive(goal1):
     open_loop = goal1.result.executed

@@ -16,7 +16,7 @@ computed once, then every draw reuses it) and makes a fresh controller per run.
   `REPLAN_OFF_PATH_M` from the path, or no free gait), it re-plans from the observed pose over
   the library's expectations within what is left of `DECISION_BUDGET` and runs the new plan if
   its first gait simulates free. Within a primitive it checks again every
-  `CHECKS_PER_PRIMITIVE`-th of one: the running gait carries on while the rest of its
+  `CHECKS_PER_PRIMITIVE`-th of one (not a rolling robot: `_check_times_s`): the running gait carries on while the rest of its
   primitive, simulated from the observed pose, stays free among the obstacles grown as when it
   was chosen; else a new decision starts a new primitive there.
 - ``policy``: the lattice policy of `gaitplan.plan.policy` (value iteration once per scenario,
@@ -45,6 +45,7 @@ from gaitplan.plan.scenario import Scenario
 from gaitplan.plan.tracking import PathTracker
 from gaitplan.plan.tree import Node
 from gaitplan.plan.world import PlanningWorld, SimState
+from gaitplan.robots.spec import HeadingKind
 
 # a closed-loop run may take this many times the plan's (or the policy's) time, plus ten primitives
 TIME_ALLOWANCE = 2.0
@@ -425,12 +426,16 @@ def _prepare_replan(planned: PlannedRun):
 
 def _check_times_s(world: PlanningWorld) -> tuple[float, ...]:
     """The primitive cut into `CHECKS_PER_PRIMITIVE` parts of whole samples of the rollouts'
-    trace (`SAMPLE_EVERY_STEPS` physics steps): the times (s) at which each part ends."""
+    trace (`SAMPLE_EVERY_STEPS` physics steps): the times (s) at which each part ends.
+
+    A robot whose heading is its direction of travel (SUPERball) keeps one part: a simulation of
+    part of a primitive reads that heading from a path too short to match the executed robot's
+    (which has the path before it), so its re-posed checks turned the state and cut an
+    undisturbed plan short (goal2 collided at 25.5 s of 34.2)."""
     sim = world.simulator
     samples = sim.steps(world.problem.controls.duration_s) // SAMPLE_EVERY_STEPS
-    ends = sorted(
-        {round(k * samples / CHECKS_PER_PRIMITIVE) for k in range(1, CHECKS_PER_PRIMITIVE + 1)}
-    )
+    checks = 1 if world.spec.heading_kind is HeadingKind.TRAVEL_DIRECTION else CHECKS_PER_PRIMITIVE
+    ends = sorted({round(k * samples / checks) for k in range(1, checks + 1)})
     return tuple(e * SAMPLE_EVERY_STEPS * sim.dt_s for e in ends if e > 0)
 
 
