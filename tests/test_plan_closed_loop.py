@@ -284,38 +284,55 @@ def test_a_check_within_a_primitive_cuts_short_a_gait_whose_rest_would_collide()
     chain = [Node(0, None, None, 0.0, pose), Node(1, 0, 7, 1.0, SE2(pose.x + 0.5, c.y, 0.0))]
     make_controller, _ = get_executor("replan").prepare(PlannedRun(start, chain, lambda *a: None))
     controller = make_controller()
-    first = controller.decide(pose, 0.0, start.start_state.cpg)
+    first = controller.decide(pose, 0.0)
     primitive_s = problem.controls.duration_s
     assert first.control == 7 and not first.continued
     assert 0 < first.duration_s < primitive_s
-    as_predicted = controller.decide(controller.predicted_pose, first.duration_s, None)
+    running = controller.running
+    where_predicted = running.ahead[running.steps_run][1]
+    as_predicted = controller.decide(where_predicted, first.duration_s)
     assert as_predicted.continued and as_predicted.control == first.control
-    rest = PhysicsPropagator(world).simulate(
-        controller._start(SE2(c.x - c.radius_m - 0.25, c.y, 0.0)).start_state,
-        problem.controls.controls[first.control].params,
-        primitive_s - first.duration_s - as_predicted.duration_s,
-    )
-    assert not rest.valid
-    cut = controller.decide(SE2(c.x - c.radius_m - 0.25, c.y, 0.0), 0.5, None)
+    near = SE2(c.x - c.radius_m - 0.25, c.y, 0.0)
+    placed = world.simulator.placed_at(world.start_state.physics, near)
+    there = world.starting_at(SimState(placed, world.start_state.cpg), near)
+    edge = PhysicsPropagator(there).propagate(near, there.start_state, problem.controls.controls[7])
+    assert not edge.valid  # gait 7 from there runs into the cylinder
+    cut = controller.decide(near, first.duration_s + as_predicted.duration_s)
     assert not cut.continued and cut.duration_s < primitive_s
 
 
 def test_replan_checks_four_times_a_primitive_but_a_rolling_robot_once():
-    from gaitplan.plan.executors import _check_times_s
+    from gaitplan.plan.executors import _check_steps
 
-    snake = _check_times_s(PlanningWorld(load_problem(GOAL1)))
-    ball = _check_times_s(PlanningWorld(load_problem(ROOT / "scenarios/superball/goal2.yaml")))
-    assert len(snake) == 4 and snake[-1] == pytest.approx(1.0) and snake == tuple(sorted(snake))
-    assert ball == pytest.approx((2.0,))
+    snake = PlanningWorld(load_problem(GOAL1))
+    ball = PlanningWorld(load_problem(ROOT / "scenarios/superball/goal2.yaml"))
+    steps = _check_steps(snake)
+    assert len(steps) == 4 and steps == tuple(sorted(steps))
+    assert steps[-1] == snake.simulator.steps(snake.problem.controls.duration_s)
+    assert _check_steps(ball) == (ball.simulator.steps(ball.problem.controls.duration_s),)
+
+
+def test_a_primitive_run_in_parts_is_the_primitive_run_whole():
+    world = PlanningWorld(load_problem(GOAL1))
+    params = world.problem.controls.controls[3].params
+    whole, parts = RobotRun(world), RobotRun(world)
+    for _ in range(2):
+        whole.run(params, 1.0)
+        parts.start(params, 1.0)
+        for part_s in (0.24, 0.26, 0.5):
+            parts.advance(part_s)
+    np.testing.assert_array_equal(whole.execution().trajectory, parts.execution().trajectory)
+    np.testing.assert_array_equal(whole.cpg_state, parts.cpg_state)
 
 
 @pytest.mark.slow
 def test_undisturbed_replan_runs_its_plan_in_checked_parts_of_each_primitive(goal1):
     open_loop = goal1.result.executed
     closed = gaitplan.solve(GOAL1, execute="replan").result.executed
-    assert closed.reached_goal and closed.time_to_goal_s == pytest.approx(
-        open_loop.time_to_goal_s, abs=0.05
-    )
+    assert closed.reached_goal and closed.time_to_goal_s == open_loop.time_to_goal_s
+    n = len(closed.trajectory)  # a closed-loop run stops at the check after it arrives
+    assert n <= len(open_loop.trajectory)
+    np.testing.assert_array_equal(closed.trajectory, open_loop.trajectory[:n])
     primitive_s = goal1.controls.duration_s
     started = [d.time_s for d in closed.decisions if not d.continued]
     assert started == pytest.approx([primitive_s * k for k in range(len(started))], abs=1e-6)

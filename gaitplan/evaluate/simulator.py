@@ -31,6 +31,7 @@ from gaitplan.worlds import EARTH, World
 STATE_SPEC = mujoco.mjtState.mjSTATE_FULLPHYSICS
 TOUCH_SENSOR = "touch_obstacles"  # optional contact sensor: robot subtree vs the obstacles body
 GROUND_GAP_M = 0.005  # on terrain, a robot being placed starts this far above the highest ground
+SAMPLE_STRIDE = 4  # physics steps between two samples of a rollout's trace
 MAX_SPEED = 1000.0  # any generalised velocity above this (m/s or rad/s) counts as divergence
 
 
@@ -157,7 +158,7 @@ class RobotSimulator:
         cpg_state: np.ndarray,
         params: np.ndarray,
         n_steps: int,
-        sample_stride: int = 4,
+        sample_stride: int = SAMPLE_STRIDE,
     ) -> RolloutResult:
         """Drive each batch row with its parameters for `n_steps` physics steps.
 
@@ -174,11 +175,16 @@ class RobotSimulator:
         return RolloutResult(trace, final, cpg_final, setpoints)
 
     def rollout_actuators(
-        self, physics_state: np.ndarray, actuator_values: np.ndarray, sample_stride: int = 4
+        self,
+        physics_state: np.ndarray,
+        actuator_values: np.ndarray,
+        sample_stride: int = SAMPLE_STRIDE,
+        keep_steps: tuple[int, ...] = (),
     ) -> tuple[Trace, np.ndarray]:
         """Open-loop rollout of given values for the spec's actuators ``(B, n_steps, n_act)``.
 
-        Returns the trace and the final physics state ``(B, nstate)``.
+        Returns the trace and the final physics state ``(B, nstate)``; with `keep_steps` (each
+        in 1 … n_steps), the states after those steps ``(B, len(keep_steps), nstate)`` instead.
         """
         batch, n_steps, _ = actuator_values.shape
         physics_state = np.broadcast_to(np.atleast_2d(physics_state), (batch, self.state_size))
@@ -195,6 +201,8 @@ class RobotSimulator:
         )
         self.physics_wall_s += time.perf_counter() - t0
         trace = self._trace(physics_state, state, sensordata, sample_stride)
+        if keep_steps:
+            return trace, state[:, [k - 1 for k in keep_steps], :].copy()
         return trace, state[:, -1, :].copy()
 
     def _trace(self, state0, state, sensordata, stride) -> Trace:

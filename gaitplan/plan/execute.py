@@ -24,7 +24,7 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
-from gaitplan.evaluate.simulator import STATE_SPEC, RobotSimulator
+from gaitplan.evaluate.simulator import SAMPLE_STRIDE, STATE_SPEC, RobotSimulator
 from gaitplan.geometry import SE2, wrap_angle
 from gaitplan.plan.damage import compile_damaged
 from gaitplan.plan.disturbance import DisturbanceDraw
@@ -34,7 +34,7 @@ from gaitplan.plan.world import PlanningWorld, obstacles_collide, world_mjcf
 from gaitplan.robots.spec import HeadingKind
 from gaitplan.worlds import compile_mjcf
 
-SAMPLE_EVERY_STEPS = 4
+SAMPLE_EVERY_STEPS = SAMPLE_STRIDE  # executed samples line up with the rollouts' trace
 
 
 @dataclass(frozen=True)
@@ -114,6 +114,18 @@ class Execution:
         return out
 
 
+@dataclass
+class _Primitive:
+    """The primitive running: its parameters, the CPG state it started from, its setpoints
+    ``(n_steps, n_act)``, the CPG state at its end, and how many steps have run."""
+
+    params: np.ndarray
+    cpg_start: np.ndarray
+    setpoints: np.ndarray
+    cpg_end: np.ndarray
+    steps_run: int = 0
+
+
 class RobotRun:
     """The robot executing in the world of `draw` (None: the nominal model of `nominal`),
     started at the scenario's start plus the draw's start error, one primitive at a time."""
@@ -160,7 +172,8 @@ class RobotRun:
         self.data = mujoco.MjData(model)
         mujoco.mj_setState(model, self.data, physics, STATE_SPEC)
         mujoco.mj_forward(model, self.data)
-        self.cpg_state = nominal.start_state.cpg.copy()
+        self._cpg_at_start = nominal.start_state.cpg.copy()
+        self._primitive: _Primitive | None = None
         self.bodies = tuple(spec.reference_bodies)
         self._body_ids = [model.body(b).id for b in self.bodies]
         self._actuators = np.array([model.actuator(a).id for a in spec.actuators])
@@ -220,18 +233,44 @@ class RobotRun:
             wrap_angle(pose.theta + rng.normal(0.0, d.pose_sigma_theta_rad)),
         )
 
-    def run(self, params: np.ndarray, duration_s: float, continuing: bool = False) -> None:
-        """Apply one control's parameters for `duration_s` (one primitive, or a part of one);
-        `continuing`: the same control carries on within its primitive."""
-        model, data, sim = self.model, self.data, self.simulator
+    def run(self, params: np.ndarray, duration_s: float) -> None:
+        """Apply one control's parameters for `duration_s` (one primitive)."""
+        self.start(params, duration_s)
+        self.advance(duration_s)
+
+    def start(self, params: np.ndarray, primitive_s: float) -> None:
+        """Start a primitive of `params` lasting `primitive_s`: the CPG's setpoints for all of
+        it from the CPG's state now (so that running it in parts is running it whole), and the
+        solver cache cleared, as the planner's rollout of a new edge starts with none."""
+        sim = self.simulator
+        cpg = self.cpg_state
+        setpoints, cpg_ends = actuator_values(self.drive, sim, cpg, params, sim.steps(primitive_s))
+        self._primitive = _Primitive(np.asarray(params), cpg, setpoints[0], cpg_ends[0])
+        self.data.qacc_warmstart[:] = 0.0
+
+    @property
+    def cpg_state(self) -> np.ndarray:
+        """The CPG's state now: where the running primitive has got to (its end state, or the
+        state after the steps run when it is cut short)."""
+        p = self._primitive
+        if p is None:
+            return self._cpg_at_start
+        if p.steps_run == len(p.setpoints):
+            return p.cpg_end
+        _, cut = actuator_values(self.drive, self.simulator, p.cpg_start, p.params, p.steps_run)
+        return cut[0]
+
+    def advance(self, duration_s: float) -> None:
+        """Run the next `duration_s` of the primitive started last."""
+        model, data, sim, p = self.model, self.data, self.simulator, self._primitive
         n = sim.steps(duration_s)
-        setpoints, cpg_ends = actuator_values(self.drive, sim, self.cpg_state, params, n)
-        self.cpg_state = cpg_ends[0]
-        if not continuing:  # the planner's rollout of a new edge starts from no solver cache
-            data.qacc_warmstart[:] = 0.0
+        setpoints = p.setpoints[p.steps_run : p.steps_run + n]
+        if len(setpoints) < n:
+            raise ValueError(f"{duration_s} s is more than is left of the primitive")
+        p.steps_run += n
         noise = self._control_noise(n)
         for k in range(n):
-            ctrl = setpoints[0, k] if noise is None else self._noisy(setpoints[0, k], noise[k])
+            ctrl = setpoints[k] if noise is None else self._noisy(setpoints[k], noise[k])
             data.ctrl[self._actuators] = ctrl
             self._push()
             mujoco.mj_step(model, data)

@@ -16,9 +16,12 @@ computed once, then every draw reuses it) and makes a fresh controller per run.
   `REPLAN_OFF_PATH_M` from the path, or no free gait), it re-plans from the observed pose over
   the library's expectations within what is left of `DECISION_BUDGET` and runs the new plan if
   its first gait simulates free. Within a primitive it checks again every
-  `CHECKS_PER_PRIMITIVE`-th of one (not a rolling robot: `_check_times_s`): the running gait carries on while the rest of its
-  primitive, simulated from the observed pose, stays free among the obstacles grown as when it
-  was chosen; else a new decision starts a new primitive there.
+  `CHECKS_PER_PRIMITIVE`-th of one (not a rolling robot: `_check_steps`): observed where its
+  simulation said (`AS_PREDICTED_M` / `_RAD`), the running gait carries on; elsewhere it
+  carries on while the rest of its primitive, simulated from the observed pose, stays free
+  among the obstacles grown as when it was chosen; else a new decision starts a new primitive
+  there. The robot runs a primitive in parts exactly as it would run it whole
+  (`RobotRun.start`, `RobotRun.advance`).
 - ``policy``: the lattice policy of `gaitplan.plan.policy` (value iteration once per scenario,
   one lookup per decision, body sweeps checked against the obstacles).
 """
@@ -39,6 +42,7 @@ from gaitplan.errors import PlannerError
 from gaitplan.geometry import SE2, wrap_angle
 from gaitplan.plan.adapt import Predictor, make_correction
 from gaitplan.plan.disturbance import DisturbanceDraw
+from gaitplan.plan.drive import actuator_values
 from gaitplan.plan.execute import SAMPLE_EVERY_STEPS, Decision, Execution, RobotRun
 from gaitplan.plan.propagation import Edge, PhysicsPropagator
 from gaitplan.plan.scenario import Scenario
@@ -59,12 +63,14 @@ CHECK_THREADS = max(1, min(2, os.cpu_count() or 1))
 DECISION_BUDGET = 0.15  # of a primitive: a decision's time, physics checks and re-plan together
 # within a primitive, `replan` checks this often that the running gait's rest stays free
 CHECKS_PER_PRIMITIVE = 4
+# ... unless it observes the robot within this of where its simulation said (undisturbed)
+AS_PREDICTED_M = 0.002
+AS_PREDICTED_RAD = 0.002
 
 
 class Controller(Protocol):
-    def decide(self, observed: SE2, time_s: float, cpg_state: np.ndarray) -> Decision:
-        """The next gait from the observed pose, the run's time (s) and the controller's own
-        CPG state (the oscillators it runs; never the simulator's state)."""
+    def decide(self, observed: SE2, time_s: float) -> Decision:
+        """The next gait from the observed pose and the run's time (s)."""
         ...
 
 
@@ -145,12 +151,13 @@ def run_executor(
     controls = world.problem.controls
     decisions = []
     while not run.finished and run.time_s < allowance_s - 1e-9:
-        decision = controller.decide(run.observe(), run.time_s, run.cpg_state.copy())
+        decision = controller.decide(run.observe(), run.time_s)
         decisions.append(decision)
         if decision.control is None:
             break
-        duration_s = decision.duration_s or controls.duration_s
-        run.run(controls.controls[decision.control].params, duration_s, decision.continued)
+        if not decision.continued:
+            run.start(controls.controls[decision.control].params, controls.duration_s)
+        run.advance(decision.duration_s or controls.duration_s)
     return run.execution(name, decisions)
 
 
@@ -166,7 +173,7 @@ class _OpenLoop:
     gaits: list[int]
     k: int = 0
 
-    def decide(self, observed: SE2, time_s: float, cpg_state: np.ndarray) -> Decision:
+    def decide(self, observed: SE2, time_s: float) -> Decision:
         t0 = time.perf_counter()
         control = self.gaits[self.k] if self.k < len(self.gaits) else None
         self.k += 1
@@ -245,46 +252,69 @@ def _predictor(planned: PlannedRun, sweeps: list) -> Callable[[], _Experience]:
 
 
 @dataclass
+class _Running:
+    """The primitive a `replan` controller runs: its gait, the margin level at which it was
+    found free, the CPG state it started from, its setpoints ``(n_steps, n_act)`` and CPG end
+    state, the steps run (to the end of the part now running), and the predicted physics state
+    and pose after each check step still ahead (from its latest simulation)."""
+
+    control: int
+    level: int
+    cpg_start: np.ndarray
+    values: np.ndarray
+    cpg_end: np.ndarray
+    steps_run: int = 0
+    ahead: dict[int, tuple[np.ndarray, SE2]] = field(default_factory=dict)
+
+    def expect(self, edge: Edge, from_step: int, check_steps: tuple[int, ...]) -> None:
+        """Predict from `edge`, simulated from step `from_step` to the primitive's end."""
+        later = [k for k in check_steps if k > from_step]
+        self.ahead = dict(zip(later, edge.checkpoints))
+
+    def cpg_at(self, world: PlanningWorld, steps: int) -> np.ndarray:
+        """The CPG's state after `steps` of the primitive (what the robot's CPG has then)."""
+        controls = world.problem.controls
+        params = controls.controls[self.control].params
+        _, ends = actuator_values(controls.drive, world.simulator, self.cpg_start, params, steps)
+        return ends[0]
+
+
+@dataclass
 class _Replan:
     planned: PlannedRun
     budget_s: float
     sweeps: list
     experience: _Experience
-    # the times (s) within a primitive at which a running gait is checked again, then its end
-    check_times_s: tuple[float, ...]
+    # the physics steps into a primitive after which a running gait is checked again; the
+    # last is the primitive's end
+    check_steps: tuple[int, ...]
     chain: list[Node] = field(default_factory=list)
     step: int = 0  # edges of `chain` run so far
     previous: int | None = None
     tracker: PathTracker | None = None
     physics: list[PhysicsPropagator] = field(default_factory=list)  # by margin, widest first
-    # the nominal model's state at the end of the segment now running, as simulated when it
-    # was chosen: where the next decision's simulations start, moved onto the observed pose
+    # the nominal model's state where the next decision starts (the end of the primitive that
+    # ran, or where it was cut short), as simulated: moved onto the observed pose there
     predicted: SimState | None = None
     predicted_pose: SE2 | None = None  # its pose, as the simulation's path read it
-    running: int | None = None  # the gait of the primitive now running
-    level: int = 0  # the margin level at which it was found free
-    elapsed_s: float = 0.0  # of the running primitive, at the end of the running segment
+    running: _Running | None = None  # the primitive now running
 
     def __post_init__(self) -> None:
         self._follow(self.planned.chain)
-
-    @property
-    def primitive_s(self) -> float:
-        return self.planned.world.problem.controls.duration_s
 
     def _follow(self, chain: list[Node]) -> None:
         self.chain, self.step = chain, 0
         waypoints = np.array([n.pose.as_array() for n in chain])
         self.tracker = PathTracker(self.planned.world, self.sweeps, waypoints)
 
-    def decide(self, observed: SE2, time_s: float, cpg_state: np.ndarray) -> Decision:
+    def decide(self, observed: SE2, time_s: float) -> Decision:
         t0 = time.perf_counter()
-        start = self._start(observed)
-        if self.running is not None and self.elapsed_s < self.primitive_s - 1e-9:
-            carry_on = self._carry_on(start, observed, time_s, t0)
-            if carry_on is not None:
-                return carry_on
+        running = self.running
+        if running is not None and running.steps_run < self.check_steps[-1]:
+            if self._carries_on(running, observed):
+                return self._next_part(running, observed, time_s, t0, continued=True)
             self.experience.interrupted()
+        start = self._start(observed)
         error_m = self.experience.update(observed)
         expected = self.chain[self.step].pose
         off_m = math.hypot(observed.x - expected.x, observed.y - expected.y)
@@ -329,54 +359,86 @@ class _Replan:
                 self.step = 1
                 control = first
                 replanned, waypoints = True, tuple(_observed(n.pose) for n in chain)
-        edge, self.level = check(control)
-        self.running, self.elapsed_s = control, 0.0
-        segment_s = self._run_segment(start, edge)
+        edge, level = check(control)
+        params = self.planned.world.problem.controls.controls[control].params
+        sim = self.planned.world.simulator
+        values, cpg_ends = actuator_values(
+            self.planned.world.problem.controls.drive,
+            sim,
+            start.start_state.cpg,
+            params,
+            self.check_steps[-1],
+        )
+        running = _Running(control, level, start.start_state.cpg, values[0], cpg_ends[0])
+        running.expect(edge, 0, self.check_steps)
+        self.running = running
         ends = self.experience.expected_ends(observed, self.previous)
         self.experience.ran(observed, control, self.previous, observed.relative(edge.end_pose))
         self.previous = control
-        latency = time.perf_counter() - t0
+        return self._next_part(
+            running,
+            observed,
+            time_s,
+            t0,
+            replanned=replanned,
+            waypoints=waypoints,
+            error_m=error_m,
+            ends=ends,
+        )
+
+    def _carries_on(self, running: _Running, observed: SE2) -> bool:
+        """Within a primitive: whether the running gait carries on. Observed where its
+        simulation said, it does (that simulation is the one to trust); elsewhere, the rest of
+        its primitive is simulated from the observed pose (its predicted state moved there)
+        and must stay free among the obstacles grown as when it was chosen. Cut short, the
+        next decision starts from the predicted state here."""
+        state, pose = running.ahead[running.steps_run]
+        if (
+            math.hypot(observed.x - pose.x, observed.y - pose.y) <= AS_PREDICTED_M
+            and abs(wrap_angle(observed.theta - pose.theta)) <= AS_PREDICTED_RAD
+        ):
+            return True
+        world = self.planned.world
+        cpg = running.cpg_at(world, running.steps_run)
+        placed = world.simulator.placed_at(state, observed, current=pose)
+        later = tuple(k - running.steps_run for k in self.check_steps if k > running.steps_run)
+        rest = self.physics[running.level].simulate_values(
+            SimState(placed, cpg), running.values[running.steps_run :], running.cpg_end, later
+        )
+        if rest.valid:
+            running.expect(rest, running.steps_run, self.check_steps)
+            return True
+        self.running = None
+        self.predicted, self.predicted_pose = SimState(state, cpg), pose
+        return False
+
+    def _next_part(
+        self,
+        running: _Running,
+        observed: SE2,
+        time_s: float,
+        t0: float,
+        continued: bool = False,
+        **recorded,
+    ) -> Decision:
+        """Run the running gait to its next check: the decision, and the predicted state
+        there when that is the primitive's end."""
+        steps = next(k for k in self.check_steps if k > running.steps_run) - running.steps_run
+        running.steps_run += steps
+        if running.steps_run == self.check_steps[-1]:
+            state, pose = running.ahead[running.steps_run]
+            self.predicted, self.predicted_pose = SimState(state, running.cpg_end), pose
         return Decision(
             time_s,
             _observed(observed),
-            control,
-            latency,
-            replanned,
-            waypoints,
-            error_m,
-            ends,
-            segment_s,
-        )
-
-    def _run_segment(self, start: PlanningWorld, rest: Edge) -> float:
-        """The running gait's next segment from `start`, whose rest of the primitive simulates
-        as `rest`: predict the state at its end, and return its duration (s)."""
-        rest_s = self.primitive_s - self.elapsed_s
-        segment_s = (
-            next(t for t in self.check_times_s if t > self.elapsed_s + 1e-9) - self.elapsed_s
-        )
-        if segment_s < rest_s - 1e-9:
-            params = self.planned.world.problem.controls.controls[self.running].params
-            rest = self.physics[self.level].simulate(start.start_state, params, segment_s)
-        self.predicted, self.predicted_pose = rest.end_state, rest.end_pose
-        self.elapsed_s += segment_s
-        return segment_s
-
-    def _carry_on(
-        self, start: PlanningWorld, observed: SE2, time_s: float, t0: float
-    ) -> Decision | None:
-        """Within a primitive: the running gait carries on if the rest of its primitive,
-        simulated from `start`, stays free among the obstacles grown as when it was chosen;
-        None: it would not, and a new decision is due now."""
-        params = self.planned.world.problem.controls.controls[self.running].params
-        rest_s = self.primitive_s - self.elapsed_s
-        rest = self.physics[self.level].simulate(start.start_state, params, rest_s)
-        if not rest.valid:
-            return None
-        segment_s = self._run_segment(start, rest)
-        latency = time.perf_counter() - t0
-        return Decision(
-            time_s, _observed(observed), self.running, latency, duration_s=segment_s, continued=True
+            running.control,
+            time.perf_counter() - t0,
+            recorded.get("replanned", False),
+            recorded.get("waypoints", ()),
+            recorded.get("error_m"),
+            recorded.get("ends", ()),
+            steps * self.planned.world.simulator.dt_s,
+            continued,
         )
 
     def _start(self, observed: SE2) -> PlanningWorld:
@@ -415,18 +477,18 @@ def _prepare_replan(planned: PlannedRun):
     allowance = TIME_ALLOWANCE * planned.duration_s + EXTRA_PRIMITIVES * _dt(planned)
     sweeps = body_sweeps(planned.world)
     experience = _predictor(planned, sweeps)
-    physics = [PhysicsPropagator(w) for w in planned.margin_worlds()]
-    check_times_s = _check_times_s(planned.world)
+    check_steps = _check_steps(planned.world)
+    physics = [PhysicsPropagator(w, checkpoint_steps=check_steps) for w in planned.margin_worlds()]
 
     def controller() -> _Replan:
-        return _Replan(planned, budget, sweeps, experience(), check_times_s, physics=physics)
+        return _Replan(planned, budget, sweeps, experience(), check_steps, physics=physics)
 
     return controller, allowance
 
 
-def _check_times_s(world: PlanningWorld) -> tuple[float, ...]:
+def _check_steps(world: PlanningWorld) -> tuple[int, ...]:
     """The primitive cut into `CHECKS_PER_PRIMITIVE` parts of whole samples of the rollouts'
-    trace (`SAMPLE_EVERY_STEPS` physics steps): the times (s) at which each part ends.
+    trace (`SAMPLE_EVERY_STEPS` physics steps): the physics steps at which each part ends.
 
     A robot whose heading is its direction of travel (SUPERball) keeps one part: a simulation of
     part of a primitive reads that heading from a path too short to match the executed robot's
@@ -436,7 +498,7 @@ def _check_times_s(world: PlanningWorld) -> tuple[float, ...]:
     samples = sim.steps(world.problem.controls.duration_s) // SAMPLE_EVERY_STEPS
     checks = 1 if world.spec.heading_kind is HeadingKind.TRAVEL_DIRECTION else CHECKS_PER_PRIMITIVE
     ends = sorted({round(k * samples / checks) for k in range(1, checks + 1)})
-    return tuple(e * SAMPLE_EVERY_STEPS * sim.dt_s for e in ends if e > 0)
+    return tuple(e * SAMPLE_EVERY_STEPS for e in ends if e > 0)
 
 
 # ---------------------------------------------------------------- policy
@@ -448,7 +510,7 @@ class _Policy:
     experience: _Experience
     previous: int | None = None
 
-    def decide(self, observed: SE2, time_s: float, cpg_state: np.ndarray) -> Decision:
+    def decide(self, observed: SE2, time_s: float) -> Decision:
         t0 = time.perf_counter()
         error_m = self.experience.update(observed)
         control, _ = self.policy.decide(observed, self.previous, self.experience.predictor)

@@ -16,6 +16,7 @@ from typing import Protocol
 import numpy as np
 
 from gaitplan.errors import PlannerError
+from gaitplan.evaluate.simulator import SAMPLE_STRIDE
 from gaitplan.geometry import SE2, arc_points
 from gaitplan.plan.controls import Control
 from gaitplan.plan.drive import actuator_values
@@ -38,6 +39,9 @@ class Edge:
     path_xy_m: np.ndarray  # (n, 2) reference point (simulated every 20 ms, or the expected arc)
     reached_goal: bool
     duration_s: float
+    # physics simulated: the physics state and pose after each of the propagator's
+    # `checkpoint_steps` (where a closed-loop executor checks again within the primitive)
+    checkpoints: tuple[tuple[np.ndarray, SE2], ...] = ()
 
 
 class Propagator(Protocol):
@@ -53,8 +57,16 @@ class PhysicsPropagator:
     about what two single rows do, and each row is bit-for-bit what a run of its own gives
     (`OscillatorCPG.run_each`), so plans do not change."""
 
-    def __init__(self, world: PlanningWorld, drive_every_control: bool = False) -> None:
+    def __init__(
+        self,
+        world: PlanningWorld,
+        drive_every_control: bool = False,
+        checkpoint_steps: tuple[int, ...] = (),
+    ) -> None:
+        """`checkpoint_steps`: physics steps into a primitive (multiples of the trace's sample
+        stride) after which each edge keeps its state and pose (`Edge.checkpoints`)."""
         self.world = world
+        self.checkpoint_steps = checkpoint_steps
         self.n_propagations = 0
         self.sim_time_s = 0.0
         self.drive_every_control = drive_every_control
@@ -109,15 +121,32 @@ class PhysicsPropagator:
         """Roll the actuator values ``(1, n_steps, n_act)`` out from `parent`'s physics."""
         return self._simulate_batch(parent, values, cpg_end[None, :])[0]
 
+    def simulate_values(
+        self, parent: SimState, values: np.ndarray, cpg_end: np.ndarray, keep_steps: tuple[int, ...]
+    ) -> Edge:
+        """Roll the actuator values ``(n_steps, n_act)`` (the rest of a primitive) out from
+        `parent`'s physics, keeping the states after `keep_steps` (the last is n_steps)."""
+        return self._simulate_batch(parent, values[None], cpg_end[None, :], keep_steps)[0]
+
     def _simulate_batch(
-        self, parent: SimState, values: np.ndarray, cpg_ends: np.ndarray
+        self,
+        parent: SimState,
+        values: np.ndarray,
+        cpg_ends: np.ndarray,
+        keep_steps: tuple[int, ...] | None = None,
     ) -> list[Edge]:
         """Roll the actuator values ``(B, n_steps, n_act)`` out from `parent`'s physics; one
-        edge per row (`cpg_ends` ``(B, n_cpg)``)."""
+        edge per row (`cpg_ends` ``(B, n_cpg)``), with the states after `keep_steps` (default:
+        the propagator's checkpoints)."""
         world = self.world
         sim, problem = world.simulator, world.problem
         batch, n_steps = values.shape[:2]
-        trace, physics = sim.rollout_actuators(parent.physics, values)
+        keep = self.checkpoint_steps if keep_steps is None else keep_steps
+        if keep and keep[-1] != n_steps:
+            raise ValueError(f"checkpoints {keep} must end at the rollout's {n_steps} steps")
+        stride = SAMPLE_STRIDE
+        trace, states = sim.rollout_actuators(parent.physics, values, stride, keep)
+        physics = states[:, -1, :] if keep else states
         self.n_propagations += batch
         self.sim_time_s += batch * n_steps * sim.dt_s
         goal = problem.scenario.goal
@@ -145,6 +174,17 @@ class PhysicsPropagator:
                     path_xy_m=xy,
                     reached_goal=reached,
                     duration_s=n_steps * sim.dt_s,
+                    checkpoints=tuple(
+                        (
+                            states[b, i],
+                            SE2(
+                                xy[k // stride, 0],
+                                xy[k // stride, 1],
+                                trace.heading_rad[b, k // stride],
+                            ),
+                        )
+                        for i, k in enumerate(keep)
+                    ),
                 )
             )
         return edges
