@@ -26,6 +26,7 @@ if TYPE_CHECKING:
     from gaitplan.bench.library_score import LibraryScore, ScenarioScore
     from gaitplan.evaluate.outcome import GaitOutcome
     from gaitplan.learn.loop import BuildReport
+    from gaitplan.library.archive import GaitArchive
     from gaitplan.library.format import GaitLibrary
     from gaitplan.library.lattice import LatticeFile
     from gaitplan.library.mprim import MprimFile
@@ -41,6 +42,7 @@ __all__ = [
     "compare_methods",
     "evaluate_gait",
     "evaluate_gaits",
+    "export_archive",
     "export_mprim",
     "library_text",
     "list_robots",
@@ -207,6 +209,7 @@ def build_library(
     switch_progress: SwitchProgress | None = None,
     switches: bool = True,
     method_options: Mapping[str, float] | None = None,
+    archive_out: str | Path | None = None,
 ) -> BuildReport:
     """Build (or, with `resume`, continue) a gait library: one fastest stable gait per bin.
 
@@ -224,7 +227,8 @@ def build_library(
     library's gait-switch table is simulated (`add_switches`: primitives outside the budget,
     counted in ``library.switch.n_simulated``; `switch_progress(rows_done, rows)`) and the
     library is written as schema version 3 (pairs and the from-rest row); with `switches` False it stays schema version 1
-    (`add_switches` adds the table later).
+    (`add_switches` adds the table later). With `archive_out` every evaluation of the run is
+    also written there as the builder's archive (`export_archive`; checked before any work).
     """
     from gaitplan.worlds import resolve_world
 
@@ -252,18 +256,28 @@ def build_library(
         arguments.robot_in_world(spec, learned_in)
         if out is not None:
             check_output_path(out, inputs=arguments.build_inputs(spec, world, run_dir), flag="out")
+    if archive_out is not None:
+        arguments.path(archive_out, "archive_out")
+        inputs = [*arguments.build_inputs(spec, world, run_dir or resume), out]
+        check_output_path(archive_out, inputs=[i for i in inputs if i], flag="archive_out")
     session = BuildSession.open(
         run_dir if resume is None else resume, spec, method, budget, resume=resume is not None,
         seed=seed, out=out, options=method_options or None, workers=workers, executor=executor,
         address=address, world=learned_in,
     )  # fmt: skip
     with session:
+        if archive_out is not None:  # the run's own library path, known once it is open
+            check_output_path(archive_out, inputs=[session.settings.out], flag="archive_out")
         if progress is None:
             report = session.run()
         else:
             report = session.run(
                 lambda done, rate, best: progress(done, session.budget, rate, best)
             )
+        if archive_out is not None:
+            from gaitplan.learn.run_archive import run_archive
+
+            run_archive(session.store).save(archive_out)
         robot_spec = load_robot(session.settings.robot)
     if not switches:
         return report
@@ -272,6 +286,31 @@ def build_library(
         executor=executor, address=address, progress=switch_progress,
     )  # fmt: skip
     return dataclasses.replace(report, library=library)
+
+
+def export_archive(run_dir: str | Path, out: str | Path) -> GaitArchive:
+    """The builder's archive of the run in `run_dir` (every stored evaluation: CPG parameters,
+    measured velocity and yaw rate, stability, expected motion per primitive), written to `out`
+    (`gaitplan.library.archive`; atomically, never over the run's files or its library)."""
+    from gaitplan.learn.run_archive import run_archive
+    from gaitplan.learn.store import DB_NAME, RunStore
+
+    arguments.path(run_dir, "run_dir")
+    arguments.path(out, "out")
+    if not (Path(run_dir) / DB_NAME).is_file():
+        raise InputError(f"run_dir {run_dir}: no build run in it (no {DB_NAME})", "run_dir")
+    run_files = arguments.build_inputs(None, None, run_dir)
+    check_output_path(out, inputs=run_files, flag="out")
+    store = RunStore.open(run_dir)
+    try:
+        meta = store.meta()
+        inputs = [meta["out"], *arguments.input_files(load_robot(meta["robot"]))]
+        check_output_path(out, inputs=inputs, flag="out")
+        archive = run_archive(store)
+    finally:
+        store.close()
+    archive.save(out)
+    return archive
 
 
 def add_switches(

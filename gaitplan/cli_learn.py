@@ -45,6 +45,9 @@ from gaitplan.cli_options import (
 )
 @click.option("--resume", default=None, help="Continue the run in this directory.")
 @click.option("--switches/--no-switches", default=True, help="Simulate the gait-switch table.")
+@click.option(
+    "--archive-out", default=None, help="Also write every evaluated gait here (archive JSON)."
+)
 @executor_options
 @world_option(
     "Where the gaits are learned: earth, moon, mars or a world YAML file [default: earth]."
@@ -64,6 +67,8 @@ def build_library(robot_name, quiet, **options) -> None:
                 robot_name, progress=bar.update, switch_progress=switches.count, **options
             )
     click.echo(report.summary())
+    if options.get("archive_out") is not None:
+        click.echo(f"wrote the archive of every evaluated gait to {options['archive_out']}")
     if (line := switch_time_text(report.library, switches.elapsed_s())) is not None:
         click.echo(line)
     click.echo(library_table(report.library))

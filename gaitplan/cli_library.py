@@ -49,6 +49,17 @@ def add_switches(library_path: str, out_path: str, robot_name: str | None, **opt
     )
 
 
+@library.command("export-archive")
+@click.argument("run_dir", metavar="RUN_DIR")
+@click.option("--out", "out_path", required=True, help="The archive JSON to write.")
+def export_archive(run_dir: str, out_path: str) -> None:
+    """Write the builder's archive of a run: every evaluated gait with its CPG parameters,
+    measured velocity and yaw rate, stability and expected motion per primitive."""
+    archive = api.export_archive(run_dir, out_path)
+    n_stable = int(archive.stable().sum())
+    click.echo(f"wrote {out_path}: {len(archive)} evaluated gaits, {n_stable} stable")
+
+
 @library.command("score")
 @click.argument("library_path", metavar="LIB")
 @click.argument("scenarios", nargs=-1, metavar="[SCENARIO]...")

@@ -56,6 +56,13 @@ CASES = [  # (id, call, the argument the message names)
     ("build-run-dir-int", lambda: api.build_library(method="mc", budget=5, run_dir=123), "run_dir"),
     ("build-progress", lambda: api.build_library(method="mc", budget=5, progress=5), "progress"),
     ("build-switches", lambda: api.build_library(method="mc", budget=5, switches="no"), "switches"),
+    (
+        "build-archive-int",
+        lambda: api.build_library(method="mc", budget=5, archive_out=5),
+        "archive_out",
+    ),
+    ("export-archive-int", lambda: api.export_archive(5, "a.json"), "run_dir"),
+    ("export-archive-out", lambda: api.export_archive("runs/x", None), "out"),
     ("scenario-start", lambda: api.make_scenario(**{**GOOD, "start": ("a", 0, 0)}), "start"),
     ("scenario-goal-size", lambda: api.make_scenario(**{**GOOD, "goal": (1, 1)}), "goal"),
     ("scenario-obstacles", lambda: api.make_scenario(**GOOD, obstacles=[(0, 0, 1)]), "obstacles"),

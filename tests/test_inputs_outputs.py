@@ -82,6 +82,13 @@ INPUT_AS_OUTPUT = [  # every input kind, aimed at by an output of the commands t
     ("build-out-robot", [*BUILD, "--out", "R.yaml"], "--out R.yaml"),
     ("build-out-mjcf", [*BUILD, "--out", "M.xml"], "--out M.xml"),
     ("build-out-include", [*BUILD, "--out", "parts/snake.xml"], "--out parts/snake.xml"),
+    ("build-archive-robot", [*BUILD, "--archive-out", "R.yaml"], "--archive-out R.yaml"),
+    ("build-archive-mjcf", [*BUILD, "--archive-out", "M.xml"], "--archive-out M.xml"),
+    (
+        "build-archive-run",
+        [*BUILD, "--run-dir", "run", "--archive-out", "run/best_per_bin.csv"],
+        "--archive-out run/best_per_bin.csv",
+    ),
     (
         "switches-out-robot",
         ["library", "add-switches", "L.json", "--robot", "R.yaml", "--out", "R.yaml"],

@@ -33,6 +33,31 @@ SCHEMA_VERSION = 3  # what a library with a full switch table (pairs and from re
 READ_VERSIONS = (1, 2, 3)  # 1: no switch table; 2: pairs only; 3: pairs and the from-rest row
 
 
+def robot_header(spec: RobotSpec) -> dict:
+    """What a library (or archive) says about its robot: name, model hash, parameter names and
+    bounds, yaw-rate bin edges (deg/s) and primitive duration (s)."""
+    return dict(
+        robot=spec.name,
+        model_hash=spec.model_hash(),
+        param_names=spec.param_names,
+        param_bounds=tuple((p.low, p.high) for p in spec.params),
+        bin_edges_deg_s=spec.yaw_rate_bin_edges_deg_s,
+        primitive_duration_s=spec.primitive_duration_s,
+    )
+
+
+def header_dict(record) -> dict:
+    """`robot_header`'s fields of a library or archive, JSON-ready."""
+    return {
+        "robot": record.robot,
+        "model_hash": record.model_hash,
+        "param_names": list(record.param_names),
+        "param_bounds": [list(b) for b in record.param_bounds],
+        "bin_edges_deg_s": list(record.bin_edges_deg_s),
+        "primitive_duration_s": record.primitive_duration_s,
+    }
+
+
 @dataclass(frozen=True)
 class Gait:
     """The library's gait for one bin."""
@@ -137,17 +162,7 @@ class GaitLibrary:
         bins = [g.bin for g in gaits]
         if len(set(bins)) != len(bins):
             raise ValueError("a library holds at most one gait per bin")
-        return cls(
-            robot=spec.name,
-            model_hash=spec.model_hash(),
-            param_names=spec.param_names,
-            param_bounds=tuple((p.low, p.high) for p in spec.params),
-            bin_edges_deg_s=spec.yaw_rate_bin_edges_deg_s,
-            primitive_duration_s=spec.primitive_duration_s,
-            gaits=gaits,
-            provenance=provenance,
-            world=world,
-        )
+        return cls(**robot_header(spec), gaits=gaits, provenance=provenance, world=world)
 
     @property
     def n_bins(self) -> int:
@@ -169,12 +184,7 @@ class GaitLibrary:
     def to_dict(self) -> dict:
         return {
             "schema_version": self.schema_version,
-            "robot": self.robot,
-            "model_hash": self.model_hash,
-            "param_names": list(self.param_names),
-            "param_bounds": [list(b) for b in self.param_bounds],
-            "bin_edges_deg_s": list(self.bin_edges_deg_s),
-            "primitive_duration_s": self.primitive_duration_s,
+            **header_dict(self),
             "gaits": [g.to_dict() for g in self.gaits],
             "provenance": self.provenance.to_dict(),
             **({} if self.world is None else {"world": self.world}),
@@ -257,14 +267,19 @@ class _ProvenanceFile(FileModel):
     source_hash: Annotated[str, StringConstraints(min_length=1, max_length=64)] | None = None
 
 
-class _LibraryFile(FileModel):
-    schema_version: int
+class HeaderFile(FileModel):
+    """The robot header a library and an archive share (`checked_robot` checks it)."""
+
     robot: Annotated[str, StringConstraints(min_length=1, max_length=200)]
     model_hash: Annotated[str, StringConstraints(min_length=1, max_length=64)]
     param_names: list[str]
     param_bounds: list[Annotated[list[float], Field(min_length=2, max_length=2)]]
     bin_edges_deg_s: list[float]
     primitive_duration_s: Annotated[float, Field(gt=0)]
+
+
+class _LibraryFile(HeaderFile):
+    schema_version: int
     gaits: Annotated[list[_GaitFile], Field(max_length=10_000)]
     provenance: _ProvenanceFile
     world: dict | None = None  # optional (files before worlds are Earth); checked on load
@@ -301,42 +316,8 @@ def library_from_dict(d, source: str = "library", spec: RobotSpec | None = None)
                 version,
             )
     f = validate(_LibraryFile, d, source, LibraryFormatError)
-    if spec is None:
-        try:
-            spec = get_robot(f.robot)
-        except GaitplanError as exc:
-            raise LibraryFormatError(_unknown_robot(source, f.robot, exc)) from None
-    elif f.robot != spec.name:
-        raise LibraryFormatError(
-            f"{source}: library is for robot {f.robot!r}, expected {spec.name!r}"
-        )
-    if f.model_hash != spec.model_hash():
-        raise LibraryFormatError(
-            f"{source}: model_hash {f.model_hash} does not match the current {spec.name} model "
-            f"({spec.model_hash()}); rebuild the library"
-        )
-    if f.param_names != list(spec.param_names):
-        raise _fail(source, "param_names", f"{list(spec.param_names)}", f.param_names)
-    robot_bounds = [[p.low, p.high] for p in spec.params]
-    if f.param_bounds != robot_bounds:
-        raise _fail(
-            source, "param_bounds", f"the {spec.name} bounds {robot_bounds}", f.param_bounds
-        )
+    spec = checked_robot(f, source, spec)
     edges = tuple(f.bin_edges_deg_s)
-    if edges != spec.yaw_rate_bin_edges_deg_s:
-        raise _fail(
-            source,
-            "bin_edges_deg_s",
-            f"the {spec.name} bins {list(spec.yaw_rate_bin_edges_deg_s)}",
-            list(edges),
-        )
-    if f.primitive_duration_s != spec.primitive_duration_s:
-        raise _fail(
-            source,
-            "primitive_duration_s",
-            f"{spec.name}'s {spec.primitive_duration_s:g}",
-            f.primitive_duration_s,
-        )
     gaits, seen = [], set()
     for i, g in enumerate(f.gaits):
         key = f"gaits[{i}]"
@@ -387,6 +368,49 @@ def library_from_dict(d, source: str = "library", spec: RobotSpec | None = None)
         world=_checked_world(f.world, source),
         switch=_checked_switch(f, source),
     )
+
+
+def checked_robot(f: HeaderFile, source: str, spec: RobotSpec | None) -> RobotSpec:
+    """The robot a parsed library (or archive) `f` is for, checked: registered (or `spec`),
+    the current model hash, and the robot's own parameters, bounds, bins and primitive
+    duration (LibraryFormatError naming the key)."""
+    if spec is None:
+        try:
+            spec = get_robot(f.robot)
+        except GaitplanError as exc:
+            raise LibraryFormatError(_unknown_robot(source, f.robot, exc)) from None
+    elif f.robot != spec.name:
+        raise LibraryFormatError(
+            f"{source}: library is for robot {f.robot!r}, expected {spec.name!r}"
+        )
+    if f.model_hash != spec.model_hash():
+        raise LibraryFormatError(
+            f"{source}: model_hash {f.model_hash} does not match the current {spec.name} model "
+            f"({spec.model_hash()}); rebuild the library"
+        )
+    if f.param_names != list(spec.param_names):
+        raise _fail(source, "param_names", f"{list(spec.param_names)}", f.param_names)
+    robot_bounds = [[p.low, p.high] for p in spec.params]
+    if f.param_bounds != robot_bounds:
+        raise _fail(
+            source, "param_bounds", f"the {spec.name} bounds {robot_bounds}", f.param_bounds
+        )
+    edges = tuple(f.bin_edges_deg_s)
+    if edges != spec.yaw_rate_bin_edges_deg_s:
+        raise _fail(
+            source,
+            "bin_edges_deg_s",
+            f"the {spec.name} bins {list(spec.yaw_rate_bin_edges_deg_s)}",
+            list(edges),
+        )
+    if f.primitive_duration_s != spec.primitive_duration_s:
+        raise _fail(
+            source,
+            "primitive_duration_s",
+            f"{spec.name}'s {spec.primitive_duration_s:g}",
+            f.primitive_duration_s,
+        )
+    return spec
 
 
 def _checked_switch(f: _LibraryFile, source: str) -> SwitchTable | None:
