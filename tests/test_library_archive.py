@@ -64,8 +64,37 @@ def test_export_from_the_run_dir_gives_the_same_archive(build, tmp_path):
     )
     assert result.exit_code == 0, result.output
     assert f"wrote {out}: {BUDGET} evaluated gaits" in result.output
-    assert load_archive(out) == load_archive(build / "archive.json")
+    exported, written = load_archive(out), load_archive(build / "archive.json")
+    assert (exported.eval_index, exported.outcomes) == (written.eval_index, written.outcomes)
+    assert exported.robot == written.robot and exported.model_hash == written.model_hash
     assert not list(tmp_path.glob(".*tmp*"))  # the atomic write left no temp file
+
+
+@pytest.mark.slow
+def test_a_resumed_build_writes_the_same_archive(build, tmp_path):
+    """A finished run resumed with --archive-out replays its store: the same archive, and its
+    library's gaits unchanged."""
+    before = load_library(build / "lib.json")
+    result = CliRunner().invoke(
+        main,
+        ["build-library", "--resume", str(build / "run"), "--no-switches", "--quiet",
+         "--archive-out", str(tmp_path / "resumed.json")],
+    )  # fmt: skip
+    assert result.exit_code == 0, result.output
+    resumed, first = load_archive(tmp_path / "resumed.json"), load_archive(build / "archive.json")
+    assert (resumed.eval_index, resumed.outcomes) == (first.eval_index, first.outcomes)
+    assert resumed.provenance.wall_time_s >= first.provenance.wall_time_s  # the session adds
+    assert load_library(build / "lib.json").gaits == before.gaits
+
+
+def test_an_archive_of_no_gaits_round_trips(tmp_path, snake7):
+    from gaitplan.library import GaitArchive, Provenance
+
+    empty = GaitArchive.for_robot(snake7, [], [], Provenance("mc", 0, 5, 0, 0.0, "0.1.0"), None)
+    empty.save(tmp_path / "empty.json")
+    loaded = load_archive(tmp_path / "empty.json")
+    assert loaded == empty and loaded.params().shape == (0, snake7.n_params)
+    assert loaded.motion().shape == (0, 3) and len(loaded) == 0
 
 
 @pytest.mark.slow

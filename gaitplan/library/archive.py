@@ -88,7 +88,8 @@ class GaitArchive:
 
     def params(self) -> np.ndarray:
         """CPG parameters, ``(n_gaits, n_params)``, in the robot's units."""
-        return np.array([o.params for o in self.outcomes], dtype=float).reshape(len(self), -1)
+        shape = (len(self), len(self.param_names))
+        return np.array([o.params for o in self.outcomes], dtype=float).reshape(shape)
 
     def motion(self) -> np.ndarray:
         """Expected motion per primitive, ``(n_gaits, 3)``: dx m, dy m, dθ rad."""
