@@ -282,8 +282,8 @@ def test_a_check_within_a_primitive_cuts_short_a_gait_whose_rest_would_collide()
     physics = world.simulator.placed_at(world.start_state.physics, pose)
     start = world.starting_at(SimState(physics, world.start_state.cpg), pose)
     chain = [Node(0, None, None, 0.0, pose), Node(1, 0, 7, 1.0, SE2(pose.x + 0.5, c.y, 0.0))]
-    make_controller, _ = get_executor("replan").prepare(PlannedRun(start, chain, lambda *a: None))
-    controller = make_controller()
+    prepared = get_executor("replan").prepare(PlannedRun(start, chain, lambda *a: None))
+    controller = prepared.make_controller()
     first = controller.decide(pose, 0.0)
     primitive_s = problem.controls.duration_s
     assert first.control == 7 and not first.continued
@@ -445,3 +445,40 @@ def test_solve_records_where_asked_and_never_over_its_own_scenario(tmp_path):
     with pytest.raises(gaitplan.InputError, match="record"):
         gaitplan.solve(copy, record=copy)
     assert copy.read_text() == before
+
+
+# ---------------------------------------------------------------- the builder's archive
+
+
+def test_an_adapter_with_the_archive_adds_spread_stable_gaits_of_each_bin():
+    from gaitplan.library.archive import load_archive
+    from gaitplan.plan.controls import ARCHIVE_MIN_SPREAD, with_archive_gaits
+
+    problem = load_problem(ROOT / "scenarios" / "hexapod" / "goal.yaml")
+    library = problem.controls
+    archive = load_archive(library.archive_path, problem.robot)
+    extended = with_archive_gaits(library, archive, problem.robot, per_bin=2)
+    n = len(library)
+    assert extended.controls[:n] == library.controls  # the plan's gaits keep their indices
+    assert len(extended) == 3 * n
+    low, high = np.asarray(problem.robot.lower_bounds), np.asarray(problem.robot.upper_bounds)
+    by_params = {o.params: o for o in archive.outcomes}
+    for k, gait in enumerate(library.controls):
+        bin_gaits = [gait] + [
+            c for c in extended.controls[n:] if by_params[tuple(c.params)].bin == k
+        ]
+        assert len(bin_gaits) == 3
+        assert all(by_params[tuple(c.params)].stable for c in bin_gaits)
+        unit = [(np.asarray(c.params) - low) / (high - low) for c in bin_gaits]
+        spreads = [np.linalg.norm(a - b) for i, a in enumerate(unit) for b in unit[i + 1 :]]
+        assert min(spreads) >= ARCHIVE_MIN_SPREAD
+    extra = extended.controls[n]
+    assert extended.expected_delta(extra, 0) == extra.expected_delta  # no pair row: steady
+    assert extended.expected_delta(extra, None) == extra.expected_delta
+
+
+def test_adapting_over_the_archive_without_one_is_a_one_line_error(tmp_path):
+    out = _cli("solve", str(GOAL1), "--execute", "replan", "--adapt", "gp+archive", cwd=tmp_path)
+    assert out.returncode == 1
+    assert out.stderr.count("\n") == 1 and "no archive beside it" in out.stderr
+    assert not any(tmp_path.iterdir())  # no recording

@@ -1,6 +1,6 @@
 """Closed-loop decision time: can the `replan` executor run in real time on this machine?
 
-    python tools/bench_decisions.py [--draws 3] [--disturb moderate] [SCENARIO ...]
+    python tools/bench_decisions.py [--draws 3] [--disturb moderate] [--adapt gp] [SCENARIO ...]
 
 Executes each scenario (default: snake7's goal8, a hard scene, the Ant's goal and SUPERball's
 goal2, each planned with the robustness study's clearance) with `replan` in `--draws` drawn
@@ -35,6 +35,7 @@ def main() -> None:
     parser.add_argument("--draws", type=int, default=3)
     parser.add_argument("--disturb", default="moderate")
     parser.add_argument("--clearance", type=float, default=None, help="default: the study's")
+    parser.add_argument("--adapt", default="none", help="the adaptation model (none, per-gait, gp)")
     args = parser.parse_args()
     given = {s: 0.1 for s in args.scenarios} or DEFAULT_SCENARIOS
     chosen = {s: c if args.clearance is None else args.clearance for s, c in given.items()}
@@ -47,6 +48,7 @@ def main() -> None:
             disturb=args.disturb,
             draws=args.draws,
             clearance_m=clearance,
+            adapt=args.adapt,
         )
         primitive_s = solution.controls.duration_s
         decisions = [d for e in solution.result.executions for d in e.decisions]

@@ -14,6 +14,9 @@ once.
 - ``gp``: one Gaussian process over the gaits' CPG parameters (in the unit box of the robot's
   bounds; RBF kernel of length `GP_LENGTH`), as in reset-free trial-and-error (Chatzilygeroudis
   et al., 2018): a primitive of one gait also corrects its neighbours in parameter space.
+- ``gp+archive``: the GP, choosing among the library's gaits and, from the builder's archive
+  kept beside the library, more gaits of each bin (`gaitplan.plan.controls.with_archive_gaits`):
+  after damage the best gait for a turn may be one the builder discarded.
 - ``none``: the library as it is.
 """
 
@@ -121,6 +124,7 @@ def make_correction(name: str, unit_params: np.ndarray):
         "none": lambda: NoCorrection(),
         "per-gait": lambda: PerGaitCorrection(len(unit_params)),
         "gp": lambda: GPCorrection(np.asarray(unit_params, dtype=float)),
+        "gp+archive": lambda: GPCorrection(np.asarray(unit_params, dtype=float)),
     }
     if name not in makers:
         raise InputError(
@@ -129,7 +133,8 @@ def make_correction(name: str, unit_params: np.ndarray):
     return makers[name]()
 
 
-ADAPTATIONS = ("none", "per-gait", "gp")
+ADAPTATIONS = ("none", "per-gait", "gp", "gp+archive")
+ARCHIVE_ADAPTATIONS = ("gp+archive",)  # those that add gaits from the builder's archive
 
 
 def prediction_error_m(predicted: SE2, observed: SE2) -> float:

@@ -6,7 +6,9 @@ table's from-rest row): `ControlSet.expected_delta(control, after)` is the one p
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 
@@ -45,6 +47,8 @@ class ControlSet:
     # from_rest[j]: expected transition of control j's first primitive from the settled rest
     # state (a plan's first edge); None: not measured (steady expectation at the root)
     from_rest: tuple[Transition, ...] | None = None
+    # the builder's archive beside the library (`gaitplan.library.archive`), when there is one
+    archive_path: Path | None = None
 
     @property
     def has_expectations(self) -> bool:
@@ -60,10 +64,12 @@ class ControlSet:
         table; at the root from rest (`after` None) the table's from-rest row when it has one;
         the steady one after itself, or without a table (or row)."""
         if after is None:
-            if self.from_rest is None:
+            if self.from_rest is None or control.index >= len(self.from_rest):
                 return control.expected_delta
             t = self.from_rest[control.index]
         elif after == control.index or self.switch is None:
+            return control.expected_delta
+        elif max(after, control.index) >= len(self.switch):  # an archive gait: no pair row
             return control.expected_delta
         else:
             t = self.switch[after][control.index]
@@ -83,7 +89,9 @@ class ControlSet:
         return len(self.controls)
 
 
-def controls_from_library(library: GaitLibrary, name: str = "library") -> ControlSet:
+def controls_from_library(
+    library: GaitLibrary, name: str = "library", archive_path: Path | None = None
+) -> ControlSet:
     controls = tuple(
         Control(i, f"bin{g.bin}", np.array(g.params), g.transition)
         for i, g in enumerate(library.gaits)
@@ -92,8 +100,64 @@ def controls_from_library(library: GaitLibrary, name: str = "library") -> Contro
     switch = None if table is None else table.transitions
     from_rest = None if table is None else table.from_rest
     return ControlSet(
-        name, controls, library.primitive_duration_s, switch=switch, from_rest=from_rest
+        name,
+        controls,
+        library.primitive_duration_s,
+        switch=switch,
+        from_rest=from_rest,
+        archive_path=archive_path,
     )
+
+
+def archive_path_of(library_path: Path) -> Path | None:
+    """The builder's archive kept beside a library: ``NAME.archive.json`` for ``NAME.json``."""
+    path = library_path.with_name(f"{library_path.stem}.archive.json")
+    return path if path.is_file() else None
+
+
+ARCHIVE_GAITS_PER_BIN = 2  # archive gaits an adapter adds to each bin's library gait
+ARCHIVE_MIN_SPREAD = 0.25  # unit-box distance (of CPG parameters) between the gaits of a bin
+
+
+def with_archive_gaits(
+    controls: ControlSet, archive, spec: RobotSpec, per_bin: int = ARCHIVE_GAITS_PER_BIN
+) -> ControlSet:
+    """`controls` (a library's) followed by `per_bin` more gaits of each of its bins from the
+    builder's archive: the fastest stable ones, each at least `ARCHIVE_MIN_SPREAD` (in the unit
+    box of the robot's CPG bounds) from the bin's gaits already taken, so that a damaged robot
+    has gaits from other parts of parameter space to try. Their expectations are the
+    archive's steady-state motions (no pair or from-rest rows)."""
+    low, high = np.asarray(spec.lower_bounds), np.asarray(spec.upper_bounds)
+    unit = (archive.params() - low) / (high - low)
+    taken = {tuple(c.params) for c in controls.controls}
+    extra = []
+    for c in controls.controls:
+        chosen = [(np.asarray(c.params) - low) / (high - low)]
+        bin_ = int(c.label.removeprefix("bin")) if c.label.startswith("bin") else None
+        rows = [
+            k
+            for k, o in enumerate(archive.outcomes)
+            if o.stable and o.bin == bin_ and o.params not in taken
+        ]
+        rows.sort(key=lambda k: -archive.outcomes[k].forward_velocity_m_s)
+        for k in rows:
+            if len(chosen) > per_bin:
+                break
+            if min(np.linalg.norm(unit[k] - u) for u in chosen) < ARCHIVE_MIN_SPREAD:
+                continue
+            chosen.append(unit[k])
+            extra.append(k)
+    n = len(controls.controls)
+    added = tuple(
+        Control(
+            n + i,
+            f"archive{archive.eval_index[k]}",
+            np.array(archive.outcomes[k].params),
+            archive.outcomes[k].transition,
+        )
+        for i, k in enumerate(extra)
+    )
+    return dataclasses.replace(controls, controls=controls.controls + added)
 
 
 def require_switches(controls: ControlSet) -> None:

@@ -40,7 +40,8 @@ import numpy as np
 
 from gaitplan.errors import PlannerError
 from gaitplan.geometry import SE2, wrap_angle
-from gaitplan.plan.adapt import Predictor, make_correction
+from gaitplan.plan.adapt import ARCHIVE_ADAPTATIONS, Predictor, make_correction
+from gaitplan.plan.controls import ControlSet, with_archive_gaits
 from gaitplan.plan.disturbance import DisturbanceDraw
 from gaitplan.plan.drive import actuator_values
 from gaitplan.plan.execute import SAMPLE_EVERY_STEPS, Decision, Execution, RobotRun
@@ -106,11 +107,20 @@ class PlannedRun:
 
 
 @dataclass(frozen=True)
+class Prepared:
+    """An executor prepared for a scenario: a fresh controller per run, the run's time
+    allowance (s), and the controls its decisions index (the library's, or more)."""
+
+    make_controller: Callable[[], Controller]
+    allowance_s: float
+    controls: ControlSet
+
+
+@dataclass(frozen=True)
 class ExecutorKind:
     name: str
     summary: str  # one line for the CLI's help and the README
-    # once per scenario: returns (make a controller for one run, the run's time allowance s)
-    prepare: Callable[[PlannedRun], tuple[Callable[[], Controller], float]]
+    prepare: Callable[[PlannedRun], Prepared]  # once per scenario
     needs_plan: bool = True  # nothing to execute without the planner's plan
 
 
@@ -137,8 +147,7 @@ def executor_help() -> str:
 
 def run_executor(
     name: str,
-    make_controller: Callable[[], Controller],
-    allowance_s: float,
+    prepared: Prepared,
     world: PlanningWorld,
     draw: DisturbanceDraw | None,
     scenario: Scenario | None = None,
@@ -147,10 +156,10 @@ def run_executor(
     primitive boundary (and, when it asks, within a primitive) until the run is finished
     (goal, collision, tipped), the controller stops, or `allowance_s` has passed."""
     run = RobotRun(world, draw, scenario)
-    controller = make_controller()
-    controls = world.problem.controls
+    controller = prepared.make_controller()
+    controls = prepared.controls
     decisions = []
-    while not run.finished and run.time_s < allowance_s - 1e-9:
+    while not run.finished and run.time_s < prepared.allowance_s - 1e-9:
         decision = controller.decide(run.observe(), run.time_s)
         decisions.append(decision)
         if decision.control is None:
@@ -188,7 +197,8 @@ def _prepare_open_loop(planned: PlannedRun):
             parameter="adapt",
         )
     gaits = [n.control for n in planned.chain[1:]]
-    return (lambda: _OpenLoop(list(gaits))), planned.duration_s
+    controls = planned.world.problem.controls
+    return Prepared(lambda: _OpenLoop(list(gaits)), planned.duration_s, controls)
 
 
 # ---------------------------------------------------------------- experience
@@ -465,12 +475,33 @@ class _Replan:
         return self.planned.replan(start, budget_s, lambda c: predictor.motion(c.index, c.index))
 
 
+def _with_archive(planned: PlannedRun) -> PlannedRun:
+    """`planned` with the builder's archive gaits added to the executor's choice, when its
+    adaptation model draws on them (the plan's gaits keep their indices)."""
+    if planned.adapt not in ARCHIVE_ADAPTATIONS:
+        return planned
+    from gaitplan.library.archive import load_archive
+
+    world = planned.world
+    controls = world.problem.controls
+    if controls.archive_path is None:
+        raise PlannerError(
+            f"adapt {planned.adapt}: library {controls.name!r} has no archive beside it "
+            f"(NAME.archive.json next to NAME.json; gaitplan library export-archive writes one)",
+            parameter="adapt",
+        )
+    archive = load_archive(controls.archive_path, world.spec)
+    extended = with_archive_gaits(controls, archive, world.spec)
+    return dataclasses.replace(planned, world=world.with_controls(extended))
+
+
 def _prepare_replan(planned: PlannedRun):
     if planned.replan is None:
         raise PlannerError(
             "execute: replan needs a planner that can start from any state (an A*)",
             parameter="execute",
         )
+    planned = _with_archive(planned)
     from gaitplan.plan.sweep import body_sweeps
 
     budget = DECISION_BUDGET * planned.world.problem.controls.duration_s
@@ -483,7 +514,7 @@ def _prepare_replan(planned: PlannedRun):
     def controller() -> _Replan:
         return _Replan(planned, budget, sweeps, experience(), check_steps, physics=physics)
 
-    return controller, allowance
+    return Prepared(controller, allowance, planned.world.problem.controls)
 
 
 def _check_steps(world: PlanningWorld) -> tuple[int, ...]:
@@ -524,13 +555,16 @@ class _Policy:
 def _prepare_policy(planned: PlannedRun):
     from gaitplan.plan.policy import LatticePolicy
 
+    planned = _with_archive(planned)
     policy = LatticePolicy.build(planned.world)
     expected_s = policy.value_at(planned.world.start_pose)
     if not math.isfinite(expected_s):
         expected_s = planned.duration_s
     allowance = TIME_ALLOWANCE * expected_s + EXTRA_PRIMITIVES * _dt(planned)
     experience = _predictor(planned, policy.sweeps)
-    return (lambda: _Policy(policy, experience())), allowance
+    return Prepared(
+        lambda: _Policy(policy, experience()), allowance, planned.world.problem.controls
+    )
 
 
 def _dt(planned: PlannedRun) -> float:

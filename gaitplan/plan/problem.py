@@ -9,7 +9,12 @@ from pathlib import Path
 
 from gaitplan.errors import GaitplanError, ScenarioError
 from gaitplan.library import load_library
-from gaitplan.plan.controls import ControlSet, controls_from_library, random_control_set
+from gaitplan.plan.controls import (
+    ControlSet,
+    archive_path_of,
+    controls_from_library,
+    random_control_set,
+)
 from gaitplan.plan.scenario import Scenario, load_scenario
 from gaitplan.plan.validity import ValidityChecker
 from gaitplan.robots import get_robot
@@ -101,7 +106,8 @@ def _library_controls(
             f"({mismatch['library_hash']}) but the scenario is in {mismatch['scenario']} "
             f"({mismatch['scenario_hash']}); use a library of that world or --allow-world-mismatch"
         )
-    return controls_from_library(library, name=path.stem), mismatch
+    archive = archive_path_of(path)
+    return controls_from_library(library, name=path.stem, archive_path=archive), mismatch
 
 
 def load_problem(

@@ -160,11 +160,9 @@ def _execute(
         again = planner.plan(search, options.replace(time_limit_s=budget_s, progress=None))
         return None if again.goal_node is None else again.tree.lineage(again.goal_node)
 
-    make_controller, allowance_s = kind.prepare(
-        PlannedRun(world, chain, replan, request.adapt, scenario, clearance_m)
-    )
+    prepared = kind.prepare(PlannedRun(world, chain, replan, request.adapt, scenario, clearance_m))
     return [
-        run_executor(request.executor, make_controller, allowance_s, world, draw, scenario)
+        run_executor(request.executor, prepared, world, draw, scenario)
         for draw in _draws(world, request)
     ]
 

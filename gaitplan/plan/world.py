@@ -11,6 +11,7 @@ says what that changed, if anything.
 from __future__ import annotations
 
 import copy
+import dataclasses
 from dataclasses import dataclass
 
 import numpy as np
@@ -87,6 +88,13 @@ class PlanningWorld:
         self.at_rest = (
             True  # the start is the settled rest state (a plan's first edge is from rest)
         )
+
+    def with_controls(self, controls) -> PlanningWorld:
+        """This world (same model, simulator, start) choosing among `controls` (of the same
+        drive): an adapting executor's gaits beyond the library's."""
+        out = copy.copy(self)
+        out.problem = dataclasses.replace(self.problem, controls=controls)
+        return out
 
     def starting_at(self, state: SimState, pose: SE2 | None = None) -> PlanningWorld:
         """This world (same model, simulator, problem) with the robot starting from `state`
