@@ -102,7 +102,7 @@ class PathTracker:
         model among the obstacles grown by margin level 0, 1, … `margins` − 1, from the widest
         down), the first primitive is checked in physics: at the widest margin the
         `SIMULATED_FIRST` best gaits by the expected lookahead, then the others if none of
-        those is free, then the best ones at each narrower margin; a gait whose edge collides,
+        those is free, then the same at each narrower margin; a gait whose edge collides,
         tips or leaves the bounds is no candidate, and the others are ranked with the
         simulated end pose (plus the adaptation model's correction)."""
         self.stuck = False
@@ -119,8 +119,8 @@ class PathTracker:
             return self._clearest(pose)
         ranked = sorted(range(len(self.sweeps)), key=lambda k: costs.get(k, math.inf))
         best = ranked[:SIMULATED_FIRST]
-        tries = [(best, 0), (ranked[SIMULATED_FIRST:], 0)]
-        tries += [(best, level) for level in range(1, margins)]
+        rest = ranked[SIMULATED_FIRST:]
+        tries = [(chunk, level) for level in range(margins) for chunk in (best, rest)]
         for chunk, level in tries:
             if not chunk:
                 continue
