@@ -528,7 +528,8 @@ def solve(
     `clearance_m` from the obstacles (it plans among cylinders grown by it; the robot is
     executed among the real ones). A closed-loop executor corrects the library's expectations
     from every executed primitive with the model `adapt` (``none``, ``per-gait``: a Bayesian
-    correction per gait, ``gp``: a GP over the gaits' CPG parameters).
+    correction per gait, ``gp``: a GP over the gaits' CPG parameters, ``gp+archive``: the GP
+    choosing also among gaits of the builder's archive kept beside the library).
 
     Returns a `Solution`: ``.result`` (status, counts, the plan as (gait, duration s) pairs,
     ``.executed``, the ground truth of the first draw: ``reached_goal``, ``collided``,
@@ -756,7 +757,7 @@ def robustness(
     ``policy``) × disturbance (presets or YAML files), `draws` draws each (draw k from
     ``SeedSequence([seed, k])``: the same worlds for every executor), planned in the nominal
     model (`clearance_m` from the obstacles, as `solve`), each closed-loop executor once per
-    adaptation model of `adapt` (``none``, ``per-gait``, ``gp``). Cells run on `workers` workers of the `executor` (``local``, or ``ray`` at `address`)
+    adaptation model of `adapt` (``none``, ``per-gait``, ``gp``, ``gp+archive``). Cells run on `workers` workers of the `executor` (``local``, or ``ray`` at `address`)
     and are kept in ``out_dir/cells`` as they finish (re-run to resume); then ``results.csv``
     (one row per draw), ``table.md`` (success with 90 % Wilson intervals) and ``success.png``.
     `on_done(cells_done, cells)`. Returns the rows."""
