@@ -354,7 +354,12 @@ class _Replan:
             control = planned
         else:  # the gait that steers back onto the path, unless a re-plan fits the budget
             control = self.tracker.choose(
-                observed, self.previous, self.experience.predictor, simulate, len(self.physics)
+                observed,
+                self.previous,
+                self.experience.predictor,
+                simulate,
+                len(self.physics),
+                lambda: time.perf_counter() - t0 > self.budget_s,
             )
             self.step = min(self.tracker.index + 1, len(self.chain) - 1)
             nearest = self.chain[self.tracker.index].pose

@@ -94,6 +94,7 @@ class PathTracker:
         predictor: Predictor,
         simulate: Callable[[list[int], int], list[Edge]] | None = None,
         margins: int = 1,
+        out_of_time: Callable[[], bool] | None = None,
     ) -> int:
         """The gait to run next from `pose` after control `previous` (None at the start); when
         every gait's sweep touches an obstacle, the one whose sweep stays clearest.
@@ -104,7 +105,8 @@ class PathTracker:
         `SIMULATED_FIRST` best gaits by the expected lookahead, then the others if none of
         those is free, then the same at each narrower margin; a gait whose edge collides,
         tips or leaves the bounds is no candidate, and the others are ranked with the
-        simulated end pose (plus the adaptation model's correction)."""
+        simulated end pose (plus the adaptation model's correction). Once `out_of_time()`
+        says the decision's budget is spent, no further group is simulated."""
         self.stuck = False
         ahead = self.waypoints[self.index :, :2]
         self.index += int(np.argmin(np.hypot(ahead[:, 0] - pose.x, ahead[:, 1] - pose.y)))
@@ -121,9 +123,11 @@ class PathTracker:
         best = ranked[:SIMULATED_FIRST]
         rest = ranked[SIMULATED_FIRST:]
         tries = [(chunk, level) for level in range(margins) for chunk in (best, rest)]
-        for chunk, level in tries:
+        for k, (chunk, level) in enumerate(tries):
             if not chunk:
                 continue
+            if k > 0 and out_of_time is not None and out_of_time():
+                break
             moves = [
                 self._simulated_move(pose, k, edge, predictor)
                 for k, edge in zip(chunk, simulate(chunk, level))
