@@ -482,3 +482,22 @@ def test_adapting_over_the_archive_without_one_is_a_one_line_error(tmp_path):
     assert out.returncode == 1
     assert out.stderr.count("\n") == 1 and "no archive beside it" in out.stderr
     assert not any(tmp_path.iterdir())  # no recording
+
+
+def test_an_archive_of_another_build_is_refused(tmp_path):
+    import json
+    import shutil
+
+    from gaitplan.errors import InputError
+    from gaitplan.library.archive import load_archive
+    from gaitplan.plan.controls import with_archive_gaits
+
+    hexapod = ROOT / "scenarios" / "hexapod" / "goal.yaml"
+    library = json.loads((ROOT / "libraries" / "hexapod_boknn.json").read_text())
+    library["gaits"][0]["params"][0] *= 0.99  # a gait this archive never saw
+    (tmp_path / "other.json").write_text(json.dumps(library))
+    shutil.copy(ROOT / "libraries" / "hexapod_boknn.archive.json", tmp_path / "other.archive.json")
+    problem = load_problem(hexapod, library_path=tmp_path / "other.json")
+    archive = load_archive(problem.controls.archive_path, problem.robot)
+    with pytest.raises(InputError, match="not of the build of library"):
+        with_archive_gaits(problem.controls, archive, problem.robot)

@@ -129,11 +129,18 @@ def with_archive_gaits(
     archive's steady-state motions (no pair or from-rest rows)."""
     low, high = np.asarray(spec.lower_bounds), np.asarray(spec.upper_bounds)
     unit = (archive.params() - low) / (high - low)
+    entry = {o.params: o for o in archive.outcomes}
     taken = {tuple(c.params) for c in controls.controls}
+    if not taken <= entry.keys():
+        raise InputError(
+            f"{controls.archive_path}: the archive is not of the build of library "
+            f"{controls.name!r} (its gaits are not in it)",
+            parameter="adapt",
+        )
     extra = []
     for c in controls.controls:
         chosen = [(np.asarray(c.params) - low) / (high - low)]
-        bin_ = int(c.label.removeprefix("bin")) if c.label.startswith("bin") else None
+        bin_ = entry[tuple(c.params)].bin
         rows = [
             k
             for k, o in enumerate(archive.outcomes)

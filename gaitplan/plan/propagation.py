@@ -79,7 +79,7 @@ class PhysicsPropagator:
             return self.simulate(state, control.params, controls.duration_s)
         values, cpg_ends = self._every_control_drive(state)
         i = control.index
-        return self._simulate_values(state, values[i : i + 1], cpg_ends[i])
+        return self._simulate_batch(state, values[i : i + 1], cpg_ends[i : i + 1])[0]
 
     def _every_control_drive(self, parent: SimState) -> tuple[np.ndarray, np.ndarray]:
         entry = self._drives.get(id(parent))
@@ -103,7 +103,7 @@ class PhysicsPropagator:
         sim = self.world.simulator
         drive = self.world.problem.controls.drive
         values, cpg_ends = actuator_values(drive, sim, parent.cpg, params, sim.steps(duration_s))
-        return self._simulate_values(parent, values, cpg_ends[0])
+        return self._simulate_batch(parent, values, cpg_ends[:1])[0]
 
     def children(self, parent: SimState, indices: list[int]) -> list[Edge]:
         """The controls `indices` of the set, each applied for one primitive from `parent`,
@@ -116,10 +116,6 @@ class PhysicsPropagator:
             controls.drive, world.simulator, parent.cpg, params, n_steps
         )
         return self._simulate_batch(parent, values, cpg_ends)
-
-    def _simulate_values(self, parent: SimState, values: np.ndarray, cpg_end: np.ndarray) -> Edge:
-        """Roll the actuator values ``(1, n_steps, n_act)`` out from `parent`'s physics."""
-        return self._simulate_batch(parent, values, cpg_end[None, :])[0]
 
     def simulate_values(
         self, parent: SimState, values: np.ndarray, cpg_end: np.ndarray, keep_steps: tuple[int, ...]
