@@ -7,6 +7,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import mujoco
 import numpy as np
 import pytest
 
@@ -27,7 +28,7 @@ from gaitplan.plan.executors import PlannedRun, get_executor
 from gaitplan.plan.policy import LatticePolicy
 from gaitplan.plan.propagation import ExpectedPropagator, PhysicsPropagator
 from gaitplan.plan.summary import solve_text
-from gaitplan.plan.sweep import body_sweeps
+from gaitplan.plan.sweep import AXIS_SPACING_M, body_sweeps
 from gaitplan.plan.tracking import PathTracker
 from gaitplan.plan.tree import Node
 from gaitplan.plan.world import SimState
@@ -219,6 +220,37 @@ def test_the_policy_values_the_goal_at_zero_and_picks_a_free_gait():
     # inside an obstacle nothing is free
     c = problem.scenario.obstacles[0]
     assert policy.decide(SE2(c.x, c.y, 0.0), None) == (None, math.inf)
+
+
+@pytest.mark.parametrize(
+    "scenario, kind",
+    [
+        (GOAL1, mujoco.mjtGeom.mjGEOM_BOX),
+        (ROOT / "scenarios/ant/goal.yaml", mujoco.mjtGeom.mjGEOM_CAPSULE),
+    ],
+)
+def test_a_body_sweep_is_the_links_themselves_not_their_bounding_spheres(scenario, kind):
+    """snake7's links are boxes (0.14 x 0.05 m, a 0.076 m bounding sphere), the Ant's legs
+    capsules (0.08 m radius, spheres up to 0.36 m; its torso a 0.25 m ball): a sweep's discs
+    have a link's width and half the spacing along its long axis, not the sphere's radius."""
+    world = PlanningWorld(load_problem(scenario))
+    model = world.model
+    links = [
+        g
+        for g in range(model.ngeom)
+        if int(model.geom_type[g]) == int(kind) and model.body_rootid[model.geom_bodyid[g]]
+    ]
+    assert links
+    half_width = max(
+        float(np.sort(model.geom_size[g][:3])[1 if kind == mujoco.mjtGeom.mjGEOM_BOX else 0])
+        for g in links
+    )
+    sphere = max(float(model.geom_rbound[g]) for g in links)
+    sweep = body_sweeps(world)[0]
+    widest = math.hypot(2 * half_width, AXIS_SPACING_M / 2)  # a tilted box: two edges' shadow
+    balls = [model.geom_size[g][0] for g in range(model.ngeom) if int(model.geom_type[g]) == 2]
+    assert sweep.radii_m.max() <= max([widest, *balls]) < sphere
+    assert sweep.radii_m.max() >= half_width
 
 
 def test_children_in_one_batch_are_the_edges_simulated_one_at_a_time():

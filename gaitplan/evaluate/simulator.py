@@ -63,6 +63,11 @@ class RolloutResult:
     setpoints: np.ndarray  # (B, n_steps, n_actuators)
 
 
+# geom types whose shape is an axis with a radius (compare `int(model.geom_type[g])`: a numpy
+# int is not `in` a tuple of mjtGeom members, though it is `==` each)
+ROD_GEOM_TYPES = (int(mujoco.mjtGeom.mjGEOM_CAPSULE), int(mujoco.mjtGeom.mjGEOM_CYLINDER))
+
+
 def robot_geoms(model: mujoco.MjModel, roots) -> np.ndarray:
     """Ids of the geoms of every body below one of `roots` (`gaitplan.robots.roots.Roots`)."""
     bodies = roots.bodies(model)
@@ -314,7 +319,7 @@ class RobotSimulator:
             kind = m.geom_type[g]
             if kind == mujoco.mjtGeom.mjGEOM_SPHERE:
                 lows.append(z - size[0])
-            elif kind in (mujoco.mjtGeom.mjGEOM_CAPSULE, mujoco.mjtGeom.mjGEOM_CYLINDER):
+            elif int(kind) in ROD_GEOM_TYPES:
                 lows.append(z - axes_z[2] * size[1] - size[0])
             elif kind == mujoco.mjtGeom.mjGEOM_BOX:
                 lows.append(z - float(axes_z @ size))

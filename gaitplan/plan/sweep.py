@@ -4,8 +4,7 @@ A long body (snake7's 1 m of links, SUPERball's 1.6 m rods) covers much more tha
 point's footprint disc, so a feedback policy that checks only the disc drives the body into
 obstacles. `body_sweeps` simulates every control for one primitive after one primitive of
 settling into it, in the robot's own obstacle-free model, and records each robot geom as discs
-(capsules and cylinders as discs along their axis, spheres as themselves, other shapes as their
-bounding sphere) relative to the reference pose at the primitive's start.
+relative to the reference pose at the primitive's start (`_discs`).
 """
 
 from __future__ import annotations
@@ -15,7 +14,7 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
-from gaitplan.evaluate.simulator import STATE_SPEC, RobotSimulator
+from gaitplan.evaluate.simulator import ROD_GEOM_TYPES, STATE_SPEC, RobotSimulator
 from gaitplan.geometry import SE2
 from gaitplan.plan.drive import actuator_values, prepare_model
 from gaitplan.plan.world import PlanningWorld
@@ -97,18 +96,22 @@ def _in_frame(to_start, xy: np.ndarray) -> np.ndarray:
 
 
 def _discs(model, data, geoms: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Discs (centres ``(n, 2)``, radii ``(n,)``) covering the robot geoms' horizontal shadow."""
+    """Discs (centres ``(n, 2)``, radii ``(n,)``) covering the robot geoms' horizontal shadow:
+    capsules and cylinders as discs along their axis, boxes as discs along their longest
+    horizontal edge (radius the other two edges' shadow), spheres as themselves, other shapes
+    as their bounding sphere."""
     centres, radii = [], []
     for g in geoms:
-        kind, size, pos = model.geom_type[g], model.geom_size[g], data.geom_xpos[g]
-        if kind in (mujoco.mjtGeom.mjGEOM_CAPSULE, mujoco.mjtGeom.mjGEOM_CYLINDER):
-            axis = data.geom_xmat[g].reshape(3, 3)[:, 2]
-            half = size[1] * np.hypot(axis[0], axis[1])  # the axis' horizontal half-length
-            n = max(2, int(np.ceil(2 * half / AXIS_SPACING_M)) + 1)
-            spacing = 2 * half / (n - 1)
-            for t in np.linspace(-1.0, 1.0, n):
-                centres.append(pos[:2] + t * size[1] * axis[:2])
-                radii.append(np.hypot(size[0], spacing / 2))
+        kind, size, pos = int(model.geom_type[g]), model.geom_size[g], data.geom_xpos[g]
+        axes = data.geom_xmat[g].reshape(3, 3)
+        if kind in ROD_GEOM_TYPES:
+            _chain(centres, radii, pos[:2], size[1] * axes[:2, 2], size[0])
+        elif kind == mujoco.mjtGeom.mjGEOM_BOX:
+            half_edges = (axes[:2, :] * size[:3]).T  # each edge's horizontal half-shadow (3, 2)
+            lengths = np.hypot(half_edges[:, 0], half_edges[:, 1])
+            longest = int(np.argmax(lengths))
+            rest = float(lengths.sum() - lengths[longest])
+            _chain(centres, radii, pos[:2], half_edges[longest], rest)
         elif kind == mujoco.mjtGeom.mjGEOM_SPHERE:
             centres.append(pos[:2])
             radii.append(size[0])
@@ -116,6 +119,17 @@ def _discs(model, data, geoms: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
             centres.append(pos[:2])
             radii.append(model.geom_rbound[g])
     return np.array(centres), np.array(radii)
+
+
+def _chain(centres: list, radii: list, centre, half_axis: np.ndarray, radius_m: float) -> None:
+    """Discs at most `AXIS_SPACING_M` apart along the segment ``centre ± half_axis`` (m), each
+    covering what lies within `radius_m` of the segment between it and its neighbours."""
+    half = float(np.hypot(*half_axis))
+    n = max(2, int(np.ceil(2 * half / AXIS_SPACING_M)) + 1)
+    spacing = 2 * half / (n - 1)
+    for t in np.linspace(-1.0, 1.0, n):
+        centres.append(centre + t * half_axis)
+        radii.append(float(np.hypot(radius_m, spacing / 2)))
 
 
 def _state(model, data) -> np.ndarray:

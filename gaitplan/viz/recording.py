@@ -28,6 +28,7 @@ import rerun as rr
 import rerun.blueprint as rrb
 
 from gaitplan.errors import GaitplanError, InputError
+from gaitplan.evaluate.simulator import ROD_GEOM_TYPES
 from gaitplan.files import read_bytes, write_via
 from gaitplan.geometry import SE2, arc_points
 from gaitplan.plan.execute import Execution
@@ -303,7 +304,7 @@ def _log_body_shape(rec: rr.RecordingStream, model: mujoco.MjModel, body: str, e
                 rr.Boxes3D(half_sizes=[size], colors=[color], fill_mode="solid"),
                 static=True,
             )
-        elif kind in (mujoco.mjtGeom.mjGEOM_CAPSULE, mujoco.mjtGeom.mjGEOM_CYLINDER):
+        elif int(kind) in ROD_GEOM_TYPES:
             rec.log(
                 f"{entity}/shape",
                 rr.Capsules3D(

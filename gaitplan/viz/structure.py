@@ -17,7 +17,7 @@ import mujoco
 import numpy as np
 from scipy.spatial.transform import Rotation
 
-ROD_GEOMS = (int(mujoco.mjtGeom.mjGEOM_CAPSULE), int(mujoco.mjtGeom.mjGEOM_CYLINDER))
+from gaitplan.evaluate.simulator import ROD_GEOM_TYPES
 
 
 @dataclass(frozen=True)
@@ -67,7 +67,7 @@ def structure_of(
     rods = [
         g
         for g in range(model.ngeom)
-        if model.geom_bodyid[g] in attached and int(model.geom_type[g]) in ROD_GEOMS
+        if model.geom_bodyid[g] in attached and int(model.geom_type[g]) in ROD_GEOM_TYPES
     ]
     rod_ends = np.empty((n, len(rods), 2, 3))
     for i, g in enumerate(rods):
