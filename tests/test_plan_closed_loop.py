@@ -253,6 +253,22 @@ def test_a_body_sweep_is_the_links_themselves_not_their_bounding_spheres(scenari
     assert sweep.radii_m.max() >= half_width
 
 
+@pytest.mark.slow
+def test_the_policys_time_allowance_counts_the_first_primitive_from_rest():
+    """Every SUPERball gait from rest first rolls 0.3-0.4 m backwards and faces the other way
+    (the library has no from-rest row; the sweeps simulate it): the policy's expected time from
+    the start is that U-turn's, far more than V at the start pose, and the run's allowance is
+    twice it plus ten primitives."""
+    problem = load_problem(ROOT / "scenarios/superball/goal2.yaml").with_clearance(0.1)
+    world = PlanningWorld(problem)
+    prepared = get_executor("policy").prepare(PlannedRun(world, []))
+    policy = LatticePolicy.build(world)
+    _, expected_s = policy.decide(world.start_pose, None)
+    assert expected_s > 1.5 * policy.value_at(world.start_pose)
+    dt = problem.controls.duration_s
+    assert prepared.allowance_s == pytest.approx(2 * expected_s + 10 * dt)
+
+
 def test_children_in_one_batch_are_the_edges_simulated_one_at_a_time():
     world = PlanningWorld(load_problem(GOAL1))
     physics = PhysicsPropagator(world)

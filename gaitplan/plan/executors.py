@@ -562,7 +562,9 @@ def _prepare_policy(planned: PlannedRun):
 
     planned = _with_archive(planned)
     policy = LatticePolicy.build(planned.world)
-    expected_s = policy.value_at(planned.world.start_pose)
+    # the first decision's estimate: its first primitive from rest (SUPERball's roll backwards
+    # first, whatever the gait), then V; V at the start pose alone assumes a running gait
+    _, expected_s = policy.decide(planned.world.start_pose, None)
     if not math.isfinite(expected_s):
         expected_s = planned.duration_s
     allowance = TIME_ALLOWANCE * expected_s + EXTRA_PRIMITIVES * _dt(planned)
