@@ -29,7 +29,7 @@ from gaitplan.plan.policy import LatticePolicy
 from gaitplan.plan.propagation import ExpectedPropagator, PhysicsPropagator
 from gaitplan.plan.summary import solve_text
 from gaitplan.plan.sweep import AXIS_SPACING_M, body_sweeps
-from gaitplan.plan.tracking import PathTracker
+from gaitplan.plan.tracking import PathTracker, clearance_m, transform
 from gaitplan.plan.tree import Node
 from gaitplan.plan.world import SimState
 
@@ -217,9 +217,16 @@ def test_the_policy_values_the_goal_at_zero_and_picks_a_free_gait():
     gait, cost = policy.decide(world.start_pose, None)
     assert gait is not None and math.isfinite(cost)
     assert policy.is_free(world.start_pose, policy.sweeps[gait])
-    # inside an obstacle nothing is free
+    # inside an obstacle nothing is free: the gait whose sweep stays clearest, never arriving
     c = problem.scenario.obstacles[0]
-    assert policy.decide(SE2(c.x, c.y, 0.0), None) == (None, math.inf)
+    inside = SE2(c.x, c.y, 0.0)
+    gait, cost = policy.decide(inside, None)
+    assert cost == math.inf
+    worst = []
+    for sweep in policy.sweeps:
+        xy = transform(inside, sweep.centres_m)
+        worst.append(float((clearance_m(world, xy[:, 0], xy[:, 1]) - sweep.radii_m).min()))
+    assert worst[gait] == max(worst) < 0
 
 
 @pytest.mark.parametrize(

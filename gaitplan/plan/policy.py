@@ -25,7 +25,13 @@ from gaitplan.errors import PlannerError
 from gaitplan.geometry import SE2, arc_points
 from gaitplan.plan.adapt import NoCorrection, Predictor
 from gaitplan.plan.sweep import Sweep, body_sweeps
-from gaitplan.plan.tracking import clearance_m, free_controls, sweep_is_free, transform
+from gaitplan.plan.tracking import (
+    clearance_m,
+    clearest_control,
+    free_controls,
+    sweep_is_free,
+    transform,
+)
 from gaitplan.plan.world import PlanningWorld
 
 DEFAULT_MARGIN_M = 0.03
@@ -121,7 +127,9 @@ class LatticePolicy:
         expected time to goal (s): a two-primitive lookahead with the pair expectations (the
         first primitive from rest when `previous` is None), every sweep checked exactly, then
         V; a gait whose continuations are all blocked is taken only when no other is left, and
-        (None, inf) when every gait's sweep hits something."""
+        when every gait's sweep touches something (the obstacles are grown by the planner's
+        clearance) the one whose sweep stays clearest, at cost inf: stopping there never
+        arrives."""
         if predictor is None:
             predictor = self.predictor()
         best, best_key = None, (math.inf, math.inf)
@@ -137,6 +145,8 @@ class LatticePolicy:
             key = (cost, 0.0) if math.isfinite(cost) else (math.inf, self.value_at(end))
             if best is None or key < best_key:
                 best, best_key = first, key
+        if best is None:
+            return clearest_control(self.world, pose, self.sweeps), math.inf
         return best, best_key[0]
 
     def predictor(self, model=None) -> Predictor:

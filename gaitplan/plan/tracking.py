@@ -53,6 +53,17 @@ def sweep_is_free(world: PlanningWorld, pose: SE2, sweep: Sweep, margin_m: float
     return bool((clearance_m(world, xy[:, 0], xy[:, 1]) >= sweep.radii_m + margin_m).all())
 
 
+def clearest_control(world: PlanningWorld, pose: SE2, sweeps: list[Sweep]) -> int:
+    """The control whose sweep started at `pose` stays farthest from the obstacles and bounds
+    (its worst disc's clearance, m): what to run when none is free."""
+
+    def worst_clearance(sweep: Sweep) -> float:
+        xy = transform(pose, sweep.centres_m)
+        return float((clearance_m(world, xy[:, 0], xy[:, 1]) - sweep.radii_m).min())
+
+    return max(range(len(sweeps)), key=lambda k: worst_clearance(sweeps[k]))
+
+
 def free_controls(
     world: PlanningWorld, pose: SE2, sweeps: list[Sweep], margin_m: float
 ) -> np.ndarray:
@@ -171,12 +182,7 @@ class PathTracker:
 
     def _clearest(self, pose: SE2) -> int:
         self.stuck = True
-        return max(range(len(self.sweeps)), key=lambda k: self._worst_clearance(pose, k))
-
-    def _worst_clearance(self, pose: SE2, k: int) -> float:
-        sweep = self.sweeps[k]
-        xy = transform(pose, sweep.centres_m)
-        return float((clearance_m(self.world, xy[:, 0], xy[:, 1]) - sweep.radii_m).min())
+        return clearest_control(self.world, pose, self.sweeps)
 
     def _goal_depth_m(self, xy: np.ndarray) -> float | None:
         goal = self.world.scenario.goal
