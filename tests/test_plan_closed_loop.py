@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import subprocess
 import sys
@@ -27,9 +28,10 @@ from gaitplan.plan.execute import RobotRun
 from gaitplan.plan.executors import PlannedRun, get_executor
 from gaitplan.plan.policy import LatticePolicy
 from gaitplan.plan.propagation import ExpectedPropagator, PhysicsPropagator
+from gaitplan.plan.scenario import Cylinder
 from gaitplan.plan.summary import solve_text
 from gaitplan.plan.sweep import AXIS_SPACING_M, body_sweeps
-from gaitplan.plan.tracking import PathTracker, clearance_m, transform
+from gaitplan.plan.tracking import PathTracker, clearance_m, clearest_control, transform
 from gaitplan.plan.tree import Node
 from gaitplan.plan.world import SimState
 
@@ -324,6 +326,40 @@ def test_the_tracker_steers_clear_when_the_gait_toward_the_waypoint_collides():
 
     chosen = tracker.choose(pose, None, predictor, simulate)
     assert edges[chosen].valid
+
+
+def test_with_no_gait_free_the_tracker_runs_the_one_free_longest_until_its_check():
+    """snake7 at its start, a wall of cylinders 0.6 m ahead: every gait collides within the
+    primitive, each edge says how long it stays free (its first touching step), and the
+    tracker picks the longest-free gait when that lasts to the executor's first check, the
+    clearest sweep otherwise."""
+    base = load_problem(GOAL1).scenario
+    wall = tuple(
+        Cylinder(x=0.75, y=float(y), radius_m=0.15, height_m=0.5)
+        for y in np.arange(-1.5, 1.51, 0.3)
+    )
+    problem = load_problem(dataclasses.replace(base, obstacles=wall))
+    world = PlanningWorld(problem)
+    physics = PhysicsPropagator(world)
+    sweeps = body_sweeps(world)
+    edges = physics.children(world.start_state, list(range(len(sweeps))))
+    assert not any(e.valid for e in edges)
+    assert all(0.25 < e.free_s < e.duration_s for e in edges)
+    longest = max(e.free_s for e in edges)
+    pose = world.start_pose
+    waypoints = np.array([pose.as_array(), [2.0, 0.0, 0.0], [3.0, 0.0, 0.0]])
+    predictor = Predictor(problem.controls, [s.from_rest for s in sweeps])
+
+    def simulate(controls, level=0):
+        return physics.children(world.start_state, controls)
+
+    tracker = PathTracker(world, sweeps, waypoints)
+    chosen = tracker.choose(pose, None, predictor, simulate, min_free_s=0.24)
+    assert edges[chosen].free_s == longest and tracker.stuck
+    fallback = PathTracker(world, sweeps, waypoints).choose(
+        pose, None, predictor, simulate, min_free_s=2 * longest
+    )
+    assert fallback == clearest_control(world, pose, sweeps)
 
 
 def test_a_check_within_a_primitive_cuts_short_a_gait_whose_rest_would_collide():

@@ -13,6 +13,7 @@ horizontal direction, whatever the local slope.
 
 from __future__ import annotations
 
+import dataclasses
 import time
 from dataclasses import dataclass
 from functools import cached_property
@@ -49,6 +50,8 @@ class Trace:
     up_z: np.ndarray
     diverged: np.ndarray
     touched: np.ndarray | None = None  # (B,) any obstacle contact, if the model has a touch sensor
+    # (B,) the first step whose state touches an obstacle (n_steps: none), with `touched`
+    touch_step: np.ndarray | None = None
 
     @property
     def n_samples(self) -> int:
@@ -228,10 +231,13 @@ class RobotSimulator:
         diverged = ~(time_ok & speed_ok & final_ok & sensors_ok)
         if not sensors_ok.all():
             sampled = np.nan_to_num(sampled)
-        touched = None
+        touched = touch_step = None
         if self._touch_adr is not None:
-            touched = (sensordata[:, :, self._touch_adr][:, :, 0] > 0).any(axis=1)
-        return self._measure(sampled, diverged, touched, self.dt_s * stride)
+            contact = sensordata[:, :, self._touch_adr][:, :, 0] > 0  # (B, n_steps)
+            touched = contact.any(axis=1)
+            touch_step = np.where(touched, contact.argmax(axis=1), n_steps)
+        trace = self._measure(sampled, diverged, touched, self.dt_s * stride)
+        return dataclasses.replace(trace, touch_step=touch_step)
 
     def _measure(self, sampled, diverged, touched, sample_dt_s) -> Trace:
         weights = self._ref_mass / self._ref_mass.sum()

@@ -275,11 +275,13 @@ class _Running:
     cpg_end: np.ndarray
     steps_run: int = 0
     ahead: dict[int, tuple[np.ndarray, SE2]] = field(default_factory=dict)
+    free: bool = True  # its latest simulation stays free to the primitive's end
 
     def expect(self, edge: Edge, from_step: int, check_steps: tuple[int, ...]) -> None:
         """Predict from `edge`, simulated from step `from_step` to the primitive's end."""
         later = [k for k in check_steps if k > from_step]
         self.ahead = dict(zip(later, edge.checkpoints))
+        self.free = edge.valid
 
     def cpg_at(self, world: PlanningWorld, steps: int) -> np.ndarray:
         """The CPG's state after `steps` of the primitive (what the robot's CPG has then)."""
@@ -360,6 +362,7 @@ class _Replan:
                 simulate,
                 len(self.physics),
                 lambda: time.perf_counter() - t0 > self.budget_s,
+                self._first_check_s,
             )
             self.step = min(self.tracker.index + 1, len(self.chain) - 1)
             nearest = self.chain[self.tracker.index].pose
@@ -401,15 +404,24 @@ class _Replan:
             ends=ends,
         )
 
+    @property
+    def _first_check_s(self) -> float | None:
+        """When a gait chosen now is first checked again (None: only at its primitive's end)."""
+        if len(self.check_steps) < 2:
+            return None
+        return self.check_steps[0] * self.planned.world.simulator.dt_s
+
     def _carries_on(self, running: _Running, observed: SE2) -> bool:
         """Within a primitive: whether the running gait carries on. Observed where its
-        simulation said, it does (that simulation is the one to trust); elsewhere, the rest of
+        simulation said, it does if that simulation stays free (the one to trust; a gait
+        chosen free only up to this check does not); elsewhere, the rest of
         its primitive is simulated from the observed pose (its predicted state moved there)
         and must stay free among the obstacles grown as when it was chosen. Cut short, the
         next decision starts from the predicted state here."""
         state, pose = running.ahead[running.steps_run]
         if (
-            math.hypot(observed.x - pose.x, observed.y - pose.y) <= AS_PREDICTED_M
+            running.free
+            and math.hypot(observed.x - pose.x, observed.y - pose.y) <= AS_PREDICTED_M
             and abs(wrap_angle(observed.theta - pose.theta)) <= AS_PREDICTED_RAD
         ):
             return True

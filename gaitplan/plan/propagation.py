@@ -42,6 +42,9 @@ class Edge:
     # physics simulated: the physics state and pose after each of the propagator's
     # `checkpoint_steps` (where a closed-loop executor checks again within the primitive)
     checkpoints: tuple[tuple[np.ndarray, SE2], ...] = ()
+    # how long (s) it stays valid from its start: `duration_s` when valid; else until the
+    # failure's first sample (a collision's first touching step; 0 when it diverged)
+    free_s: float | None = None
 
 
 class Propagator(Protocol):
@@ -150,14 +153,25 @@ class PhysicsPropagator:
         for b in range(batch):
             xy = trace.reference_xy_m[b]
             reason = None
+            tipped = trace.up_z[b] < problem.robot.stability.min_up_z
+            outside = [not problem.validity.inside_bounds(x, y) for x, y in xy]
             if trace.diverged[b]:
                 reason = "diverged"
             elif trace.touched is not None and trace.touched[b]:
                 reason = "collision"
-            elif (trace.up_z[b] < problem.robot.stability.min_up_z).any():
+            elif tipped.any():
                 reason = "tipped"
-            elif not all(problem.validity.inside_bounds(x, y) for x, y in xy):
+            elif any(outside):
                 reason = "out_of_bounds"
+            free_steps = n_steps
+            if reason == "diverged":
+                free_steps = 0
+            elif reason is not None:
+                if trace.touch_step is not None:
+                    free_steps = min(free_steps, int(trace.touch_step[b]))
+                for failed in (tipped, np.array(outside)):
+                    if failed.any():
+                        free_steps = min(free_steps, int(np.argmax(failed)) * stride)
             reached = reason is None and bool(
                 (np.hypot(xy[:, 0] - goal.x, xy[:, 1] - goal.y) <= goal.radius_m).any()
             )
@@ -170,6 +184,7 @@ class PhysicsPropagator:
                     path_xy_m=xy,
                     reached_goal=reached,
                     duration_s=n_steps * sim.dt_s,
+                    free_s=free_steps * sim.dt_s,
                     checkpoints=tuple(
                         (
                             states[b, i],

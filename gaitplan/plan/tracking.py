@@ -106,6 +106,7 @@ class PathTracker:
         simulate: Callable[[list[int], int], list[Edge]] | None = None,
         margins: int = 1,
         out_of_time: Callable[[], bool] | None = None,
+        min_free_s: float | None = None,
     ) -> int:
         """The gait to run next from `pose` after control `previous` (None at the start); when
         every gait's sweep touches an obstacle, the one whose sweep stays clearest.
@@ -117,7 +118,10 @@ class PathTracker:
         those is free, then the same at each narrower margin; a gait whose edge collides,
         tips or leaves the bounds is no candidate, and the others are ranked with the
         simulated end pose (plus the adaptation model's correction). Once `out_of_time()`
-        says the decision's budget is spent, no further group is simulated."""
+        says the decision's budget is spent, no further group is simulated. When none is
+        free, the simulated gait that stays free longest, if that is at least `min_free_s`
+        (the executor checks it again by then, and cuts it short if it would collide), before
+        the clearest sweep."""
         self.stuck = False
         ahead = self.waypoints[self.index :, :2]
         self.index += int(np.argmin(np.hypot(ahead[:, 0] - pose.x, ahead[:, 1] - pose.y)))
@@ -134,20 +138,28 @@ class PathTracker:
         best = ranked[:SIMULATED_FIRST]
         rest = ranked[SIMULATED_FIRST:]
         tries = [(chunk, level) for level in range(margins) for chunk in (best, rest)]
+        partly: dict[int, float] = {}  # control -> how long its narrowest-margin edge stays free
         for k, (chunk, level) in enumerate(tries):
             if not chunk:
                 continue
             if k > 0 and out_of_time is not None and out_of_time():
                 break
+            edges = simulate(chunk, level)
             moves = [
-                self._simulated_move(pose, k, edge, predictor)
-                for k, edge in zip(chunk, simulate(chunk, level))
+                self._simulated_move(pose, c, edge, predictor)
+                for c, edge in zip(chunk, edges)
                 if edge.valid
             ]
             if moves:
                 return min(
                     moves, key=lambda m: self._lookahead_cost(m, previous, predictor)
                 ).control
+            for c, edge in zip(chunk, edges):
+                partly[c] = edge.free_s or 0.0
+        longest = max(partly, key=lambda c: (partly[c], -costs.get(c, math.inf)), default=None)
+        if min_free_s is not None and longest is not None and partly[longest] >= min_free_s:
+            self.stuck = True
+            return longest
         return self._clearest(pose)
 
     def _targets(self) -> list[int]:
