@@ -15,6 +15,12 @@ again on the damaged robot from four other CPG starts (`starts.csv`).
 `goal`: the damaged robot on `scenarios/hexapod/goal.yaml` with the library, as the adaptation
 study ran it (`replan`, 0.1 m clearance, the damage file with its moderate draws): per draw,
 where it went (tipped? path length, heading turned, net progress), in `goal_runs_ADAPT.csv`.
+
+`oracle`: an upper bound on what a correction of the expectations can buy. The lattice policy
+(`policy`, 0.1 m clearance) computed over the damaged robot's *true* steady motions (from
+gaits.csv, not learnt) of either the library's 12 gaits or the fastest damaged-stable archive
+gait of each damaged yaw bin, executed on the damaged robot (the damage file's moderate draws,
+or its damage only) with a 40 s allowance; `oracle_runs.csv`.
 """
 
 from __future__ import annotations
@@ -358,6 +364,77 @@ def goal(out: Path, draws: int, adapt: str) -> None:
     print(f"wrote {out} and {trace}: {len(solution.result.executions)} draws", file=sys.stderr)
 
 
+ORACLE_ALLOWANCE_S = 40.0  # the study's is 26 s (2 x the 8 s plan + 10 primitives)
+
+
+def oracle(data: Path, out: Path, draws: int) -> None:
+    from gaitplan.plan.controls import Control
+    from gaitplan.plan.executors import Prepared, _Experience, _Policy, run_executor
+    from gaitplan.plan.policy import LatticePolicy
+
+    spec, archive, library, got, both = _load(data)
+    scenario = load_scenario(SCENARIO)
+    world = PlanningWorld(load_problem(scenario).with_clearance(0.1), seed=0)
+    executed = PlanningWorld(load_problem(scenario), seed=0)
+    template = world.problem.controls.controls[0].transition
+    gait_sets = {
+        "library": list(archive.rows_of(library)),
+        "archive-best": sorted(
+            best[0] for _, lo, hi in _yaw_ranges(spec) if (best := _best_in(got, both, lo, hi))
+        ),
+    }
+    damage = load_disturbance(DAMAGE)
+    cases = {
+        "moderate+damage": (damage, draws),
+        "damage-only": (
+            Disturbance(name="damage-only", damage=damage.damage, source=damage.source),
+            1,
+        ),
+    }
+    with out.open("w", newline="") as f:
+        writer = csv.writer(f)
+        writer.writerow(["gaits", "disturbance", "draw", "n_gaits", "expected_s", "reached_goal",
+                         "collided", "time_to_goal_s", "min_distance_m", "decisions"])  # fmt: skip
+        for name, rows in gait_sets.items():
+            controls = []
+            for i, k in enumerate(rows):
+                m = got[(k, "damaged")]
+                dy = float(np.mean([float(v) for v in _column(data, k, "dy")]))
+                t = dataclasses.replace(
+                    template, dx_m=m.forward_m_s, dy_m=dy, dtheta_rad=math.radians(m.yaw_deg_s)
+                )
+                controls.append(Control(i, f"row{k}", np.array(archive.outcomes[k].params), t))
+            true = dataclasses.replace(
+                world.problem.controls, controls=tuple(controls), switch=None, from_rest=None
+            )
+            policy = LatticePolicy.build(world.with_controls(true))
+            _, expected_s = policy.decide(world.start_pose, None)
+            for case, (disturbance, n) in cases.items():
+                for k in range(n):
+                    draw = draw_disturbance(disturbance, 0, k, len(spec.actuators), executed.model.nbody)  # fmt: skip
+                    prepared = Prepared(
+                        lambda p=policy: _Policy(p, _Experience(p.predictor(), False)),
+                        ORACLE_ALLOWANCE_S,
+                        true,
+                    )
+                    with warnings.catch_warnings():
+                        warnings.simplefilter("ignore")
+                        e = run_executor("policy", prepared, executed, draw, scenario)
+                    writer.writerow([name, case, k, len(rows), f"{expected_s:.2f}",
+                                     int(e.reached_goal), int(e.collided),
+                                     "" if e.time_to_goal_s is None else f"{e.time_to_goal_s:.2f}",
+                                     f"{e.min_distance_m:.3f}", len(e.decisions)])  # fmt: skip
+                    f.flush()
+                    print(name, case, k, e.reached_goal, f"{e.min_distance_m:.2f}", file=sys.stderr)
+
+
+def _column(data: Path, row: int, quantity: str) -> list[str]:
+    """One archive row's damaged per-primitive `quantity` over the steady primitives 2-5."""
+    with data.open() as f:
+        r = next(r for r in csv.DictReader(f) if int(r["row"]) == row and r["robot"] == "damaged")
+    return [r[f"{quantity}{k}"] for k in range(2, N_PRIMITIVES + 1)]
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     sub = parser.add_subparsers(dest="command", required=True)
@@ -370,11 +447,17 @@ def main() -> None:
     g.add_argument("--out", type=Path, default=None, help="[goal_runs_ADAPT.csv here]")
     g.add_argument("--draws", type=int, default=5)
     g.add_argument("--adapt", default="none", help="none, per-gait or gp")
+    o = sub.add_parser("oracle")
+    o.add_argument("--data", type=Path, default=HERE / "gaits.csv")
+    o.add_argument("--out", type=Path, default=HERE / "oracle_runs.csv")
+    o.add_argument("--draws", type=int, default=20)
     args = parser.parse_args()
     if args.command == "simulate":
         simulate(args.out)
     elif args.command == "summarise":
         summarise(args.data)
+    elif args.command == "oracle":
+        oracle(args.data, args.out, args.draws)
     elif args.command == "starts":
         starts(args.data, args.out)
     else:
