@@ -3,23 +3,23 @@
 # Each `gaitplan robustness` resumes from its cells/ when re-run, and then rewrites results.csv,
 # table.md and success.png from them without simulating anything again. One worker: a
 # `replan` decision simulates its candidate gaits on two threads, the machine's two cores, and
-# its budget is wall-clock time (snake7's and the Ant's `replan` cells: code 6d2e366).
+# its budget is wall-clock time (every `replan` and `policy` cell: code 19d3277).
 set -euo pipefail
 D=tools/experiments/robustness
 # snake7: the 8 ring goals and the 6 hard scenes, planned 0.1 m clear of the cylinders
 gaitplan robustness scenarios/goal?.yaml scenarios/hard/*.yaml \
   --executors open-loop,replan --disturb none,moderate,mild --draws 20 --clearance 0.1 \
   --workers 1 --out $D/snake7
-# ... and the lattice policy on the ring goals only (its value iteration is slow to run here)
-gaitplan robustness scenarios/goal?.yaml \
+# ... and the lattice policy
+gaitplan robustness scenarios/goal?.yaml scenarios/hard/*.yaml \
   --executors policy --disturb none,moderate --draws 20 --clearance 0.1 \
   --workers 1 --out $D/snake7_policy
 # the Ant: its legs reach 0.8 m from the torso, planned 0.3 m clear
 gaitplan robustness scenarios/ant/goal.yaml \
   --executors open-loop,replan,policy --disturb none,moderate --draws 20 --clearance 0.3 \
   --workers 1 --out $D/ant
-# SUPERball: goal2 and goal8, planned 0.1 m clear
-gaitplan robustness scenarios/superball/goal2.yaml scenarios/superball/goal8.yaml \
+# SUPERball: its 8 goals, planned 0.1 m clear
+gaitplan robustness scenarios/superball/goal?.yaml \
   --executors open-loop,replan,policy --disturb none,moderate --draws 20 --clearance 0.1 \
   --workers 1 --out $D/superball
 # the mild preset for open-loop and replan on the Ant and SUPERball (code 325f4be), in
