@@ -8,7 +8,7 @@ set -euo pipefail
 D=tools/experiments/robustness
 # snake7: the 8 ring goals and the 6 hard scenes, planned 0.1 m clear of the cylinders
 gaitplan robustness scenarios/goal?.yaml scenarios/hard/*.yaml \
-  --executors open-loop,replan --disturb none,moderate,mild --draws 20 --clearance 0.1 \
+  --executors open-loop,replan --disturb none,mild,moderate --draws 20 --clearance 0.1 \
   --workers 1 --out $D/snake7
 # ... and the lattice policy
 gaitplan robustness scenarios/goal?.yaml scenarios/hard/*.yaml \
