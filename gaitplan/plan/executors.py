@@ -12,7 +12,9 @@ computed once, then every draw reuses it) and makes a fresh controller per run.
   primitive in the nominal model (`PhysicsPropagator.children`). It runs the plan's next gait
   while on track (within `REPLAN_TOLERANCE_M` / `_RAD` of the planned pose) and that gait
   simulates free; else `PathTracker.choose` picks one among the cylinders grown by the plan's
-  clearance, then half of it, then as they are (`PlannedRun.margin_worlds`). Lost (more than
+  clearance, then half of it, then as they are (`PlannedRun.margin_worlds`); with none free,
+  the gait that stays free longest if that lasts to its first check (which cuts it short),
+  else the clearest sweep. Lost (more than
   `REPLAN_OFF_PATH_M` from the path, or no free gait), it re-plans from the observed pose over
   the library's expectations within what is left of `DECISION_BUDGET` and runs the new plan if
   its first gait simulates free. Within a primitive it checks again every
@@ -23,7 +25,8 @@ computed once, then every draw reuses it) and makes a fresh controller per run.
   there. The robot runs a primitive in parts exactly as it would run it whole
   (`RobotRun.start`, `RobotRun.advance`).
 - ``policy``: the lattice policy of `gaitplan.plan.policy` (value iteration once per scenario,
-  one lookup per decision, body sweeps checked against the obstacles).
+  one lookup per decision, body sweeps checked against the obstacles; with every sweep
+  touching them, the clearest gait).
 """
 
 from __future__ import annotations
