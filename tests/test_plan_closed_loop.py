@@ -362,6 +362,28 @@ def test_with_no_gait_free_the_tracker_runs_the_one_free_longest_until_its_check
     assert fallback == clearest_control(world, pose, sweeps)
 
 
+def test_replan_cuts_short_at_its_first_check_a_gait_chosen_free_only_until_then():
+    """The wall 0.6 m ahead of snake7 again: every gait collides within the primitive, so
+    `replan` runs the one free longest, and at its first check, even observed exactly where
+    that simulation said, it does not carry on (the simulation collides later): a new
+    decision starts a new primitive there."""
+    base = load_problem(GOAL1).scenario
+    wall = tuple(
+        Cylinder(x=0.75, y=float(y), radius_m=0.15, height_m=0.5)
+        for y in np.arange(-1.5, 1.51, 0.3)
+    )
+    world = PlanningWorld(load_problem(dataclasses.replace(base, obstacles=wall)))
+    pose = world.start_pose
+    chain = [Node(0, None, None, 0.0, pose), Node(1, 0, 7, 1.0, SE2(1.5, 0.0, 0.0))]
+    controller = get_executor("replan").prepare(PlannedRun(world, chain, lambda *a: None))
+    controller = controller.make_controller()
+    first = controller.decide(pose, 0.0)
+    assert not first.continued and not controller.running.free
+    where_predicted = controller.running.ahead[controller.running.steps_run][1]
+    again = controller.decide(where_predicted, first.duration_s)
+    assert not again.continued
+
+
 def test_a_check_within_a_primitive_cuts_short_a_gait_whose_rest_would_collide():
     """snake7 1.2 m before a cylinder: observed where its own simulation said, the running
     gait carries on for another part of the primitive; observed 0.25 m from the cylinder and
