@@ -32,6 +32,7 @@ from gaitplan.library.format import (
     GaitLibrary,
     HeaderFile,
     Provenance,
+    RobotHeader,
     _checked_world,
     _ProvenanceFile,
     checked_robot,
@@ -52,20 +53,14 @@ COLUMNS = (
 
 
 @dataclass(frozen=True)
-class GaitArchive:
+class GaitArchive(RobotHeader):
     """Every evaluation of one build, in the order the run finished them.
 
     `eval_index[k]` is entry k's index in the run's sequence of asks; `outcomes[k]` is what
     the evaluator measured (its `seed` is the evaluation's start seed). The header is the
-    library's: robot, model hash, parameters, bins, primitive duration (s), provenance, world.
+    library's (`RobotHeader`), then provenance and world.
     """
 
-    robot: str
-    model_hash: str
-    param_names: tuple[str, ...]
-    param_bounds: tuple[tuple[float, float], ...]
-    bin_edges_deg_s: tuple[float, ...]
-    primitive_duration_s: float
     provenance: Provenance
     eval_index: tuple[int, ...]
     outcomes: tuple[GaitOutcome, ...]

@@ -33,9 +33,21 @@ SCHEMA_VERSION = 3  # what a library with a full switch table (pairs and from re
 READ_VERSIONS = (1, 2, 3)  # 1: no switch table; 2: pairs only; 3: pairs and the from-rest row
 
 
-def robot_header(spec: RobotSpec) -> dict:
+@dataclass(frozen=True)
+class RobotHeader:
     """What a library (or archive) says about its robot: name, model hash, parameter names and
     bounds, yaw-rate bin edges (deg/s) and primitive duration (s)."""
+
+    robot: str
+    model_hash: str
+    param_names: tuple[str, ...]
+    param_bounds: tuple[tuple[float, float], ...]
+    bin_edges_deg_s: tuple[float, ...]
+    primitive_duration_s: float
+
+
+def robot_header(spec: RobotSpec) -> dict:
+    """`RobotHeader`'s fields for `spec`, as keyword arguments."""
     return dict(
         robot=spec.name,
         model_hash=spec.model_hash(),
@@ -46,8 +58,8 @@ def robot_header(spec: RobotSpec) -> dict:
     )
 
 
-def header_dict(record) -> dict:
-    """`robot_header`'s fields of a library or archive, JSON-ready."""
+def header_dict(record: RobotHeader) -> dict:
+    """`RobotHeader`'s fields of a library or archive, JSON-ready."""
     return {
         "robot": record.robot,
         "model_hash": record.model_hash,
@@ -140,15 +152,9 @@ class SwitchTable:
 
 
 @dataclass(frozen=True)
-class GaitLibrary:
-    """A robot's gaits, one per populated bin, sorted by bin."""
+class GaitLibrary(RobotHeader):
+    """A robot's gaits, one per populated bin, sorted by bin (after the `RobotHeader` fields)."""
 
-    robot: str
-    model_hash: str
-    param_names: tuple[str, ...]
-    param_bounds: tuple[tuple[float, float], ...]
-    bin_edges_deg_s: tuple[float, ...]
-    primitive_duration_s: float
     gaits: tuple[Gait, ...]
     provenance: Provenance
     world: dict | None = None  # `World.record()` of where it was learned; None: Earth, flat
