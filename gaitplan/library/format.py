@@ -153,7 +153,9 @@ class SwitchTable:
 
 @dataclass(frozen=True)
 class GaitLibrary(RobotHeader):
-    """A robot's gaits, one per populated bin, sorted by bin (after the `RobotHeader` fields)."""
+    """A robot's gaits, one per populated bin, sorted by bin.
+
+    Its first fields are the `RobotHeader`'s."""
 
     gaits: tuple[Gait, ...]
     provenance: Provenance
