@@ -38,6 +38,7 @@ from gaitplan.errors import (
 __version__ = "0.1.0"
 
 _LAZY = {
+    "add_short_primitives": "gaitplan.api",
     "add_switches": "gaitplan.api",
     "benchmark": "gaitplan.api",
     "build_library": "gaitplan.api",

@@ -36,6 +36,7 @@ if TYPE_CHECKING:
     from gaitplan.worlds import World
 
 __all__ = [
+    "add_short_primitives",
     "add_switches",
     "benchmark",
     "build_library",
@@ -324,7 +325,7 @@ def add_switches(
     progress: SwitchProgress | None = None,
     from_rest_only: bool = False,
 ) -> GaitLibrary:
-    """`library` (a `GaitLibrary` or a version 1, 2 or 3 file) with its gait-switch table: for
+    """`library` (a `GaitLibrary` or a version 1 to 4 file) with its gait-switch table: for
     every ordered pair of gaits (i → j), the expected SE(2) motion (mean, covariance) of gait
     j's first primitive right after gait i ran at steady state, and of each gait's first
     primitive from rest, simulated in the library's world with the evaluator's start policy
@@ -334,9 +335,23 @@ def add_switches(
     of the `executor` (``local`` or ``ray`` at `address`); `progress(rows_done, rows)`. With
     `from_rest_only` a version-2 library keeps its pair table and gains only the from-rest row
     (n × 8 primitives)."""
-    from gaitplan.library import load_library
     from gaitplan.library.switch import add_from_rest
     from gaitplan.library.switch import add_switches as with_switches
+
+    library, spec = _library_to_rewrite(library, out, robot, workers, executor, address, progress)
+    upgrade = add_from_rest if from_rest_only else with_switches
+    upgraded = upgrade(
+        library, spec, workers=workers, executor=executor, address=address, progress=progress
+    )
+    if out is not None:
+        upgraded.save(out)
+    return upgraded
+
+
+def _library_to_rewrite(library, out, robot, workers, executor, address, progress):
+    """The library a rewriting command reads (loaded when a path) and its pinned robot (or
+    None), every argument checked before any work and `out` never one of its inputs."""
+    from gaitplan.library import load_library
     from gaitplan.workers import check_executor
 
     arguments.check_add_switches(library, out, robot, progress)
@@ -350,10 +365,35 @@ def add_switches(
         check_output_path(out, inputs=inputs, flag="out")
     if isinstance(library, str | Path):
         library = load_library(library, spec)
-    upgrade = add_from_rest if from_rest_only else with_switches
-    upgraded = upgrade(
-        library, spec, workers=workers, executor=executor, address=address, progress=progress
-    )
+    return library, spec
+
+
+def add_short_primitives(
+    library: GaitLibrary | str | Path,
+    out: str | Path | None = None,
+    *,
+    durations_s: Sequence[float] | None = None,
+    robot: str | RobotSpec | None = None,
+    workers: int | None = None,
+    executor: str = "local",
+    address: str | None = None,
+    progress: Callable[[int, int], None] | None = None,
+) -> GaitLibrary:
+    """`library` (a `GaitLibrary` or a library file) with its short primitives: each gait's
+    expected steady SE(2) motion (mean, covariance) over each of `durations_s` (default: the
+    robot file's `short_primitive_durations_s`; each shorter than the library's primitive and a
+    whole number of the rollouts' samples), measured as the evaluator measures its primitive
+    (`gaitplan.library.short_primitives`), so that the A* runs each gait for any of them.
+    Written to `out` (schema version 4, atomically; checked before any work) when given; its
+    gaits and switch table are kept. `robot`, `workers`, `executor`, `address` and
+    `progress(gaits_done, gaits)` as in `add_switches`."""
+    from gaitplan.library.short_primitives import add_short_primitives as with_short
+
+    library, spec = _library_to_rewrite(library, out, robot, workers, executor, address, progress)
+    upgraded = with_short(
+        library, durations_s, spec, workers=workers, executor=executor, address=address,
+        progress=progress,
+    )  # fmt: skip
     if out is not None:
         upgraded.save(out)
     return upgraded

@@ -16,6 +16,7 @@ from gaitplan.cli_options import (
     switch_bar,
     workers_option,
 )
+from gaitplan.errors import InputError
 
 
 @click.group("library", cls=GaitplanGroup)
@@ -47,6 +48,45 @@ def add_switches(library_path: str, out_path: str, robot_name: str | None, **opt
         f"simulated (the from-rest row: {len(lib.gaits)} × {s.n_rest_starts} starts), "
         f"{s.n_dropped} diverged switches left out"
     )
+
+
+@library.command("add-short-primitives")
+@click.argument("library_path", metavar="IN.json")
+@click.option("--out", "out_path", required=True, help="The version-4 library to write.")
+@click.option(
+    "--durations", "durations", default=None, metavar="S[,S...]",
+    help="Short primitive durations, s, comma-separated [default: the robot file's "
+    "short_primitive_durations_s].",
+)  # fmt: skip
+@robot_option(default=None)
+@workers_option(help="Parallel gaits [default: cores].")
+@executor_options
+def add_short_primitives(
+    library_path: str, out_path: str, durations: str | None, robot_name: str | None, **options
+) -> None:
+    """Measure each gait's expected motion over primitives shorter than the library's, so the
+    A* can run a gait for any of them, and write it as schema version 4; the gaits and switch
+    table are copied unchanged."""
+    durations_s = None if durations is None else _durations(durations)
+    lib = api.add_short_primitives(
+        library_path, out_path, durations_s=durations_s, robot=robot_name, **options
+    )
+    s = lib.short_primitives
+    click.echo(
+        f"wrote {out_path}: {len(lib.gaits)} gaits × {len(s.durations_s)} short durations "
+        f"({', '.join(f'{d:g}' for d in s.durations_s)} s) besides "
+        f"{lib.primitive_duration_s:g} s, {s.n_simulated} rollouts"
+    )
+
+
+def _durations(text: str) -> list[float]:
+    try:
+        return [float(part) for part in text.split(",")]
+    except ValueError:
+        raise InputError(
+            f"durations: expected seconds separated by commas (e.g. 0.24,0.5), got {text!r}",
+            parameter="durations",
+        ) from None
 
 
 @library.command("export-archive")

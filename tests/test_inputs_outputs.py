@@ -27,7 +27,7 @@ def fast_robot(folder: Path, **changes) -> Path:
     raw = yaml.safe_load(SNAKE.read_text())
     name = "snake-" + hashlib.sha256(str(folder).encode()).hexdigest()[:12]
     raw.update(name=name, mjcf="M.xml", settle_duration_s=0.2, measure_duration_s=1.0)
-    raw.update(primitive_duration_s=0.5, rest_settle_s=0.1)
+    raw.update(primitive_duration_s=0.5, short_primitive_durations_s=[0.24], rest_settle_s=0.1)
     raw.update(changes)
     (folder / "parts").mkdir(exist_ok=True)
     (folder / "parts" / "snake.xml").write_text((SNAKE.parent / "snake7.xml").read_text())

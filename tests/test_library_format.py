@@ -39,7 +39,7 @@ def write(tmp_path, payload, text=None):
 @pytest.mark.parametrize(
     "mutate, fragment",
     [
-        (lambda d: d.update(schema_version=4), "schema_version must be 1, 2 or 3"),
+        (lambda d: d.update(schema_version=5), "schema_version must be 1, 2, 3 or 4"),
         (lambda d: d.update(schema_version=2), "switch is missing (schema_version 2 has one)"),
         (
             lambda d: d.update(model_hash="0123456789abcdef"),
@@ -57,8 +57,8 @@ def write(tmp_path, payload, text=None):
         ),
         (lambda d: d["gaits"][0].update(bin=99), "gaits[0].bin must be an integer < 15"),
         (lambda d: d.update(robot="snake9"), "robot 'snake9' is not a registered robot"),
-        (lambda d: d.update(schema_version=True), "schema_version must be 1, 2 or 3"),
-        (lambda d: d.update(schema_version=1.0), "schema_version must be 1, 2 or 3"),
+        (lambda d: d.update(schema_version=True), "schema_version must be 1, 2, 3 or 4"),
+        (lambda d: d.update(schema_version=1.0), "schema_version must be 1, 2, 3 or 4"),
         (
             lambda d: d["param_bounds"][0].__setitem__(0, -9.0),
             "param_bounds must be the snake7 bounds",

@@ -73,6 +73,14 @@ BAD = [
     (_set("integrator", "RK4"), "integrator: the model runs implicitfast, the file says RK4"),
     (_set("yaw_rate_bin_edges_deg_s", [0.0, -1.0]), "yaw_rate_bin_edges_deg_s must be strictly"),
     (_set("params", 0, "name", "dphi"), "params names must be unique"),
+    (
+        _set("short_primitive_durations_s", [0.5, 1.0]),
+        "short_primitive_durations_s [0.5, 1.0] must be ascending, each shorter than",
+    ),
+    (
+        _set("short_primitive_durations_s", [0.25]),
+        "short_primitive_durations_s[0] 0.25 must be a whole number of samples",
+    ),
 ]
 
 

@@ -30,6 +30,7 @@ def plugin_package(tmp_path, monkeypatch):
         settle_duration_s=0.5,
         measure_duration_s=1.0,
         primitive_duration_s=0.5,
+        short_primitive_durations_s=[0.24],
         cpg={"kind": "plugin-double-chain"},  # the CPG kind the same package registers
     )
     package = tmp_path / "plugin_robots"

@@ -80,25 +80,56 @@ class Evaluator:
         seeds = [int(s) for s in seeds]
         if len(seeds) != len(params):
             raise ValueError("one seed per parameter row")
+        trace = self._rollout(params, seeds)
+        k = self.n_starts
+        measures = [self._measure(trace, j) for j in range(len(seeds) * k)]
+        return [measures[i * k : (i + 1) * k] for i in range(len(seeds))]
+
+    def steady_transitions(
+        self, params: np.ndarray, seed: int, durations_s: tuple[float, ...]
+    ) -> tuple[Transition, ...]:
+        """The expected transition of gait `params` over a primitive of each of `durations_s`,
+        measured as `evaluate(params, seed)` measures its primitive's: every window of the
+        measurement period, pooled over the `n_starts` starts (a diverged start left out)."""
+        trace = self._rollout(np.atleast_2d(np.asarray(params, dtype=float)), [int(seed)])
+        kept = [j for j in range(self.n_starts) if not trace.diverged[j]]
+        transitions = []
+        for duration_s in durations_s:
+            windows = [self._windows(trace, j, duration_s) for j in kept]
+            transitions.append(
+                transition_from_windows(
+                    np.concatenate(windows) if windows else np.zeros((0, 3)), duration_s
+                )
+            )
+        return tuple(transitions)
+
+    def _rollout(self, params: np.ndarray, seeds: list[int]) -> Trace:
+        """Every row of `params` from the rest state, `n_starts` CPG starts per seed, for the
+        settle and measurement periods (rows in seed order, starts within)."""
         k = self.n_starts
         cpg_states = []
         for s in seeds:
             rng = np.random.default_rng(s)
             cpg_states += [self.simulator.cpg.initial_state(rng) for _ in range(k)]
-        result = self.simulator.rollout(
+        return self.simulator.rollout(
             self.simulator.rest_state,
             np.stack(cpg_states),
             np.repeat(params, k, axis=0),
             self.horizon_steps,
-        )
-        measures = [self._measure(result.trace, j) for j in range(len(cpg_states))]
-        return [measures[i * k : (i + 1) * k] for i in range(len(seeds))]
+        ).trace
+
+    def _steady(self, trace: Trace, i: int) -> tuple[np.ndarray, np.ndarray]:
+        """Row `i`'s reference positions and headings over the measurement period."""
+        first = int(round(self.spec.settle_duration_s / trace.sample_dt_s))
+        return trace.reference_xy_m[i, first:], trace.heading_rad[i, first:]
+
+    def _windows(self, trace: Trace, i: int, duration_s: float) -> np.ndarray:
+        xy, heading = self._steady(trace, i)
+        return window_relative_poses(xy, heading, trace.sample_dt_s, duration_s)
 
     def _measure(self, trace: Trace, i: int) -> StartMeasure:
         spec = self.spec
-        first = int(round(spec.settle_duration_s / trace.sample_dt_s))
-        xy = trace.reference_xy_m[i, first:]
-        heading = trace.heading_rad[i, first:]
+        xy, heading = self._steady(trace, i)
         dt = trace.sample_dt_s
         tipped = bool((trace.up_z[i] < spec.stability.min_up_z).any())
         if trace.diverged[i]:
@@ -109,7 +140,7 @@ class Evaluator:
             window_yaw_rates_deg_s(heading, dt, N_STABILITY_WINDOWS),
             False,
             tipped,
-            window_relative_poses(xy, heading, dt, spec.primitive_duration_s),
+            self._windows(trace, i, spec.primitive_duration_s),
         )
 
 

@@ -1,4 +1,4 @@
-"""Gait-library file: JSON, `schema_version` 1, 2 or 3, validated on load, written atomically.
+"""Gait-library file: JSON, `schema_version` 1 to 4, validated on load, written atomically.
 
 A library holds at most one gait per yaw-rate bin of its robot, each with its CPG parameters,
 measured steady-state motion and expected SE(2) transition per primitive. Version 2 adds the
@@ -7,7 +7,11 @@ steady state, for every ordered pair of gaits (`gaitplan.library.switch` compute
 adds the table's from-rest row (`switch.from_rest`): the expected transition of each gait's first
 primitive from the settled rest state, what a plan's first edge does. A library is written as
 the lowest version that holds it: 1 without a table, 2 with pairs only, 3 with the from-rest
-row. `libraries/README.md` documents every key.
+row. Version 4 adds `short_primitives`: each gait's expected steady transition over primitives
+shorter than `primitive_duration_s` (`gaitplan.library.short_primitives` measures them), so a
+planner can choose a gait and a duration; its switch table is optional (pairs, with or without
+the from-rest row).
+`libraries/README.md` documents every key.
 """
 
 from __future__ import annotations
@@ -29,8 +33,10 @@ from gaitplan.robots.spec import RobotSpec
 from gaitplan.validation import FileModel, validate
 from gaitplan.worlds import EARTH, World, world_from_record
 
-SCHEMA_VERSION = 3  # what a library with a full switch table (pairs and from rest) is written as
-READ_VERSIONS = (1, 2, 3)  # 1: no switch table; 2: pairs only; 3: pairs and the from-rest row
+SCHEMA_VERSION = 4  # what a library with short primitives is written as
+# 1: no switch table; 2: pairs only; 3: pairs and the from-rest row; 4: short primitives (with
+# any switch table or none)
+READ_VERSIONS = (1, 2, 3, 4)
 
 
 @dataclass(frozen=True)
@@ -152,6 +158,30 @@ class SwitchTable:
 
 
 @dataclass(frozen=True)
+class ShortPrimitives:
+    """Each gait's expected steady motion over primitives shorter than the library's.
+
+    `transitions[i][k]` is gait i's (index into the library's `gaits`) over `durations_s[k]`
+    (ascending, each shorter than `primitive_duration_s`), measured as its steady `transition`
+    is: every window of that length, 0.25 s apart, of the evaluator's measurement period, pooled
+    over `n_starts` CPG starts from ``SeedSequence([seed, bin])``; `n_simulated` counts the
+    rollouts (outside any build's evaluation budget)."""
+
+    durations_s: tuple[float, ...]
+    seed: int
+    n_simulated: int
+    transitions: tuple[tuple[Transition, ...], ...]
+
+    def to_dict(self) -> dict:
+        return {
+            "durations_s": list(self.durations_s),
+            "seed": self.seed,
+            "n_simulated": self.n_simulated,
+            "transitions": [[t.to_dict() for t in row] for row in self.transitions],
+        }
+
+
+@dataclass(frozen=True)
 class GaitLibrary(RobotHeader):
     """A robot's gaits, one per populated bin, sorted by bin.
 
@@ -161,6 +191,7 @@ class GaitLibrary(RobotHeader):
     provenance: Provenance
     world: dict | None = None  # `World.record()` of where it was learned; None: Earth, flat
     switch: SwitchTable | None = None  # version 2: the gait-switch table; None: version 1
+    short_primitives: ShortPrimitives | None = None  # version 4
 
     @classmethod
     def for_robot(
@@ -178,9 +209,21 @@ class GaitLibrary(RobotHeader):
 
     @property
     def schema_version(self) -> int:
+        if self.short_primitives is not None:
+            return 4
         if self.switch is None:
             return 1
         return 2 if self.switch.from_rest is None else 3
+
+    def primitives(self) -> list[tuple[Gait, Transition]]:
+        """Every primitive a planner can run: each gait over `primitive_duration_s` (bin
+        order), then each over each short duration in turn (version 4)."""
+        out = [(g, g.transition) for g in self.gaits]
+        if self.short_primitives is not None:
+            rows = self.short_primitives.transitions
+            for k in range(len(self.short_primitives.durations_s)):
+                out += [(g, row[k]) for g, row in zip(self.gaits, rows)]
+        return out
 
     def switch_transition(self, i: int, j: int) -> Transition:
         """Expected transition of gait `j` (index into `gaits`) right after gait `i`: the switch
@@ -197,6 +240,11 @@ class GaitLibrary(RobotHeader):
             "provenance": self.provenance.to_dict(),
             **({} if self.world is None else {"world": self.world}),
             **({} if self.switch is None else {"switch": self.switch.to_dict()}),
+            **(
+                {}
+                if self.short_primitives is None
+                else {"short_primitives": self.short_primitives.to_dict()}
+            ),
         }
 
     @property
@@ -256,6 +304,13 @@ class _SwitchFile(FileModel):
     from_rest: Annotated[list[_TransitionFile], Field(max_length=10_000)] | None = None  # v3
 
 
+class _ShortPrimitivesFile(FileModel):
+    durations_s: Annotated[list[Annotated[float, Field(gt=0)]], Field(min_length=1, max_length=16)]
+    seed: Annotated[int, Field(ge=0, lt=2**63)]
+    n_simulated: Annotated[int, Field(ge=0)]
+    transitions: Annotated[list[list[_TransitionFile]], Field(max_length=10_000)]
+
+
 class _GaitFile(FileModel):
     bin: Annotated[int, Field(ge=0)]
     params: list[float]
@@ -291,7 +346,8 @@ class _LibraryFile(HeaderFile):
     gaits: Annotated[list[_GaitFile], Field(max_length=10_000)]
     provenance: _ProvenanceFile
     world: dict | None = None  # optional (files before worlds are Earth); checked on load
-    switch: _SwitchFile | None = None  # version 2 only; checked against `gaits` on load
+    switch: _SwitchFile | None = None  # version 2 on; checked against `gaits` on load
+    short_primitives: _ShortPrimitivesFile | None = None  # version 4; checked on load
 
 
 def _fail(source: str, key: str, expected: str, got: object) -> LibraryFormatError:
@@ -359,10 +415,11 @@ def library_from_dict(d, source: str = "library", spec: RobotSpec | None = None)
             )
         )
     gaits = sorted(gaits, key=lambda g: g.bin)
-    if [g.bin for g in gaits] != [g.bin for g in f.gaits] and f.switch is not None:
+    tables = f.switch is not None or f.short_primitives is not None
+    if [g.bin for g in gaits] != [g.bin for g in f.gaits] and tables:
         raise LibraryFormatError(
             f"{source}: gaits must be sorted by bin in a schema_version {f.schema_version} "
-            "library (the switch table's rows and columns follow them)"
+            "library (the switch table's and short primitives' rows follow them)"
         )
     return GaitLibrary(
         robot=f.robot,
@@ -375,6 +432,7 @@ def library_from_dict(d, source: str = "library", spec: RobotSpec | None = None)
         provenance=Provenance(**f.provenance.model_dump()),
         world=_checked_world(f.world, source),
         switch=_checked_switch(f, source),
+        short_primitives=_checked_short_primitives(f, source),
     )
 
 
@@ -423,7 +481,10 @@ def checked_robot(f: HeaderFile, source: str, spec: RobotSpec | None) -> RobotSp
 
 def _checked_switch(f: _LibraryFile, source: str) -> SwitchTable | None:
     """The switch table, present exactly in version 2, n×n over the gaits with None exactly on
-    the diagonal and every entry one primitive long (LibraryFormatError naming the key)."""
+    the diagonal and every entry one primitive long (LibraryFormatError naming the key); in
+    version 4, optional, with or without the from-rest row."""
+    if f.schema_version == 4 and f.switch is None:
+        return None
     if f.schema_version == 1:
         if f.switch is not None:
             raise LibraryFormatError(
@@ -464,7 +525,7 @@ def _checked_switch(f: _LibraryFile, source: str) -> SwitchTable | None:
 
 
 def _checked_from_rest(f: _LibraryFile, source: str) -> tuple[Transition, ...] | None:
-    """The from-rest row: present exactly in version 3 (with `n_rest_starts`), one entry per
+    """The from-rest row: present in version 3, optional in 4 (with `n_rest_starts`), one entry per
     gait, each one primitive long (LibraryFormatError naming the key)."""
     s = f.switch
     present = [key for key in ("from_rest", "n_rest_starts") if getattr(s, key) is not None]
@@ -475,9 +536,13 @@ def _checked_from_rest(f: _LibraryFile, source: str) -> tuple[Transition, ...] |
                 "the from-rest row is schema_version 3)"
             )
         return None
+    if f.schema_version == 4 and not present:
+        return None
     for key in ("from_rest", "n_rest_starts"):
         if key not in present:
-            raise LibraryFormatError(f"{source}: switch.{key} is missing (schema_version 3 has it)")
+            raise LibraryFormatError(
+                f"{source}: switch.{key} is missing (schema_version {f.schema_version} has it)"
+            )
     n = len(f.gaits)
     if len(s.from_rest) != n:
         raise _fail(
@@ -486,6 +551,53 @@ def _checked_from_rest(f: _LibraryFile, source: str) -> tuple[Transition, ...] |
     for j, t in enumerate(s.from_rest):
         _one_primitive(t, f, source, f"switch.from_rest[{j}]")
     return tuple(_transition(t) for t in s.from_rest)
+
+
+def _checked_short_primitives(f: _LibraryFile, source: str) -> ShortPrimitives | None:
+    """The short primitives: present exactly in version 4, with ascending durations each
+    shorter than `primitive_duration_s` and one transition per gait and duration, each as long
+    as its duration (LibraryFormatError naming the key)."""
+    s = f.short_primitives
+    if f.schema_version != 4:
+        if s is not None:
+            raise LibraryFormatError(
+                f"{source}: short_primitives is not part of schema_version {f.schema_version} "
+                "(a library with short primitives is schema_version 4)"
+            )
+        return None
+    if s is None:
+        raise LibraryFormatError(f"{source}: short_primitives is missing (schema_version 4 has it)")
+    durations = tuple(s.durations_s)
+    if list(durations) != sorted(set(durations)) or durations[-1] >= f.primitive_duration_s:
+        raise _fail(
+            source,
+            "short_primitives.durations_s",
+            f"ascending durations, each shorter than primitive_duration_s "
+            f"{f.primitive_duration_s:g}",
+            list(durations),
+        )
+    n = len(f.gaits)
+    if len(s.transitions) != n:
+        raise _fail(
+            source,
+            "short_primitives.transitions",
+            f"{n} rows, one per gait",
+            f"{len(s.transitions)} rows",
+        )
+    rows = []
+    for i, row in enumerate(s.transitions):
+        key = f"short_primitives.transitions[{i}]"
+        if len(row) != len(durations):
+            raise _fail(
+                source, key, f"{len(durations)} entries, one per duration", f"{len(row)} entries"
+            )
+        for k, (t, d) in enumerate(zip(row, durations)):
+            if t.duration_s != d:
+                raise _fail(
+                    source, f"{key}[{k}].duration_s", f"durations_s[{k}] {d:g}", t.duration_s
+                )
+        rows.append(tuple(_transition(t) for t in row))
+    return ShortPrimitives(durations, s.seed, s.n_simulated, tuple(rows))
 
 
 def _one_primitive(t: _TransitionFile, f: _LibraryFile, source: str, where: str) -> None:

@@ -27,8 +27,10 @@ are of the pose polyline from the origin; a primitive that changes heading bin i
 it straight (radius 0, ``left_turn`` true, the generator's convention). ``turning_radius`` is the
 smallest arc radius (what Nav2's Dubins heuristic assumes; ``motion_model`` ``ackermann``: the
 gaits' forward motions, no reversing; on a lattice coarser than a gait's reach its turn snaps to
-a spin in its start cell, as the generator's ``diff`` spins, and the radius shrinks with it). A ``gait_bin`` key per primitive and a ``gaitplan`` block name the
-library's gaits; Nav2's reader ignores keys it does not know.
+a spin in its start cell, as the generator's ``diff`` spins, and the radius shrinks with it). A
+version-4 library's short primitives follow each heading's full ones. A ``gait_bin`` and a
+``duration_s`` key per primitive and a ``gaitplan`` block name the library's gaits and how long
+each runs; Nav2's reader ignores keys it does not know.
 """
 
 from __future__ import annotations
@@ -74,6 +76,7 @@ class LatticePrimitive:
     straight_length_m: float
     poses: tuple[tuple[float, float, float], ...]  # (x m, y m, yaw rad), the start pose left out
     gait_bin: int | None = None
+    duration_s: float | None = None  # how long the gait runs (a short primitive or the library's)
 
     def to_dict(self) -> dict:
         d = {
@@ -87,7 +90,11 @@ class LatticePrimitive:
             "straight_length": self.straight_length_m,
             "poses": [list(p) for p in self.poses],
         }
-        return d if self.gait_bin is None else d | {"gait_bin": self.gait_bin}
+        if self.gait_bin is not None:
+            d["gait_bin"] = self.gait_bin
+        if self.duration_s is not None:
+            d["duration_s"] = self.duration_s
+        return d
 
 
 @dataclass(frozen=True)
@@ -137,7 +144,13 @@ def _n_poses(transition, resolution_m: float, n_angles: int) -> int:
 
 
 def _primitive(
-    trajectory_id: int, k: int, end: tuple[int, int, int], n_angles: int, poses, gait_bin: int
+    trajectory_id: int,
+    k: int,
+    end: tuple[int, int, int],
+    n_angles: int,
+    poses,
+    gait_bin: int,
+    duration_s: float,
 ) -> LatticePrimitive:
     xy = [(0.0, 0.0)] + [(x, y) for x, y, _ in poses]
     length_m = sum(math.dist(a, b) for a, b in zip(xy, xy[1:]))
@@ -154,6 +167,7 @@ def _primitive(
         straight_length_m=0.0 if turning else length_m,
         poses=tuple(poses),
         gait_bin=gait_bin,
+        duration_s=duration_s,
     )
 
 
@@ -171,16 +185,20 @@ def library_lattice(
     dropped = 0
     for k in range(n_angles):
         kept = 0
-        for gait in library.gaits:
-            n = _n_poses(gait.transition, resolution_m, n_angles)
-            poses, end = snapped_arc(gait.transition, k, n_angles, resolution_m, n)
+        for gait, transition in library.primitives():
+            n = _n_poses(transition, resolution_m, n_angles)
+            poses, end = snapped_arc(transition, k, n_angles, resolution_m, n)
             if end[:2] == (0, 0) and end[2] % n_angles == k:
                 dropped += 1
                 continue
             yaw = (end[2] % n_angles) * 2 * math.pi / n_angles  # heading_angles[end bin]
             exact_end = (end[0] * resolution_m, end[1] * resolution_m, yaw)
             poses = poses[1:-1] + (exact_end,)
-            primitives.append(_primitive(len(primitives), k, end, n_angles, poses, gait.bin))
+            primitives.append(
+                _primitive(
+                    len(primitives), k, end, n_angles, poses, gait.bin, transition.duration_s
+                )
+            )
             kept += 1
         if kept == 0:
             raise InputError(
@@ -261,7 +279,13 @@ def parse_lattice(text: str) -> LatticeFile:
         if not poses or any(len(pose) != 3 for pose in poses):
             raise ValueError(f"{where}.poses: expected a non-empty list of [x, y, yaw]")
         prim = LatticePrimitive(
-            *ints, end_k, _get(p, "left_turn", bool, where), *floats, poses, p.get("gait_bin")
+            *ints,
+            end_k,
+            _get(p, "left_turn", bool, where),
+            *floats,
+            poses,
+            p.get("gait_bin"),
+            p.get("duration_s"),
         )
         _check_end(prim, resolution, angles, where)
         primitives.append(prim)

@@ -10,8 +10,9 @@ headings absolute. SBPL refuses a primitive unless its last pose discretises to 
 For every start angle k (of K) and every gait g, primitive ``g`` of angle k is the gait's
 expected transition rotated by the start heading ``2πk/K``; its end pose is snapped to the
 lattice (the nearest cell and heading bin) and the poses between follow a constant-twist arc
-whose drift to that snapped end is spread linearly along it. All gaits last one primitive, so
-every action cost multiplier is 1.
+whose drift to that snapped end is spread linearly along it. A version-4 library's short
+primitives follow, ``n·(k+1) + g`` for short duration k (`GaitLibrary.primitives`). Every action
+cost multiplier is 1 (SBPL's cost grows with the distance a primitive covers).
 """
 
 from __future__ import annotations
@@ -123,8 +124,8 @@ def library_mprim(library: GaitLibrary, resolution_m: float, n_angles: int) -> M
     check_lattice_args(library, resolution_m, n_angles)
     primitives = []
     for k in range(n_angles):
-        for g, gait in enumerate(library.gaits):
-            poses, end = snapped_arc(gait.transition, k, n_angles, resolution_m, INTERMEDIATE_POSES)
+        for g, (_, transition) in enumerate(library.primitives()):
+            poses, end = snapped_arc(transition, k, n_angles, resolution_m, INTERMEDIATE_POSES)
             end_c = (end[0], end[1], end[2] % n_angles)
             primitives.append(Primitive(g, k, end_c, 1, poses))
     return MprimFile(resolution_m, n_angles, tuple(primitives))

@@ -10,6 +10,9 @@ speed; the bound is `gaitplan.plan.heuristic`'s, obstacle-aware `grid` by defaul
 simulated only when its node is popped; the simulated pose replaces the expected one and the node
 goes back into the queue if its f grew. `astar-plain` simulates every child when generated — the
 only option for control sets without expectations. Duplicates are pruned on an SE(2) grid.
+With `short_primitives` (a version-4 library), each gait is also a child for each of its short
+durations (`ControlSet.durations_for`; g grows by the edge's duration, a short child's
+expectation is its steady one): a fast gait can stop short of an obstacle or the goal.
 
 Weighted A*: f = g + w·h with w = `DEFAULT_HEURISTIC_WEIGHTS[heuristic]` unless told otherwise
 (`DEFAULT_HEURISTIC_WEIGHT`, 1.5, for the euclidean heuristic). Expected
@@ -66,12 +69,14 @@ def run_astar(
     heuristic_weight: float | None = None,
     heuristic: str = DEFAULT_HEURISTIC,
     pairwise: bool = True,
+    short_primitives: bool = True,
 ) -> SearchOutcome:
     """Search from the world's start state; every simulated edge goes through `physics`.
 
     `heuristic` names the distance bound (`gaitplan.plan.heuristic.HEURISTICS`); it is built
     once here, before the search starts; `heuristic_weight` defaults to the heuristic's own.
-    `pairwise` uses the control set's switch table when it has one (False: steady only)."""
+    `pairwise` uses the control set's switch table when it has one (False: steady only);
+    `short_primitives` expands its short primitives too when it has them."""
     world = physics.world
     problem = world.problem
     controls = problem.controls
@@ -98,6 +103,13 @@ def run_astar(
     if goal.contains(root.pose.x, root.pose.y):
         root.reached_goal = True
         return SearchOutcome("solved", tree, root, 0, time.perf_counter() - t0)
+    children = [
+        (control, duration_s)
+        for control in controls.controls
+        for duration_s in (
+            controls.durations_for(control) if short_primitives else (controls.duration_s,)
+        )
+    ]
     counter = itertools.count()
     heap: list[tuple[float, int, int]] = [(root.f_s, next(counter), root.id)]
     closed: set[tuple[int, int, int]] = set()
@@ -106,7 +118,8 @@ def run_astar(
 
     def validate(node: Node) -> bool:
         parent = tree.nodes[node.parent]
-        edge = physics.propagate(parent.pose, parent.state, controls.controls[node.control])
+        control = controls.controls[node.control]
+        edge = physics.propagate(parent.pose, parent.state, control, node.duration_s)
         node.path_xy_m = edge.path_xy_m
         if not edge.valid:
             node.invalid_reason = edge.reason
@@ -139,17 +152,26 @@ def run_astar(
         best = min(best, goal.distance_m(node.pose.x, node.pose.y))
         if progress is not None:
             progress(expanded, best)
-        for control in controls.controls:
-            g = node.g_s + controls.duration_s
+        for control, duration_s in children:
+            g = node.g_s + duration_s
             if informed:
-                delta = controls.expected_delta(control, _after(node, control, pairwise, world))
+                after = _after(node, control, pairwise, world)
+                delta = controls.expected_delta(control, after, duration_s)
                 pose = node.pose.compose(delta)
                 if not problem.validity.inside_bounds(pose.x, pose.y) or grid.key(pose) in closed:
                     continue
-                child = tree.add(parent=node.id, control=control.index, g_s=g, pose=pose)
+                child = tree.add(
+                    parent=node.id, control=control.index, g_s=g, pose=pose, duration_s=duration_s
+                )
                 child.f_s = g + h(pose)
             else:
-                child = tree.add(parent=node.id, control=control.index, g_s=g, pose=node.pose)
+                child = tree.add(
+                    parent=node.id,
+                    control=control.index,
+                    g_s=g,
+                    pose=node.pose,
+                    duration_s=duration_s,
+                )
                 if not validate(child):
                     continue
                 if child.reached_goal:

@@ -2,7 +2,9 @@
 expected SE(2) transition (a library has them; random control sets do not), and, from a
 version-2 library, the expected transition of each control right after each other one (the
 switch table) and, from a version-3 one, of each control's first primitive from rest (the
-table's from-rest row): `ControlSet.expected_delta(control, after)` is the one place that picks."""
+table's from-rest row), and, from a version-4 one, of each control over primitives shorter than
+the set's (`short_durations_s`, steady only): `ControlSet.expected_delta(control, after,
+duration_s)` is the one place that picks."""
 
 from __future__ import annotations
 
@@ -49,6 +51,11 @@ class ControlSet:
     from_rest: tuple[Transition, ...] | None = None
     # the builder's archive beside the library (`gaitplan.library.archive`), when there is one
     archive_path: Path | None = None
+    # durations (s, ascending, each shorter than `duration_s`) a planner may also run a
+    # control for, and short[i][k]: control i's expected steady transition over
+    # short_durations_s[k] (a version-4 library's short primitives; an archive gait has none)
+    short_durations_s: tuple[float, ...] = ()
+    short: tuple[tuple[Transition, ...], ...] = ()
 
     @property
     def has_expectations(self) -> bool:
@@ -58,12 +65,24 @@ class ControlSet:
     def has_switches(self) -> bool:
         return self.switch is not None
 
-    def expected_delta(self, control: Control, after: int | None = None) -> SE2:
-        """Expected SE(2) motion of `control` applied right after control index `after`: the
-        switch table's pair expectation when `after` is another control and the set has a
-        table; at the root from rest (`after` None) the table's from-rest row when it has one;
-        the steady one after itself, or without a table (or row)."""
-        if after is None:
+    def durations_for(self, control: Control) -> tuple[float, ...]:
+        """The durations (s) a planner may run `control` for: its short primitives', then the
+        set's `duration_s`."""
+        if control.index < len(self.short):
+            return self.short_durations_s + (self.duration_s,)
+        return (self.duration_s,)
+
+    def expected_delta(
+        self, control: Control, after: int | None = None, duration_s: float | None = None
+    ) -> SE2:
+        """Expected SE(2) motion of `control` applied right after control index `after` for
+        `duration_s` (None: the set's `duration_s`): over a short primitive, its steady one;
+        else the switch table's pair expectation when `after` is another control and the set
+        has a table; at the root from rest (`after` None) the table's from-rest row when it
+        has one; the steady one after itself, or without a table (or row)."""
+        if duration_s is not None and duration_s != self.duration_s:
+            t = self.short[control.index][self.short_durations_s.index(duration_s)]
+        elif after is None:
             if self.from_rest is None or control.index >= len(self.from_rest):
                 return control.expected_delta
             t = self.from_rest[control.index]
@@ -78,11 +97,9 @@ class ControlSet:
     @property
     def top_speed_m_s(self) -> float:
         """Largest expected displacement per second (admissible-ish A* heuristic scale)."""
-        speeds = [
-            np.hypot(c.transition.dx_m, c.transition.dy_m) / c.transition.duration_s
-            for c in self.controls
-            if c.transition is not None
-        ]
+        transitions = [c.transition for c in self.controls if c.transition is not None]
+        transitions += [t for row in self.short for t in row]
+        speeds = [np.hypot(t.dx_m, t.dy_m) / t.duration_s for t in transitions]
         return max(speeds, default=1.0)
 
     def __len__(self) -> int:
@@ -99,6 +116,7 @@ def controls_from_library(
     table = library.switch
     switch = None if table is None else table.transitions
     from_rest = None if table is None else table.from_rest
+    short = library.short_primitives
     return ControlSet(
         name,
         controls,
@@ -106,6 +124,8 @@ def controls_from_library(
         switch=switch,
         from_rest=from_rest,
         archive_path=archive_path,
+        short_durations_s=() if short is None else short.durations_s,
+        short=() if short is None else short.transitions,
     )
 
 

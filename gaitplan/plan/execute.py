@@ -43,7 +43,8 @@ class Decision:
     chose (None: it stopped), how long deciding took (s, wall clock) and whether it re-planned
     (with the new plan's waypoints ``(k, 3)``). The gait runs for `duration_s` (None: one
     primitive) before the next decision; `continued`: a check within a primitive that let the
-    running gait carry on (no new primitive starts)."""
+    running gait carry on (no new primitive starts); `primitive_s`: how long the primitive a
+    new decision starts lasts (None: the control set's primitive; a plan's short primitive)."""
 
     time_s: float
     observed: tuple[float, float, float]
@@ -57,6 +58,7 @@ class Decision:
     expected_ends: tuple[tuple[float, float, float], ...] = ()
     duration_s: float | None = None
     continued: bool = False
+    primitive_s: float | None = None
 
 
 @dataclass(frozen=True)

@@ -168,8 +168,9 @@ def run_executor(
         if decision.control is None:
             break
         if not decision.continued:
-            run.start(controls.controls[decision.control].params, controls.duration_s)
-        run.advance(decision.duration_s or controls.duration_s)
+            primitive_s = decision.primitive_s or controls.duration_s
+            run.start(controls.controls[decision.control].params, primitive_s)
+        run.advance(decision.duration_s or decision.primitive_s or controls.duration_s)
     return run.execution(name, decisions)
 
 
@@ -182,15 +183,17 @@ def _observed(pose: SE2) -> tuple[float, float, float]:
 
 @dataclass
 class _OpenLoop:
-    gaits: list[int]
+    segments: list[tuple[int, float]]  # the plan's (gait, duration s) in order
     k: int = 0
 
     def decide(self, observed: SE2, time_s: float) -> Decision:
         t0 = time.perf_counter()
-        control = self.gaits[self.k] if self.k < len(self.gaits) else None
+        control, primitive_s = (
+            self.segments[self.k] if self.k < len(self.segments) else (None, None)
+        )
         self.k += 1
         latency = time.perf_counter() - t0
-        return Decision(time_s, _observed(observed), control, latency)
+        return Decision(time_s, _observed(observed), control, latency, primitive_s=primitive_s)
 
 
 def _prepare_open_loop(planned: PlannedRun):
@@ -199,9 +202,9 @@ def _prepare_open_loop(planned: PlannedRun):
             "adapt: open-loop does not decide anything; adapt with replan or policy",
             parameter="adapt",
         )
-    gaits = [n.control for n in planned.chain[1:]]
+    segments = [(n.control, n.duration_s) for n in planned.chain[1:]]
     controls = planned.world.problem.controls
-    return Prepared(lambda: _OpenLoop(list(gaits)), planned.duration_s, controls)
+    return Prepared(lambda: _OpenLoop(list(segments)), planned.duration_s, controls)
 
 
 # ---------------------------------------------------------------- experience

@@ -204,7 +204,13 @@ HEURISTIC_WEIGHT = PlannerOption(
     + ", ".join(f"{h} {w:.1f}" for h, w in DEFAULT_HEURISTIC_WEIGHTS.items()) + "].",
     low=1.0, high=100.0,
 )  # fmt: skip
-ASTAR_OPTIONS = (MAX_EXPANSIONS, HEURISTIC, HEURISTIC_WEIGHT)
+DURATIONS = ("all", "primitive")
+SHORT_PRIMITIVES = PlannerOption(
+    "durations", str, "A*: run each gait for every duration the library has (all: its short "
+    "primitives too, a version-4 library) or for its primitive_duration_s only.",
+    default=DURATIONS[0], choices=DURATIONS,
+)  # fmt: skip
+ASTAR_OPTIONS = (MAX_EXPANSIONS, HEURISTIC, HEURISTIC_WEIGHT, SHORT_PRIMITIVES)
 PROPAGATION = PlannerOption(
     "propagation", str, f"OMPL planners: {' (default) or '.join(PROPAGATIONS)}.",
     default=PROPAGATIONS[0], choices=PROPAGATIONS,
@@ -231,6 +237,7 @@ def _astar(informed: bool, heuristic: str = DEFAULT_HEURISTIC, pairwise: bool = 
             heuristic_weight=options.get("heuristic_weight"),
             heuristic=options.get("heuristic") or heuristic,
             pairwise=pairwise,
+            short_primitives=options.get("durations") == "all",
         )
 
     return plan

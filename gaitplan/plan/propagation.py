@@ -1,9 +1,11 @@
-"""Edges: one control applied for one primitive from a parent, simulated or expected.
+"""Edges: one control applied for one primitive (or a short one) from a parent, simulated or
+expected.
 
 `PhysicsPropagator` simulates the edge in MuJoCo from the parent's full simulator + CPG state,
 exactly where the parent ended; MuJoCo's contacts decide collisions. `ExpectedPropagator`
 composes the control's expected SE(2) transition onto the parent's pose and checks the arc
-against the footprint (no physics, no state). Both answer `propagate(pose, state, control)`.
+against the footprint (no physics, no state). Both answer `propagate(pose, state, control,
+duration_s)`, `duration_s` None meaning the control set's primitive.
 """
 
 from __future__ import annotations
@@ -24,8 +26,9 @@ from gaitplan.plan.problem import PlanningProblem
 from gaitplan.plan.world import PlanningWorld, SimState
 
 PROPAGATIONS = ("physics", "expected")
-# Parents whose every-control CPG run `PhysicsPropagator` keeps (about 0.4 MB each for snake7)
-DRIVE_CACHE_PARENTS = 128
+# (parent, duration) pairs whose every-control CPG run `PhysicsPropagator` keeps (about 0.4 MB
+# each for snake7's 1 s primitive)
+DRIVE_CACHE_PARENTS = 256
 
 
 @dataclass(frozen=True)
@@ -48,7 +51,9 @@ class Edge:
 
 
 class Propagator(Protocol):
-    def propagate(self, pose: SE2, state: SimState | None, control: Control) -> Edge: ...
+    def propagate(
+        self, pose: SE2, state: SimState | None, control: Control, duration_s: float | None = None
+    ) -> Edge: ...
 
 
 class PhysicsPropagator:
@@ -73,30 +78,36 @@ class PhysicsPropagator:
         self.n_propagations = 0
         self.sim_time_s = 0.0
         self.drive_every_control = drive_every_control
-        # id(parent) -> (parent, setpoints (n_controls, n_steps, n_act), CPG ends (n_controls, n_cpg))
-        self._drives: OrderedDict[int, tuple[SimState, np.ndarray, np.ndarray]] = OrderedDict()
+        # (id(parent), n_steps) -> (parent, setpoints (n_controls, n_steps, n_act), CPG ends
+        # (n_controls, n_cpg))
+        self._drives: OrderedDict[tuple[int, int], tuple[SimState, np.ndarray, np.ndarray]] = (
+            OrderedDict()
+        )
 
-    def propagate(self, pose: SE2, state: SimState | None, control: Control) -> Edge:
+    def propagate(
+        self, pose: SE2, state: SimState | None, control: Control, duration_s: float | None = None
+    ) -> Edge:
         controls = self.world.problem.controls
+        duration_s = controls.duration_s if duration_s is None else duration_s
         if not self.drive_every_control:
-            return self.simulate(state, control.params, controls.duration_s)
-        values, cpg_ends = self._every_control_drive(state)
+            return self.simulate(state, control.params, duration_s)
+        values, cpg_ends = self._every_control_drive(state, self.world.simulator.steps(duration_s))
         i = control.index
         return self._simulate_batch(state, values[i : i + 1], cpg_ends[i : i + 1])[0]
 
-    def _every_control_drive(self, parent: SimState) -> tuple[np.ndarray, np.ndarray]:
-        entry = self._drives.get(id(parent))
+    def _every_control_drive(self, parent: SimState, n_steps: int) -> tuple[np.ndarray, np.ndarray]:
+        key = (id(parent), n_steps)
+        entry = self._drives.get(key)
         if entry is not None and entry[0] is parent:
-            self._drives.move_to_end(id(parent))
+            self._drives.move_to_end(key)
             return entry[1], entry[2]
         world = self.world
         controls = world.problem.controls
         params = np.array([c.params for c in controls.controls])
-        n_steps = world.simulator.steps(controls.duration_s)
         values, cpg_ends = actuator_values(
             controls.drive, world.simulator, parent.cpg, params, n_steps
         )
-        self._drives[id(parent)] = (parent, values, cpg_ends)  # holds parent: its id stays its
+        self._drives[key] = (parent, values, cpg_ends)  # holds parent: its id stays its
         if len(self._drives) > DRIVE_CACHE_PARENTS:
             self._drives.popitem(last=False)
         return values, cpg_ends
@@ -222,8 +233,17 @@ class ExpectedPropagator:
             )
         self.problem = problem
 
-    def propagate(self, pose: SE2, state: SimState | None, control: Control) -> Edge:
-        delta = control.expected_delta if self.motion is None else self.motion(control)
+    def propagate(
+        self, pose: SE2, state: SimState | None, control: Control, duration_s: float | None = None
+    ) -> Edge:
+        controls = self.problem.controls
+        duration_s = controls.duration_s if duration_s is None else duration_s
+        if duration_s != controls.duration_s:  # a short primitive: its steady expectation
+            delta = controls.expected_delta(control, control.index, duration_s)
+        elif self.motion is None:
+            delta = control.expected_delta
+        else:
+            delta = self.motion(control)
         arc = arc_points(pose, delta)
         validity, goal = self.problem.validity, self.problem.scenario.goal
         free = all(validity.is_free(x, y) for x, y in arc)
@@ -234,7 +254,7 @@ class ExpectedPropagator:
             end_state=None,
             path_xy_m=arc,
             reached_goal=free and any(goal.contains(x, y) for x, y in arc),
-            duration_s=self.problem.controls.duration_s,
+            duration_s=duration_s,
         )
 
 

@@ -72,7 +72,7 @@ class PropagationLog:
             len(self.records),
             parent_key,
             gait,
-            parent.g_s + controls.duration_s,
+            parent.g_s + edge.duration_s,
             edge.end_pose,
             edge.end_state,
             edge.path_xy_m,

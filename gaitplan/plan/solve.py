@@ -11,6 +11,7 @@ from __future__ import annotations
 import time
 from dataclasses import dataclass
 
+from gaitplan.errors import PlannerError
 from gaitplan.plan.controls import ControlSet
 from gaitplan.plan.disturbance import Disturbance, DisturbanceDraw, draw_disturbance
 from gaitplan.plan.execute import Execution
@@ -65,10 +66,21 @@ class SolveRequest:
         scenario = problem.scenario
         name = problem.default_planner if planner is None else planner
         get_executor(executor)
+        knobs = planner_knobs(name, planner_options)
+        if executor != "open-loop" and "durations" in get_planner(name).reads:
+            # a closed-loop executor decides once per primitive_duration_s
+            if knobs.get("durations") == "all" and problem.controls.short_durations_s:
+                raise PlannerError(
+                    f"durations: executor {executor} decides once per primitive of "
+                    f"{problem.controls.duration_s:g} s and cannot run short primitives; "
+                    "plan with durations primitive or execute open-loop",
+                    parameter="durations",
+                )
+            knobs["durations"] = "primitive"
         options = PlannerOptions(
             time_limit_s=time_limit_s or scenario.time_limit_s or DEFAULT_TIME_LIMIT_S,
             seed=scenario.seed if seed is None else seed,
-            **planner_knobs(name, planner_options),
+            **knobs,
         )
         if disturbance is not None and disturbance.is_nominal:
             disturbance = None
@@ -109,7 +121,7 @@ def solve(
             break
     controls = problem.controls
     chain = [] if outcome.goal_node is None else outcome.tree.lineage(outcome.goal_node)
-    plan = tuple((n.control, controls.duration_s) for n in chain[1:])
+    plan = tuple((n.control, n.duration_s) for n in chain[1:])
     waypoints = tuple(tuple(float(v) for v in n.pose.as_array()) for n in chain)
     executions = _execute(world, chain, request, chosen, problem.scenario, clearance_m)
     result = PlanResult(

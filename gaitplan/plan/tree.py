@@ -23,6 +23,7 @@ class Node:
     invalid_reason: str | None = None
     expansion_index: int | None = None  # order in which it was expanded, None if never
     reached_goal: bool = False
+    duration_s: float | None = None  # how long the edge parent -> this node runs (None: root)
 
     @property
     def validated(self) -> bool:

@@ -182,6 +182,7 @@ class _RobotFile(FileModel):
     settle_duration_s: Duration
     measure_duration_s: Duration
     primitive_duration_s: Duration
+    short_primitive_durations_s: Annotated[list[Duration], Field(max_length=16)] = []
     rest_settle_s: Duration = 1.0
     n_starts: Annotated[int, Field(ge=1, le=100)] = 1
     footprint_radius_m: Annotated[float, Field(gt=0, le=1000)]
@@ -223,6 +224,12 @@ class _RobotFile(FileModel):
                 f"primitive_duration_s + {MIN_MEASURE_MARGIN_S:g} s (two primitive windows to "
                 "estimate a transition)"
             )
+        short = self.short_primitive_durations_s
+        if short != sorted(set(short)) or any(d >= self.primitive_duration_s for d in short):
+            raise ValueError(
+                f"short_primitive_durations_s {short} must be ascending, each shorter than "
+                f"primitive_duration_s {self.primitive_duration_s:g}"
+            )
         return self
 
 
@@ -230,11 +237,19 @@ def _check_timing(f: _RobotFile, timestep_s: float, where: str) -> None:
     """Durations the evaluator can measure at the model's step `timestep_s`, and at most
     `MAX_STEPS_PER_EVALUATION` steps (checked before any simulation)."""
     sample_s = SAMPLE_STRIDE_STEPS * timestep_s
-    for key in ("settle_duration_s", "measure_duration_s", "primitive_duration_s"):
-        samples = getattr(f, key) / sample_s
+    durations = [
+        (key, getattr(f, key))
+        for key in ("settle_duration_s", "measure_duration_s", "primitive_duration_s")
+    ]
+    durations += [
+        (f"short_primitive_durations_s[{k}]", d)
+        for k, d in enumerate(f.short_primitive_durations_s)
+    ]
+    for key, duration_s in durations:
+        samples = duration_s / sample_s
         if abs(samples - round(samples)) > 1e-6 * max(1.0, samples):
             raise InputError(
-                f"{where}: {key} {getattr(f, key):g} must be a whole number of samples "
+                f"{where}: {key} {duration_s:g} must be a whole number of samples "
                 f"({SAMPLE_STRIDE_STEPS} steps of the model's timestep {timestep_s:g} s = "
                 f"{sample_s:g} s)"
             )
@@ -285,6 +300,7 @@ def load_robot_file(path: str | Path, source: str = "file") -> RobotSpec:
         settle_duration_s=f.settle_duration_s,
         measure_duration_s=f.measure_duration_s,
         primitive_duration_s=f.primitive_duration_s,
+        short_primitive_durations_s=tuple(f.short_primitive_durations_s),
         footprint_radius_m=f.footprint_radius_m,
         rest_settle_s=f.rest_settle_s,
         heading_kind=HeadingKind(f.heading_kind),

@@ -76,4 +76,5 @@ stability:
 settle_duration_s: 4.0
 measure_duration_s: 12.0
 primitive_duration_s: 1.0
+short_primitive_durations_s: [0.24, 0.5]  # also planned with (gaitplan library add-short-primitives)
 footprint_radius_m: 0.1

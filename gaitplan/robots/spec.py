@@ -87,6 +87,10 @@ class RobotSpec:
     model_edits: ModelEdits | None = None  # MjSpec edits stated in the robot file
     source: str = "built-in"  # built-in, file or plugin (what `gaitplan robots` shows)
     definition_file: str | None = None  # the robot file this spec was read from
+    # durations (s, each shorter than `primitive_duration_s`) a library's short primitives are
+    # measured for by default (`gaitplan library add-short-primitives`); planning only, so it
+    # is not part of the model hash
+    short_primitive_durations_s: tuple[float, ...] = ()
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "heading_kind", HeadingKind(self.heading_kind))
@@ -270,6 +274,7 @@ class RobotSpec:
             "settle_duration_s": self.settle_duration_s,
             "measure_duration_s": self.measure_duration_s,
             "primitive_duration_s": self.primitive_duration_s,
+            "short_primitive_durations_s": list(self.short_primitive_durations_s),
             "footprint_radius_m": self.footprint_radius_m,
             "model_hash": self.model_hash(),
         }

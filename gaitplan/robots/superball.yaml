@@ -56,6 +56,7 @@ stability:
 settle_duration_s: 4.0
 measure_duration_s: 12.0
 primitive_duration_s: 2.0
+short_primitive_durations_s: [0.48, 1.0]  # also planned with (gaitplan library add-short-primitives)
 footprint_radius_m: 0.9
 rest_settle_s: 16.0
 n_starts: 3

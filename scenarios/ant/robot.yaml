@@ -110,5 +110,6 @@ stability:
 settle_duration_s: 2.0
 measure_duration_s: 6.0
 primitive_duration_s: 1.0
+short_primitive_durations_s: [0.24, 0.48]  # also planned with (gaitplan library add-short-primitives)
 footprint_radius_m: 0.6
 rest_settle_s: 1.0
