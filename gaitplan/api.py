@@ -485,14 +485,22 @@ def library_frame(library: GaitLibrary | str | Path) -> pandas.DataFrame:
     except ImportError:
         raise InputError("library_frame needs pandas: pip install 'gaitplan[frames]'") from None
     lib = library if not isinstance(library, str | Path) else load_library(library)
+    from gaitplan.robots.spec import cell_ranges
+
     rows = []
     for g in lib.gaits:
         t = g.transition
+        (yaw_low, yaw_high), speed = cell_ranges(
+            lib.bin_edges_deg_s, lib.speed_bin_edges_m_s, g.bin
+        )
         rows.append(
             {
                 "bin": g.bin,
-                "yaw_low_deg_s": lib.bin_edges_deg_s[g.bin],
-                "yaw_high_deg_s": lib.bin_edges_deg_s[g.bin + 1],
+                "yaw_low_deg_s": yaw_low,
+                "yaw_high_deg_s": yaw_high,
+                **(
+                    {} if speed is None else {"speed_low_m_s": speed[0], "speed_high_m_s": speed[1]}
+                ),
                 "forward_velocity_m_s": g.forward_velocity_m_s,
                 "yaw_rate_deg_s": g.yaw_rate_deg_s,
                 "dx_m": t.dx_m,

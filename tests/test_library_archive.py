@@ -215,7 +215,7 @@ def test_a_wrong_bin_truncated_file_or_nan_is_refused(build, tmp_path, snake7):
     k = next(k for k, b in enumerate(d["gaits"]["bin"]) if b is not None)
     d["gaits"]["bin"][k] = (d["gaits"]["bin"][k] + 3) % snake7.n_bins
     cases = {
-        "bin.json": (json.dumps(d), f"gaits.bin[{k}] must be null or the bin of its yaw_rate"),
+        "bin.json": (json.dumps(d), f"gaits.bin[{k}] must be null or the cell of its yaw rate"),
         "cut.json": (text[: len(text) // 2], "not valid JSON"),
         "nan.json": (text.replace('"dx_m":[', '"dx_m":[NaN,', 1), "NaN"),
         "lib.json": (Path("libraries/snake7_boknn.json").read_text(), "a gait library"),

@@ -89,7 +89,7 @@ def plot_band(samples: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, 
     return mean, samples.min(axis=0), samples.max(axis=0), f"range of the {n} trials"
 
 
-def plot(rows: list[dict], n_bins: int, bin_edges, path: Path, title: str) -> int:
+def plot(rows: list[dict], n_bins: int, bin_labels, path: Path, title: str) -> int:
     """Fig. 5.1 layout: aggregate top-left, then one panel per bin. Returns the panel count."""
     data = curves(rows, n_bins)
     n_panels = n_bins + 1
@@ -114,7 +114,7 @@ def plot(rows: list[dict], n_bins: int, bin_edges, path: Path, title: str) -> in
             ax.legend(fontsize=7)
         else:
             k = idx - 1
-            ax.set_title(f"bin {k}: [{bin_edges[k]:g}, {bin_edges[k + 1]:g}) deg/s", fontsize=9)
+            ax.set_title(f"bin {k}: {bin_labels[k]}", fontsize=9)
         ax.set_xlabel("evaluations", fontsize=8)
         ax.set_ylabel("QD score (m/s)" if idx == 0 else "best velocity (m/s)", fontsize=8)
         ax.tick_params(labelsize=7)

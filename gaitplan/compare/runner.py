@@ -232,7 +232,8 @@ def write_outputs(
     run = sorted({p.trial for p in pairs})  # trials first_trial .. trials - 1
     label = f"{len(run)} trials" if run[0] == 0 else f"trials {run[0]}-{run[-1]}"
     title = f"{robot}: {', '.join(methods)}; {label} x {budget} evaluations"
-    plot(rows, spec.n_bins, spec.yaw_rate_bin_edges_deg_s, out_dir / "compare.png", title)
+    labels = [spec.bin_label(k) for k in range(spec.n_bins)]
+    plot(rows, spec.n_bins, labels, out_dir / "compare.png", title)
     summary = summary_markdown(rows, spec.n_bins, title)
     write_atomic(out_dir / "summary.md", summary)
     return summary

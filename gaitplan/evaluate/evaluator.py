@@ -208,7 +208,7 @@ def combine_starts(
         yaw_rate_deg_s=yaw,
         yaw_rate_spread_deg_s=spread,
         stable=stable,
-        bin=spec.bin_of(yaw) if stable else None,
+        bin=spec.bin_of(yaw, velocity) if stable else None,
         diverged=False,
         tipped=tipped,
         transition=transition_from_windows(

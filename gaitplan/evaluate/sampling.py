@@ -178,7 +178,9 @@ def _columns(rows: list[dict], spec: RobotSpec, single_start: bool) -> dict[str,
         yaw = np.array([float(r["start0_yaw_rate_deg_s"]) for r in rows])
         velocity = np.array([float(r["start0_velocity_m_s"]) for r in rows])
         stable = np.array([r["start0_stable"] == "1" for r in rows])
-        bins = np.array([spec.bin_of(y) if st else None for y, st in zip(yaw, stable)])
+        bins = np.array(
+            [spec.bin_of(y, v) if st else None for y, v, st in zip(yaw, velocity, stable)]
+        )
         bins = np.array([-1 if b is None else b for b in bins])
     else:
         yaw = np.array([float(r["yaw_rate_deg_s"]) for r in rows])
@@ -190,14 +192,15 @@ def _columns(rows: list[dict], spec: RobotSpec, single_start: bool) -> dict[str,
 
 def _bin_table(spec: RobotSpec, c: dict[str, np.ndarray]) -> dict:
     n = len(c["stable"])
-    edges = spec.yaw_rate_bin_edges_deg_s
     per_bin = []
     for k in range(spec.n_bins):
         v = c["velocity"][c["bin"] == k]
+        yaw_range, speed_range = spec.bin_ranges(k)
         per_bin.append(
             {
                 "bin": k,
-                "yaw_rate_range_deg_s": [edges[k], edges[k + 1]],
+                "yaw_rate_range_deg_s": list(yaw_range),
+                **({} if speed_range is None else {"speed_range_m_s": list(speed_range)}),
                 "count": int(len(v)),
                 "fraction": len(v) / n,
                 "velocity_min_m_s": float(v.min()) if len(v) else None,
@@ -293,7 +296,7 @@ def _panel(ax, spec: RobotSpec, c: dict[str, np.ndarray], table: dict, title: st
     stable, bins, yaw, velocity = c["stable"], c["bin"], c["yaw"], c["velocity"]
     margin = 0.25 * (edges[-1] - edges[0])
     lo, hi = edges[0] - margin, edges[-1] + margin
-    for k in range(spec.n_bins):
+    for k in range(spec.n_yaw_bins):
         ax.axvspan(edges[k], edges[k + 1], color="0.82" if k % 2 == 0 else "0.92", zorder=0)
     shown = ~stable & (yaw >= lo) & (yaw <= hi)
     ax.scatter(yaw[shown], velocity[shown], s=3, c="tab:red", alpha=0.25, lw=0, zorder=1)
@@ -313,8 +316,9 @@ def _panel(ax, spec: RobotSpec, c: dict[str, np.ndarray], table: dict, title: st
     top = max(float(velocity.max()), 0.1) * 1.15
     for b in table["per_bin"]:
         k = b["bin"]
+        low, high = b["yaw_rate_range_deg_s"]
         ax.text(
-            0.5 * (edges[k] + edges[k + 1]),
+            0.5 * (low + high),
             0.985,
             f"{k}\n{b['count']}\n{100 * b['fraction']:.1f}%",
             transform=ax.get_xaxis_transform(),

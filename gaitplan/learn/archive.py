@@ -36,9 +36,19 @@ def grid_archive(spec: RobotSpec, method: str, seed: int | None = None, **kwargs
     )
 
 
-def bin_measure(spec: RobotSpec, yaw_rate_deg_s: float) -> float:
+def bin_measure(
+    spec: RobotSpec, yaw_rate_deg_s: float, forward_velocity_m_s: float | None = None
+) -> float:
     """Position of a yaw rate on the bin axis: bin k spans [k, k + 1); rates outside the bins
-    (or not finite) are clipped to the axis."""
+    (or not finite) are clipped to the axis. In a 2-D behaviour space the axis runs over the
+    cells (i·M + j): a gait in cell k is at k + 0.5, one outside every speed band at its yaw-rate
+    bin's first cell."""
+    if spec.speed_bin_edges_m_s:
+        k = spec.bin_of(yaw_rate_deg_s, forward_velocity_m_s)
+        if k is None:
+            yaw_bin = spec.bin_of(yaw_rate_deg_s, spec.speed_bin_edges_m_s[0])
+            k = 0 if yaw_bin is None else yaw_bin
+        return k + 0.5
     edges = np.asarray(spec.yaw_rate_bin_edges_deg_s)
     if not np.isfinite(yaw_rate_deg_s):
         return spec.n_bins / 2

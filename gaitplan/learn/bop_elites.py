@@ -95,7 +95,9 @@ class BOPElites(Optimizer):
             self.initial_told[hit[0]] = True
         feasible = outcome.stable and outcome.bin is not None
         objective = np.array([outcome.forward_velocity_m_s if feasible else 0.0])
-        measures = np.array([[bin_measure(self.spec, outcome.yaw_rate_deg_s)]])
+        measures = np.array(
+            [[bin_measure(self.spec, outcome.yaw_rate_deg_s, outcome.forward_velocity_m_s)]]
+        )
         if feasible:
             add_info = self.archive.add(x[None, :], objective, measures)
         else:  # never an elite; the GP still learns it

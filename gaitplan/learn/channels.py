@@ -17,8 +17,11 @@ from gaitplan.evaluate.outcome import GaitOutcome
 class Channels:
     """Append-only record of published samples, in publication order, split by channel."""
 
-    def __init__(self, n_bins: int, dim: int):
+    def __init__(self, n_bins: int, dim: int, n_speed_bins: int = 1):
+        """`n_bins` cells; in a 2-D behaviour space, `n_speed_bins` speed bands per yaw-rate
+        bin (cell i·M + j)."""
         self.n_bins = n_bins
+        self.n_speed_bins = n_speed_bins
         self.dim = dim
         self._n = 0
         self._x = np.empty((64, dim))  # grown by doubling; rows [0, _n) are samples
@@ -65,8 +68,15 @@ class Channels:
         return self._x[rows], self._velocity[rows]
 
     def neighbourhood(self, bin: int, radius: int) -> tuple[int, ...]:
-        """Bin channels within `radius` bins of `bin` (clipped to the bins; never the negative)."""
-        return tuple(range(max(0, bin - radius), min(self.n_bins, bin + radius + 1)))
+        """Bin channels within `radius` bins of `bin` (clipped to the bins; never the negative);
+        in a 2-D space, within `radius` yaw-rate bins and `radius` speed bands."""
+        m = self.n_speed_bins
+        if m == 1:
+            return tuple(range(max(0, bin - radius), min(self.n_bins, bin + radius + 1)))
+        i, j = divmod(bin, m)
+        rows = range(max(0, i - radius), min(self.n_bins // m, i + radius + 1))
+        columns = range(max(0, j - radius), min(m, j + radius + 1))
+        return tuple(r * m + c for r in rows for c in columns)
 
     def read_all(self) -> tuple[np.ndarray, np.ndarray]:
         """What the classifiers see: every point ``(n, dim)`` and its channel ``(n,)``."""

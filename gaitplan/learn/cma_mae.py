@@ -140,7 +140,9 @@ class CMAMAE(Optimizer):
         """What the archive is told: (velocity m/s or INFEASIBLE_M_S, bin-axis position)."""
         feasible = outcome.stable and outcome.bin is not None
         velocity = outcome.forward_velocity_m_s if feasible else INFEASIBLE_M_S
-        return velocity, bin_measure(self.spec, outcome.yaw_rate_deg_s)
+        return velocity, bin_measure(
+            self.spec, outcome.yaw_rate_deg_s, outcome.forward_velocity_m_s
+        )
 
     def tell(self, params: np.ndarray, outcome: GaitOutcome) -> int:
         channel = super().tell(params, outcome)

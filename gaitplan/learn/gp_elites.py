@@ -26,7 +26,9 @@ its first in-bin gait. So:
    Hyperparameters are re-fitted when the data has grown by `HYPEROPT_GROWTH`.
 3. **Acquisition**: the expected gain of the QD score, P(stable) · Σ_k P(bin k) ·
    EI(velocity over bin k's best, or over 0 for an empty bin), with P(bin k) from the yaw
-   prediction between bin k's edges — BOP-Elites' EJIE with a constraint model, maximised
+   prediction between bin k's edges (in a 2-D behaviour space, cell k = bin i × speed band j
+   gains E[(V − best)⁺ · 1(V in band j)], `band_gain`) — BOP-Elites' EJIE with a constraint
+   model, maximised
    over elite-centred candidates instead of by a global pattern search, which keeps an ask in
    milliseconds. Because the velocity model has seen unstable gaits too, a region of fast but
    unstable gaits (superball's fast family) keeps a large expected gain wherever its
@@ -95,6 +97,24 @@ def bin_probabilities(mean: np.ndarray, std: np.ndarray, edges: np.ndarray) -> n
     return np.diff(cdf, axis=1)
 
 
+def band_gain(
+    mean: np.ndarray, std: np.ndarray, best: np.ndarray, low: np.ndarray, high: np.ndarray
+) -> np.ndarray:
+    """E[(V − best_k)⁺ · 1(low_k ≤ V < high_k)] ``(n, k)`` for V ~ N(mean, std²): the QD gain of
+    a speed-band cell k of a 2-D behaviour space, whose gaits' speeds lie in its band."""
+    floor = np.maximum(best, low)  # (k,)
+    p_above_high = 1.0 - ndtr((high[None, :] - mean[:, None]) / np.maximum(std, 1e-9)[:, None])
+    p_in = ndtr((high[None, :] - mean[:, None]) / np.maximum(std, 1e-9)[:, None]) - ndtr(
+        (floor[None, :] - mean[:, None]) / np.maximum(std, 1e-9)[:, None]
+    )
+    within = (
+        expected_improvement(mean, std, floor)
+        - expected_improvement(mean, std, high)
+        - (high - floor)[None, :] * p_above_high
+    )
+    return np.maximum(within + (floor - best)[None, :] * np.maximum(p_in, 0.0), 0.0)
+
+
 class GPElites(Optimizer):
     name = "gp-elites"
     summary = "ours: one GP of every measure, expected QD gain around the elites"
@@ -103,6 +123,11 @@ class GPElites(Optimizer):
     def __init__(self, spec: RobotSpec, options: MethodOptions | None = None, seed: int = 0):
         super().__init__(spec, options, seed)
         self.edges = np.asarray(spec.yaw_rate_bin_edges_deg_s, dtype=float)
+        # a 2-D behaviour space: each cell's speed band (m/s) and its yaw-rate bin
+        self.n_speed = spec.n_speed_bins
+        bands = [spec.bin_ranges(k)[1] for k in range(spec.n_bins)]
+        self.band_low = np.array([-np.inf if b is None else b[0] for b in bands])
+        self.band_high = np.array([np.inf if b is None else b[1] for b in bands])
         self.min_velocity = spec.stability.min_forward_velocity_m_s
         self.max_log_spread = math.log(spec.stability.max_yaw_rate_deviation_deg_s)
         # One row per tell (arrays, not lists: every ask reads all of them).
@@ -229,8 +254,12 @@ class GPElites(Optimizer):
     def acquisition(self, candidates: np.ndarray) -> np.ndarray:
         """Expected QD-score gain ``(n,)`` of each candidate ``(n, dim)`` (m/s)."""
         mean, std, p_stable = self.predict(candidates)
-        gain = expected_improvement(mean[:, 0], std[:, 0], self.best)
         p_bin = bin_probabilities(mean[:, 1], std[:, 1], self.edges)
+        if self.n_speed == 1:
+            gain = expected_improvement(mean[:, 0], std[:, 0], self.best)
+        else:  # cell i·M + j: yaw-rate bin i, speed band j
+            gain = band_gain(mean[:, 0], std[:, 0], self.best, self.band_low, self.band_high)
+            p_bin = np.repeat(p_bin, self.n_speed, axis=1)
         score = p_stable * np.sum(p_bin * gain, axis=1)
         return self.penalise_pending(candidates, score)
 

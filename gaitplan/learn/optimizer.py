@@ -122,7 +122,7 @@ class Optimizer:
         self.options = self.Options() if options is None else options
         self.seed = seed
         self.box = UnitBox.for_robot(spec)
-        self.channels = Channels(spec.n_bins, self.box.dim)
+        self.channels = Channels(spec.n_bins, self.box.dim, spec.n_speed_bins)
 
     @property
     def n_nodes(self) -> int:

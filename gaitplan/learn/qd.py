@@ -34,9 +34,9 @@ class MapElites(Optimizer):
         super().__init__(spec, options, seed)
         self.archive = grid_archive(spec, self.name)
 
-    def measure(self, yaw_rate_deg_s: float) -> float:
-        """Position of a yaw rate on the bin axis: bin k spans [k, k + 1)."""
-        return bin_measure(self.spec, yaw_rate_deg_s)
+    def measure(self, yaw_rate_deg_s: float, forward_velocity_m_s: float | None = None) -> float:
+        """Position of a gait on the bin axis: bin k spans [k, k + 1) (`bin_measure`)."""
+        return bin_measure(self.spec, yaw_rate_deg_s, forward_velocity_m_s)
 
     def _ask_unit(self, node, rng):
         from ribs.emitters import GaussianEmitter
@@ -59,7 +59,7 @@ class MapElites(Optimizer):
             self.archive.add(
                 self.box.to_unit(params)[None, :],
                 np.array([outcome.forward_velocity_m_s]),
-                np.array([[self.measure(outcome.yaw_rate_deg_s)]]),
+                np.array([[self.measure(outcome.yaw_rate_deg_s, outcome.forward_velocity_m_s)]]),
             )
         return channel
 

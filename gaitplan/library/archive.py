@@ -217,8 +217,10 @@ def archive_from_dict(d, source: str = "archive", spec: RobotSpec | None = None)
                 where, expected = f"gaits.params[{k}] ({p.name})", f"within [{p.low:g}, {p.high:g}]"
                 raise _fail(source, where, expected, v)
     for k, b in enumerate(g.bin):
-        if b is not None and b != spec.bin_of(g.yaw_rate_deg_s[k]):
-            raise _fail(source, f"gaits.bin[{k}]", "null or the bin of its yaw_rate_deg_s", b)
+        if b is not None and b != spec.bin_of(g.yaw_rate_deg_s[k], g.forward_velocity_m_s[k]):
+            raise _fail(
+                source, f"gaits.bin[{k}]", "null or the cell of its yaw rate (and speed)", b
+            )
     _check_motion(g, f.primitive_duration_s, source)
     outcomes = [
         GaitOutcome(

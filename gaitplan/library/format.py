@@ -1,6 +1,7 @@
 """Gait-library file: JSON, `schema_version` 1 to 4, validated on load, written atomically.
 
-A library holds at most one gait per yaw-rate bin of its robot, each with its CPG parameters,
+A library holds at most one gait per behaviour cell of its robot (a yaw-rate bin, or in a 2-D
+space a yaw-rate bin × forward-speed bin, `RobotSpec.bin_of`), each with its CPG parameters,
 measured steady-state motion and expected SE(2) transition per primitive. Version 2 adds the
 `switch` table: the expected transition of gait j's first primitive right after gait i ran at
 steady state, for every ordered pair of gaits (`gaitplan.library.switch` computes it). Version 3
@@ -9,8 +10,9 @@ primitive from the settled rest state, what a plan's first edge does. A library 
 the lowest version that holds it: 1 without a table, 2 with pairs only, 3 with the from-rest
 row. Version 4 adds `short_primitives`: each gait's expected steady transition over primitives
 shorter than `primitive_duration_s` (`gaitplan.library.short_primitives` measures them), so a
-planner can choose a gait and a duration; its switch table is optional (pairs, with or without
-the from-rest row).
+planner can choose a gait and a duration, and `speed_bin_edges_m_s`, the second axis of a 2-D
+behaviour space; a version-4 library has either or both, and any switch table (pairs, with or
+without the from-rest row) or none.
 `libraries/README.md` documents every key.
 """
 
@@ -42,7 +44,8 @@ READ_VERSIONS = (1, 2, 3, 4)
 @dataclass(frozen=True)
 class RobotHeader:
     """What a library (or archive) says about its robot: name, model hash, parameter names and
-    bounds, yaw-rate bin edges (deg/s) and primitive duration (s)."""
+    bounds, yaw-rate bin edges (deg/s), primitive duration (s) and, for a 2-D behaviour space,
+    speed bin edges (m/s; () for yaw-rate bins only)."""
 
     robot: str
     model_hash: str
@@ -50,6 +53,7 @@ class RobotHeader:
     param_bounds: tuple[tuple[float, float], ...]
     bin_edges_deg_s: tuple[float, ...]
     primitive_duration_s: float
+    speed_bin_edges_m_s: tuple[float, ...]
 
 
 def robot_header(spec: RobotSpec) -> dict:
@@ -61,6 +65,7 @@ def robot_header(spec: RobotSpec) -> dict:
         param_bounds=tuple((p.low, p.high) for p in spec.params),
         bin_edges_deg_s=spec.yaw_rate_bin_edges_deg_s,
         primitive_duration_s=spec.primitive_duration_s,
+        speed_bin_edges_m_s=spec.speed_bin_edges_m_s,
     )
 
 
@@ -73,6 +78,11 @@ def header_dict(record: RobotHeader) -> dict:
         "param_bounds": [list(b) for b in record.param_bounds],
         "bin_edges_deg_s": list(record.bin_edges_deg_s),
         "primitive_duration_s": record.primitive_duration_s,
+        **(
+            {"speed_bin_edges_m_s": list(record.speed_bin_edges_m_s)}
+            if record.speed_bin_edges_m_s
+            else {}
+        ),
     }
 
 
@@ -205,11 +215,13 @@ class GaitLibrary(RobotHeader):
 
     @property
     def n_bins(self) -> int:
-        return len(self.bin_edges_deg_s) - 1
+        """Behaviour cells: yaw-rate bins × speed bins (`RobotSpec.n_bins`)."""
+        n_speed = max(1, len(self.speed_bin_edges_m_s) - 1)
+        return (len(self.bin_edges_deg_s) - 1) * n_speed
 
     @property
     def schema_version(self) -> int:
-        if self.short_primitives is not None:
+        if self.short_primitives is not None or self.speed_bin_edges_m_s:
             return 4
         if self.switch is None:
             return 1
@@ -339,6 +351,7 @@ class HeaderFile(FileModel):
     param_bounds: list[Annotated[list[float], Field(min_length=2, max_length=2)]]
     bin_edges_deg_s: list[float]
     primitive_duration_s: Annotated[float, Field(gt=0)]
+    speed_bin_edges_m_s: list[float] | None = None  # a 2-D behaviour space (version 4)
 
 
 class _LibraryFile(HeaderFile):
@@ -382,11 +395,16 @@ def library_from_dict(d, source: str = "library", spec: RobotSpec | None = None)
     f = validate(_LibraryFile, d, source, LibraryFormatError)
     spec = checked_robot(f, source, spec)
     edges = tuple(f.bin_edges_deg_s)
+    if f.speed_bin_edges_m_s is not None and f.schema_version != 4:
+        raise LibraryFormatError(
+            f"{source}: speed_bin_edges_m_s is not part of schema_version {f.schema_version} "
+            "(a library of a 2-D behaviour space is schema_version 4)"
+        )
     gaits, seen = [], set()
     for i, g in enumerate(f.gaits):
         key = f"gaits[{i}]"
-        if g.bin >= len(edges) - 1:
-            raise _fail(source, f"{key}.bin", f"an integer < {len(edges) - 1}", g.bin)
+        if g.bin >= spec.n_bins:
+            raise _fail(source, f"{key}.bin", f"an integer < {spec.n_bins}", g.bin)
         if g.bin in seen:
             raise LibraryFormatError(f"{source}: {key}.bin {g.bin} appears twice")
         seen.add(g.bin)
@@ -397,10 +415,17 @@ def library_from_dict(d, source: str = "library", spec: RobotSpec | None = None)
                 raise _fail(
                     source, f"{key}.params ({p.name})", f"within [{p.low:g}, {p.high:g}]", v
                 )
-        low, high = edges[g.bin], edges[g.bin + 1]
+        (low, high), speed = spec.bin_ranges(g.bin)
         if not low <= g.yaw_rate_deg_s < high:
             raise _fail(
                 source, f"{key}.yaw_rate_deg_s", f"in its bin [{low:g}, {high:g})", g.yaw_rate_deg_s
+            )
+        if speed is not None and not speed[0] <= g.forward_velocity_m_s < speed[1]:
+            raise _fail(
+                source,
+                f"{key}.forward_velocity_m_s",
+                f"in its bin's speeds [{speed[0]:g}, {speed[1]:g})",
+                g.forward_velocity_m_s,
             )
         t = g.transition
         _one_primitive(t, f, source, f"{key}.transition")
@@ -428,6 +453,7 @@ def library_from_dict(d, source: str = "library", spec: RobotSpec | None = None)
         param_bounds=tuple(tuple(b) for b in f.param_bounds),
         bin_edges_deg_s=edges,
         primitive_duration_s=f.primitive_duration_s,
+        speed_bin_edges_m_s=tuple(f.speed_bin_edges_m_s or ()),
         gaits=tuple(gaits),
         provenance=Provenance(**f.provenance.model_dump()),
         world=_checked_world(f.world, source),
@@ -468,6 +494,14 @@ def checked_robot(f: HeaderFile, source: str, spec: RobotSpec | None) -> RobotSp
             "bin_edges_deg_s",
             f"the {spec.name} bins {list(spec.yaw_rate_bin_edges_deg_s)}",
             list(edges),
+        )
+    speed = tuple(f.speed_bin_edges_m_s or ())
+    if speed != spec.speed_bin_edges_m_s:
+        raise _fail(
+            source,
+            "speed_bin_edges_m_s",
+            f"the {spec.name} speed bins {list(spec.speed_bin_edges_m_s) or 'absent'}",
+            list(speed) or None,
         )
     if f.primitive_duration_s != spec.primitive_duration_s:
         raise _fail(
@@ -554,7 +588,7 @@ def _checked_from_rest(f: _LibraryFile, source: str) -> tuple[Transition, ...] |
 
 
 def _checked_short_primitives(f: _LibraryFile, source: str) -> ShortPrimitives | None:
-    """The short primitives: present exactly in version 4, with ascending durations each
+    """The short primitives: only in version 4 (required there without speed bins), with ascending durations each
     shorter than `primitive_duration_s` and one transition per gait and duration, each as long
     as its duration (LibraryFormatError naming the key)."""
     s = f.short_primitives
@@ -566,7 +600,12 @@ def _checked_short_primitives(f: _LibraryFile, source: str) -> ShortPrimitives |
             )
         return None
     if s is None:
-        raise LibraryFormatError(f"{source}: short_primitives is missing (schema_version 4 has it)")
+        if f.speed_bin_edges_m_s is not None:
+            return None
+        raise LibraryFormatError(
+            f"{source}: short_primitives is missing (a schema_version 4 library has it, or "
+            "speed_bin_edges_m_s, or both)"
+        )
     durations = tuple(s.durations_s)
     if list(durations) != sorted(set(durations)) or durations[-1] >= f.primitive_duration_s:
         raise _fail(

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from gaitplan.library.format import GaitLibrary
+from gaitplan.robots.spec import cell_label
 
 
 def library_header(lib: GaitLibrary, source: str) -> str:
@@ -20,19 +21,21 @@ def library_header(lib: GaitLibrary, source: str) -> str:
 def library_table(lib: GaitLibrary) -> str:
     """Bin, yaw range, velocity, yaw rate, expected transition, evaluations and parameters."""
     gaits = {g.bin: g for g in lib.gaits}
+    width = 16 if not lib.speed_bin_edges_m_s else 34
     lines = [
-        f"{'bin':>3} {'yaw range deg/s':>16} {'v m/s':>6} {'yaw deg/s':>9} {'dx m':>6} "
+        f"{'bin':>3} {'yaw range deg/s' if width == 16 else 'cell':>{width}} {'v m/s':>6} {'yaw deg/s':>9} {'dx m':>6} "
         f"{'dy m':>6} {'dth rad':>7} {'evals':>5}  params ({', '.join(lib.param_names)})"
     ]
     for k in range(lib.n_bins):
-        lo, hi = lib.bin_edges_deg_s[k], lib.bin_edges_deg_s[k + 1]
+        cell = cell_label(lib.bin_edges_deg_s, lib.speed_bin_edges_m_s, k)
+        cell = cell.removesuffix(" deg/s") if width == 16 else cell
         g = gaits.get(k)
         if g is None:
-            lines.append(f"{k:>3} {f'[{lo:g}, {hi:g})':>16} {'-':>6}")
+            lines.append(f"{k:>3} {cell:>{width}} {'-':>6}")
             continue
         t = g.transition
         lines.append(
-            f"{k:>3} {f'[{lo:g}, {hi:g})':>16} {g.forward_velocity_m_s:6.3f} "
+            f"{k:>3} {cell:>{width}} {g.forward_velocity_m_s:6.3f} "
             f"{g.yaw_rate_deg_s:9.2f} {t.dx_m:6.3f} {t.dy_m:6.3f} {t.dtheta_rad:7.3f} "
             f"{g.n_evaluations:5d}  {' '.join(f'{v:.3g}' for v in g.params)}"
         )

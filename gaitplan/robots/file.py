@@ -59,6 +59,7 @@ MIN_MEASURE_MARGIN_S = 0.5  # two transition windows, 0.25 s apart, and three ya
 Name = Annotated[str, StringConstraints(min_length=1, max_length=64, pattern=r"^[A-Za-z0-9_.-]+$")]
 Text = Annotated[str, StringConstraints(min_length=1, max_length=2000)]
 Duration = Annotated[float, Field(gt=0, le=3600)]
+MAX_BEHAVIOUR_CELLS = 1000  # yaw-rate bins × speed bins (a builder keeps one node per cell)
 Gain = Annotated[float, Field(ge=0, le=1e9)]
 ExpressionText = str | float | int
 
@@ -178,6 +179,7 @@ class _RobotFile(FileModel):
     cpg: _Cpg
     params: Annotated[list[_Param], Field(min_length=1, max_length=100)]
     yaw_rate_bin_edges_deg_s: Annotated[list[float], Field(min_length=2, max_length=1000)]
+    speed_bin_edges_m_s: Annotated[list[float], Field(min_length=2, max_length=100)] | None = None
     stability: _Stability
     settle_duration_s: Duration
     measure_duration_s: Duration
@@ -200,10 +202,10 @@ class _RobotFile(FileModel):
                 "(model_edits.timestep_s changes it); drop the key"
             )
 
-    @field_validator("yaw_rate_bin_edges_deg_s")
+    @field_validator("yaw_rate_bin_edges_deg_s", "speed_bin_edges_m_s")
     @classmethod
-    def _increasing(cls, edges: list[float]) -> list[float]:
-        if any(b <= a for a, b in zip(edges, edges[1:])):
+    def _increasing(cls, edges: list[float] | None) -> list[float] | None:
+        if edges is not None and any(b <= a for a, b in zip(edges, edges[1:])):
             raise ValueError("must be strictly increasing")
         return edges
 
@@ -224,6 +226,13 @@ class _RobotFile(FileModel):
                 f"primitive_duration_s + {MIN_MEASURE_MARGIN_S:g} s (two primitive windows to "
                 "estimate a transition)"
             )
+        if self.speed_bin_edges_m_s is not None:
+            cells = (len(self.yaw_rate_bin_edges_deg_s) - 1) * (len(self.speed_bin_edges_m_s) - 1)
+            if cells > MAX_BEHAVIOUR_CELLS:
+                raise ValueError(
+                    f"speed_bin_edges_m_s: {cells} behaviour cells (yaw-rate bins × speed bins), "
+                    f"over the limit of {MAX_BEHAVIOUR_CELLS}"
+                )
         short = self.short_primitive_durations_s
         if short != sorted(set(short)) or any(d >= self.primitive_duration_s for d in short):
             raise ValueError(
@@ -301,6 +310,7 @@ def load_robot_file(path: str | Path, source: str = "file") -> RobotSpec:
         measure_duration_s=f.measure_duration_s,
         primitive_duration_s=f.primitive_duration_s,
         short_primitive_durations_s=tuple(f.short_primitive_durations_s),
+        speed_bin_edges_m_s=tuple(float(e) for e in f.speed_bin_edges_m_s or ()),
         footprint_radius_m=f.footprint_radius_m,
         rest_settle_s=f.rest_settle_s,
         heading_kind=HeadingKind(f.heading_kind),

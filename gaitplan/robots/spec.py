@@ -54,8 +54,11 @@ class HeadingKind(StrEnum):
 class RobotSpec:
     """A registered robot: its MJCF (package data), CPG kind, parameters, bins and thresholds.
 
-    `yaw_rate_bin_edges_deg_s` has n_bins + 1 increasing edges; bin k holds stable gaits with
-    edges[k] <= yaw rate < edges[k+1].
+    `yaw_rate_bin_edges_deg_s` has N + 1 increasing edges; bin k holds stable gaits with
+    edges[k] <= yaw rate < edges[k+1]. With `speed_bin_edges_m_s` (M + 1 increasing edges) the
+    behaviour space is 2-D: cell k = i·M + j holds the gaits of yaw-rate bin i whose forward
+    speed lies in speed bin j (`bin_of`), so a library keeps slow, tight turns beside fast gaits
+    at the same yaw rate; n_bins is then N·M.
 
     Evaluation settings with defaults: `rest_settle_s` (how long the cached rest state settles),
     `heading_kind` and `heading_window_s` (the travel-direction window, required for that kind),
@@ -91,6 +94,8 @@ class RobotSpec:
     # measured for by default (`gaitplan library add-short-primitives`); planning only, so it
     # is not part of the model hash
     short_primitive_durations_s: tuple[float, ...] = ()
+    # a second behaviour axis: forward-speed bin edges (m/s); () = yaw-rate bins only
+    speed_bin_edges_m_s: tuple[float, ...] = ()
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "heading_kind", HeadingKind(self.heading_kind))
@@ -119,8 +124,18 @@ class RobotSpec:
         return len(self.params)
 
     @property
-    def n_bins(self) -> int:
+    def n_yaw_bins(self) -> int:
         return len(self.yaw_rate_bin_edges_deg_s) - 1
+
+    @property
+    def n_speed_bins(self) -> int:
+        """Speed bins per yaw-rate bin (1 without `speed_bin_edges_m_s`)."""
+        return max(1, len(self.speed_bin_edges_m_s) - 1)
+
+    @property
+    def n_bins(self) -> int:
+        """Cells of the behaviour space: yaw-rate bins × speed bins."""
+        return self.n_yaw_bins * self.n_speed_bins
 
     @property
     def lower_bounds(self) -> np.ndarray:
@@ -181,16 +196,20 @@ class RobotSpec:
         if self.source != "built-in" or self.cpg_network or self.model_edits:
             added = (self.actuators, self.reference_bodies, self.cpg_network, self.model_edits)
         return (
-            self.name,
-            self.cpg,
-            self.params,
-            self.yaw_rate_bin_edges_deg_s,
-            self.stability,
-            self.settle_duration_s,
-            self.measure_duration_s,
-            self.primitive_duration_s,
-            self._evaluation_settings(),
-        ) + added
+            (
+                self.name,
+                self.cpg,
+                self.params,
+                self.yaw_rate_bin_edges_deg_s,
+                self.stability,
+                self.settle_duration_s,
+                self.measure_duration_s,
+                self.primitive_duration_s,
+                self._evaluation_settings(),
+            )
+            + added
+            + ((self.speed_bin_edges_m_s,) if self.speed_bin_edges_m_s else ())
+        )
 
     def _evaluation_settings(self) -> list[tuple[str, object]]:
         """The evaluation settings that differ from their defaults, sorted by name.
@@ -205,12 +224,26 @@ class RobotSpec:
                 settings.append((f.name, value.value if isinstance(value, Enum) else value))
         return settings
 
-    def bin_of(self, yaw_rate_deg_s: float) -> int | None:
-        """Index of the yaw-rate bin holding this rate, or None outside all bins."""
-        edges = self.yaw_rate_bin_edges_deg_s
-        if not math.isfinite(yaw_rate_deg_s) or not edges[0] <= yaw_rate_deg_s < edges[-1]:
-            return None
-        return int(np.searchsorted(edges, yaw_rate_deg_s, side="right") - 1)
+    def bin_of(
+        self, yaw_rate_deg_s: float, forward_velocity_m_s: float | None = None
+    ) -> int | None:
+        """Index of the behaviour cell holding this yaw rate (and, in a 2-D space, forward
+        speed, which it then needs), or None outside all cells."""
+        i = _interval(self.yaw_rate_bin_edges_deg_s, yaw_rate_deg_s)
+        if not self.speed_bin_edges_m_s or i is None:
+            return i
+        if forward_velocity_m_s is None:
+            raise ValueError(f"robot {self.name}: a 2-D behaviour cell needs the forward speed")
+        j = _interval(self.speed_bin_edges_m_s, forward_velocity_m_s)
+        return None if j is None else i * self.n_speed_bins + j
+
+    def bin_ranges(self, k: int) -> tuple[tuple[float, float], tuple[float, float] | None]:
+        """Cell `k`'s yaw-rate range (deg/s) and speed range (m/s; None in a 1-D space)."""
+        return cell_ranges(self.yaw_rate_bin_edges_deg_s, self.speed_bin_edges_m_s, k)
+
+    def bin_label(self, k: int) -> str:
+        """Cell `k` in words: ``[-6, 6) deg/s`` or ``[-6, 6) deg/s × [0.3, 0.6) m/s``."""
+        return cell_label(self.yaw_rate_bin_edges_deg_s, self.speed_bin_edges_m_s, k)
 
     def params_from_mapping(self, values: dict[str, float], source: str = "--params") -> np.ndarray:
         """Full parameter vector from name -> value overrides; unnamed ones take the defaults."""
@@ -265,6 +298,11 @@ class RobotSpec:
                 for p in self.params
             ],
             "yaw_rate_bin_edges_deg_s": list(self.yaw_rate_bin_edges_deg_s),
+            **(
+                {"speed_bin_edges_m_s": list(self.speed_bin_edges_m_s)}
+                if self.speed_bin_edges_m_s
+                else {}
+            ),
             "n_bins": self.n_bins,
             "stability": {
                 "min_forward_velocity_m_s": self.stability.min_forward_velocity_m_s,
@@ -278,6 +316,36 @@ class RobotSpec:
             "footprint_radius_m": self.footprint_radius_m,
             "model_hash": self.model_hash(),
         }
+
+
+def cell_ranges(
+    yaw_edges_deg_s: tuple[float, ...], speed_edges_m_s: tuple[float, ...], k: int
+) -> tuple[tuple[float, float], tuple[float, float] | None]:
+    """Behaviour cell `k`'s yaw-rate range (deg/s) and speed range (m/s; None without speed
+    edges): cell i·M + j is yaw-rate bin i, speed bin j."""
+    if not speed_edges_m_s:
+        return (yaw_edges_deg_s[k], yaw_edges_deg_s[k + 1]), None
+    i, j = divmod(k, len(speed_edges_m_s) - 1)
+    return (
+        (yaw_edges_deg_s[i], yaw_edges_deg_s[i + 1]),
+        (speed_edges_m_s[j], speed_edges_m_s[j + 1]),
+    )
+
+
+def cell_label(
+    yaw_edges_deg_s: tuple[float, ...], speed_edges_m_s: tuple[float, ...], k: int
+) -> str:
+    """Cell `k` in words: ``[-6, 6) deg/s`` or ``[-6, 6) deg/s × [0.3, 0.6) m/s``."""
+    (a, b), speed = cell_ranges(yaw_edges_deg_s, speed_edges_m_s, k)
+    label = f"[{a:g}, {b:g}) deg/s"
+    return label if speed is None else f"{label} × [{speed[0]:g}, {speed[1]:g}) m/s"
+
+
+def _interval(edges: tuple[float, ...], value: float) -> int | None:
+    """Index k with edges[k] <= value < edges[k+1], or None (outside, or not finite)."""
+    if not math.isfinite(value) or not edges[0] <= value < edges[-1]:
+        return None
+    return int(np.searchsorted(edges, value, side="right") - 1)
 
 
 _EVALUATION_SETTINGS = ("heading_kind", "heading_window_s", "n_starts", "rest_settle_s")

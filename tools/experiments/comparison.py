@@ -154,7 +154,8 @@ def main() -> None:
     if args.csv:
         write_tidy_csv(rows, args.out / "best_per_bin.csv")
     if not args.no_plot:
-        plot(rows, spec.n_bins, spec.yaw_rate_bin_edges_deg_s, args.out / "compare.png", title)
+        labels = [spec.bin_label(k) for k in range(spec.n_bins)]
+        plot(rows, spec.n_bins, labels, args.out / "compare.png", title)
     (args.out / "summary.md").write_text(summary_markdown(rows, spec.n_bins, title))
     print(f"wrote {args.out}")
 
