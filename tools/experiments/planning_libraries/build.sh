@@ -5,13 +5,26 @@
 # table simulated as for the shipped libraries. Run from the repository root:
 #   bash tools/experiments/planning_libraries/build.sh [ROBOT...]   (snake7 superball ant)
 # Each writes libraries/<robot>_2d_gp-elites.json here; the run store goes to $WORK.
+# `superball-1250` then resumes SUPERball's run to 1250 evaluations (BOkNN's budget), writing
+# libraries/superball_2d_gp-elites_1250.json (run it after `superball`).
 set -euo pipefail
 HERE=tools/experiments/planning_libraries
 WORK=${WORK:-/tmp/planning_libraries}
 mkdir -p "$HERE/libraries" "$WORK"
 declare -A BUDGET=([snake7]=1500 [superball]=1000 [ant]=800)
-for robot in "${@:-snake7 superball ant}"; do
+for robot in "${@:-snake7 superball ant superball-1250}"; do
   for r in $robot; do
+    if [ "$r" = superball-1250 ]; then
+      # a resumed copy of the run writes where the run was told to (the 1000-evaluation
+      # library): keep that one aside and put it back
+      lib="$HERE/libraries/superball_2d_gp-elites"
+      cp -r "$WORK/superball_2d_gp-elites" "$WORK/superball_2d_gp-elites_1250"
+      cp "$lib.json" "$WORK/superball_2d_gp-elites_1000.json"
+      gaitplan build-library --resume "$WORK/superball_2d_gp-elites_1250" --budget 1250 --quiet
+      mv "$lib.json" "${lib}_1250.json"
+      mv "$WORK/superball_2d_gp-elites_1000.json" "$lib.json"
+      continue
+    fi
     gaitplan build-library --robot "$HERE/robots/${r}_2d.yaml" --method gp-elites \
       --budget "${BUDGET[$r]}" --workers 1 --seed 0 --run-dir "$WORK/${r}_2d_gp-elites" \
       --out "$HERE/libraries/${r}_2d_gp-elites.json" --quiet
