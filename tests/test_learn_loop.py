@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 import os
 import re
+import shutil
 import signal
 import sqlite3
 import subprocess
@@ -231,6 +232,29 @@ def test_resume_refuses_mismatched_settings_and_finished_store_is_a_noop(tmp_pat
         main, ["build-library", "--method", "mc", "--budget", "4", "--run-dir", str(run_dir)]
     )
     assert taken.exit_code == 1 and "already holds a run" in taken.output
+
+
+def test_a_copied_run_writes_its_library_into_itself_not_over_the_original(tmp_path, snake7):
+    """Resuming a copy of a run directory (to extend it) never replaces the library the
+    original run wrote outside its folder: the copy writes RUN_DIR/library.json."""
+    run_dir, out = tmp_path / "run", tmp_path / "library.json"
+    build = ["build-library", "--method", "mc", "--workers", "1", "--quiet", "--no-switches"]
+    first = CliRunner().invoke(
+        main, build + ["--budget", "4", "--run-dir", str(run_dir), "--out", str(out)]
+    )
+    assert first.exit_code == 0, first.output
+    original = out.read_bytes()
+    shutil.copytree(run_dir, tmp_path / "copy", ignore=shutil.ignore_patterns("run.lock"))
+    more = CliRunner().invoke(
+        main,
+        ["build-library", "--resume", str(tmp_path / "copy"), "--budget", "6", "--quiet"]
+        + ["--no-switches"],
+    )
+    assert more.exit_code == 0, more.output
+    assert out.read_bytes() == original
+    extended = json.loads((tmp_path / "copy" / "library.json").read_text())
+    assert extended["provenance"]["evaluations_used"] == 6
+    assert f"wrote {tmp_path / 'copy' / 'library.json'}" in more.output
 
 
 @pytest.mark.slow

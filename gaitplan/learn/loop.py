@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import csv
 import io
+import os
 import time
 import warnings
 from collections.abc import Callable
@@ -134,19 +135,26 @@ def start_run(settings: BuildSettings, run_dir: str | Path) -> RunStore:
         code_changes=[],
         created_at=time.time(),
         elapsed_s=0.0,
+        run_dir=os.path.abspath(run_dir),
     )
     return RunStore.create(run_dir, meta)
 
 
 def resume_settings(store: RunStore) -> BuildSettings:
-    """The stored settings of a run (InputError if its robot model has changed since)."""
+    """The stored settings of a run (InputError if its robot model has changed since). A run
+    directory copied or moved since it was made writes its library into itself
+    (``RUN_DIR/library.json``), never to the library file of the run it was copied from."""
     meta = store.meta()
+    out = meta["out"]
+    made_in = meta.get("run_dir")  # absent in stores from before it was kept
+    if made_in is not None and Path(made_in) != Path(os.path.abspath(store.run_dir)):
+        out = str(store.run_dir / "library.json")
     settings = BuildSettings(
         meta["robot"],
         meta["method"],
         meta["budget"],
         meta["seed"],
-        meta["out"],
+        out,
         # stores from before options were stored have none: the defaults
         get_method(meta["method"]).Options.from_record(meta.get("options", {})),
         world_from_record(meta["world"], f"{store.run_dir}: world") if "world" in meta else EARTH,
