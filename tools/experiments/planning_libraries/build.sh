@@ -15,14 +15,12 @@ declare -A BUDGET=([snake7]=1500 [superball]=1000 [ant]=800)
 for robot in "${@:-snake7 superball ant superball-1250}"; do
   for r in $robot; do
     if [ "$r" = superball-1250 ]; then
-      # a resumed copy of the run writes where the run was told to (the 1000-evaluation
-      # library): keep that one aside and put it back
-      lib="$HERE/libraries/superball_2d_gp-elites"
+      # a resumed copy of a run writes its library into itself (code e113585 on; before, it
+      # wrote over the original's, and the study's run kept that one aside by hand)
       cp -r "$WORK/superball_2d_gp-elites" "$WORK/superball_2d_gp-elites_1250"
-      cp "$lib.json" "$WORK/superball_2d_gp-elites_1000.json"
       gaitplan build-library --resume "$WORK/superball_2d_gp-elites_1250" --budget 1250 --quiet
-      mv "$lib.json" "${lib}_1250.json"
-      mv "$WORK/superball_2d_gp-elites_1000.json" "$lib.json"
+      cp "$WORK/superball_2d_gp-elites_1250/library.json" \
+        "$HERE/libraries/superball_2d_gp-elites_1250.json"
       continue
     fi
     gaitplan build-library --robot "$HERE/robots/${r}_2d.yaml" --method gp-elites \
