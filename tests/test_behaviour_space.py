@@ -19,6 +19,8 @@ from gaitplan.library import load_library
 from gaitplan.robots import get_robot
 from gaitplan.robots.file import load_robot_file
 
+# one worker builds the module's library fixture once (`--dist loadgroup`)
+pytestmark = pytest.mark.xdist_group("behaviour-space")
 ROBOT_2D = Path("tools/experiments/planning_libraries/robots/snake7_2d.yaml").resolve()
 
 

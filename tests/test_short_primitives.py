@@ -18,6 +18,8 @@ from gaitplan.library.mprim import library_mprim, parse_mprim
 from gaitplan.library.short_primitives import add_short_primitives
 from gaitplan.plan import PlanningProblem, SolveRequest, library_controls, load_scenario, solve
 
+# one worker builds the module's library fixture once (`--dist loadgroup`)
+pytestmark = pytest.mark.xdist_group("short-primitives")
 LIBRARY = "libraries/snake7_boknn.json"  # schema version 2 (a pair table, no from-rest row)
 DURATIONS_S = (0.24, 0.5)
 
