@@ -6,14 +6,23 @@
 #   bash tools/experiments/planning_libraries/build.sh [ROBOT...]   (snake7 superball ant)
 # Each writes libraries/<robot>_2d_gp-elites.json here; the run store goes to $WORK.
 # `superball-1250` then resumes SUPERball's run to 1250 evaluations (BOkNN's budget), writing
-# libraries/superball_2d_gp-elites_1250.json (run it after `superball`).
+# libraries/superball_2d_gp-elites_1250.json (run it after `superball`); `superball-seeds`
+# builds seeds 1 and 2 at 1250 (libraries/superball_2d_gp-elites_1250_s<seed>.json).
 set -euo pipefail
 HERE=tools/experiments/planning_libraries
 WORK=${WORK:-/tmp/planning_libraries}
 mkdir -p "$HERE/libraries" "$WORK"
 declare -A BUDGET=([snake7]=1500 [superball]=1000 [ant]=800)
-for robot in "${@:-snake7 superball ant superball-1250}"; do
+for robot in "${@:-snake7 superball ant superball-1250 superball-seeds}"; do
   for r in $robot; do
+    if [ "$r" = superball-seeds ]; then  # two more build seeds at BOkNN's 1250 evaluations
+      for seed in 1 2; do
+        gaitplan build-library --robot "$HERE/robots/superball_2d.yaml" --method gp-elites \
+          --budget 1250 --workers 1 --seed "$seed" --run-dir "$WORK/superball_2d_gp-elites_s$seed" \
+          --out "$HERE/libraries/superball_2d_gp-elites_1250_s$seed.json" --quiet
+      done
+      continue
+    fi
     if [ "$r" = superball-1250 ]; then
       # a resumed copy of a run writes its library into itself (code e113585 on; before, it
       # wrote over the original's, and the study's run kept that one aside by hand)
