@@ -48,8 +48,11 @@ for part in "${@:-1d 2d}"; do
         both "${robot}_2d_gp-elites" "$HERE/libraries/${robot}_2d_gp-elites.json" \
           "$WORK/suite_${robot}_2d" --robot "$file"
       done
-      both superball_2d_gp-elites_1250 "$HERE/libraries/superball_2d_gp-elites_1250.json" \
-        "$WORK/suite_superball_2d" --robot "$HERE/robots/superball_2d.yaml"
+      for name in superball_2d_gp-elites_1250 superball_2d_gp-elites_1250_s1 \
+        superball_2d_gp-elites_1250_s2; do
+        both "$name" "$HERE/libraries/$name.json" "$WORK/suite_superball_2d" \
+          --robot "$HERE/robots/superball_2d.yaml"
+      done
     fi
   done
 done

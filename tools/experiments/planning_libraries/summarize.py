@@ -21,6 +21,8 @@ ROBOTS = {
         "superball_gp-elites",
         "superball_2d_gp-elites",
         "superball_2d_gp-elites_1250",
+        "superball_2d_gp-elites_1250_s1",
+        "superball_2d_gp-elites_1250_s2",
     ],
     "ant": ["ant_boknn", "ant_2d_gp-elites"],
 }
