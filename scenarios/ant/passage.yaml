@@ -1,0 +1,38 @@
+# Three cylinders: the Ant passes a 2.2 m gap between two, then one more, to a goal 7 m ahead.
+# Part of the Ant's planning suite (scenarios/suites/ant); not used to tune anything.
+name: ant-passage
+robot: robot.yaml
+library: ../../libraries/ant_boknn.json
+start:
+  x: 0.0
+  y: 0.0
+  theta: 0.0
+goal:
+  x: 7.0
+  y: 0.0
+  radius: 0.5
+bounds:
+  xmin: -7.0
+  xmax: 9.0
+  ymin: -7.0
+  ymax: 7.0
+obstacles:
+- type: cylinder
+  x: 2.5
+  y: 1.4
+  radius: 0.3
+  height: 0.5
+- type: cylinder
+  x: 2.5
+  y: -1.4
+  radius: 0.3
+  height: 0.5
+- type: cylinder
+  x: 5.0
+  y: 0.0
+  radius: 0.3
+  height: 0.5
+planner:
+  name: astar
+  time_limit_s: 120
+seed: 0
