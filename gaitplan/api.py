@@ -354,7 +354,7 @@ def _library_to_rewrite(library, out, robot, workers, executor, address, progres
     from gaitplan.library import load_library
     from gaitplan.workers import check_executor
 
-    arguments.check_add_switches(library, out, robot, progress)
+    arguments.check_library_rewrite(library, out, robot, progress)
     spec = None if robot is None else load_robot(robot)
     if workers is not None:
         checks.count(workers, "workers", high=checks.MAX_WORKERS)

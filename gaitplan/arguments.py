@@ -25,7 +25,7 @@ __all__ = [
     "MAX_ROWS_PER_CHUNK",
     "OUTPUT_FILES",
     "build_inputs",
-    "check_add_switches",
+    "check_library_rewrite",
     "check_benchmark",
     "check_build_library",
     "check_compare_methods",
@@ -273,7 +273,7 @@ def check_build_library(
             raise _fail("method_options", "a mapping of option names to numbers", method_options)
 
 
-def check_add_switches(library_, out, robot_, progress) -> None:
+def check_library_rewrite(library_, out, robot_, progress) -> None:
     library(library_)
     path(out, "out", optional=True)
     robot(robot_, optional=True)

@@ -22,7 +22,7 @@ from gaitplan.evaluate.evaluator import Evaluator, EvaluatorFactory
 from gaitplan.evaluate.outcome import Transition
 from gaitplan.library.format import GaitLibrary, ShortPrimitives
 from gaitplan.robots import get_robot
-from gaitplan.robots.spec import SAMPLE_STRIDE_STEPS, RobotSpec
+from gaitplan.robots.spec import SAMPLE_STRIDE_STEPS, RobotSpec, whole_samples
 from gaitplan.workers import make_pool
 
 ShortProgress = Callable[[int, int], None]
@@ -42,12 +42,9 @@ def checked_durations(
     except (TypeError, ValueError):
         values = ()
 
-    def whole(d: float) -> bool:
-        samples = d / sample_s
-        return abs(samples - round(samples)) <= 1e-6 * max(1.0, samples)
-
     if not values or not all(
-        MIN_SHORT_DURATION_S <= d < spec.primitive_duration_s and whole(d) for d in values
+        MIN_SHORT_DURATION_S <= d < spec.primitive_duration_s and whole_samples(d, sample_s)
+        for d in values
     ):
         got = list(durations_s) if isinstance(durations_s, list | tuple) else durations_s
         raise InputError(

@@ -125,6 +125,9 @@ class ExecutorKind:
     summary: str  # one line for the CLI's help and the README
     prepare: Callable[[PlannedRun], Prepared]  # once per scenario
     needs_plan: bool = True  # nothing to execute without the planner's plan
+    # runs a plan's short primitives for their own length; False: decides once per
+    # `primitive_duration_s`, so its plans use whole primitives only
+    runs_short_primitives: bool = False
 
 
 EXECUTORS: dict[str, ExecutorKind] = {}
@@ -170,7 +173,7 @@ def run_executor(
         if not decision.continued:
             primitive_s = decision.primitive_s or controls.duration_s
             run.start(controls.controls[decision.control].params, primitive_s)
-        run.advance(decision.duration_s or decision.primitive_s or controls.duration_s)
+        run.advance(decision.duration_s or controls.duration_s)
     return run.execution(name, decisions)
 
 
@@ -193,7 +196,10 @@ class _OpenLoop:
         )
         self.k += 1
         latency = time.perf_counter() - t0
-        return Decision(time_s, _observed(observed), control, latency, primitive_s=primitive_s)
+        return Decision(
+            time_s, _observed(observed), control, latency, duration_s=primitive_s,
+            primitive_s=primitive_s,
+        )  # fmt: skip
 
 
 def _prepare_open_loop(planned: PlannedRun):
@@ -597,7 +603,12 @@ def _dt(planned: PlannedRun) -> float:
 
 
 register_executor(
-    ExecutorKind("open-loop", "the plan's gaits in order (default)", _prepare_open_loop)
+    ExecutorKind(
+        "open-loop",
+        "the plan's gaits in order (default)",
+        _prepare_open_loop,
+        runs_short_primitives=True,
+    )  # fmt: skip
 )
 register_executor(
     ExecutorKind(

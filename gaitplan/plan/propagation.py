@@ -28,7 +28,7 @@ from gaitplan.plan.world import PlanningWorld, SimState
 PROPAGATIONS = ("physics", "expected")
 # (parent, duration) pairs whose every-control CPG run `PhysicsPropagator` keeps (about 0.4 MB
 # each for snake7's 1 s primitive)
-DRIVE_CACHE_PARENTS = 256
+DRIVE_CACHE_ENTRIES = 256
 
 
 @dataclass(frozen=True)
@@ -108,7 +108,7 @@ class PhysicsPropagator:
             controls.drive, world.simulator, parent.cpg, params, n_steps
         )
         self._drives[key] = (parent, values, cpg_ends)  # holds parent: its id stays its
-        if len(self._drives) > DRIVE_CACHE_PARENTS:
+        if len(self._drives) > DRIVE_CACHE_ENTRIES:
             self._drives.popitem(last=False)
         return values, cpg_ends
 

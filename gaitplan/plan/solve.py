@@ -65,10 +65,9 @@ class SolveRequest:
         range or when the planner does not read them."""
         scenario = problem.scenario
         name = problem.default_planner if planner is None else planner
-        get_executor(executor)
+        kind = get_executor(executor)
         knobs = planner_knobs(name, planner_options)
-        if executor != "open-loop" and "durations" in get_planner(name).reads:
-            # a closed-loop executor decides once per primitive_duration_s
+        if not kind.runs_short_primitives and "durations" in get_planner(name).reads:
             if knobs.get("durations") == "all" and problem.controls.short_durations_s:
                 raise PlannerError(
                     f"durations: executor {executor} decides once per primitive of "

@@ -45,6 +45,7 @@ from gaitplan.robots.spec import (
     ParamSpec,
     RobotSpec,
     StabilitySpec,
+    whole_samples,
 )
 from gaitplan.validation import FileModel, validate
 
@@ -255,8 +256,7 @@ def _check_timing(f: _RobotFile, timestep_s: float, where: str) -> None:
         for k, d in enumerate(f.short_primitive_durations_s)
     ]
     for key, duration_s in durations:
-        samples = duration_s / sample_s
-        if abs(samples - round(samples)) > 1e-6 * max(1.0, samples):
+        if not whole_samples(duration_s, sample_s):
             raise InputError(
                 f"{where}: {key} {duration_s:g} must be a whole number of samples "
                 f"({SAMPLE_STRIDE_STEPS} steps of the model's timestep {timestep_s:g} s = "

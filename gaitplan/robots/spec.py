@@ -318,6 +318,12 @@ class RobotSpec:
         }
 
 
+def whole_samples(duration_s: float, sample_s: float) -> bool:
+    """Whether `duration_s` is a whole number of the rollouts' samples of `sample_s`."""
+    samples = duration_s / sample_s
+    return abs(samples - round(samples)) <= 1e-6 * max(1.0, samples)
+
+
 def cell_ranges(
     yaw_edges_deg_s: tuple[float, ...], speed_edges_m_s: tuple[float, ...], k: int
 ) -> tuple[tuple[float, float], tuple[float, float] | None]:
