@@ -25,7 +25,7 @@ from gaitplan.plan.disturbance import (
     load_disturbance,
 )
 from gaitplan.plan.execute import RobotRun
-from gaitplan.plan.executors import PlannedRun, get_executor
+from gaitplan.plan.executors import PlannedRun, get_executor, way_on_steps
 from gaitplan.plan.policy import LatticePolicy
 from gaitplan.plan.propagation import ExpectedPropagator, PhysicsPropagator
 from gaitplan.plan.scenario import Cylinder
@@ -360,6 +360,47 @@ def test_with_no_gait_free_the_tracker_runs_the_one_free_longest_until_its_check
         pose, None, predictor, simulate, min_free_s=2 * longest
     )
     assert fallback == clearest_control(world, pose, sweeps)
+
+
+def _wall_at(x_m: float) -> PlanningWorld:
+    """snake7's goal1 with a wall of cylinders across its path at x = `x_m`."""
+    base = load_problem(GOAL1).scenario
+    wall = tuple(
+        Cylinder(x=x_m, y=float(y), radius_m=0.15, height_m=0.5) for y in np.arange(-1.5, 1.51, 0.3)
+    )
+    return PlanningWorld(load_problem(dataclasses.replace(base, obstacles=wall)))
+
+
+def test_running_edges_on_in_one_batch_is_running_each_on_alone():
+    world = _wall_at(1.1)
+    physics = PhysicsPropagator(world)
+    edges = physics.children(world.start_state, [2, 7, 12])
+    params = np.array([world.problem.controls.controls[k].params for k in (2, 7, 12)])
+    together = physics.run_on(edges, params, 48)
+    for k, edge in enumerate(edges):
+        alone = physics.run_on([edge], params[k : k + 1], 48)[0]
+        assert alone.valid == together[k].valid
+        np.testing.assert_array_equal(alone.path_xy_m, together[k].path_xy_m)
+    assert together[0].path_xy_m[0] == pytest.approx(edges[0].path_xy_m[-1], abs=0.05)
+
+
+def test_replan_does_not_run_a_gait_that_ends_running_into_a_wall():
+    """A wall 1.1 m ahead of snake7: gait 9's first primitive (from rest) is free, but run on
+    a quarter primitive more it hits the wall. A plan of gait 9 is not free that way, so
+    `replan` runs a gait that has a way on."""
+    world = _wall_at(1.1)
+    physics = PhysicsPropagator(world)
+    n = len(world.problem.controls.controls)
+    edges = physics.children(world.start_state, list(range(n)))
+    params = np.array([c.params for c in world.problem.controls.controls])
+    ons = physics.run_on(edges, params, way_on_steps(world))
+    assert edges[9].valid and not ons[9].valid
+    pose = world.start_pose
+    chain = [Node(0, None, None, 0.0, pose), Node(1, 0, 9, 1.0, SE2(0.5, 0.1, 0.1))]
+    controller = get_executor("replan").prepare(PlannedRun(world, chain, lambda *a: None))
+    first = controller.make_controller().decide(pose, 0.0)
+    assert first.control != 9
+    assert edges[first.control].valid and ons[first.control].valid
 
 
 def test_replan_cuts_short_at_its_first_check_a_gait_chosen_free_only_until_then():

@@ -9,9 +9,12 @@ computed once, then every draw reuses it) and makes a fresh controller per run.
 - ``replan``: a model-predictive tracker of the plan. Each decision moves the state it predicted
   for this moment (the nominal model's end state of the gait it chose, with its pose; the start
   state at first) rigidly onto the observed pose and simulates gaits from there for one
-  primitive in the nominal model (`PhysicsPropagator.children`). It runs the plan's next gait
+  primitive in the nominal model (`PhysicsPropagator.children`); a gait counts as free only
+  if it also has a way on: run on for `WAY_ON_PRIMITIVES` of a primitive beyond it (with the
+  plan's gait after it, when it is the plan's), it stays free. It runs the plan's next gait
   while on track (within `REPLAN_TOLERANCE_M` / `_RAD` of the planned pose) and that gait
-  simulates free; else `PathTracker.choose` picks one among the cylinders grown by the plan's
+  simulates free at the plan's clearance or half of it (`PLAN_MARGIN_LEVELS`); else
+  `PathTracker.choose` picks one among the cylinders grown by the plan's
   clearance, then half of it, then as they are (`PlannedRun.margin_worlds`); with none free,
   the gait that stays free longest if that lasts to its first check (which cuts it short),
   else the clearest sweep. Lost (more than
@@ -21,8 +24,8 @@ computed once, then every draw reuses it) and makes a fresh controller per run.
   `CHECKS_PER_PRIMITIVE`-th of one (not a rolling robot: `_check_steps`): observed where its
   simulation said (`AS_PREDICTED_M` / `_RAD`), the running gait carries on; elsewhere it
   carries on while the rest of its primitive, simulated from the observed pose, stays free
-  among the obstacles grown as when it was chosen; else a new decision starts a new primitive
-  there. The robot runs a primitive in parts exactly as it would run it whole
+  (with a way on) among the obstacles grown as when it was chosen or one margin narrower; else
+  a new decision starts a new primitive there. The robot runs a primitive in parts exactly as it would run it whole
   (`RobotRun.start`, `RobotRun.advance`).
 - ``policy``: the lattice policy of `gaitplan.plan.policy` (value iteration once per scenario,
   one lookup per decision, body sweeps checked against the obstacles; with every sweep
@@ -70,6 +73,13 @@ CHECKS_PER_PRIMITIVE = 4
 # ... unless it observes the robot within this of where its simulation said (undisturbed)
 AS_PREDICTED_M = 0.002
 AS_PREDICTED_RAD = 0.002
+# a gait counts as free at a margin when its primitive, and its own gait run on for this share
+# of a primitive beyond it, simulate free: it does not end where running on collides at once
+WAY_ON_PRIMITIVES = 0.25
+# on track, the plan's gait runs while it simulates free at the plan's clearance or half of it;
+# a running gait carries on while its rest is free one margin narrower than it was chosen at
+# (an estimate noise of 1 cm / 1 deg alone made tight plans look blocked at their own margin)
+PLAN_MARGIN_LEVELS = 2
 
 
 class Controller(Protocol):
@@ -345,25 +355,36 @@ class _Replan:
         off_rad = abs(wrap_angle(observed.theta - expected.theta))
         on_track = off_m <= REPLAN_TOLERANCE_M and off_rad <= REPLAN_TOLERANCE_RAD
         replanned, waypoints = False, ()
-        done: dict[tuple[int, int], Edge] = {}  # (control, margin level) -> its edge
+        done: dict[tuple[int, int, int | None], Edge] = {}  # (control, level, run-on) -> edge
         simulated: dict[int, tuple[Edge, int]] = {}  # each control's edge, level last asked for
 
-        def simulate(controls: list[int], level: int = 0) -> list[Edge]:
-            """The controls' edges from here at margin `level`, each simulated once per decision
-            (a batch row is what the row alone gives)."""
-            missing = [k for k in controls if (k, level) not in done]
+        def simulate(controls: list[int], level: int = 0, then: int | None = None) -> list[Edge]:
+            """The controls' edges from here at margin `level`, each run on with gait `then`
+            (None: its own; `_with_way_on`), each simulated once per decision (a batch row is
+            what the row alone gives)."""
+            missing = [k for k in controls if (k, level, then) not in done]
             if missing:
                 edges = self.physics[level].children(start.start_state, missing)
-                done.update(zip(((k, level) for k in missing), edges))
-            edges = [done[(k, level)] for k in controls]
+                ons = missing if then is None else [then] * len(missing)
+                edges = self._with_way_on(edges, ons, level)
+                done.update(zip(((k, level, then) for k in missing), edges))
+            edges = [done[(k, level, then)] for k in controls]
             simulated.update((k, (e, level)) for k, e in zip(controls, edges))
             return edges
 
         def check(control: int) -> tuple[Edge, int]:
             return simulated.get(control) or (simulate([control])[0], 0)
 
+        def free_for_the_plan(control: int) -> bool:
+            """The plan's next gait, run on with the one after it, free at the plan's
+            clearance or half of it."""
+            after = self.step + 2
+            then = self.chain[after].control if after < len(self.chain) else None
+            levels = range(min(PLAN_MARGIN_LEVELS, len(self.physics)))
+            return any(simulate([control], level, then)[0].valid for level in levels)
+
         planned = self.chain[self.step + 1].control if self.step < len(self.chain) - 1 else None
-        if on_track and planned is not None and check(planned)[0].valid:
+        if on_track and planned is not None and free_for_the_plan(planned):
             self.step += 1
             control = planned
         else:  # the gait that steers back onto the path, unless a re-plan fits the budget
@@ -416,6 +437,27 @@ class _Replan:
             ends=ends,
         )
 
+    def _with_way_on(self, edges: list[Edge], then: list[int], level: int) -> list[Edge]:
+        """`edges` (simulated at margin `level`) with a free one that does not reach the goal
+        counted free only if gait `then[k]`, run on from its end for `WAY_ON_PRIMITIVES` of
+        a primitive, stays free too (one batched rollout); else it stays free for its
+        primitive and what of the run-on was free."""
+        free = [k for k, e in enumerate(edges) if e.valid and not e.reached_goal]
+        if not free:
+            return edges
+        controls = self.planned.world.problem.controls
+        params = np.array([controls.controls[then[k]].params for k in free])
+        steps = way_on_steps(self.planned.world)
+        ons = self.physics[level].run_on([edges[k] for k in free], params, steps)
+        out = list(edges)
+        for k, on in zip(free, ons):
+            if not on.valid:
+                e = edges[k]
+                out[k] = dataclasses.replace(
+                    e, valid=False, reason=on.reason, free_s=e.duration_s + (on.free_s or 0.0)
+                )
+        return out
+
     @property
     def _first_check_s(self) -> float | None:
         """When a gait chosen now is first checked again (None: only at its primitive's end)."""
@@ -428,8 +470,9 @@ class _Replan:
         simulation said, it does if that simulation stays free (the one to trust; a gait
         chosen free only up to this check does not); elsewhere, the rest of
         its primitive is simulated from the observed pose (its predicted state moved there)
-        and must stay free among the obstacles grown as when it was chosen. Cut short, the
-        next decision starts from the predicted state here."""
+        and must stay free among the obstacles grown as when it was chosen or one margin
+        narrower, with a way on at the narrower one (`_with_way_on`). Cut short, the next
+        decision starts from the predicted state here."""
         state, pose = running.ahead[running.steps_run]
         if (
             running.free
@@ -441,9 +484,15 @@ class _Replan:
         cpg = running.cpg_at(world, running.steps_run)
         placed = world.simulator.placed_at(state, observed, current=pose)
         later = tuple(k - running.steps_run for k in self.check_steps if k > running.steps_run)
-        rest = self.physics[running.level].simulate_values(
-            SimState(placed, cpg), running.values[running.steps_run :], running.cpg_end, later
-        )
+        narrower = min(running.level + 1, len(self.physics) - 1)
+        for level in sorted({running.level, narrower}):
+            rest = self.physics[level].simulate_values(
+                SimState(placed, cpg), running.values[running.steps_run :], running.cpg_end, later
+            )
+            if rest.valid:
+                break
+        if rest.valid:
+            rest = self._with_way_on([rest], [running.control], narrower)[0]
         if rest.valid:
             running.expect(rest, running.steps_run, self.check_steps)
             return True
@@ -544,6 +593,12 @@ def _prepare_replan(planned: PlannedRun):
         return _Replan(planned, budget, sweeps, experience(), check_steps, physics=physics)
 
     return Prepared(controller, allowance, planned.world.problem.controls)
+
+
+def way_on_steps(world: PlanningWorld) -> int:
+    """`WAY_ON_PRIMITIVES` of a primitive in physics steps, in whole samples of the trace."""
+    steps = world.simulator.steps(world.problem.controls.duration_s)
+    return max(1, round(WAY_ON_PRIMITIVES * steps / SAMPLE_EVERY_STEPS)) * SAMPLE_EVERY_STEPS
 
 
 def _check_steps(world: PlanningWorld) -> tuple[int, ...]:

@@ -131,6 +131,20 @@ class PhysicsPropagator:
         )
         return self._simulate_batch(parent, values, cpg_ends)
 
+    def run_on(self, edges: list[Edge], params: np.ndarray, n_steps: int) -> list[Edge]:
+        """Each physics-simulated edge's control, the rows of `params` ``(B, n_params)``, run
+        on from where the edge ended for `n_steps` (whole trace samples), in one batched
+        rollout."""
+        world = self.world
+        drive, sim = world.problem.controls.drive, world.simulator
+        runs = [
+            actuator_values(drive, sim, e.end_state.cpg, p, n_steps) for e, p in zip(edges, params)
+        ]
+        values = np.concatenate([values for values, _ in runs])
+        cpg_ends = np.concatenate([ends for _, ends in runs])
+        parents = SimState(np.stack([e.end_state.physics for e in edges]), cpg_ends)
+        return self._simulate_batch(parents, values, cpg_ends, (n_steps,))
+
     def simulate_values(
         self, parent: SimState, values: np.ndarray, cpg_end: np.ndarray, keep_steps: tuple[int, ...]
     ) -> Edge:
@@ -145,9 +159,9 @@ class PhysicsPropagator:
         cpg_ends: np.ndarray,
         keep_steps: tuple[int, ...] | None = None,
     ) -> list[Edge]:
-        """Roll the actuator values ``(B, n_steps, n_act)`` out from `parent`'s physics; one
-        edge per row (`cpg_ends` ``(B, n_cpg)``), with the states after `keep_steps` (default:
-        the propagator's checkpoints)."""
+        """Roll the actuator values ``(B, n_steps, n_act)`` out from `parent`'s physics (one
+        state, or one per row ``(B, nstate)``); one edge per row (`cpg_ends` ``(B, n_cpg)``),
+        with the states after `keep_steps` (default: the propagator's checkpoints)."""
         world = self.world
         sim, problem = world.simulator, world.problem
         batch, n_steps = values.shape[:2]

@@ -6,9 +6,9 @@ radian of heading error, and for the plan's last waypoint the distance to the go
 "next" is counted from the waypoint nearest the robot, so a robot that runs slow (more
 friction) or fast is not asked to catch up with a clock. A path into the goal disc ends the
 lookahead at its depth (deeper is better). Both primitives' motions are the library's pair
-expectations with every body sweep checked against the obstacles; given a simulator, the
-first primitive of the best candidates is simulated in the nominal model from the observed
-pose instead, so the body's actual shape and transient are what is checked.
+expectations, a move whose body sweep touches an obstacle costing `BLOCKED_SWEEP_M` more; the
+first primitive of the best candidates is then simulated in the nominal model from the
+observed pose, so the body's actual shape and transient are what decides a collision.
 """
 
 from __future__ import annotations
@@ -26,6 +26,10 @@ from gaitplan.plan.sweep import Sweep
 from gaitplan.plan.world import PlanningWorld
 
 HEADING_WEIGHT_M = 0.3  # metres of position error one radian of heading error counts as
+# what an expected move whose steady-state sweep touches an obstacle adds to its cost (m): the
+# sweeps are conservative (every disc over a whole primitive), so in a dense scene they block
+# the plan's own gait, which the physics check then finds free
+BLOCKED_SWEEP_M = 0.5
 SIMULATED_FIRST = 6  # gaits simulated first (the best by the expected lookahead)
 MARGIN_M = 0.0  # beyond the clearance the planner already grew the obstacles by
 ARC_POINTS = 16
@@ -85,6 +89,7 @@ class Move:
     control: int
     end: SE2
     goal_depth_m: float | None
+    sweep_blocked: bool = False  # its expected steady-state sweep touches an obstacle
 
 
 @dataclass
@@ -103,17 +108,16 @@ class PathTracker:
         pose: SE2,
         previous: int | None,
         predictor: Predictor,
-        simulate: Callable[[list[int], int], list[Edge]] | None = None,
+        simulate: Callable[[list[int], int], list[Edge]],
         margins: int = 1,
         out_of_time: Callable[[], bool] | None = None,
         min_free_s: float | None = None,
     ) -> int:
-        """The gait to run next from `pose` after control `previous` (None at the start); when
-        every gait's sweep touches an obstacle, the one whose sweep stays clearest.
+        """The gait to run next from `pose` after control `previous` (None at the start).
 
-        With `simulate` (the edges of the given controls from `pose`, simulated in the nominal
+        `simulate` gives the edges of the given controls from `pose`, simulated in the nominal
         model among the obstacles grown by margin level 0, 1, … `margins` − 1, from the widest
-        down), the first primitive is checked in physics: at the widest margin the
+        down. The first primitive is checked in physics: at the widest margin the
         `SIMULATED_FIRST` best gaits by the expected lookahead, then the others if none of
         those is free, then the same at each narrower margin; a gait whose edge collides,
         tips or leaves the bounds is no candidate, and the others are ranked with the
@@ -125,15 +129,10 @@ class PathTracker:
         self.stuck = False
         ahead = self.waypoints[self.index :, :2]
         self.index += int(np.argmin(np.hypot(ahead[:, 0] - pose.x, ahead[:, 1] - pose.y)))
-        # simulated, the first primitive's sweep is checked in physics: rank every gait
         costs = {
             m.control: self._lookahead_cost(m, previous, predictor)
-            for m in self._expected_moves(pose, previous, predictor, simulate is None)
+            for m in self._expected_moves(pose, previous, predictor)
         }
-        if simulate is None:
-            if costs:
-                return min(costs, key=costs.get)
-            return self._clearest(pose)
         ranked = sorted(range(len(self.sweeps)), key=lambda k: costs.get(k, math.inf))
         best = ranked[:SIMULATED_FIRST]
         rest = ranked[SIMULATED_FIRST:]
@@ -170,17 +169,18 @@ class PathTracker:
         """`first`'s error to the next waypoint plus the best expected second primitive's error
         to the one after (a move into the goal disc: its depth, ≤ 0, and nothing more)."""
         if first.goal_depth_m is not None:
-            return first.goal_depth_m
+            return first.goal_depth_m + _blocked_cost(first)
         target1, target2 = self._targets()
         seconds = self._expected_moves(first.end, first.control, predictor)
         second = min(
             (
-                m.goal_depth_m if m.goal_depth_m is not None else self._error(m.end, target2)
+                _blocked_cost(m)
+                + (m.goal_depth_m if m.goal_depth_m is not None else self._error(m.end, target2))
                 for m in seconds
             ),
             default=math.inf,
         )
-        return self._error(first.end, target1) + second
+        return self._error(first.end, target1) + second + _blocked_cost(first)
 
     def _error(self, pose: SE2, target: int) -> float:
         """Position error (m) to waypoint `target` plus `HEADING_WEIGHT_M` per radian of
@@ -205,19 +205,20 @@ class PathTracker:
         delta = corrected(pose.relative(edge.end_pose), predictor.model.correction(control))
         return Move(control, pose.compose(delta), self._goal_depth_m(edge.path_xy_m))
 
-    def _expected_moves(
-        self, pose: SE2, previous: int | None, predictor: Predictor, check_sweeps: bool = True
-    ):
-        """The expected `Move` of every control whose sweep from `pose` is free (of every
-        control, without `check_sweeps`)."""
-        free = (
-            free_controls(self.world, pose, self.sweeps, MARGIN_M)
-            if check_sweeps
-            else np.ones(len(self.sweeps), dtype=bool)
-        )
+    def _expected_moves(self, pose: SE2, previous: int | None, predictor: Predictor):
+        """The expected `Move` of every control, marked where its sweep from `pose` touches
+        an obstacle."""
+        free = free_controls(self.world, pose, self.sweeps, MARGIN_M)
         for control in self.world.problem.controls.controls:
-            if not free[control.index]:
-                continue
             delta = predictor.motion(control.index, previous)
             arc = arc_points(pose, delta, ARC_POINTS)
-            yield Move(control.index, pose.compose(delta), self._goal_depth_m(arc))
+            yield Move(
+                control.index,
+                pose.compose(delta),
+                self._goal_depth_m(arc),
+                not free[control.index],
+            )
+
+
+def _blocked_cost(move: Move) -> float:
+    return BLOCKED_SWEEP_M if move.sweep_blocked else 0.0
