@@ -3,7 +3,7 @@
 # Each `gaitplan robustness` resumes from its cells/ when re-run, and then rewrites results.csv,
 # table.md and success.png from them without simulating anything again. One worker: a
 # `replan` decision simulates its candidate gaits on two threads, the machine's two cores, and
-# its budget is wall-clock time (every `replan` and `policy` cell: code 19d3277).
+# its budget is wall-clock time (every `replan` cell: code 92bb104; every `policy` cell: 19d3277).
 set -euo pipefail
 D=tools/experiments/robustness
 # snake7: the 8 ring goals and the 6 hard scenes, planned 0.1 m clear of the cylinders
@@ -30,3 +30,8 @@ gaitplan robustness scenarios/ant/goal.yaml \
 gaitplan robustness scenarios/superball/goal2.yaml scenarios/superball/goal8.yaml \
   --executors open-loop,replan --disturb mild --draws 20 --clearance 0.1 \
   --workers 1 --out $D/superball_mild
+# which part of moderate makes replan miss: its systematic part (friction, actuators, mass),
+# its noise (start, control, pose estimate) and its pose-estimate noise alone (components/)
+gaitplan robustness scenarios/goal8.yaml scenarios/hard/*.yaml \
+  --executors replan --disturb $D/components/systematic.yaml,$D/components/noise.yaml,$D/components/pose.yaml \
+  --draws 20 --clearance 0.1 --workers 1 --out $D/components
