@@ -34,9 +34,10 @@ both() {  # name library suite [--robot FILE]: the library as it is, then with s
 for part in "${@:-1d 2d}"; do
   for p in $part; do
     if [ "$p" = 1d ]; then
-      for lib in snake7_boknn snake7_gp-elites; do
-        both "$lib" "libraries/$lib.json" scenarios/suites/snake7
-      done
+      both snake7_boknn libraries/snake7_boknn.json scenarios/suites/snake7
+      # no longer shipped (it misses the trap): kept as planning_hard's data since session 11
+      both snake7_gp-elites tools/experiments/planning_hard/gp_elites_library/snake7_gp-elites.json \
+        scenarios/suites/snake7
       for lib in superball_boknn superball_gp-elites; do
         both "$lib" "libraries/$lib.json" scenarios/suites/superball
       done
