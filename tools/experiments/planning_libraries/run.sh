@@ -41,6 +41,8 @@ for part in "${@:-1d 2d}"; do
       for lib in superball_boknn superball_gp-elites; do
         both "$lib" "libraries/$lib.json" scenarios/suites/superball
       done
+      # the shipped MAP-Elites library, without short primitives (session 11, code 92bb104)
+      score superball_map-elites libraries/superball_map-elites.json scenarios/suites/superball
       both ant_boknn libraries/ant_boknn.json scenarios/suites/ant --robot scenarios/ant/robot.yaml
     else
       for robot in snake7 superball ant; do

@@ -19,6 +19,7 @@ ROBOTS = {
     "superball": [
         "superball_boknn",
         "superball_gp-elites",
+        "superball_map-elites",
         "superball_2d_gp-elites",
         "superball_2d_gp-elites_1250",
         "superball_2d_gp-elites_1250_s1",
