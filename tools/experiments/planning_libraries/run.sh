@@ -35,6 +35,8 @@ for part in "${@:-1d 2d}"; do
   for p in $part; do
     if [ "$p" = 1d ]; then
       both snake7_boknn libraries/snake7_boknn.json scenarios/suites/snake7
+      # the shipped MC library, without short primitives (session 11, code 92bb104)
+      score snake7_mc libraries/snake7_mc.json scenarios/suites/snake7
       # no longer shipped (it misses the trap): kept as planning_hard's data since session 11
       both snake7_gp-elites tools/experiments/planning_hard/gp_elites_library/snake7_gp-elites.json \
         scenarios/suites/snake7

@@ -15,7 +15,7 @@ from pathlib import Path
 
 HERE = Path(__file__).parent
 ROBOTS = {
-    "snake7": ["snake7_boknn", "snake7_gp-elites", "snake7_2d_gp-elites"],
+    "snake7": ["snake7_boknn", "snake7_gp-elites", "snake7_mc", "snake7_2d_gp-elites"],
     "superball": [
         "superball_boknn",
         "superball_gp-elites",
