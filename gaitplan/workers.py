@@ -477,3 +477,29 @@ def make_pool(
     if kind == "local":
         return LocalPool(workers if workers is not None else (os.cpu_count() or 1), setup)
     return RayPool(workers, setup, address, **ray_kwargs)
+
+
+def run_each(
+    kind: str,
+    calls: list[tuple[Callable, tuple]],
+    workers: int | None = None,
+    setup: Callable[[], Any] | None = None,
+    address: str | None = None,
+    progress: Callable[[int, int], None] | None = None,
+) -> list[Any]:
+    """Run every ``(fn, args)`` of `calls` on a `make_pool` pool of at most `workers` workers
+    (None: the executor's default; never more than there are calls), each worker set up by
+    `setup`. The results in the order they finished; `progress(done, len(calls))` after each."""
+    results: list[Any] = []
+    if not calls:
+        return results
+    size = None if workers is None else min(workers, len(calls))
+    with make_pool(kind, size, setup, address) as pool:
+        for fn, args in calls:
+            pool.submit(fn, *args)
+        while pool.n_pending:
+            for result in pool.wait_any():
+                results.append(result.value())
+                if progress is not None:
+                    progress(len(results), len(calls))
+    return results

@@ -10,7 +10,14 @@ from pathlib import Path
 import pytest
 
 from gaitplan.errors import InputError
-from gaitplan.workers import LocalPool, WorkerLost, check_executor, make_pool, worker_name
+from gaitplan.workers import (
+    LocalPool,
+    WorkerLost,
+    check_executor,
+    make_pool,
+    run_each,
+    worker_name,
+)
 
 
 def offset_setup() -> int:
@@ -138,3 +145,18 @@ def test_a_cancelled_call_is_forgotten_and_its_worker_stopped():
         assert set(results) == {quick} and results[quick].value() == 0.5
         assert results[quick].attempts == 1  # restarted with the pool, not charged
         assert pool.submit(add_offset, 1) is not None and drain(pool)  # the pool still works
+
+
+@pytest.mark.slow
+def test_run_each_returns_every_calls_result_once_and_counts_them():
+    seen = []
+    results = run_each(
+        "local",
+        [(add_offset, (x,)) for x in range(4)],
+        workers=8,
+        setup=offset_setup,
+        progress=lambda done, total: seen.append((done, total)),
+    )
+    assert sorted(value for value, _ in results) == [1000, 1001, 1002, 1003]
+    assert seen == [(1, 4), (2, 4), (3, 4), (4, 4)]
+    assert run_each("local", [], workers=2) == []

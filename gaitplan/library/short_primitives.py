@@ -23,7 +23,7 @@ from gaitplan.evaluate.outcome import Transition
 from gaitplan.library.format import GaitLibrary, ShortPrimitives
 from gaitplan.robots import get_robot
 from gaitplan.robots.spec import SAMPLE_STRIDE_STEPS, RobotSpec, whole_samples
-from gaitplan.workers import make_pool
+from gaitplan.workers import run_each
 
 ShortProgress = Callable[[int, int], None]
 """``progress(gaits_done, gaits_total)``."""
@@ -92,16 +92,8 @@ def measure_short_primitives(
         progress(0, n)
     if n:
         setup = EvaluatorFactory(spec.reference, library.learned_in)
-        size = None if workers is None else min(workers, n)
-        with make_pool(executor, size, setup, address) as pool:
-            for g in library.gaits:
-                pool.submit(gait_row, np.array(g.params), g.bin, seed, durations_s)
-            while pool.n_pending:
-                for result in pool.wait_any():
-                    bin_, row = result.value()
-                    rows[bin_] = row
-                    if progress is not None:
-                        progress(len(rows), n)
+        calls = [(gait_row, (np.array(g.params), g.bin, seed, durations_s)) for g in library.gaits]
+        rows.update(run_each(executor, calls, workers, setup, address, progress))
     return ShortPrimitives(
         durations_s=durations_s,
         seed=seed,

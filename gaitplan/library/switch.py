@@ -41,7 +41,7 @@ from gaitplan.geometry import relative_pose, wrap_angle
 from gaitplan.library.format import GaitLibrary, SwitchTable
 from gaitplan.robots import get_robot
 from gaitplan.robots.spec import RobotSpec
-from gaitplan.workers import make_pool
+from gaitplan.workers import make_pool, run_each
 
 SwitchProgress = Callable[[int, int], None]
 """``progress(rows_done, rows_total)``: one row = every switch out of one gait, and the
@@ -200,23 +200,14 @@ def compute_switches(
     if progress is not None:
         progress(0, tasks)
     if n:
+        calls = [(from_rest_row, (params, seed))]
+        calls += [(switch_row, (params, bins, i, seed)) for i in range(n if n > 1 else 0)]
         setup = partial(_simulator, spec.reference, library.world)
-        size = None if workers is None else min(workers, tasks)  # None: the executor's default
-        with make_pool(executor, size, setup, address) as pool:
-            pool.submit(from_rest_row, params, seed)
-            for i in range(n if n > 1 else 0):
-                pool.submit(switch_row, params, bins, i, seed)
-            done = 0
-            while pool.n_pending:
-                for result in pool.wait_any():
-                    row = result.value()
-                    if isinstance(row, RestRow):
-                        rest = row
-                    else:
-                        rows[row.i] = row
-                    done += 1
-                    if progress is not None:
-                        progress(done, tasks)
+        for row in run_each(executor, calls, workers, setup, address, progress):
+            if isinstance(row, RestRow):
+                rest = row
+            else:
+                rows[row.i] = row
     return SwitchTable(
         seed=seed,
         n_starts=spec.n_starts,
