@@ -25,8 +25,8 @@ computed once, then every draw reuses it) and makes a fresh controller per run.
   simulation said (`AS_PREDICTED_M` / `_RAD`), the running gait carries on; elsewhere it
   carries on while the rest of its primitive, simulated from the observed pose, stays free
   (with a way on) among the obstacles grown as when it was chosen or one margin narrower; else
-  a new decision starts a new primitive there. The robot runs a primitive in parts exactly as it would run it whole
-  (`RobotRun.start`, `RobotRun.advance`).
+  a new decision starts a new primitive there. The robot runs a primitive in parts exactly as
+  it would run it whole (`RobotRun.start`, `RobotRun.advance`).
 - ``policy``: the lattice policy of `gaitplan.plan.policy` (value iteration once per scenario,
   one lookup per decision, body sweeps checked against the obstacles; with every sweep
   touching them, the clearest gait).
