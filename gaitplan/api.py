@@ -546,6 +546,18 @@ def make_scenario(
     return scenario_from_dict(raw, f"scenario {name!r}")
 
 
+def _check_adaptations(execute: str, adapts: list[str]) -> None:
+    """InputError unless executor `execute` takes one of the adaptation models `adapts`."""
+    from gaitplan.plan.executors import get_executor
+
+    takes = get_executor(execute).adaptations
+    if not any(a in takes for a in adapts):
+        raise InputError(
+            f"adapt: {execute} takes none of {', '.join(adapts)}; it takes {', '.join(takes)}",
+            "adapt",
+        )
+
+
 def solve(
     scenario: str | Path | Scenario,
     *,
@@ -577,7 +589,9 @@ def solve(
     executed among the real ones). A closed-loop executor corrects the library's expectations
     from every executed primitive with the model `adapt` (``none``, ``per-gait``: a Bayesian
     correction per gait, ``gp``: a GP over the gaits' CPG parameters, ``gp+archive``: the GP
-    choosing also among gaits of the builder's archive kept beside the library).
+    choosing also among gaits of the builder's archive kept beside the library; or, ``replan``
+    only, ``sysid``: the floor's friction and gravity identified among guesses, the gaits
+    checked in the likeliest).
 
     Returns a `Solution`: ``.result`` (status, counts, the plan as (gait, duration s) pairs,
     ``.executed``, the ground truth of the first draw: ``reached_goal``, ``collided``,
@@ -628,6 +642,7 @@ def solve(
     check_knobs(planner_options)  # before any file is read; the planner's own are checked below
     if adapt != "none" and execute == "open-loop":
         raise InputError("adapt: open-loop decides nothing; adapt with replan or policy", "adapt")
+    _check_adaptations(execute, [adapt])
     disturbance = None if disturb is None else load_disturbance(disturb)
     problem = load_problem(
         scenario, library, control_set, control_count, control_seed, allow_world_mismatch
@@ -805,7 +820,8 @@ def robustness(
     ``policy``) × disturbance (presets or YAML files), `draws` draws each (draw k from
     ``SeedSequence([seed, k])``: the same worlds for every executor), planned in the nominal
     model (`clearance_m` from the obstacles, as `solve`), each closed-loop executor once per
-    adaptation model of `adapt` (``none``, ``per-gait``, ``gp``, ``gp+archive``). Cells run on `workers` workers of the `executor` (``local``, or ``ray`` at `address`)
+    adaptation model of `adapt` (``none``, ``per-gait``, ``gp``, ``gp+archive``, ``sysid``: the
+    executors that take it). Cells run on `workers` workers of the `executor` (``local``, or ``ray`` at `address`)
     and are kept in ``out_dir/cells`` as they finish (re-run to resume); then ``results.csv``
     (one row per draw), ``table.md`` (success with 90 % Wilson intervals) and ``success.png``.
     `on_done(cells_done, cells)`. Returns the rows."""
@@ -836,6 +852,9 @@ def robustness(
     adapts = checks.names(adapt, "adapt")
     for name in adapts:
         checks.one_of(name, "adapt", ADAPTATIONS)
+    for name in names:
+        if name != "open-loop":
+            _check_adaptations(name, adapts)
     if workers is not None:
         checks.count(workers, "workers", high=checks.MAX_WORKERS)
     check_executor(executor, address)

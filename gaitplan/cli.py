@@ -128,8 +128,9 @@ def evaluate(robot_name: str, params: dict | None, seed: int, as_json: bool, wor
 )
 @click.option(
     "--adapt", default="none", show_default=True,
-    help="Correct the expectations online: none, per-gait, gp or gp+archive (the GP also over the "
-    "builder's archive beside the library; replan/policy only).",
+    help="Adapt online (replan/policy only): correct the gaits' motions with per-gait, gp or "
+    "gp+archive (the GP also over the builder's archive beside the library), or identify "
+    "friction and gravity with sysid (replan only); none.",
 )  # fmt: skip
 def solve(scenario_path, library_path, rrd_path, out_path, spawn, **options) -> None:
     """Plan a gait sequence to the scenario's goal, execute it in MuJoCo, record it to Rerun.
@@ -248,7 +249,7 @@ def benchmark(scenarios, control_sets, planners, out_dir, **options) -> None:
 @click.option(
     "--adapt", default="none", show_default=True,
     help="Comma list of adaptation models for the closed-loop executors: none, per-gait, gp, "
-    "gp+archive.",
+    "gp+archive, sysid (replan only).",
 )  # fmt: skip
 def robustness(scenarios, executors, disturbances, out_dir, **options) -> None:
     """Success of every scenario × executor × disturbance over N draws: results.csv, table.md."""

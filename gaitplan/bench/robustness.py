@@ -31,10 +31,11 @@ COLUMNS = (
     "scenario", "robot", "executor", "disturbance", "clearance_m", "planned_clearance_m", "draw",
     "reached_goal", "collided", "tipped", "time_to_goal_s", "min_distance_m", "replans", "decisions", "latency_p95_s",
     "latency_max_s", "primitive_s", "plan_status", "plan_duration_s", "first_error_m",
-    "halving_primitives", "checks", "check_latency_max_s",
+    "halving_primitives", "checks", "check_latency_max_s", "physics",
 )  # fmt: skip
 # `decisions` and their latency: the decisions that chose a gait for a new primitive;
-# `checks`: the checks within a primitive that let the running gait carry on
+# `checks`: the checks within a primitive that let the running gait carry on; `physics`: the
+# guess an identifying executor (``sysid``) found likeliest at the end (empty otherwise)
 
 
 @dataclass(frozen=True)
@@ -121,6 +122,7 @@ def run_cell(_state, cell: Cell) -> list[dict]:
                 **_halving(ex),
                 "checks": len(checks),
                 "check_latency_max_s": max(checks) if checks else None,
+                "physics": ex.decisions[-1].physics if ex is not None and ex.decisions else None,
             }
         )
     return rows
@@ -156,6 +158,7 @@ def run_robustness(
     cells_dir = out_dir / "cells"
     cells_dir.mkdir(parents=True, exist_ok=True)
     from gaitplan.plan.disturbance import load_disturbance
+    from gaitplan.plan.executors import get_executor
 
     # the model itself gives the same run every draw: one draw stands for all
     nominal = {d for d in disturbances if load_disturbance(d).is_nominal}
@@ -163,7 +166,11 @@ def run_robustness(
         Cell(str(Path(s).absolute()), e, d, 1 if d in nominal else draws, seed, clearance_m, a)
         for s in scenarios
         for e in executors
-        for a in (("none",) if e == "open-loop" else adapts)
+        for a in (
+            ("none",)
+            if e == "open-loop"
+            else [a for a in adapts if a in get_executor(e).adaptations]
+        )
         for d in disturbances
     ]
     rows_of: dict[Cell, list[dict]] = {}

@@ -188,11 +188,13 @@ class RobotSimulator:
         actuator_values: np.ndarray,
         sample_stride: int = SAMPLE_STRIDE,
         keep_steps: tuple[int, ...] = (),
+        models: list[mujoco.MjModel] | None = None,
     ) -> tuple[Trace, np.ndarray]:
         """Open-loop rollout of given values for the spec's actuators ``(B, n_steps, n_act)``.
 
         Returns the trace and the final physics state ``(B, nstate)``; with `keep_steps` (each
         in 1 … n_steps), the states after those steps ``(B, len(keep_steps), nstate)`` instead.
+        `models`: one model per row (copies of this one with other physical parameters).
         """
         batch, n_steps, _ = actuator_values.shape
         physics_state = np.broadcast_to(np.atleast_2d(physics_state), (batch, self.state_size))
@@ -200,7 +202,7 @@ class RobotSimulator:
         control[:, :, self._actuator_ids] = actuator_values
         t0 = time.perf_counter()
         state, sensordata = mujoco.rollout.rollout(
-            self.model,
+            self.model if models is None else list(models),
             self._datas,
             np.ascontiguousarray(physics_state),
             control,

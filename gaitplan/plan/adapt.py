@@ -17,6 +17,9 @@ once.
 - ``gp+archive``: the GP, choosing among the library's gaits and, from the builder's archive
   kept beside the library, more gaits of each bin (`gaitplan.plan.controls.with_archive_gaits`):
   after damage the best gait for a turn may be one the builder discarded.
+- ``sysid``: no correction of the motions; instead `replan` identifies the physics the robot
+  runs in (floor friction, gravity) from its primitives and simulates its checks there
+  (`gaitplan.plan.identify`). `replan` only: the policy runs no physics.
 - ``none``: the library as it is.
 """
 
@@ -125,6 +128,7 @@ def make_correction(name: str, unit_params: np.ndarray):
         "per-gait": lambda: PerGaitCorrection(len(unit_params)),
         "gp": lambda: GPCorrection(np.asarray(unit_params, dtype=float)),
         "gp+archive": lambda: GPCorrection(np.asarray(unit_params, dtype=float)),
+        "sysid": lambda: NoCorrection(),
     }
     if name not in makers:
         raise InputError(
@@ -133,8 +137,14 @@ def make_correction(name: str, unit_params: np.ndarray):
     return makers[name]()
 
 
-ADAPTATIONS = ("none", "per-gait", "gp", "gp+archive")
+ADAPTATIONS = ("none", "per-gait", "gp", "gp+archive", "sysid")
 ARCHIVE_ADAPTATIONS = ("gp+archive",)  # those that add gaits from the builder's archive
+IDENTIFYING_ADAPTATIONS = ("sysid",)  # those that identify the physics, not correct motions
+
+
+def corrects_motions(name: str) -> bool:
+    """Whether adaptation `name` corrects the gaits' expected motions."""
+    return name != "none" and name not in IDENTIFYING_ADAPTATIONS
 
 
 def prediction_error_m(predicted: SE2, observed: SE2) -> float:

@@ -59,6 +59,7 @@ class Decision:
     duration_s: float | None = None
     continued: bool = False
     primitive_s: float | None = None
+    physics: str | None = None  # identifying: the likeliest guess of the world's physics
 
 
 @dataclass(frozen=True)

@@ -26,7 +26,9 @@ computed once, then every draw reuses it) and makes a fresh controller per run.
   carries on while the rest of its primitive, simulated from the observed pose, stays free
   (with a way on) among the obstacles grown as when it was chosen or one margin narrower; else
   a new decision starts a new primitive there. The robot runs a primitive in parts exactly as
-  it would run it whole (`RobotRun.start`, `RobotRun.advance`).
+  it would run it whole (`RobotRun.start`, `RobotRun.advance`). Adapting with ``sysid``, it
+  scores guesses of the world's friction and gravity by each part it ran and simulates every
+  check in the likeliest (`gaitplan.plan.identify`).
 - ``policy``: the lattice policy of `gaitplan.plan.policy` (value iteration once per scenario,
   one lookup per decision, body sweeps checked against the obstacles; with every sweep
   touching them, the clearest gait).
@@ -46,11 +48,19 @@ import numpy as np
 
 from gaitplan.errors import PlannerError
 from gaitplan.geometry import SE2, wrap_angle
-from gaitplan.plan.adapt import ARCHIVE_ADAPTATIONS, Predictor, make_correction
+from gaitplan.plan.adapt import (
+    ADAPTATIONS,
+    ARCHIVE_ADAPTATIONS,
+    IDENTIFYING_ADAPTATIONS,
+    Predictor,
+    corrects_motions,
+    make_correction,
+)
 from gaitplan.plan.controls import ControlSet, with_archive_gaits
 from gaitplan.plan.disturbance import DisturbanceDraw
 from gaitplan.plan.drive import actuator_values
 from gaitplan.plan.execute import SAMPLE_EVERY_STEPS, Decision, Execution, RobotRun
+from gaitplan.plan.identify import PhysicsIdentifier, physics_guesses
 from gaitplan.plan.propagation import Edge, PhysicsPropagator
 from gaitplan.plan.scenario import Scenario
 from gaitplan.plan.tracking import PathTracker
@@ -138,6 +148,8 @@ class ExecutorKind:
     # runs a plan's short primitives for their own length; False: decides once per
     # `primitive_duration_s`, so its plans use whole primitives only
     runs_short_primitives: bool = False
+    # the adaptation models it takes (`gaitplan.plan.adapt`)
+    adaptations: tuple[str, ...] = ("none",)
 
 
 EXECUTORS: dict[str, ExecutorKind] = {}
@@ -275,7 +287,7 @@ def _predictor(planned: PlannedRun, sweeps: list) -> Callable[[], _Experience]:
 
     def fresh() -> _Experience:
         model = make_correction(planned.adapt, unit)
-        return _Experience(Predictor(controls, from_rest, model), planned.adapt != "none")
+        return _Experience(Predictor(controls, from_rest, model), corrects_motions(planned.adapt))
 
     return fresh
 
@@ -332,6 +344,12 @@ class _Replan:
     predicted: SimState | None = None
     predicted_pose: SE2 | None = None  # its pose, as the simulation's path read it
     running: _Running | None = None  # the primitive now running
+    # identifying the physics (``sysid``): `physics` of every guess (the nominal one first),
+    # the guesses' likelihoods and states, and the observed pose and step of the running
+    # primitive where its part now running started
+    guessed: list[list[PhysicsPropagator]] = field(default_factory=list)
+    identifier: PhysicsIdentifier | None = None
+    part_start: tuple[SE2, int] | None = None
 
     def __post_init__(self) -> None:
         self._follow(self.planned.chain)
@@ -344,6 +362,8 @@ class _Replan:
     def decide(self, observed: SE2, time_s: float) -> Decision:
         t0 = time.perf_counter()
         running = self.running
+        if self.identifier is not None and running is not None:
+            self._identify(running, observed)
         if running is not None and running.steps_run < self.check_steps[-1]:
             if self._carries_on(running, observed):
                 return self._next_part(running, observed, time_s, t0, continued=True)
@@ -437,6 +457,43 @@ class _Replan:
             ends=ends,
         )
 
+    def _identify(self, running: _Running, observed: SE2) -> None:
+        """Score the physics guesses still plausible by the part of a primitive that just ran
+        (to a check or the primitive's end): each re-simulated from its own state, moved onto
+        the observed pose where the part started, with the setpoints the part ran, in one
+        batched rollout over their models. Then gaits are checked in the likeliest guess,
+        from its state."""
+        ident = self.identifier
+        start_pose, from_step = self.part_start
+        guesses = [int(k) for k in np.flatnonzero(ident.plausible)]
+        worlds = [self.guessed[k][0].world for k in guesses]
+        parents = np.stack(
+            [
+                w.simulator.placed_at(ident.states[k], start_pose, current=ident.poses[k])
+                for k, w in zip(guesses, worlds)
+            ]
+        )
+        values = running.values[from_step : running.steps_run]
+        trace, states = worlds[0].simulator.rollout_actuators(
+            parents,
+            np.broadcast_to(values, (len(guesses), *values.shape)),
+            SAMPLE_EVERY_STEPS,
+            models=[w.model for w in worlds],
+        )
+        ends = [
+            (states[b], SE2(*trace.reference_xy_m[b, -1], trace.heading_rad[b, -1]))
+            for b in range(len(guesses))
+        ]
+        motions = [start_pose.relative(pose) for _, pose in ends]
+        with_heading = self.planned.world.spec.heading_kind is not HeadingKind.TRAVEL_DIRECTION
+        share = len(values) / self.check_steps[-1]
+        ident.observe(guesses, motions, ends, start_pose.relative(observed), with_heading, share)
+        best = ident.best
+        self.physics = self.guessed[best]
+        if running.steps_run == self.check_steps[-1]:  # the next decision starts from here
+            self.predicted = SimState(ident.states[best], self.predicted.cpg)
+            self.predicted_pose = ident.poses[best]
+
     def _with_way_on(self, edges: list[Edge], then: list[int], level: int) -> list[Edge]:
         """`edges` (simulated at margin `level`) with a free one that does not reach the goal
         counted free only if gait `then[k]`, run on from its end for `WAY_ON_PRIMITIVES` of
@@ -482,6 +539,9 @@ class _Replan:
             return True
         world = self.planned.world
         cpg = running.cpg_at(world, running.steps_run)
+        if self.identifier is not None:  # the likeliest guess's state here
+            best = self.identifier.best
+            state, pose = self.identifier.states[best], self.identifier.poses[best]
         placed = world.simulator.placed_at(state, observed, current=pose)
         later = tuple(k - running.steps_run for k in self.check_steps if k > running.steps_run)
         narrower = min(running.level + 1, len(self.physics) - 1)
@@ -512,6 +572,7 @@ class _Replan:
         """Run the running gait to its next check: the decision, and the predicted state
         there when that is the primitive's end."""
         steps = next(k for k in self.check_steps if k > running.steps_run) - running.steps_run
+        self.part_start = (observed, running.steps_run)
         running.steps_run += steps
         if running.steps_run == self.check_steps[-1]:
             state, pose = running.ahead[running.steps_run]
@@ -527,6 +588,7 @@ class _Replan:
             recorded.get("ends", ()),
             steps * self.planned.world.simulator.dt_s,
             continued,
+            physics=None if self.identifier is None else self.identifier.likeliest.name,
         )
 
     def _start(self, observed: SE2) -> PlanningWorld:
@@ -547,7 +609,7 @@ class _Replan:
         has learnt when adapting."""
         if budget_s <= 0:
             return None
-        if not self.experience.adapting:
+        if not self.experience.adapting:  # also when identifying: the library's motions
             return self.planned.replan(start, budget_s)
         predictor = self.experience.predictor
         return self.planned.replan(start, budget_s, lambda c: predictor.motion(c.index, c.index))
@@ -587,10 +649,35 @@ def _prepare_replan(planned: PlannedRun):
     sweeps = body_sweeps(planned.world)
     experience = _predictor(planned, sweeps)
     check_steps = _check_steps(planned.world)
-    physics = [PhysicsPropagator(w, checkpoint_steps=check_steps) for w in planned.margin_worlds()]
+    margins = planned.margin_worlds()
+    physics = [PhysicsPropagator(w, checkpoint_steps=check_steps) for w in margins]
+    guesses, guessed = (), []
+    if planned.adapt in IDENTIFYING_ADAPTATIONS:
+        guesses = physics_guesses(planned.world.scenario.world.gravity_m_s2)
+        guessed = [physics] + [
+            [PhysicsPropagator(g.world(w), checkpoint_steps=check_steps) for w in margins]
+            for g in guesses[1:]
+        ]
+
+    def identifier() -> PhysicsIdentifier | None:
+        if not guesses:
+            return None
+        starts = [g[0].world for g in guessed]
+        return PhysicsIdentifier(
+            guesses, [w.start_state.physics for w in starts], [w.start_pose for w in starts]
+        )
 
     def controller() -> _Replan:
-        return _Replan(planned, budget, sweeps, experience(), check_steps, physics=physics)
+        return _Replan(
+            planned,
+            budget,
+            sweeps,
+            experience(),
+            check_steps,
+            physics=physics,
+            guessed=guessed,
+            identifier=identifier(),
+        )
 
     return Prepared(controller, allowance, planned.world.problem.controls)
 
@@ -667,11 +754,18 @@ register_executor(
 )
 register_executor(
     ExecutorKind(
-        "replan", "follow the plan, re-plan from the observed pose when off", _prepare_replan
+        "replan",
+        "follow the plan, re-plan from the observed pose when off",
+        _prepare_replan,
+        adaptations=ADAPTATIONS,
     )
 )
 register_executor(
     ExecutorKind(
-        "policy", "value-iteration feedback policy over the library", _prepare_policy, False
+        "policy",
+        "value-iteration feedback policy over the library",
+        _prepare_policy,
+        False,
+        adaptations=tuple(a for a in ADAPTATIONS if a not in IDENTIFYING_ADAPTATIONS),
     )
 )

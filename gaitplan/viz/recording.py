@@ -240,7 +240,8 @@ def _log_execution(rec: rr.RecordingStream, sol: Solution, ex: Execution) -> Non
 def _log_decisions(rec: rr.RecordingStream, ex: Execution) -> None:
     """A closed-loop run's decisions on the `sim_time` timeline: the observed pose against the
     true one at each decision (and check within a primitive), and each re-plan's waypoints at
-    the time it was made."""
+    the time it was made; identifying, the likeliest physics whenever it changes."""
+    physics = None
     for d in ex.decisions:
         rec.set_time("sim_time", duration=d.time_s)
         k = int(np.searchsorted(ex.time_s, d.time_s - 1e-9))
@@ -264,6 +265,9 @@ def _log_decisions(rec: rr.RecordingStream, ex: Execution) -> None:
                     [_xyz(a, 0.05) for a in arcs], colors=[[120, 200, 255]], radii=0.006
                 ),
             )
+        if d.physics is not None and d.physics != physics:  # identifying: a new likeliest guess
+            physics = d.physics
+            rec.log("world/decisions/physics", rr.TextLog(f"likeliest physics: {physics}"))
         if d.replanned:
             xy = np.array([w[:2] for w in d.plan_waypoints])
             rec.log(
