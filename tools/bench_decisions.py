@@ -35,7 +35,7 @@ def main() -> None:
     parser.add_argument("--draws", type=int, default=3)
     parser.add_argument("--disturb", default="moderate")
     parser.add_argument("--clearance", type=float, default=None, help="default: the study's")
-    parser.add_argument("--adapt", default="none", help="the adaptation model (none, per-gait, gp)")
+    parser.add_argument("--adapt", default="none", help="the adaptation model (gaitplan.plan.adapt)")
     args = parser.parse_args()
     given = {s: 0.1 for s in args.scenarios} or DEFAULT_SCENARIOS
     chosen = {s: c if args.clearance is None else args.clearance for s, c in given.items()}

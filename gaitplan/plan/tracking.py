@@ -122,7 +122,8 @@ class PathTracker:
         those is free, then the same at each narrower margin; a gait whose edge collides,
         tips or leaves the bounds is no candidate, and the others are ranked with the
         simulated end pose (plus the adaptation model's correction). Once `out_of_time()`
-        says the decision's budget is spent, no further group is simulated. When none is
+        says the decision's budget is spent, no further group, nor the rest of one in
+        batches of `SIMULATED_FIRST`, is simulated. When none is
         free, the simulated gait that stays free longest, if that is at least `min_free_s`
         (the executor checks it again by then, and cuts it short if it would collide), before
         the clearest sweep."""
@@ -136,25 +137,35 @@ class PathTracker:
         ranked = sorted(range(len(self.sweeps)), key=lambda k: costs.get(k, math.inf))
         best = ranked[:SIMULATED_FIRST]
         rest = ranked[SIMULATED_FIRST:]
-        tries = [(chunk, level) for level in range(margins) for chunk in (best, rest)]
+        tries = [(group, level) for level in range(margins) for group in (best, rest)]
         partly: dict[int, float] = {}  # control -> how long its narrowest-margin edge stays free
-        for k, (chunk, level) in enumerate(tries):
-            if not chunk:
-                continue
-            if k > 0 and out_of_time is not None and out_of_time():
-                break
-            edges = simulate(chunk, level)
-            moves = [
-                self._simulated_move(pose, c, edge, predictor)
-                for c, edge in zip(chunk, edges)
-                if edge.valid
-            ]
+        first, spent = True, False
+        for group, level in tries:
+            moves, edges_of = [], {}
+            # simulated `SIMULATED_FIRST` at a time, so that a library with many gaits (the
+            # archive's added) stops within its budget too; all of them, it is one batch
+            for chunk in (
+                group[i : i + SIMULATED_FIRST] for i in range(0, len(group), SIMULATED_FIRST)
+            ):
+                if not first and out_of_time is not None and out_of_time():
+                    spent = True
+                    break
+                first = False
+                edges = simulate(chunk, level)
+                edges_of.update(zip(chunk, edges))
+                moves += [
+                    self._simulated_move(pose, c, e, predictor)
+                    for c, e in zip(chunk, edges)
+                    if e.valid
+                ]
             if moves:
                 return min(
                     moves, key=lambda m: self._lookahead_cost(m, previous, predictor)
                 ).control
-            for c, edge in zip(chunk, edges):
+            for c, edge in edges_of.items():
                 partly[c] = edge.free_s or 0.0
+            if spent:
+                break
         longest = max(partly, key=lambda c: (partly[c], -costs.get(c, math.inf)), default=None)
         if min_free_s is not None and longest is not None and partly[longest] >= min_free_s:
             self.stuck = True
