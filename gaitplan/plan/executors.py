@@ -695,7 +695,9 @@ def _check_steps(world: PlanningWorld) -> tuple[int, ...]:
     A robot whose heading is its direction of travel (SUPERball) keeps one part: a simulation of
     part of a primitive reads that heading from a path too short to match the executed robot's
     (which has the path before it), so its re-posed checks turned the state and cut an
-    undisturbed plan short (goal2 collided at 25.5 s of 34.2)."""
+    undisturbed plan short (goal2 collided at 25.5 s of 34.2). Checked four times with its
+    state moved onto the observed position but not turned, it ran that plan exactly but
+    reached goal2 at `moderate` in 0 of 20 draws, against 1 of 20 (robustness README, round 6)."""
     sim = world.simulator
     samples = sim.steps(world.problem.controls.duration_s) // SAMPLE_EVERY_STEPS
     checks = 1 if world.spec.heading_kind is HeadingKind.TRAVEL_DIRECTION else CHECKS_PER_PRIMITIVE
