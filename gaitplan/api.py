@@ -640,8 +640,6 @@ def solve(
     checks.finite(clearance_m, "clearance_m", low=0.0, high=10.0)
     checks.one_of(adapt, "adapt", ADAPTATIONS)
     check_knobs(planner_options)  # before any file is read; the planner's own are checked below
-    if adapt != "none" and execute == "open-loop":
-        raise InputError("adapt: open-loop decides nothing; adapt with replan or policy", "adapt")
     _check_adaptations(execute, [adapt])
     disturbance = None if disturb is None else load_disturbance(disturb)
     problem = load_problem(

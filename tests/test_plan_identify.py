@@ -12,7 +12,12 @@ import pytest
 import gaitplan
 from gaitplan.geometry import SE2
 from gaitplan.plan import PlanningWorld, load_problem
-from gaitplan.plan.identify import PhysicsGuess, PhysicsIdentifier, physics_guesses
+from gaitplan.plan.identify import (
+    PhysicsGuess,
+    PhysicsIdentifier,
+    physics_guesses,
+    settled_start,
+)
 from gaitplan.worlds import GRAVITY_PRESETS_M_S2
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -29,8 +34,9 @@ def test_a_guess_simulates_its_own_physics_and_leaves_the_nominal_model_alone():
     assert world.model.opt.gravity[2] == pytest.approx(-9.81)
     assert np.array_equal(world.model.geom_friction[:, 0], friction)
     # the robot starts at rest as it settles under the guess's gravity, at the scenario's start
-    assert slippery_mars.start_pose.x == pytest.approx(world.start_pose.x, abs=0.01)
-    assert slippery_mars.simulator.rest_state is not world.simulator.rest_state
+    physics, pose = settled_start(slippery_mars)
+    assert pose.x == pytest.approx(world.start_pose.x, abs=0.01)
+    assert not np.array_equal(physics, world.start_state.physics)
 
 
 def test_the_guesses_start_with_the_nominal_physics_and_cover_every_gravity_preset():
@@ -75,6 +81,8 @@ def test_the_policy_does_not_take_sysid_one_line_error(tmp_path):
     assert out.returncode == 1
     assert out.stderr.count("\n") == 1 and "adapt: policy takes none of sysid" in out.stderr
     assert not any(tmp_path.iterdir())
+    with pytest.raises(gaitplan.InputError, match="adapt: open-loop takes none of gp"):
+        gaitplan.solve(GOAL1, adapt="gp")
     with pytest.raises(gaitplan.InputError, match="adapt: policy takes none of sysid"):
         gaitplan.robustness(
             [GOAL1], ["replan", "policy"], ["none"], tmp_path / "out", adapt="sysid"

@@ -60,7 +60,7 @@ from gaitplan.plan.controls import ControlSet, with_archive_gaits
 from gaitplan.plan.disturbance import DisturbanceDraw
 from gaitplan.plan.drive import actuator_values
 from gaitplan.plan.execute import SAMPLE_EVERY_STEPS, Decision, Execution, RobotRun
-from gaitplan.plan.identify import PhysicsIdentifier, physics_guesses
+from gaitplan.plan.identify import PhysicsIdentifier, physics_guesses, settled_start
 from gaitplan.plan.propagation import Edge, PhysicsPropagator
 from gaitplan.plan.scenario import Scenario
 from gaitplan.plan.tracking import PathTracker
@@ -659,13 +659,12 @@ def _prepare_replan(planned: PlannedRun):
             for g in guesses[1:]
         ]
 
+    starts = [settled_start(g[0].world) for g in guessed]  # each guess's own rest
+
     def identifier() -> PhysicsIdentifier | None:
         if not guesses:
             return None
-        starts = [g[0].world for g in guessed]
-        return PhysicsIdentifier(
-            guesses, [w.start_state.physics for w in starts], [w.start_pose for w in starts]
-        )
+        return PhysicsIdentifier(guesses, [s for s, _ in starts], [p for _, p in starts])
 
     def controller() -> _Replan:
         return _Replan(

@@ -58,6 +58,14 @@ class PhysicsGuess:
         return nominal.with_model(model)
 
 
+def settled_start(world: PlanningWorld) -> tuple[np.ndarray, SE2]:
+    """The physics state and pose of the robot at the scenario's start, at rest as it settles
+    in `world`'s own model (a guess's gravity and friction)."""
+    sim = world.simulator
+    physics = sim.placed_at(sim.rest_state, world.scenario.start)
+    return physics, sim.pose_of(physics)
+
+
 def physics_guesses(nominal_gravity_m_s2: float) -> tuple[PhysicsGuess, ...]:
     """The guesses an identifying executor weighs: the nominal one first."""
     gravities = [nominal_gravity_m_s2] + sorted(

@@ -98,16 +98,12 @@ class PlanningWorld:
 
     def with_model(self, model) -> PlanningWorld:
         """This world (same problem, start) simulated in `model`, a copy of its model with other
-        physical parameters (same structure): a physics guess of an identifying executor. It
-        starts at rest as settled in `model`."""
+        physical parameters (same structure): a physics guess of an identifying executor."""
         out = copy.copy(self)
         out.model = model
-        out.simulator = sim = RobotSimulator(
+        out.simulator = RobotSimulator(
             self.spec, model=model, n_threads=self.simulator.n_threads, world=self.scenario.world
         )
-        physics = sim.placed_at(sim.rest_state, self.scenario.start)
-        out.start_state = SimState(physics, self.start_state.cpg)
-        out.start_pose = sim.pose_of(physics)
         return out
 
     def starting_at(self, state: SimState, pose: SE2 | None = None) -> PlanningWorld:
