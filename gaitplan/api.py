@@ -546,12 +546,14 @@ def make_scenario(
     return scenario_from_dict(raw, f"scenario {name!r}")
 
 
-def _check_adaptations(execute: str, adapts: list[str]) -> None:
-    """InputError unless executor `execute` takes one of the adaptation models `adapts`."""
+def _check_adaptations(execute: str, adapts: list[str], benchmark: bool = False) -> None:
+    """InputError unless executor `execute` takes the adaptation model of a run (`adapts`: one)
+    or, in a `benchmark`, runs with one of `adapts` (`ExecutorKind.runs_with`)."""
     from gaitplan.plan.executors import get_executor
 
-    takes = get_executor(execute).adaptations
-    if not any(a in takes for a in adapts):
+    kind = get_executor(execute)
+    takes = kind.adaptations
+    if not (kind.runs_with(adapts) if benchmark else all(a in takes for a in adapts)):
         raise InputError(
             f"adapt: {execute} takes none of {', '.join(adapts)}; it takes {', '.join(takes)}",
             "adapt",
@@ -851,8 +853,7 @@ def robustness(
     for name in adapts:
         checks.one_of(name, "adapt", ADAPTATIONS)
     for name in names:
-        if name != "open-loop":
-            _check_adaptations(name, adapts)
+        _check_adaptations(name, adapts, benchmark=True)
     if workers is not None:
         checks.count(workers, "workers", high=checks.MAX_WORKERS)
     check_executor(executor, address)

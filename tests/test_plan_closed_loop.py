@@ -17,6 +17,7 @@ from gaitplan.bench.robustness import wilson_interval
 from gaitplan.geometry import SE2
 from gaitplan.plan import PlanningWorld, load_problem
 from gaitplan.plan.adapt import Predictor
+from gaitplan.plan.closed_loop import PlannedRun
 from gaitplan.plan.disturbance import (
     DISTURBANCE_PRESETS,
     Disturbance,
@@ -25,9 +26,10 @@ from gaitplan.plan.disturbance import (
     load_disturbance,
 )
 from gaitplan.plan.execute import RobotRun
-from gaitplan.plan.executors import PlannedRun, get_executor, way_on_steps
+from gaitplan.plan.executors import get_executor
 from gaitplan.plan.policy import LatticePolicy
 from gaitplan.plan.propagation import ExpectedPropagator, PhysicsPropagator
+from gaitplan.plan.replan import way_on_steps
 from gaitplan.plan.scenario import Cylinder
 from gaitplan.plan.summary import solve_text
 from gaitplan.plan.sweep import AXIS_SPACING_M, body_sweeps
@@ -456,14 +458,14 @@ def test_a_check_within_a_primitive_cuts_short_a_gait_whose_rest_would_collide()
 
 
 def test_replan_checks_four_times_a_primitive_but_a_rolling_robot_once():
-    from gaitplan.plan.executors import _check_steps
+    from gaitplan.plan.replan import primitive_check_steps
 
     snake = PlanningWorld(load_problem(GOAL1))
     ball = PlanningWorld(load_problem(ROOT / "scenarios/superball/goal2.yaml"))
-    steps = _check_steps(snake)
+    steps = primitive_check_steps(snake)
     assert len(steps) == 4 and steps == tuple(sorted(steps))
     assert steps[-1] == snake.simulator.steps(snake.problem.controls.duration_s)
-    assert _check_steps(ball) == (ball.simulator.steps(ball.problem.controls.duration_s),)
+    assert primitive_check_steps(ball) == (ball.simulator.steps(ball.problem.controls.duration_s),)
 
 
 def test_a_primitive_run_in_parts_is_the_primitive_run_whole():

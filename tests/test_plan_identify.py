@@ -87,3 +87,15 @@ def test_the_policy_does_not_take_sysid_one_line_error(tmp_path):
         gaitplan.robustness(
             [GOAL1], ["replan", "policy"], ["none"], tmp_path / "out", adapt="sysid"
         )
+
+
+def test_a_benchmark_runs_each_executor_with_the_adaptations_it_takes():
+    """The registry alone says which cells a benchmark runs: open loop once, unadapted, whatever
+    is asked; the policy every model asked for but `sysid`."""
+    from gaitplan.plan.executors import get_executor
+
+    asked = ("gp", "sysid", "per-gait")
+    assert get_executor("open-loop").runs_with(asked) == ("none",)
+    assert get_executor("policy").runs_with(asked) == ("gp", "per-gait")
+    assert get_executor("replan").runs_with(asked) == asked
+    assert get_executor("policy").runs_with(("sysid",)) == ()

@@ -166,11 +166,7 @@ def run_robustness(
         Cell(str(Path(s).absolute()), e, d, 1 if d in nominal else draws, seed, clearance_m, a)
         for s in scenarios
         for e in executors
-        for a in (
-            ("none",)
-            if e == "open-loop"
-            else [a for a in adapts if a in get_executor(e).adaptations]
-        )
+        for a in get_executor(e).runs_with(adapts)
         for d in disturbances
     ]
     rows_of: dict[Cell, list[dict]] = {}

@@ -368,8 +368,9 @@ ORACLE_ALLOWANCE_S = 40.0  # the study's is 26 s (2 x the 8 s plan + 10 primitiv
 
 
 def oracle(data: Path, out: Path, draws: int) -> None:
+    from gaitplan.plan.closed_loop import Experience, Prepared
     from gaitplan.plan.controls import Control
-    from gaitplan.plan.executors import Prepared, _Experience, _Policy, run_executor
+    from gaitplan.plan.executors import _Policy, run_executor
     from gaitplan.plan.policy import LatticePolicy
 
     spec, archive, library, got, both = _load(data)
@@ -413,7 +414,7 @@ def oracle(data: Path, out: Path, draws: int) -> None:
                 for k in range(n):
                     draw = draw_disturbance(disturbance, 0, k, len(spec.actuators), executed.model.nbody)  # fmt: skip
                     prepared = Prepared(
-                        lambda p=policy: _Policy(p, _Experience(p.predictor(), False)),
+                        lambda p=policy: _Policy(p, Experience(p.predictor(), False)),
                         ORACLE_ALLOWANCE_S,
                         true,
                     )
