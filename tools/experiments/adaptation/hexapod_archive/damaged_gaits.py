@@ -369,7 +369,6 @@ ORACLE_ALLOWANCE_S = 40.0  # the study's is 26 s (2 x the 8 s plan + 10 primitiv
 
 def oracle(data: Path, out: Path, draws: int) -> None:
     from gaitplan.plan.closed_loop import Experience, Prepared
-    from gaitplan.plan.controls import Control
     from gaitplan.plan.executors import _Policy, run_executor
     from gaitplan.plan.policy import LatticePolicy
 
@@ -377,13 +376,7 @@ def oracle(data: Path, out: Path, draws: int) -> None:
     scenario = load_scenario(SCENARIO)
     world = PlanningWorld(load_problem(scenario).with_clearance(0.1), seed=0)
     executed = PlanningWorld(load_problem(scenario), seed=0)
-    template = world.problem.controls.controls[0].transition
-    gait_sets = {
-        "library": list(archive.rows_of(library)),
-        "archive-best": sorted(
-            best[0] for _, lo, hi in _yaw_ranges(spec) if (best := _best_in(got, both, lo, hi))
-        ),
-    }
+    gait_sets = _gait_sets(spec, archive, library, got, both)
     damage = load_disturbance(DAMAGE)
     cases = {
         "moderate+damage": (damage, draws),
@@ -397,17 +390,7 @@ def oracle(data: Path, out: Path, draws: int) -> None:
         writer.writerow(["gaits", "disturbance", "draw", "n_gaits", "expected_s", "reached_goal",
                          "collided", "time_to_goal_s", "min_distance_m", "decisions"])  # fmt: skip
         for name, rows in gait_sets.items():
-            controls = []
-            for i, k in enumerate(rows):
-                m = got[(k, "damaged")]
-                dy = float(np.mean([float(v) for v in _column(data, k, "dy")]))
-                t = dataclasses.replace(
-                    template, dx_m=m.forward_m_s, dy_m=dy, dtheta_rad=math.radians(m.yaw_deg_s)
-                )
-                controls.append(Control(i, f"row{k}", np.array(archive.outcomes[k].params), t))
-            true = dataclasses.replace(
-                world.problem.controls, controls=tuple(controls), switch=None, from_rest=None
-            )
+            true = _true_controls(data, world, archive, got, rows)
             policy = LatticePolicy.build(world.with_controls(true))
             _, expected_s = policy.decide(world.start_pose, None)
             for case, (disturbance, n) in cases.items():
@@ -427,6 +410,82 @@ def oracle(data: Path, out: Path, draws: int) -> None:
                                      f"{e.min_distance_m:.3f}", len(e.decisions)])  # fmt: skip
                     f.flush()
                     print(name, case, k, e.reached_goal, f"{e.min_distance_m:.2f}", file=sys.stderr)
+
+
+def _gait_sets(spec, archive, library, got, both) -> dict[str, list[int]]:
+    """The archive rows of the library's 12 gaits, and of the fastest damaged-stable archive
+    gait of each damaged yaw bin."""
+    return {
+        "library": list(archive.rows_of(library)),
+        "archive-best": sorted(
+            best[0] for _, lo, hi in _yaw_ranges(spec) if (best := _best_in(got, both, lo, hi))
+        ),
+    }
+
+
+def _true_controls(data: Path, world, archive, got, rows: list[int]):
+    """`world`'s control set made of the archive gaits `rows`, each expected to move as it
+    does on the damaged robot (its steady forward speed, mean dy and yaw rate of gaits.csv)."""
+    from gaitplan.plan.controls import Control
+
+    template = world.problem.controls.controls[0].transition
+    controls = []
+    for i, k in enumerate(rows):
+        m = got[(k, "damaged")]
+        dy = float(np.mean([float(v) for v in _column(data, k, "dy")]))
+        t = dataclasses.replace(
+            template, dx_m=m.forward_m_s, dy_m=dy, dtheta_rad=math.radians(m.yaw_deg_s)
+        )
+        controls.append(Control(i, f"row{k}", np.array(archive.outcomes[k].params), t))
+    return dataclasses.replace(
+        world.problem.controls, controls=tuple(controls), switch=None, from_rest=None
+    )
+
+
+def plans(data: Path, out: Path) -> None:
+    """The informed A* from the start over the damaged robot's true steady motions (`oracle`'s
+    two gait sets) and over the library's expectations, planned 0.2 m and 0.1 m clear: the
+    plan's duration, nodes and wall time against the closed-loop allowance (2 × the library's
+    plan + 10 primitives)."""
+    import time
+
+    from gaitplan.plan.planners import PlannerOptions, get_planner
+    from gaitplan.plan.propagation import ExpectedPropagator
+
+    spec, archive, library, got, both = _load(data)
+    scenario = load_scenario(SCENARIO)
+    with out.open("w", newline="") as f:
+        writer = csv.writer(f)
+        writer.writerow(
+            ["clearance_m", "gaits", "status", "plan_s", "nodes", "wall_s", "gaits_run"]
+        )
+        for clearance in (0.2, 0.1):
+            world = PlanningWorld(load_problem(scenario).with_clearance(clearance), seed=0)
+            sets = {"library-expected": world.problem.controls} | {
+                f"{name}-damaged": _true_controls(data, world, archive, got, rows)
+                for name, rows in _gait_sets(spec, archive, library, got, both).items()
+            }
+            for name, controls in sets.items():
+                planned = world.with_controls(controls)
+                search = ExpectedPropagator(planned.problem, planned)
+                t0 = time.perf_counter()
+                outcome = get_planner("astar").plan(
+                    search, PlannerOptions(time_limit_s=120, seed=0)
+                )
+                wall = time.perf_counter() - t0
+                chain = [] if outcome.goal_node is None else outcome.tree.lineage(outcome.goal_node)
+                plan_s = f"{chain[-1].g_s:.1f}" if chain else ""
+                run = " ".join(str(n.control) for n in chain[1:])
+                writer.writerow([clearance, name, outcome.status, plan_s, outcome.nodes_expanded, f"{wall:.2f}", run])  # fmt: skip
+                print(
+                    clearance,
+                    name,
+                    outcome.status,
+                    plan_s,
+                    outcome.nodes_expanded,
+                    f"{wall:.2f}",
+                    file=sys.stderr,
+                )
 
 
 def _column(data: Path, row: int, quantity: str) -> list[str]:
@@ -452,6 +511,9 @@ def main() -> None:
     o.add_argument("--data", type=Path, default=HERE / "gaits.csv")
     o.add_argument("--out", type=Path, default=HERE / "oracle_runs.csv")
     o.add_argument("--draws", type=int, default=20)
+    pl = sub.add_parser("plans")
+    pl.add_argument("--data", type=Path, default=HERE / "gaits.csv")
+    pl.add_argument("--out", type=Path, default=HERE / "perfect_plans.csv")
     args = parser.parse_args()
     if args.command == "simulate":
         simulate(args.out)
@@ -459,6 +521,8 @@ def main() -> None:
         summarise(args.data)
     elif args.command == "oracle":
         oracle(args.data, args.out, args.draws)
+    elif args.command == "plans":
+        plans(args.data, args.out)
     elif args.command == "starts":
         starts(args.data, args.out)
     else:
