@@ -92,7 +92,14 @@ def se2_exp(twist: np.ndarray) -> SE2:
 def arc_points(start: SE2, delta: SE2, n: int = 8) -> np.ndarray:
     """``(n, 2)`` positions along the constant-curvature arc from `start` by `delta`: the
     flow of `se2_log(delta)` for times 0..1, in one vectorised step."""
-    vx, vy, w = se2_log(delta)
+    return arcs_points(start, delta.as_array()[None], n)[0]
+
+
+def arcs_points(start: SE2, deltas: np.ndarray, n: int = 8) -> np.ndarray:
+    """``(m, n, 2)``: `arc_points` from `start` of each of the motions `deltas` ``(m, 3)``
+    (dx m, dy m, dθ rad), in one vectorised step."""
+    twists = np.array([se2_log(SE2(*d)) for d in deltas])  # (m, 3)
+    vx, vy, w = (twists[:, k : k + 1] for k in range(3))
     s = np.linspace(0.0, 1.0, n)
     th = s * w
     small = np.abs(th) < 1e-9  # as se2_exp: a straight line there
@@ -102,4 +109,4 @@ def arc_points(start: SE2, delta: SE2, n: int = 8) -> np.ndarray:
     x = a * vx - b * vy
     y = b * vx + a * vy
     c, si = math.cos(start.theta), math.sin(start.theta)
-    return np.column_stack([start.x + c * x - si * y, start.y + si * x + c * y])
+    return np.stack([start.x + c * x - si * y, start.y + si * x + c * y], axis=-1)

@@ -46,3 +46,14 @@ def test_exp_log_roundtrip_and_arc_ends():
         pts = arc_points(start, d)
         assert np.allclose(pts[0], [1.0, 2.0])
         assert np.allclose(pts[-1], start.compose(d).as_array()[:2])
+
+
+def test_many_arcs_at_once_are_each_arc_alone():
+    from gaitplan.geometry import arc_points, arcs_points
+
+    start = SE2(1.0, -2.0, 2.8)
+    deltas = np.array([[0.6, 0.1, 0.4], [0.5, 0.0, 0.0], [0.1, -0.3, -2.5], [0.3, 0.2, 1e-12]])
+    many = arcs_points(start, deltas, 16)
+    assert many.shape == (4, 16, 2)
+    for d, arc in zip(deltas, many):
+        np.testing.assert_array_equal(arc, arc_points(start, SE2(*d), 16))

@@ -33,7 +33,13 @@ from gaitplan.plan.replan import way_on_steps
 from gaitplan.plan.scenario import Cylinder
 from gaitplan.plan.summary import solve_text
 from gaitplan.plan.sweep import AXIS_SPACING_M, body_sweeps
-from gaitplan.plan.tracking import PathTracker, clearance_m, clearest_control, transform
+from gaitplan.plan.tracking import (
+    PathTracker,
+    clearance_m,
+    clearest_control,
+    free_controls,
+    transform,
+)
 from gaitplan.plan.tree import Node
 from gaitplan.plan.world import SimState
 
@@ -262,6 +268,34 @@ def test_a_body_sweep_is_the_links_themselves_not_their_bounding_spheres(scenari
     balls = [model.geom_size[g][0] for g in range(model.ngeom) if int(model.geom_type[g]) == 2]
     assert sweep.radii_m.max() <= max([widest, *balls]) < sphere
     assert sweep.radii_m.max() >= half_width
+
+
+def test_the_sweep_check_leaves_out_only_cylinders_out_of_every_discs_reach():
+    """The dense field's 40 cylinders: which gaits' sweeps are free from a pose is what every
+    disc of every sweep against every cylinder says, though `free_controls` checks only the
+    cylinders within the sweeps' reach of the pose."""
+    world = PlanningWorld(load_problem(ROOT / "scenarios/hard/dense_field.yaml"))
+    sweeps = body_sweeps(world)
+    cx, cy, r = np.array([(c.x, c.y, c.radius_m) for c in world.scenario.obstacles]).T
+    b = world.scenario.bounds
+    rng = np.random.default_rng(0)
+    mixed = 0
+    for _ in range(40):
+        pose = SE2(rng.uniform(b.xmin, b.xmax), rng.uniform(b.ymin, b.ymax), rng.uniform(-3, 3))
+        brute = []
+        for sweep in sweeps:
+            xy = transform(pose, sweep.centres_m)
+            to_cylinders = np.hypot(xy[:, :1] - cx, xy[:, 1:] - cy) - r  # (discs, cylinders)
+            inside = np.minimum(
+                np.minimum(xy[:, 0] - b.xmin, b.xmax - xy[:, 0]),
+                np.minimum(xy[:, 1] - b.ymin, b.ymax - xy[:, 1]),
+            )
+            clear = np.minimum(inside, to_cylinders.min(axis=1))
+            brute.append(bool((clear >= sweep.radii_m + 0.05).all()))
+        got = free_controls(world, pose, sweeps, 0.05)
+        assert got.tolist() == brute
+        mixed += 0 < sum(brute) < len(brute)
+    assert mixed >= 5  # poses where some sweeps are blocked and some free
 
 
 @pytest.mark.slow

@@ -14,14 +14,15 @@ observed pose, so the body's actual shape and transient are what decides a colli
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 import numpy as np
 
-from gaitplan.geometry import SE2, arc_points, wrap_angle
+from gaitplan.geometry import SE2, arcs_points, wrap_angle
 from gaitplan.plan.adapt import Predictor, corrected
 from gaitplan.plan.propagation import Edge
+from gaitplan.plan.scenario import Cylinder
 from gaitplan.plan.sweep import Sweep
 from gaitplan.plan.world import PlanningWorld
 
@@ -35,13 +36,19 @@ MARGIN_M = 0.0  # beyond the clearance the planner already grew the obstacles by
 ARC_POINTS = 16
 
 
-def clearance_m(world: PlanningWorld, x: np.ndarray, y: np.ndarray) -> np.ndarray:
+def clearance_m(
+    world: PlanningWorld, x: np.ndarray, y: np.ndarray, obstacles: Sequence[Cylinder] | None = None
+) -> np.ndarray:
     """Distance (m) from each point to the nearest obstacle surface or bounds edge (< 0 inside
-    an obstacle or outside the bounds)."""
+    an obstacle or outside the bounds); among `obstacles` only, when given (a subset of the
+    world's)."""
     b = world.scenario.bounds
     out = np.minimum(np.minimum(x - b.xmin, b.xmax - x), np.minimum(y - b.ymin, b.ymax - y))
-    for c in world.scenario.obstacles:
-        out = np.minimum(out, np.hypot(x - c.x, y - c.y) - c.radius_m)
+    obstacles = world.scenario.obstacles if obstacles is None else obstacles
+    if obstacles:  # every point against every cylinder at once
+        cx, cy, r = np.array([(c.x, c.y, c.radius_m) for c in obstacles]).T
+        x, y = np.asarray(x)[..., None], np.asarray(y)[..., None]
+        out = np.minimum(out, (np.hypot(x - cx, y - cy) - r).min(axis=-1))
     return out
 
 
@@ -76,7 +83,14 @@ def free_controls(
     centres = np.concatenate([s.centres_m for s in sweeps])
     radii = np.concatenate([s.radii_m for s in sweeps])
     xy = transform(pose, centres)
-    ok = clearance_m(world, xy[:, 0], xy[:, 1]) >= radii + margin_m
+    # a cylinder farther from `pose` than every disc reaches cannot block one: left out
+    reach_m = float(np.hypot(centres[:, 0], centres[:, 1]).max() + radii.max()) + margin_m
+    near = [
+        c
+        for c in world.scenario.obstacles
+        if math.hypot(c.x - pose.x, c.y - pose.y) - c.radius_m < reach_m
+    ]
+    ok = clearance_m(world, xy[:, 0], xy[:, 1], near) >= radii + margin_m
     starts = np.cumsum([0] + [len(s.radii_m) for s in sweeps[:-1]])
     return np.logical_and.reduceat(ok, starts)
 
@@ -218,17 +232,16 @@ class PathTracker:
 
     def _expected_moves(self, pose: SE2, previous: int | None, predictor: Predictor):
         """The expected `Move` of every control, marked where its sweep from `pose` touches
-        an obstacle."""
+        an obstacle (every control's arc and sweep checked in one vectorised step)."""
         free = free_controls(self.world, pose, self.sweeps, MARGIN_M)
-        for control in self.world.problem.controls.controls:
-            delta = predictor.motion(control.index, previous)
-            arc = arc_points(pose, delta, ARC_POINTS)
-            yield Move(
-                control.index,
-                pose.compose(delta),
-                self._goal_depth_m(arc),
-                not free[control.index],
-            )
+        n = len(self.world.problem.controls.controls)
+        deltas = [predictor.motion(k, previous) for k in range(n)]
+        arcs = arcs_points(pose, np.array([d.as_array() for d in deltas]), ARC_POINTS)
+        goal = self.world.scenario.goal
+        depths = np.hypot(arcs[..., 0] - goal.x, arcs[..., 1] - goal.y).min(axis=1) - goal.radius_m
+        for k, delta in enumerate(deltas):
+            depth = float(depths[k])
+            yield Move(k, pose.compose(delta), depth if depth <= 0 else None, not free[k])
 
 
 def _blocked_cost(move: Move) -> float:
