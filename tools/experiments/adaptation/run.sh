@@ -2,7 +2,7 @@
 # The adaptation study: every command that made this folder's data (run from the repository root).
 # A re-run resumes from cells/ and rewrites results.csv, table.md and success.png. The
 # closed-loop cells were made with one worker (a decision's physics checks get the machine's
-# two cores) on an otherwise idle machine, at code 6d61b46; the open-loop cells at eee102e and
+# two cores) on an otherwise idle machine, at code 493be05; the open-loop cells at eee102e and
 # 19d3277 (the hexapod's at 7f3c3c4; open-loop execution has not changed since eee102e).
 set -euo pipefail
 D=tools/experiments/adaptation

@@ -3,7 +3,7 @@
 # Each `gaitplan robustness` resumes from its cells/ when re-run, and then rewrites results.csv,
 # table.md and success.png from them without simulating anything again. One worker: a
 # `replan` decision simulates its candidate gaits on two threads, the machine's two cores, and
-# its budget is wall-clock time (every `replan` cell: code 6d61b46 but components/, 92bb104;
+# its budget is wall-clock time (every `replan` cell: code 493be05 but components/, 92bb104;
 # every `policy` cell: 19d3277).
 set -euo pipefail
 D=tools/experiments/robustness
