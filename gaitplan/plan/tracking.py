@@ -221,14 +221,16 @@ class PathTracker:
         self.stuck = True
         return clearest_control(self.world, pose, self.sweeps)
 
-    def _goal_depth_m(self, xy: np.ndarray) -> float | None:
+    def _goal_depths_m(self, paths_xy: np.ndarray) -> list[float | None]:
+        """How deep each path ``(m, n, 2)`` goes into the goal disc (closest approach to the
+        centre minus the radius, m: ≤ 0; None: it misses)."""
         goal = self.world.scenario.goal
-        depth = float(np.hypot(xy[:, 0] - goal.x, xy[:, 1] - goal.y).min()) - goal.radius_m
-        return depth if depth <= 0 else None
+        closest = np.hypot(paths_xy[..., 0] - goal.x, paths_xy[..., 1] - goal.y).min(axis=1)
+        return [d if d <= 0 else None for d in (float(c) - goal.radius_m for c in closest)]
 
     def _simulated_move(self, pose: SE2, control: int, edge: Edge, predictor: Predictor) -> Move:
         delta = corrected(pose.relative(edge.end_pose), predictor.model.correction(control))
-        return Move(control, pose.compose(delta), self._goal_depth_m(edge.path_xy_m))
+        return Move(control, pose.compose(delta), self._goal_depths_m(edge.path_xy_m[None])[0])
 
     def _expected_moves(self, pose: SE2, previous: int | None, predictor: Predictor):
         """The expected `Move` of every control, marked where its sweep from `pose` touches
@@ -237,11 +239,8 @@ class PathTracker:
         n = len(self.world.problem.controls.controls)
         deltas = [predictor.motion(k, previous) for k in range(n)]
         arcs = arcs_points(pose, np.array([d.as_array() for d in deltas]), ARC_POINTS)
-        goal = self.world.scenario.goal
-        depths = np.hypot(arcs[..., 0] - goal.x, arcs[..., 1] - goal.y).min(axis=1) - goal.radius_m
-        for k, delta in enumerate(deltas):
-            depth = float(depths[k])
-            yield Move(k, pose.compose(delta), depth if depth <= 0 else None, not free[k])
+        for k, (delta, depth) in enumerate(zip(deltas, self._goal_depths_m(arcs))):
+            yield Move(k, pose.compose(delta), depth, not free[k])
 
 
 def _blocked_cost(move: Move) -> float:
